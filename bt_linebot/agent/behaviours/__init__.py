@@ -1,0 +1,1 @@
+"""Behaviour nodes of the agent, one concept per module."""

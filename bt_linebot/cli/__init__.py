@@ -1,0 +1,66 @@
+"""The ``bt-linebot`` command: one module per subcommand, dispatched from here.
+
+Each subcommand module exposes ``register(subparsers)``, which adds its parser and sets
+``handler=`` to a function ``(args) -> int`` returning the exit status. Bad input anywhere is raised
+as :class:`bt_linebot.errors.InputError` and printed here as located diagnostics, with exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from bt_linebot import __version__
+from bt_linebot.errors import InputError
+
+# Subcommand modules, in the order ``--help`` lists them.
+SUBCOMMANDS: tuple[str, ...] = (
+    "bt_linebot.cli.run",
+    "bt_linebot.cli.check",
+    "bt_linebot.cli.schema",
+    "bt_linebot.cli.tree",
+    "bt_linebot.cli.plot",
+)
+
+EXIT_INVALID_INPUT = 2
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Build the top-level parser with every subcommand registered."""
+    parser = argparse.ArgumentParser(
+        prog="bt-linebot",
+        description="Behaviour-tree line-following robots: validate challenges, run and judge them, draw them.",
+    )
+    parser.add_argument("--version", action="version", version=f"bt-linebot {__version__}")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for module_name in SUBCOMMANDS:
+        importlib.import_module(module_name).register(subparsers)
+    return parser
+
+
+def report(error: InputError) -> None:
+    """Print every diagnostic of *error* to stderr, one per line."""
+    for diagnostic in error.diagnostics:
+        print(diagnostic.format(), file=sys.stderr)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``bt-linebot`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.handler(args))
+    except InputError as error:
+        report(error)
+        return EXIT_INVALID_INPUT
+    except KeyboardInterrupt:
+        print("bt-linebot: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

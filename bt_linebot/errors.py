@@ -1,0 +1,62 @@
+"""Located diagnostics shared by every input the user writes (scenario YAML, tree XML, options).
+
+Every user-facing error is a :class:`Diagnostic` printed as ``FILE:LINE:COL: error: MESSAGE``, the
+convention compilers use and editors make clickable. Several independent problems are reported at once,
+so an :class:`InputError` carries a list of them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    """One located problem in a user's file.
+
+    Args:
+        file: The file the problem is in (as the user named it, or a path).
+        line: 1-based line number (0 when the problem is about the file as a whole).
+        column: 1-based column number (0 when unknown).
+        message: What is wrong, phrased so the user can act on it.
+    """
+
+    file: str
+    line: int
+    column: int
+    message: str
+
+    def format(self) -> str:
+        """Return ``FILE:LINE:COL: error: MESSAGE``."""
+        return f"{self.file}:{self.line}:{self.column}: error: {self.message}"
+
+    def to_dict(self) -> dict[str, object]:
+        """Return the JSON form used by ``--json`` outputs."""
+        return {"file": self.file, "line": self.line, "column": self.column, "message": self.message}
+
+
+class InputError(Exception):
+    """Bad input from the user: carries one or more :class:`Diagnostic` records.
+
+    The command line prints each diagnostic on its own line and exits with status 2.
+    """
+
+    def __init__(self, diagnostics: list[Diagnostic]) -> None:
+        if not diagnostics:
+            raise ValueError("InputError needs at least one diagnostic")
+        self.diagnostics: list[Diagnostic] = list(diagnostics)
+        super().__init__("\n".join(d.format() for d in self.diagnostics))
+
+    @classmethod
+    def single(cls, file: str | Path, line: int, column: int, message: str) -> "InputError":
+        """Build an error holding a single diagnostic."""
+        return cls([Diagnostic(file=str(file), line=line, column=column, message=message)])
+
+
+class ScenarioError(InputError):
+    """A scenario YAML file is invalid (syntax, keys, types, geometry, ...)."""
+
+
+class TreeError(InputError):
+    """A behaviour-tree XML file is invalid (syntax, unknown tag, port, ...)."""

@@ -1,0 +1,1 @@
+"""The referee: judges a run from ground truth, one criterion record at a time."""

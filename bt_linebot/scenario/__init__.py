@@ -1,0 +1,1 @@
+"""Scenario DSL: YAML challenge files, validated and compiled once to a :class:`World`."""

@@ -1,0 +1,1 @@
+"""Headless kinematic simulator of the Micro-Rato: motors, wheels, line sensors, rangers, collisions."""

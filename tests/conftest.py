@@ -1,0 +1,23 @@
+"""Shared test fixtures."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import py_trees
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+SCENARIOS = REPO / "scenarios"
+TREES = REPO / "trees"
+
+
+@pytest.fixture(autouse=True)
+def clear_blackboard() -> Iterator[None]:
+    """py_trees' blackboard is global: start and end every test with it empty."""
+    py_trees.blackboard.Blackboard.enable_activity_stream(maximum_size=0)
+    py_trees.blackboard.Blackboard.disable_activity_stream()
+    py_trees.blackboard.Blackboard.clear()
+    yield
+    py_trees.blackboard.Blackboard.clear()
