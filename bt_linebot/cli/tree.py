@@ -1,0 +1,76 @@
+"""``bt-linebot tree TREE [--format unicode|ascii|dot|svg|png] [-o FILE]``: draw a behaviour tree.
+
+Text formats go to stdout unless ``-o`` is given; SVG and PNG are binary and need ``-o``. Without
+``--format``, the format is taken from the ending of ``-o`` (``tree.svg``), else ``unicode``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from bt_linebot.errors import InputError
+from bt_linebot.render.output import check_output_file, write_bytes
+from bt_linebot.render.tree import FORMATS, TEXT_FORMATS, check_format, render_tree
+
+# File endings that name a format, for ``-o`` without ``--format``.
+_SUFFIX_FORMATS: dict[str, str] = {".txt": "unicode", ".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png"}
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``tree`` subcommand."""
+    parser: argparse.ArgumentParser = subparsers.add_parser(
+        "tree",
+        help="draw a behaviour tree (text, DOT, SVG or PNG), with each node's ports",
+        description="Draw a behaviour-tree XML file. Each node shows its ports and their values.",
+    )
+    parser.add_argument("tree", metavar="TREE", help="behaviour-tree XML file (BehaviorTree.CPP v4 format)")
+    parser.add_argument(
+        "--format",
+        dest="format",
+        default=None,
+        metavar="FORMAT",
+        help=f"one of {', '.join(FORMATS)} (default: from the -o file ending, else unicode)",
+    )
+    parser.add_argument("-o", "--output", dest="output", default=None, metavar="FILE", help="write here, not stdout")
+    parser.set_defaults(handler=run)
+
+
+def resolve_format(fmt: str | None, output: str | None) -> str:
+    """Pick the format: ``--format`` if given, else from the ``-o`` file's ending, else unicode."""
+    if fmt is not None:
+        return check_format(fmt)
+    if output is not None:
+        suffix = Path(output).suffix.lower()
+        if suffix not in _SUFFIX_FORMATS:
+            raise InputError.single(
+                output,
+                0,
+                0,
+                f"-o: cannot tell the format from {suffix or 'a name without an ending'}; "
+                f"give --format ({', '.join(FORMATS)}) or end the name in {', '.join(_SUFFIX_FORMATS)}",
+            )
+        return _SUFFIX_FORMATS[suffix]
+    return "unicode"
+
+
+def run(args: argparse.Namespace) -> int:
+    """Handle ``bt-linebot tree``; returns the exit status."""
+    fmt = resolve_format(args.format, args.output)
+    # Check where the picture goes before spending time on it.
+    target = check_output_file(args.output) if args.output is not None else None
+    if target is None and fmt not in TEXT_FORMATS + ("dot",):
+        raise InputError.single("--format", 0, 0, f"{fmt} is a binary format: give -o FILE to write it")
+    from bt_linebot.agent.tree_loader import load_tree  # the agent layer; imported when needed
+
+    root = load_tree(args.tree)
+    data = render_tree(root, fmt)
+    if target is None:
+        sys.stdout.write(data.decode("utf-8"))
+        sys.stdout.flush()
+    else:
+        write_bytes(target, data)
+        print(f"wrote {target}", file=sys.stderr)
+    return 0
