@@ -39,12 +39,12 @@ def check_output_file(path: str | Path, suffixes: Iterable[str] | None = None, *
     """
     target = Path(path)
     allowed = tuple(s.lower() for s in suffixes) if suffixes is not None else None
+    if target.is_dir():
+        raise output_error(target, f"{option}: is a directory; give a file name")
     if allowed is not None and target.suffix.lower() not in allowed:
         wanted = ", ".join(allowed)
         got = target.suffix or "no extension"
         raise output_error(target, f"{option}: cannot tell the picture format from {got!s}; use one of {wanted}")
-    if target.is_dir():
-        raise output_error(target, f"{option}: is a directory; give a file name")
     parent = target.parent if str(target.parent) else Path(".")
     if not parent.exists():
         raise output_error(target, f"{option}: directory {str(parent)!r} does not exist")
