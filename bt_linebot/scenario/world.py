@@ -15,6 +15,7 @@ from shapely.geometry.base import BaseGeometry
 
 from bt_linebot.pose import Pose
 from bt_linebot.robot.config import NoiseConfig, RobotConfig
+from bt_linebot.scenario.centerline import CenterlineIndex, Primitive
 
 
 @dataclass(frozen=True)
@@ -91,6 +92,10 @@ class World:
         tree: The behaviour-tree file named by the scenario (resolved path), or None.
         challenge: Time limit and goal.
         bounds: ``(minx, miny, maxx, maxy)`` of paint and obstacles.
+        extra: Free-form extras (unused by the compiler).
+        index: Per-chord arrays of the centre line for :func:`bt_linebot.scenario.geometry.project`
+            and :func:`~bt_linebot.scenario.geometry.pose_at` (built from ``centerline`` when omitted).
+        primitives: The path's segments as written (straight / arc / turn) with their s ranges.
     """
 
     source: Path
@@ -116,3 +121,10 @@ class World:
     challenge: Challenge
     bounds: tuple[float, float, float, float]
     extra: dict[str, object] = field(default_factory=dict)
+    index: CenterlineIndex | None = field(default=None, repr=False, compare=False)
+    primitives: tuple[Primitive, ...] = ()
+
+    def __post_init__(self) -> None:
+        if self.index is None:
+            # A World built by hand (e.g. in a test) gets chord-direction headings.
+            object.__setattr__(self, "index", CenterlineIndex.build(self.centerline, self.cumulative_s, self.closed))

@@ -1,0 +1,441 @@
+"""Compile a validated scenario to a :class:`World`: shapely geometry and numpy arrays, once.
+
+The checks that need geometry happen here and are located like the schema's: a path that does not
+close, gaps and marks off the path or overlapping, obstacles far outside the world, a robot starting
+inside an obstacle or away from the track, a missing tree file.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString, Point
+from shapely.geometry import Polygon as ShapelyPolygon
+
+from bt_linebot.errors import Diagnostic, ScenarioError
+from bt_linebot.pose import Pose
+from bt_linebot.robot.config import DEFAULT_ROBOT, NoiseConfig, RobotConfig
+from bt_linebot.scenario import models as m
+from bt_linebot.scenario.centerline import CenterlineIndex, Layout, TooManyChords, lay_out
+from bt_linebot.scenario.geometry import pose_at, project
+from bt_linebot.scenario.world import Challenge, Cross, GoalStep, Obstacle, World
+from bt_linebot.scenario.yamlio import Located, Path_
+
+#: ``closed: true`` allows this much position error where the path comes back (metres) ...
+CLOSE_DISTANCE = 0.005
+#: ... and this much heading error (degrees).
+CLOSE_ANGLE = 1.0
+#: Obstacles farther than this from the track's bounding box are "outside the world" (metres).
+WORLD_MARGIN = 2.0
+#: The robot must start at most this far from the centre line (metres).
+START_TOLERANCE = 0.15
+#: Mitre joins longer than this many half-widths are bevelled (only corners sharper than ~170 deg).
+MITRE_LIMIT = 12.0
+
+
+class _Errors:
+    """Collects located diagnostics while compiling."""
+
+    def __init__(self, located: Located) -> None:
+        self.located = located
+        self.items: list[Diagnostic] = []
+
+    def add(self, path: Path_, message: str, *, key: bool = False) -> None:
+        loc = self.located.locate(path, key=key)
+        self.items.append(Diagnostic(loc.file, loc.line, loc.column, message))
+
+    def raise_if_any(self) -> None:
+        if self.items:
+            main = self.located.file
+            self.items.sort(key=lambda d: (d.file != main, d.file, d.line, d.column))
+            raise ScenarioError(self.items)
+
+
+def _deg(angle: float) -> float:
+    return math.radians(angle)
+
+
+def bar(x: float, y: float, direction: float, length: float, width: float) -> ShapelyPolygon:
+    """A rectangle centred on ``(x, y)``: *length* along *direction* (radians), *width* across."""
+    ux, uy = math.cos(direction) * length / 2, math.sin(direction) * length / 2
+    nx, ny = -math.sin(direction) * width / 2, math.cos(direction) * width / 2
+    return ShapelyPolygon(
+        [(x - ux - nx, y - uy - ny), (x + ux - nx, y + uy - ny), (x + ux + nx, y + uy + ny), (x - ux + nx, y - uy + ny)]
+    )
+
+
+def _point_at(layout: Layout, s: float) -> tuple[float, float]:
+    pts, ss = layout.points, layout.s
+    i = int(np.clip(np.searchsorted(ss, s, side="right") - 1, 0, len(ss) - 2))
+    span = ss[i + 1] - ss[i]
+    t = 0.0 if span <= 0 else min(max((s - ss[i]) / span, 0.0), 1.0)
+    p = pts[i] + t * (pts[i + 1] - pts[i])
+    return float(p[0]), float(p[1])
+
+
+def substring(layout: Layout, a: float, b: float) -> list[tuple[float, float]]:
+    """Centre-line coordinates from s = a to s = b (a < b, no wrapping)."""
+    inner = (layout.s > a) & (layout.s < b)
+    coords = [_point_at(layout, a)]
+    coords.extend((float(x), float(y)) for x, y in layout.points[inner])
+    coords.append(_point_at(layout, b))
+    return coords
+
+
+def _painted_pieces(layout: Layout, closed: bool, gaps: list[tuple[float, float]]) -> list[list[tuple[float, float]]]:
+    """Centre-line pieces that carry paint: the path with the gap intervals removed."""
+    length = float(layout.s[-1])
+    if not gaps:
+        return [[(float(x), float(y)) for x, y in layout.points]]
+    intervals: list[tuple[float, float]] = []
+    cursor = 0.0
+    for at, size in sorted(gaps):
+        if at > cursor:
+            intervals.append((cursor, at))
+        cursor = max(cursor, at + size)
+    if cursor < length:
+        intervals.append((cursor, length))
+    pieces: list[list[tuple[float, float]]] = []
+    wrap = closed and len(intervals) >= 2 and intervals[0][0] == 0.0 and intervals[-1][1] == length
+    if wrap:
+        # The paint runs on through s = 0: one piece, so the join there is a real join, not two caps.
+        last, first = intervals.pop(), intervals.pop(0)
+        pieces.append(substring(layout, last[0], length) + substring(layout, 0.0, first[1])[1:])
+    pieces.extend(substring(layout, a, b) for a, b in intervals if b - a > 1e-9)
+    return pieces
+
+
+def _buffer(coords: list[tuple[float, float]], width: float) -> shapely.Geometry:
+    return LineString(coords).buffer(
+        width / 2, cap_style="flat", join_style="mitre", mitre_limit=MITRE_LIMIT
+    )
+
+
+def self_crosses(index: CenterlineIndex, width: float) -> list[Cross]:
+    """Where the centre line crosses itself, one :class:`Cross` per place, with every pass's s."""
+    m_chords = len(index.s0)
+    if m_chords < 3:
+        return []
+    ends = index.a + index.d
+    chords = shapely.linestrings(np.stack([index.a, ends], axis=1))
+    tree = shapely.STRtree(chords)
+    i, j = tree.query(chords, predicate="intersects")
+    keep = j - i > 1
+    if index.closed:
+        keep &= ~((i == 0) & (j == m_chords - 1))
+    i, j = i[keep], j[keep]
+    if len(i) == 0:
+        return []
+    points = shapely.centroid(shapely.intersection(chords[i], chords[j]))
+    xy = shapely.get_coordinates(points)
+    hits: list[tuple[float, float, float, float]] = []
+    for (x, y), a, b in zip(xy, i, j):
+        sa = _s_on(index, int(a), x, y)
+        sb = _s_on(index, int(b), x, y)
+        if not index.closed and min(sa, sb) < 1e-9 and max(sa, sb) > index.length - 1e-9:
+            continue  # an open path ending where it began only touches itself
+        hits.append((x, y, sa, sb))
+    crosses: list[Cross] = []
+    used = [False] * len(hits)
+    for k, (x, y, _, _) in enumerate(hits):
+        if used[k]:
+            continue
+        group = [h for n, h in enumerate(hits) if not used[n] and math.hypot(h[0] - x, h[1] - y) <= width]
+        for n, h in enumerate(hits):
+            if not used[n] and math.hypot(h[0] - x, h[1] - y) <= width:
+                used[n] = True
+        passes = _distinct(sorted(s for h in group for s in h[2:]), 2 * width, index)
+        if len(passes) >= 2:
+            gx = float(np.mean([h[0] for h in group]))
+            gy = float(np.mean([h[1] for h in group]))
+            crosses.append(Cross(x=gx, y=gy, s=tuple(passes), kind="self"))
+    return crosses
+
+
+def _s_on(index: CenterlineIndex, chord: int, x: float, y: float) -> float:
+    ax, ay = index.a[chord]
+    dx, dy = index.d[chord]
+    t = min(max(((x - ax) * dx + (y - ay) * dy) * index.inv_len2[chord], 0.0), 1.0)
+    return float(index.s0[chord] + t * index.ds[chord])
+
+
+def _distinct(values: list[float], tolerance: float, index: CenterlineIndex) -> list[float]:
+    """Merge s values closer than *tolerance* (across s = 0 too on a closed path)."""
+    out: list[float] = []
+    for v in values:
+        if out and v - out[-1] <= tolerance:
+            continue
+        out.append(v)
+    if index.closed and len(out) >= 2 and out[0] + index.length - out[-1] <= tolerance:
+        out.pop()
+    return out
+
+
+def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path], source: Path) -> World:
+    """Build the :class:`World` of a validated scenario, or raise every located geometry error."""
+    errors = _Errors(located)
+    track = scenario.track
+    width = track.line_width
+    start = Pose(track.start.x, track.start.y, _deg(track.start.heading))
+    segments: list[tuple[str, float, float]] = []
+    for seg in track.path:
+        if seg.straight is not None:
+            segments.append(("straight", seg.straight, 0.0))
+        elif seg.arc is not None:
+            segments.append(("arc", seg.arc.radius, _deg(seg.arc.angle)))
+        else:
+            segments.append(("turn", 0.0, _deg(float(seg.turn or 0.0))))
+    try:
+        layout = lay_out(start, segments)
+    except TooManyChords as too_many:
+        errors.add(("track", "path", int(too_many.args[0])), "the path has too many or too large arcs to discretise")
+        errors.raise_if_any()
+        raise AssertionError("unreachable") from None
+    if len(layout.points) < 2:
+        errors.add(("track", "path"), "the path has no length: it needs at least one `straight` or `arc`", key=True)
+        errors.raise_if_any()
+    length = float(layout.s[-1])
+    if track.closed:
+        _check_closure(layout, start, errors)
+    index = CenterlineIndex.build(layout.points, layout.s, track.closed, layout.heading0, layout.heading1)
+
+    # A provisional World gives pose_at/project to the rest of the compiler.
+    def make(**kw: object) -> World:
+        base: dict[str, object] = dict(
+            source=source, name=scenario.name or _default_name(source), description=scenario.description,
+            seed=scenario.seed, line_width=width, centerline=layout.points, cumulative_s=layout.s, length=length,
+            closed=track.closed, start_pose=start, paint=shapely.Polygon(), start_line=shapely.Polygon(),
+            gaps=(), marks=(), crosses=(), obstacles=(), robot_start=start, robot=DEFAULT_ROBOT,
+            noise=NoiseConfig(), tree=None, challenge=Challenge(300.0, ()), bounds=(0.0, 0.0, 0.0, 0.0),
+            index=index, primitives=layout.primitives,
+        )
+        base.update(kw)
+        return World(**base)  # type: ignore[arg-type]
+
+    draft = make()
+    start_pose = pose_at(draft, 0.0)
+
+    gaps = _check_gaps(track, length, errors)
+    start_line = shapely.Polygon()
+    if track.start_line is not None:
+        start_line = bar(start_pose.x, start_pose.y, start_pose.heading + math.pi / 2, track.start_line.length, width)
+    marks, mark_crosses = _marks(draft, track, length, start_line, errors)
+
+    pieces = [_buffer(c, width) for c in _painted_pieces(layout, track.closed, gaps)]
+    paint = shapely.unary_union([*pieces, start_line, *marks])
+    shapely.prepare(paint)
+    crosses = sorted(self_crosses(index, width) + mark_crosses, key=lambda c: c.s[0])
+
+    obstacles = _obstacles(draft, scenario, length, paint, errors)
+    robot = _robot_config(scenario)
+    robot_start = _robot_start(draft, scenario, length, robot, obstacles, errors)
+    tree = _tree(scenario, located, dirs, errors)
+    challenge = _challenge(scenario, errors)
+    noise = _noise(scenario)
+    errors.raise_if_any()
+
+    geoms = [paint, *(o.polygon for o in obstacles)]
+    minx, miny, maxx, maxy = shapely.total_bounds(geoms)
+    return make(
+        start_pose=start_pose, paint=paint, start_line=start_line, gaps=tuple(gaps), marks=tuple(marks),
+        crosses=tuple(crosses), obstacles=tuple(obstacles), robot_start=robot_start, robot=robot, noise=noise,
+        tree=tree, challenge=challenge, bounds=(float(minx), float(miny), float(maxx), float(maxy)),
+    )
+
+
+def _default_name(source: Path) -> str:
+    text = str(source)
+    return "scenario" if text.startswith("<") else source.stem
+
+
+def _check_closure(layout: Layout, start: Pose, errors: _Errors) -> None:
+    end = layout.end
+    miss = math.hypot(end.x - start.x, end.y - start.y)
+    turn = math.degrees(abs(math.remainder(end.heading - start.heading, 2 * math.pi)))
+    if miss > CLOSE_DISTANCE or turn > CLOSE_ANGLE:
+        errors.add(
+            ("track", "path"),
+            f"the path does not close: it ends at ({end.x:.3f}, {end.y:.3f}) heading "
+            f"{math.degrees(end.heading) % 360:.1f} deg, {miss * 1000:.0f} mm and {turn:.1f} deg from its start "
+            f"({start.x:.3f}, {start.y:.3f}) heading {math.degrees(start.heading) % 360:.1f} deg "
+            f"(`closed: true` allows {CLOSE_DISTANCE * 1000:.0f} mm and {CLOSE_ANGLE:.0f} deg; "
+            "fix the segments or say `closed: false`)",
+            key=True,
+        )
+        return
+    # Within tolerance: snap the last vertex onto the start so the ring closes exactly.
+    layout.points[-1] = (start.x, start.y)
+
+
+def _check_gaps(track: m.Track, length: float, errors: _Errors) -> list[tuple[float, float]]:
+    gaps: list[tuple[float, float]] = []
+    order = sorted(range(len(track.gaps)), key=lambda k: track.gaps[k].at)
+    previous: int | None = None
+    for k in order:
+        gap = track.gaps[k]
+        if gap.at + gap.length > length + 1e-9:
+            errors.add(
+                ("track", "gaps", k),
+                f"gap from s = {gap.at:g} to {gap.at + gap.length:g} runs off the path (length {length:.3f} m)",
+            )
+            continue
+        if previous is not None:
+            other = track.gaps[previous]
+            if gap.at < other.at + other.length:
+                errors.add(("track", "gaps", k), f"gap at s = {gap.at:g} overlaps the gap at s = {other.at:g}")
+                continue
+        previous = k
+        gaps.append((gap.at, gap.length))
+    return gaps
+
+
+def _marks(
+    draft: World, track: m.Track, length: float, start_line: shapely.Geometry, errors: _Errors
+) -> tuple[list[ShapelyPolygon], list[Cross]]:
+    marks: list[ShapelyPolygon] = []
+    crosses: list[Cross] = []
+    placed: list[tuple[int, ShapelyPolygon]] = []
+    for k, mark in enumerate(track.marks):
+        if mark.at > length + 1e-9:
+            errors.add(("track", "marks", k, "at"), f"mark at s = {mark.at:g} is off the path (length {length:.3f} m)")
+            continue
+        pose = pose_at(draft, mark.at)
+        poly = bar(pose.x, pose.y, pose.heading + _deg(mark.angle), mark.length, track.line_width)
+        clash = next((j for j, other in placed if poly.intersects(other)), None)
+        if clash is not None:
+            errors.add(("track", "marks", k), f"mark at s = {mark.at:g} overlaps the mark at s = {track.marks[clash].at:g}")
+            continue
+        if not start_line.is_empty and poly.intersects(start_line):
+            errors.add(("track", "marks", k), f"mark at s = {mark.at:g} overlaps the start line (at s = 0)")
+            continue
+        placed.append((k, poly))
+        marks.append(poly)
+        crosses.append(Cross(x=pose.x, y=pose.y, s=(float(mark.at),), kind="mark"))
+    return marks, crosses
+
+
+def _placed_centre(draft: World, shape: m.Box | m.Circle, length: float) -> tuple[float, float, float] | None:
+    """Centre and base direction (radians) of a box or circle, or None when off the path."""
+    if shape.center is not None:
+        return shape.center[0], shape.center[1], 0.0
+    assert shape.at is not None
+    if shape.at > length + 1e-9:
+        return None
+    pose = pose_at(draft, shape.at)
+    offset = shape.offset or 0.0
+    return pose.x - offset * math.sin(pose.heading), pose.y + offset * math.cos(pose.heading), pose.heading
+
+
+def _obstacles(draft: World, scenario: m.Scenario, length: float, paint: shapely.Geometry, errors: _Errors) -> list[Obstacle]:
+    out: list[Obstacle] = []
+    minx, miny, maxx, maxy = paint.bounds
+    world = shapely.box(minx, miny, maxx, maxy)
+    for k, item in enumerate(scenario.obstacles):
+        kind = item.kind
+        path: Path_ = ("obstacles", k, kind)
+        polygon: ShapelyPolygon
+        if item.polygon is not None:
+            polygon = ShapelyPolygon([tuple(p) for p in item.polygon.points])
+            if not polygon.is_valid:
+                errors.add(path, f"polygon is not simple: {shapely.is_valid_reason(polygon)}")
+                continue
+            if polygon.area <= 0:
+                errors.add(path, "polygon has no area (its points are on a line)")
+                continue
+        else:
+            shape = item.box if item.box is not None else item.circle
+            assert shape is not None
+            centre = _placed_centre(draft, shape, length)
+            if centre is None:
+                errors.add((*path, "at"), f"obstacle at s = {shape.at:g} is off the path (length {length:.3f} m)")
+                continue
+            cx, cy, base = centre
+            if item.box is not None:
+                along, across = item.box.size
+                polygon = bar(cx, cy, base + _deg(item.box.angle), along, across)
+            else:
+                assert item.circle is not None
+                polygon = Point(cx, cy).buffer(item.circle.radius, quad_segs=16)
+        distance = polygon.distance(world)
+        if distance > WORLD_MARGIN:
+            errors.add(
+                path,
+                f"obstacle is outside the world: {distance:.2f} m from the track's bounds "
+                f"(at most {WORLD_MARGIN:g} m away)",
+            )
+            continue
+        out.append(Obstacle(kind=kind, polygon=polygon))
+    return out
+
+
+def _robot_config(scenario: m.Scenario) -> RobotConfig:
+    overrides: dict[str, object] = {}
+    for name in RobotConfig.field_names():
+        value = getattr(scenario.robot, name)
+        if value is not None:
+            overrides[name] = tuple(value) if isinstance(value, list) else value
+    return DEFAULT_ROBOT.with_overrides(**overrides)
+
+
+def _robot_start(
+    draft: World, scenario: m.Scenario, length: float, robot: RobotConfig, obstacles: list[Obstacle], errors: _Errors
+) -> Pose:
+    start = scenario.robot.start
+    where: Path_ = ("robot", "start")
+    if start.at is not None:
+        if start.at > length + 1e-9:
+            errors.add((*where, "at"), f"robot start at s = {start.at:g} is off the path (length {length:.3f} m)")
+            return draft.start_pose
+        pose = pose_at(draft, start.at)
+    else:
+        assert start.x is not None and start.y is not None and start.heading is not None
+        pose = Pose(start.x, start.y, _deg(start.heading))
+        _, distance = project(draft, pose.x, pose.y)
+        if distance > START_TOLERANCE:
+            errors.add(
+                where,
+                f"the robot starts {distance:.2f} m from the track's centre line "
+                f"(at most {START_TOLERANCE:g} m: it must see the line)",
+            )
+    body = Point(pose.x, pose.y).buffer(robot.body_radius, quad_segs=16)
+    for k, obstacle in enumerate(obstacles):
+        if body.intersects(obstacle.polygon):
+            errors.add(where, f"the robot starts inside obstacle {k + 1} (a {obstacle.kind})")
+            break
+    return pose
+
+
+def _tree(scenario: m.Scenario, located: Located, dirs: dict[str, Path], errors: _Errors) -> Path | None:
+    name = scenario.agent.tree
+    if name is None:
+        return None
+    loc = located.locate(("agent", "tree"))
+    base = dirs.get(loc.file, Path.cwd())
+    path = (base / name).resolve()
+    if not path.is_file():
+        errors.add(("agent", "tree"), f"behaviour-tree file not found: `{name}` (looked for {path})")
+    return path
+
+
+def _challenge(scenario: m.Scenario, errors: _Errors) -> Challenge:
+    steps: list[GoalStep] = []
+    for k, step in enumerate(scenario.challenge.goal):
+        if isinstance(step, m.LapsStep):
+            if not scenario.track.closed:
+                errors.add(("challenge", "goal", k), "`laps` needs a closed path (`track.closed: true`)")
+            steps.append(GoalStep("laps", step.laps))
+        else:
+            steps.append(GoalStep(str(step)))
+    return Challenge(time_limit=scenario.challenge.time_limit, goal=tuple(steps))
+
+
+def _noise(scenario: m.Scenario) -> NoiseConfig:
+    setting = scenario.noise
+    if setting is None or setting is True:
+        return NoiseConfig()
+    if setting is False:
+        return NoiseConfig.off()
+    return NoiseConfig(**setting.model_dump())

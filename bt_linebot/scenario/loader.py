@@ -1,0 +1,51 @@
+"""Read, validate and compile a scenario: the entry points :func:`load_world` and :func:`load_world_from_string`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from bt_linebot.scenario.compiler import compile_world
+from bt_linebot.scenario.extends import read_file, require_mapping, resolve
+from bt_linebot.scenario.models import Scenario
+from bt_linebot.scenario.validate import validate
+from bt_linebot.scenario.world import World
+from bt_linebot.scenario.yamlio import Located, parse
+
+
+def load_world(path: str | Path) -> World:
+    """Read, validate and compile the scenario file at *path*.
+
+    Raises:
+        ScenarioError: With every located problem found (``FILE:LINE:COL`` diagnostics).
+    """
+    path = Path(path)
+    located = read_file(path, str(path))
+    return _build(located, path.parent, source=path, stack=(path.resolve(),))
+
+
+def load_world_from_string(text: str, source: str = "<string>", base_dir: Path | None = None) -> World:
+    """Validate and compile a scenario given as YAML text.
+
+    Args:
+        text: The YAML.
+        source: The name used in diagnostics.
+        base_dir: Directory that ``extends`` and ``agent.tree`` are relative to (default: the current one).
+    """
+    located = parse(text, source)
+    return _build(located, Path(base_dir) if base_dir is not None else Path.cwd(), source=Path(source), stack=())
+
+
+def load_scenario(path: str | Path) -> tuple[Scenario, Located]:
+    """Read and validate a scenario file without compiling it (for tools that want the parsed model)."""
+    path = Path(path)
+    located = read_file(path, str(path))
+    require_mapping(located)
+    merged, _ = resolve(located, path.parent, (path.resolve(),))
+    return validate(merged), merged
+
+
+def _build(located: Located, base_dir: Path, source: Path, stack: tuple[Path, ...]) -> World:
+    require_mapping(located)
+    merged, dirs = resolve(located, base_dir, stack)
+    scenario = validate(merged)
+    return compile_world(scenario, merged, dirs, source)
