@@ -1,0 +1,33 @@
+"""Apply motors: the command the active behaviour asked for becomes the two values the robot gets."""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, clip, port
+
+
+class ApplyMotors(LinebotBehaviour):
+    """Clip ``/motors/command`` to ``±max_command`` and write it to ``/motors/output``.
+
+    The agent wrapper returns ``/motors/output`` to the simulator. It runs beside the driving part
+    of the tree (in a parallel), every period, so it returns RUNNING: it is a service, not a task
+    that finishes.
+    """
+
+    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+        "max_command": port(float, 100.0, "Largest motor command magnitude (the robot's: 100)."),
+    }
+    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    READS = (keys.COMMAND,)
+    WRITES = (keys.OUTPUT,)
+    SERVICE = True
+
+    def step(self) -> Status:
+        """Publish the clipped command."""
+        bb = self.bb
+        left, right = getattr(bb, keys.COMMAND)
+        limit = self.p.max_command
+        setattr(bb, keys.OUTPUT, (clip(left, -limit, limit), clip(right, -limit, limit)))
+        return Status.RUNNING

@@ -1,0 +1,114 @@
+"""What every behaviour of this project shares: declared blackboard access and ports read once.
+
+A behaviour's parameters are py_trees ports (XML attributes, converted to the port's type by the
+parser). They are constants of the tree, so :class:`LinebotBehaviour` reads them once, on
+``setup()`` or on the first tick, into ``self.p`` — ``get_input`` on every tick would cost several
+microseconds per port. The blackboard keys a behaviour reads and writes are declared on the class
+(``READS`` / ``WRITES``, names from :mod:`bt_linebot.agent.blackboard_keys`) and registered on one
+client with exactly that access.
+"""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+from typing import Any, ClassVar
+
+from py_trees.common import Access, Status
+from py_trees.ports import BehaviourWithPorts, PortInformation
+
+from bt_linebot.agent import blackboard_keys as keys
+
+__all__ = ["LinebotBehaviour", "PortInformation", "Status", "clip", "wrap_angle", "port"]
+
+
+def port(data_type: type, default: Any, description: str) -> PortInformation:
+    """An optional input port with a default (every parameter of this project has one)."""
+    return PortInformation(data_type=data_type, required=False, description=description, default_value=default)
+
+
+def clip(value: float, low: float = -100.0, high: float = 100.0) -> float:
+    """Clamp ``value`` into ``[low, high]``."""
+    if value < low:
+        return low
+    if value > high:
+        return high
+    return value
+
+
+def wrap_angle(angle: float) -> float:
+    """Wrap an angle in radians into ``(-pi, pi]``."""
+    return math.atan2(math.sin(angle), math.cos(angle))
+
+
+class LinebotBehaviour(BehaviourWithPorts):
+    """Base of every behaviour node (abstract: it declares no ports, so py_trees does not register it).
+
+    Subclasses declare ``INPUT_PORTS`` / ``OUTPUT_PORTS`` (parameters), ``READS`` / ``WRITES``
+    (blackboard keys) and implement :meth:`step`. ``SERVICE`` marks bookkeeping nodes (sensing,
+    lap check, apply motors) that never count as "what the robot is doing" for the agent's label.
+
+    Args:
+        name: The node's name (the XML ``name`` attribute).
+        **kwargs: Passed on to :class:`py_trees.ports.BehaviourWithPorts`.
+    """
+
+    READS: ClassVar[tuple[str, ...]] = ()
+    WRITES: ClassVar[tuple[str, ...]] = ()
+    SERVICE: ClassVar[bool] = False
+
+    def __init__(self, name: str, **kwargs: Any) -> None:
+        super().__init__(name=name, **kwargs)
+        self.bb = self.attach_blackboard_client(name=f"{name}/keys")
+        for key in self.READS:
+            if key not in self.WRITES:
+                self.bb.register_key(key=key, access=Access.READ)
+        for key in self.WRITES:
+            self.bb.register_key(key=key, access=Access.WRITE)
+        self.p = SimpleNamespace()
+        self._ports_loaded = False
+        self.reset_state()
+
+    def initialise(self) -> None:
+        """Entered (again) from a non-running status: subclasses reset their per-activation state."""
+
+    def setup(self, **kwargs: Any) -> None:
+        """Read the ports once (py_trees calls this from ``BehaviourTree.setup``)."""
+        self.load_ports()
+
+    def load_ports(self) -> None:
+        """Read every input port into ``self.p`` and let the subclass derive its constants."""
+        for port_name in self.input_ports():
+            setattr(self.p, port_name, self.get_input(port_name))
+        self._ports_loaded = True
+        self.configure()
+
+    def configure(self) -> None:
+        """Derive constants from ``self.p`` (override; called once after the ports are read)."""
+
+    def update(self) -> Status:
+        """Tick: make sure the ports are read, then run :meth:`step`."""
+        if not self._ports_loaded:
+            self.load_ports()
+        return self.step()
+
+    def step(self) -> Status:
+        """One tick of the behaviour (override)."""
+        raise NotImplementedError
+
+    # Blackboard helpers: getattr/setattr on the client with an absolute key is the cheapest
+    # permission-checked access py_trees offers.
+    def read(self, key: str) -> Any:
+        """Read a declared key."""
+        return getattr(self.bb, key)
+
+    def write(self, key: str, value: Any) -> None:
+        """Write a declared key."""
+        setattr(self.bb, key, value)
+
+    def command(self, left: float, right: float) -> None:
+        """Ask for motor commands this period (``/motors/command``; ``ApplyMotors`` clips them)."""
+        setattr(self.bb, keys.COMMAND, (left, right))
+
+    def reset_state(self) -> None:
+        """Forget everything remembered from a previous run (override; the agent calls it on reset)."""

@@ -1,0 +1,36 @@
+"""Speed up on straights: run faster where the line has stayed near the centre, slower in curves."""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+
+
+class SpeedUpOnStraights(LinebotBehaviour):
+    """Multiply ``/motors/speed_scale`` by ``straight_scale`` on straights and ``curve_scale`` elsewhere.
+
+    A straight is when neither outer sensor has seen the line for ``straight_distance`` metres of
+    travel (the line stayed under the middle three sensors). Place it after the obstacle slow-down,
+    whose scale it multiplies, so a robot slowed for an obstacle stays slow. Always succeeds.
+    """
+
+    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+        "straight_scale": port(float, 1.5, "Speed multiplier on straights."),
+        "curve_scale": port(float, 0.9, "Speed multiplier in curves."),
+        "straight_distance": port(float, 0.30, "Travel (m) without an outer detection that makes a straight."),
+    }
+    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    READS = (keys.GROUND_HISTORY, keys.DISTANCE)
+    WRITES = (keys.SPEED_SCALE,)
+    SERVICE = True
+
+    def step(self) -> Status:
+        """Scale the speed for this period."""
+        bb = self.bb
+        seen = getattr(bb, keys.GROUND_HISTORY).last_seen
+        quiet = getattr(bb, keys.DISTANCE) - max(seen[0], seen[4])
+        factor = self.p.straight_scale if quiet >= self.p.straight_distance else self.p.curve_scale
+        setattr(bb, keys.SPEED_SCALE, getattr(bb, keys.SPEED_SCALE) * factor)
+        return Status.SUCCESS

@@ -1,0 +1,60 @@
+"""Stop on the start line: after the goal's last lap, come to rest with the axle over the line."""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+
+
+class StopOnStartLine(LinebotBehaviour):
+    """Once ``laps_total`` laps are counted, stop on the start line and stay stopped.
+
+    The lap is counted when the sensor bar reaches the line, ``stop_offset`` metres ahead of the
+    axle; the robot drives on that far (less what the motor lag will coast, ``v * tau``) and then
+    commands zero. ``laps_total`` comes from the challenge's goal; 0 means never stop.
+
+    Fails while laps remain; RUNNING while braking; SUCCESS once at rest (``/mission/done``).
+    """
+
+    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+        "laps_total": port(int, 0, "Laps after which to stop on the start line (0: never)."),
+        "stop_offset": port(float, 0.08, "Travel (m) after the lap's detection before stopping."),
+        "rest_speed": port(float, 0.005, "Speed (m/s) below which the robot is at rest."),
+        "min_command": port(float, 30.0, "Least forward motor command while driving on to the line."),
+    }
+    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    READS = (keys.LAPS, keys.LAP_DISTANCE, keys.DISTANCE, keys.SPEED, keys.ROBOT, keys.COMMAND)
+    WRITES = (keys.COMMAND, keys.DONE)
+
+    def configure(self) -> None:
+        """The motors' lag."""
+        self._tau = self.read(keys.ROBOT).motor_time_constant
+
+    def reset_state(self) -> None:
+        """Not braking."""
+        self._braking = False
+        self._drive: tuple[float, float] = (0.0, 0.0)
+
+    def step(self) -> Status:
+        """Drive on to the line, then stop."""
+        bb = self.bb
+        total = self.p.laps_total
+        if total <= 0 or getattr(bb, keys.LAPS) < total:
+            return Status.FAILURE
+        v = getattr(bb, keys.SPEED)[0]
+        if not self._braking:
+            travelled = getattr(bb, keys.DISTANCE) - getattr(bb, keys.LAP_DISTANCE)
+            if travelled + max(v, 0.0) * self._tau < self.p.stop_offset:
+                # Keep going straight: the bar is on the start line, there is nothing to steer by.
+                left, right = getattr(bb, keys.COMMAND)
+                mean = max(0.5 * (left + right), self.p.min_command)
+                setattr(bb, keys.COMMAND, (mean, mean))
+                return Status.RUNNING
+            self._braking = True
+        setattr(bb, keys.COMMAND, (0.0, 0.0))
+        if abs(v) < self.p.rest_speed:
+            setattr(bb, keys.DONE, True)
+            return Status.SUCCESS
+        return Status.RUNNING

@@ -1,0 +1,60 @@
+"""Tight-curve recovery: the line vanished to one side, so turn hard toward that side until it is back."""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+
+
+class TightCurveRecovery(LinebotBehaviour):
+    """The paper's tight-curve routine.
+
+    When no sensor sees the line, weigh the outer sensors' detections in the ground history by
+    recency (newest ``size``, oldest 1). If the heavier side weighs at least ``min_weight`` (and
+    more than the other), the line left on that side: steer with the error of that outer sensor
+    (``-3`` left, ``+3`` right) multiplied by ``gain`` (the paper: 9), which saturates the motors
+    into a spin toward the line. The side is chosen once and held until the line is seen again, so
+    the decaying weights cannot hand over to gap crossing mid-turn.
+
+    Returns FAILURE when the line is seen or neither side is heavy enough (a track interruption),
+    RUNNING while turning.
+    """
+
+    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+        "gain": port(float, 9.0, "Error multiplier toward the heavy side (the paper: 9)."),
+        "kp": port(float, 19.0, "Proportional gain, as in follow line."),
+        "base_speed": port(float, 60.0, "Base motor command, as in follow line."),
+        "outer_weight": port(float, 3.0, "Weight of the outer sensors (the error they alone give)."),
+        "min_weight": port(int, 150, "Recency weight one side needs to count as the line's side."),
+    }
+    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    READS = (keys.LINE, keys.GROUND_HISTORY)
+    WRITES = (keys.COMMAND,)
+
+    def initialise(self) -> None:
+        """A new activation chooses its side afresh."""
+        self._side = 0
+
+    def reset_state(self) -> None:
+        """No side chosen."""
+        self._side = 0
+
+    def step(self) -> Status:
+        """Turn toward the side the line was last seen on, or fail."""
+        bb = self.bb
+        if True in getattr(bb, keys.LINE):
+            self._side = 0
+            return Status.FAILURE
+        if not self._side:
+            left, right = getattr(bb, keys.GROUND_HISTORY).outer_weights()
+            heavy = max(left, right)
+            if heavy < self.p.min_weight or left == right:
+                return Status.FAILURE
+            self._side = -1 if left > right else 1
+        error = self._side * self.p.outer_weight * self.p.gain
+        turn = self.p.kp * error
+        base = self.p.base_speed
+        setattr(bb, keys.COMMAND, (base + turn, base - turn))
+        return Status.RUNNING

@@ -1,0 +1,78 @@
+"""Corner: the wall on the left ended, so go forward a bit and turn left until the wall is seen again."""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.rotation import RotationTracker
+
+
+class TurnCorner(LinebotBehaviour):
+    """The paper's CORNER state.
+
+    Forward ``forward`` metres (``blind_forward`` when no wall was seen since the last corner: the
+    paper's blind corner, met right after rotating away from the line, where the robot is already
+    part-way round), then rotate left on the spot. The wall follower, placed before this node in a
+    reactive fallback, takes over as soon as the left ranger sees the wall again. If ``max_turn``
+    degrees pass without a wall, go forward again and turn again. Each forward-then-turn counts a
+    corner in ``/obstacle/corners``. Always RUNNING (it ends by being pre-empted).
+    """
+
+    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+        "forward": port(float, 0.20, "Travel (m) past a wall's end before turning."),
+        "blind_forward": port(float, 0.10, "Travel (m) before turning at a blind corner."),
+        "speed": port(float, 40.0, "Motor command, forward and while rotating."),
+        "max_turn": port(float, 90.0, "Degrees to turn left before going forward again."),
+    }
+    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    READS = (keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT)
+    WRITES = (keys.COMMAND, keys.OBSTACLE_CORNERS, keys.OBSTACLE_WALL_SEEN)
+
+    def configure(self) -> None:
+        """Constants of the turn."""
+        self._max_turn = math.radians(self.p.max_turn)
+        self._tau = self.read(keys.ROBOT).motor_time_constant
+
+    def reset_state(self) -> None:
+        """No corner in progress."""
+        self._rotation = RotationTracker()
+        self._turning = False
+        self._goal: float | None = None
+
+    def initialise(self) -> None:
+        """A corner starts with its forward stretch."""
+        self._turning = False
+        self._goal = None
+
+    def _start_forward(self, distance: float, blind: bool) -> None:
+        self._turning = False
+        self._goal = distance + (self.p.blind_forward if blind else self.p.forward)
+
+    def step(self) -> Status:
+        """Go forward, then turn left."""
+        bb = self.bb
+        distance = getattr(bb, keys.DISTANCE)
+        speed = self.p.speed
+        if self._goal is None:
+            self._start_forward(distance, blind=not getattr(bb, keys.OBSTACLE_WALL_SEEN))
+        if not self._turning:
+            v = getattr(bb, keys.SPEED)[0]
+            if distance + max(v, 0.0) * self._tau < self._goal:
+                setattr(bb, keys.COMMAND, (speed, speed))
+                return Status.RUNNING
+            self._turning = True
+            self._rotation.start(getattr(bb, keys.POSE)[2])
+            setattr(bb, keys.OBSTACLE_CORNERS, getattr(bb, keys.OBSTACLE_CORNERS) + 1)
+            setattr(bb, keys.OBSTACLE_WALL_SEEN, False)
+        else:
+            self._rotation.update(getattr(bb, keys.POSE)[2])
+        if self._rotation.reached(self._max_turn, getattr(bb, keys.SPEED)[1], self._tau):
+            # A whole turn and still no wall: the corner was blind, go on a little and turn again.
+            self._start_forward(distance, blind=True)
+            setattr(bb, keys.COMMAND, (speed, speed))
+            return Status.RUNNING
+        setattr(bb, keys.COMMAND, (-speed, speed))
+        return Status.RUNNING

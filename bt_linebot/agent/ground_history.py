@@ -1,0 +1,158 @@
+"""The paper's ground buffer: the last readings of the five line sensors, newest first.
+
+The author kept 100 entries and scanned them for two things: a recency-weighted count of the outer
+sensors' detections (to tell a tight curve from a track interruption) and "all sensors saw the line
+recently" (a perpendicular line). Here each entry also remembers the odometry at that reading, so a
+window the author counted in loop iterations can be a distance instead, and so the heading the robot
+held while it still saw the line can be recovered when the line disappears.
+
+The buffer is one mutable object stored once on the blackboard (``/history/ground``) and updated in
+place: pushing a reading costs no blackboard write.
+"""
+
+from __future__ import annotations
+
+import math
+
+SENSORS = 5
+"""Line sensors per reading, leftmost first."""
+
+LEFTMOST = 0
+"""Index of the outermost left sensor (the author's ``G_ML``)."""
+RIGHTMOST = SENSORS - 1
+"""Index of the outermost right sensor (the author's ``G_MR``)."""
+
+
+class GroundHistory:
+    """A ring buffer of line readings with the odometry at each.
+
+    Args:
+        size: Number of readings kept (the paper: 100).
+    """
+
+    __slots__ = ("size", "_bits", "_x", "_y", "_distance", "_head", "count", "last_seen")
+
+    def __init__(self, size: int = 100) -> None:
+        if size < 1:
+            raise ValueError("a ground history needs at least one entry")
+        self.size = size
+        self._bits: list[tuple[bool, ...]] = [(False,) * SENSORS] * size
+        self._x = [0.0] * size
+        self._y = [0.0] * size
+        self._distance = [0.0] * size
+        self._head = -1  # index of the newest entry
+        self.count = 0  # readings pushed so far (saturates at size)
+        # Odometry distance at which each sensor last saw the line (-inf: never).
+        self.last_seen = [-math.inf] * SENSORS
+
+    def clear(self) -> None:
+        """Forget every reading."""
+        self.__init__(self.size)  # type: ignore[misc]
+
+    def push(self, bits: tuple[bool, ...], x: float, y: float, distance: float) -> None:
+        """Record one reading.
+
+        Args:
+            bits: The five line bits, leftmost first.
+            x: Odometry x at this reading.
+            y: Odometry y at this reading.
+            distance: Odometry distance travelled at this reading.
+        """
+        head = self._head + 1
+        if head == self.size:
+            head = 0
+        self._head = head
+        self._bits[head] = bits
+        self._x[head] = x
+        self._y[head] = y
+        self._distance[head] = distance
+        if self.count < self.size:
+            self.count += 1
+        if bits[0]:
+            self.last_seen[0] = distance
+        if bits[1]:
+            self.last_seen[1] = distance
+        if bits[2]:
+            self.last_seen[2] = distance
+        if bits[3]:
+            self.last_seen[3] = distance
+        if bits[4]:
+            self.last_seen[4] = distance
+
+    def newest(self, age: int = 0) -> tuple[bool, ...]:
+        """The reading ``age`` entries ago (0 = newest)."""
+        if age >= self.count:
+            raise IndexError(f"only {self.count} readings recorded")
+        return self._bits[(self._head - age) % self.size]
+
+    def outer_weights(self) -> tuple[int, int]:
+        """Recency-weighted detections of the outer sensors, as in the paper.
+
+        The newest entry weighs ``size``, the oldest 1: ``sum(size - age)`` over the entries where
+        the leftmost (rightmost) sensor saw the line.
+
+        Returns:
+            ``(left, right)`` weights.
+        """
+        left = 0
+        right = 0
+        size = self.size
+        bits = self._bits
+        index = self._head
+        for age in range(self.count):
+            entry = bits[index]
+            if entry[LEFTMOST]:
+                left += size - age
+            if entry[RIGHTMOST]:
+                right += size - age
+            index -= 1
+            if index < 0:
+                index = size - 1
+        return left, right
+
+    def all_seen_within(self, distance: float, window: float) -> bool:
+        """Whether every sensor saw the line within the last ``window`` metres travelled.
+
+        This is the paper's perpendicular-line test (all ground sensors detected the line within
+        the last 30 readings), with the window as a distance so it does not depend on speed.
+        """
+        limit = distance - window
+        for seen in self.last_seen:
+            if seen < limit:
+                return False
+        return True
+
+    def position_back(self, distance_back: float) -> tuple[float, float] | None:
+        """The odometry position recorded ``distance_back`` metres of travel ago, if still held.
+
+        Returns the position of the newest entry at least that far back, or ``None`` when the
+        buffer does not reach that far.
+        """
+        if self.count == 0:
+            return None
+        index = self._head
+        target = self._distance[index] - distance_back
+        for _ in range(self.count):
+            if self._distance[index] <= target:
+                return self._x[index], self._y[index]
+            index -= 1
+            if index < 0:
+                index = self.size - 1
+        return None
+
+    def reanchor(self, old: tuple[float, float, float], new: tuple[float, float, float]) -> None:
+        """Apply to every recorded position the rigid motion that takes pose ``old`` to ``new``.
+
+        The lap check re-anchors the odometry on the start line; the history must move with it, or
+        the positions it holds would jump.
+        """
+        turn = new[2] - old[2]
+        c = math.cos(turn)
+        s = math.sin(turn)
+        ox, oy = old[0], old[1]
+        nx, ny = new[0], new[1]
+        for i in range(self.size):
+            rx = self._x[i] - ox
+            ry = self._y[i] - oy
+            self._x[i] = nx + c * rx - s * ry
+            self._y[i] = ny + s * rx + c * ry
