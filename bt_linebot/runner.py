@@ -1,0 +1,138 @@
+"""One judged run: the simulator, an agent and the referee in a loop, recorded in a trace.
+
+Each control step the agent answers the latest observation with two motor commands, the trace
+records the step, the simulator applies the commands for one period, and the referee judges the
+new ground-truth state. The loop ends when the referee says the run is over (goal complete, a final
+failure, or the time limit).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from bt_linebot.agent.protocol import Agent
+from bt_linebot.referee.criteria import Criterion, verdict
+from bt_linebot.referee.referee import Referee
+from bt_linebot.scenario.world import World
+from bt_linebot.sim.simulation import Simulation
+from bt_linebot.sim.trace import Trace
+
+ProgressCallback = Callable[[float, float], None]
+"""Called as ``progress(sim_time, time_limit)`` about once per simulated second."""
+
+PROGRESS_EVERY = 100
+"""Control steps between progress callbacks."""
+
+
+@dataclass
+class RunResult:
+    """Everything a run produced.
+
+    Attributes:
+        scenario: The scenario's name.
+        source: The scenario file.
+        seed: The seed the run used.
+        passed: The verdict: every criterion passed.
+        criteria: The referee's records.
+        metrics: The referee's measurements (sim_time, laps, lap_times, distance, collisions, ...).
+        belief: What the agent believes about its run (``agent.belief()`` at the end).
+        trace: The per-step record.
+        events: Every criterion's events in time order, tagged with the criterion's name.
+    """
+
+    scenario: str
+    source: str
+    seed: int
+    passed: bool
+    criteria: list[Criterion]
+    metrics: dict[str, object]
+    belief: dict[str, object]
+    trace: Trace
+    events: list[dict[str, object]]
+
+    def to_dict(self) -> dict[str, object]:
+        """The JSON report of SPEC section 2 (the trace is left out: it is arrays, not a report)."""
+        return {
+            "scenario": self.scenario,
+            "source": self.source,
+            "seed": self.seed,
+            "passed": self.passed,
+            "criteria": [c.to_dict() for c in self.criteria],
+            "metrics": self.metrics,
+            "agent_belief": self.belief,
+            "events": self.events,
+        }
+
+
+class Episode:
+    """A run being played: owns the simulation, the referee and the trace.
+
+    Args:
+        world: The compiled scenario.
+        agent: The driver; it sees only observations.
+        seed: The run's seed; None uses the scenario's.
+    """
+
+    def __init__(self, world: World, agent: Agent, seed: int | None = None) -> None:
+        self.world = world
+        self.agent = agent
+        self.sim = Simulation(world, seed)
+        self.seed = self.sim.seed
+        self.referee = Referee(world)
+        steps = math.ceil(world.challenge.time_limit / world.robot.control_period) + 1
+        self.trace = Trace(capacity=min(steps, 1 << 16))
+
+    def run(self, progress: ProgressCallback | None = None) -> RunResult:
+        """Play the run to its end and return the result."""
+        sim = self.sim
+        referee = self.referee
+        agent = self.agent
+        trace = self.trace
+        append = trace.append
+        time_limit = float(self.world.challenge.time_limit)
+        agent.reset(self.world.robot)
+        observation = sim.reset()
+        steps = 0
+        while not referee.done:
+            left, right = agent.act(observation)
+            x, y, heading = sim.pose
+            append(observation.time, x, y, heading, left, right, observation.line, observation.ranges, agent.label)
+            observation = sim.step(left, right)
+            referee.update(sim.time, sim.pose, sim.speed, sim.contacts)
+            steps += 1
+            if progress is not None and steps % PROGRESS_EVERY == 0:
+                progress(sim.time, time_limit)
+        trace.flush()
+        if progress is not None:
+            progress(sim.time, time_limit)
+        criteria = referee.criteria()
+        return RunResult(
+            scenario=self.world.name,
+            source=str(self.world.source),
+            seed=self.seed,
+            passed=verdict(criteria),
+            criteria=criteria,
+            metrics=referee.metrics(),
+            belief=dict(agent.belief()),
+            trace=trace,
+            events=referee.events(),
+        )
+
+
+def run_episode(
+    world: World, agent: Agent, seed: int | None = None, *, progress: ProgressCallback | None = None
+) -> RunResult:
+    """Run *agent* on *world* once, judged by the referee.
+
+    Args:
+        world: The compiled scenario.
+        agent: The driver.
+        seed: The run's seed; None uses ``world.seed``.
+        progress: Optional callback, about once per simulated second.
+
+    Returns:
+        The verdict, the criteria, the metrics, the agent's belief and the trace.
+    """
+    return Episode(world, agent, seed).run(progress=progress)
