@@ -233,7 +233,7 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     robot = _robot_config(scenario)
     robot_start = _robot_start(draft, scenario, length, robot, obstacles, errors)
     tree = _tree(scenario, located, dirs, errors)
-    challenge = _challenge(scenario, errors)
+    challenge = _challenge(scenario)
     noise = _noise(scenario)
     errors.raise_if_any()
 
@@ -420,12 +420,11 @@ def _tree(scenario: m.Scenario, located: Located, dirs: dict[str, Path], errors:
     return path
 
 
-def _challenge(scenario: m.Scenario, errors: _Errors) -> Challenge:
+def _challenge(scenario: m.Scenario) -> Challenge:
     steps: list[GoalStep] = []
-    for k, step in enumerate(scenario.challenge.goal):
+    for step in scenario.challenge.goal:
         if isinstance(step, m.LapsStep):
-            if not scenario.track.closed:
-                errors.add(("challenge", "goal", k), "`laps` needs a closed path (`track.closed: true`)")
+            # On an open path the referee counts a lap as driving from the start to the end.
             steps.append(GoalStep("laps", step.laps))
         else:
             steps.append(GoalStep(str(step)))

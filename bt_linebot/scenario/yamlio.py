@@ -33,6 +33,8 @@ MAX_BYTES = 5_000_000
 
 Path_ = tuple[str | int, ...]
 
+_COLLECTION_TAGS = ("tag:yaml.org,2002:seq", "tag:yaml.org,2002:map")
+
 
 @dataclass(frozen=True)
 class Loc:
@@ -72,7 +74,25 @@ class Located:
 
 
 class _Loader(yaml.SafeLoader):
-    """Safe loader used only for parsing, composing and typing scalars."""
+    """Safe loader used only for parsing, composing and typing scalars.
+
+    Composition is recursive in PyYAML; we bound its depth so that ``[[[[...]]]]`` is refused at
+    once instead of running into Python's recursion limit.
+    """
+
+    depth = 0
+
+    def compose_node(self, parent: Node | None, index: object) -> Node | None:
+        self.depth += 1
+        try:
+            if self.depth > MAX_DEPTH:
+                event = self.peek_event()
+                raise yaml.composer.ComposerError(
+                    None, None, f"nesting deeper than {MAX_DEPTH} levels", event.start_mark
+                )
+            return super().compose_node(parent, index)  # type: ignore[no-any-return]
+        finally:
+            self.depth -= 1
 
 
 def _position(text: str, index: int) -> tuple[int, int]:
@@ -171,6 +191,8 @@ class _Converter:
         self.result.values.setdefault(path, self.loc(node))
         if isinstance(node, ScalarNode):
             return self.scalar(node)
+        if node.tag not in _COLLECTION_TAGS:
+            raise self.fail(node, f"unsupported YAML tag `{node.tag}`: a scenario holds only plain mappings and lists")
         if id(node) in self.active:
             raise self.fail(node, "recursive alias: a value contains itself")
         self.active.add(id(node))

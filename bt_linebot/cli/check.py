@@ -1,0 +1,115 @@
+"""``bt-linebot check SCENARIO... [--json]``: validate and compile challenge files without running them.
+
+Each file is read, validated and compiled exactly as ``bt-linebot run`` would. Problems are printed
+as ``FILE:LINE:COL: error: MESSAGE`` on stderr; a summary of every file goes to stdout, as a table or,
+with ``--json``, as a JSON list. The exit status is 0 when every file is valid and 2 otherwise.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+from rich.console import Console
+from rich.table import Table
+
+from bt_linebot.cli import EXIT_INVALID_INPUT
+from bt_linebot.errors import InputError
+from bt_linebot.scenario import load_world
+from bt_linebot.scenario.world import World
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``check`` subcommand."""
+    parser: argparse.ArgumentParser = subparsers.add_parser(
+        "check",
+        help="validate and compile challenge files without running them",
+        description="Validate and compile scenario files; print a summary of each (track length, crosses, "
+        "gaps, marks, obstacles, bounds). Exit 0 if all are valid, 2 if any is not.",
+    )
+    parser.add_argument("scenarios", metavar="SCENARIO", nargs="+", help="scenario YAML file(s)")
+    parser.add_argument("--json", action="store_true", help="print the summaries as a JSON list on stdout")
+    parser.set_defaults(handler=run)
+
+
+def summary(file: str, world: World | None, error: InputError | None) -> dict[str, Any]:
+    """The ``--json`` record of one file."""
+    record: dict[str, Any] = {
+        "file": file,
+        "name": world.name if world is not None else None,
+        "valid": world is not None,
+        "track_length": None,
+        "closed": None,
+        "crosses": None,
+        "gaps": None,
+        "marks": None,
+        "obstacles": None,
+        "bounds": None,
+        "goal": None,
+        "time_limit": None,
+        "errors": [],
+    }
+    if world is not None:
+        record.update(
+            track_length=round(world.length, 6),
+            closed=world.closed,
+            crosses=len(world.crosses),
+            gaps=len(world.gaps),
+            marks=len(world.marks),
+            obstacles=len(world.obstacles),
+            bounds=[round(v, 6) for v in world.bounds],
+            goal=[f"laps: {g.count}" if g.kind == "laps" else g.kind for g in world.challenge.goal],
+            time_limit=world.challenge.time_limit,
+        )
+    if error is not None:
+        record["errors"] = [d.to_dict() for d in error.diagnostics]
+    return record
+
+
+def run(args: argparse.Namespace) -> int:
+    """Handle ``bt-linebot check``; returns the exit status."""
+    records: list[dict[str, Any]] = []
+    for file in args.scenarios:
+        try:
+            world: World | None = load_world(file)
+            error: InputError | None = None
+        except InputError as problem:
+            world, error = None, problem
+            for diagnostic in problem.diagnostics:
+                print(diagnostic.format(), file=sys.stderr)
+        records.append(summary(file, world, error))
+    if args.json:
+        print(json.dumps(records, indent=2))
+    else:
+        _table(records)
+    return 0 if all(r["valid"] for r in records) else EXIT_INVALID_INPUT
+
+
+def _bounds(bounds: list[float]) -> str:
+    x0, y0, x1, y1 = bounds
+    return f"x {x0:.2f}..{x1:.2f}, y {y0:.2f}..{y1:.2f}"
+
+
+def _table(records: list[dict[str, Any]]) -> None:
+    console = Console()
+    if not console.is_terminal:
+        # Piped or captured: no terminal width to fit, so do not squeeze the table into 80 columns.
+        console = Console(width=200)
+    table = Table(title="bt-linebot check", title_justify="left")
+    for column, justify in (
+        ("file", "left"), ("name", "left"), ("valid", "center"), ("length (m)", "right"), ("crosses", "right"),
+        ("gaps", "right"), ("marks", "right"), ("obstacles", "right"), ("bounds (m)", "left"),
+    ):
+        table.add_column(column, justify=justify)  # type: ignore[arg-type]
+    for r in records:
+        if r["valid"]:
+            table.add_row(
+                r["file"], r["name"], "[green]yes[/green]", f"{r['track_length']:.3f}", str(r["crosses"]),
+                str(r["gaps"]), str(r["marks"]), str(r["obstacles"]), _bounds(r["bounds"]),
+            )
+        else:
+            count = len(r["errors"])
+            table.add_row(r["file"], "", "[red]no[/red]", "", "", "", "", "", f"{count} error{'s' * (count != 1)}")
+    console.print(table)
