@@ -449,9 +449,9 @@ class Referee:
         records.append(
             Criterion(
                 "stay_on_track",
-                f"never farther than {cfg.off_track_distance:g} m from the line for more than "
-                f"{cfg.off_track_time:g} s (except around obstacles)",
-                "left the track" if self._track_failed else f"at most {self._max_off:.2f} m off, away from obstacles",
+                f"within {cfg.off_track_distance:g} m of the line, or back within {cfg.off_track_time:g} s "
+                "(obstacles excepted)",
+                "left the track" if self._track_failed else f"at most {self._max_off:.2f} m off the line",
                 not self._track_failed,
                 list(self._track_events),
             )

@@ -1,0 +1,191 @@
+"""``bt-linebot run SCENARIO [--tree FILE] [--seed N] [--json FILE|-] [--junit FILE] [--quiet]``.
+
+Runs one challenge headless and prints the referee's verdict: a table with one row per criterion
+(expected, actual, PASS/FAIL) and a line of metrics. ``--json`` writes the report of SPEC section 2
+(``-`` for stdout, in which case the table goes to stderr), ``--junit`` a JUnit XML file with one
+test case per criterion. Exit status: 0 passed, 1 failed, 2 invalid input.
+
+The handler is a short pipeline of small functions (check outputs, load the world, pick the tree and
+agent, run, report) so that options can be added at the step they belong to.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import bt_linebot
+from bt_linebot.agent.protocol import Agent
+from bt_linebot.referee.report import junit_xml, metrics_line, verdict_table
+from bt_linebot.errors import InputError
+from bt_linebot.render.output import check_output_file, write_text
+from bt_linebot.runner import RunResult, run_episode
+from bt_linebot.scenario import World, load_world
+
+DEFAULT_TREE = Path(bt_linebot.__file__).resolve().parent.parent / "trees" / "seed_agent.xml"
+"""The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
+
+PROGRESS_AFTER = 2.0
+"""Wall seconds a run must take before the progress bar appears."""
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``run`` subcommand."""
+    parser: argparse.ArgumentParser = subparsers.add_parser(
+        "run",
+        help="run one challenge headless and print the referee's verdict",
+        description="Run a challenge in the headless simulator with a behaviour-tree agent and judge it. "
+        "Exit status: 0 passed, 1 failed, 2 invalid input.",
+    )
+    parser.add_argument("scenario", metavar="SCENARIO", help="challenge YAML file")
+    parser.add_argument(
+        "--tree", metavar="FILE", default=None, help="behaviour-tree XML (default: the scenario's agent.tree, "
+        "else trees/seed_agent.xml)"
+    )
+    parser.add_argument("--seed", metavar="N", default=None, help="random seed (default: the scenario's seed)")
+    parser.add_argument("--json", metavar="FILE|-", default=None, help="write the JSON report here (- for stdout)")
+    parser.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report here")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
+    parser.set_defaults(handler=run)
+
+
+# ---------------------------------------------------------------------- the steps
+def parse_seed(text: str | None) -> int | None:
+    """The ``--seed`` value as a non-negative int (None when not given)."""
+    if text is None:
+        return None
+    try:
+        seed = int(text)
+    except ValueError:
+        raise InputError.single("--seed", 0, 0, f"expected a whole number, got {text!r}") from None
+    if seed < 0:
+        raise InputError.single("--seed", 0, 0, f"must be 0 or more, got {seed}")
+    return seed
+
+
+def check_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
+    """Check every output path before the run (a typo must not cost a whole run)."""
+    outputs: dict[str, Path | None] = {"json": None, "junit": None}
+    if args.json is not None and args.json != "-":
+        outputs["json"] = check_output_file(args.json, option="--json")
+    if args.junit is not None:
+        outputs["junit"] = check_output_file(args.junit, option="--junit")
+    return outputs
+
+
+def resolve_tree(cli_tree: str | None, world: World) -> Path:
+    """The tree to run: ``--tree``, else the scenario's ``agent.tree``, else the seed agent's."""
+    if cli_tree is not None:
+        path = Path(cli_tree)
+        if not path.is_file():
+            reason = "is a directory" if path.is_dir() else "file not found"
+            raise InputError.single(cli_tree, 0, 0, f"--tree: {reason}")
+        return path
+    if world.tree is not None:
+        return Path(world.tree)
+    if not DEFAULT_TREE.is_file():
+        raise InputError.single(str(DEFAULT_TREE), 0, 0, "default tree not found; give --tree FILE")
+    return DEFAULT_TREE
+
+
+def make_agent(world: World, tree_path: Path) -> Agent:
+    """The agent that drives the run.
+
+    Until the behaviour-tree agent is wired in, this is the observation-only proportional line
+    follower (the seed agent's follow-line rule); the tree file is already resolved and checked.
+    """
+    from bt_linebot.sim.reference_driver import ProportionalLineFollower
+
+    return ProportionalLineFollower()
+
+
+def progress_reporter(quiet: bool) -> tuple[Callable[[float, float], None] | None, Callable[[], None]]:
+    """A progress callback that shows a transient bar on stderr once a run has taken 2 s of wall time.
+
+    Returns:
+        The callback (None when quiet or stderr is not a terminal) and a function that removes the bar.
+    """
+    if quiet or not sys.stderr.isatty():
+        return None, lambda: None
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    started = time.perf_counter()
+    state: dict[str, Any] = {}
+
+    def update(sim_time: float, time_limit: float) -> None:
+        if "bar" not in state:
+            if time.perf_counter() - started < PROGRESS_AFTER:
+                return
+            bar = Progress(
+                TextColumn("sim {task.completed:.0f} / {task.total:.0f} s"),
+                BarColumn(),
+                TimeElapsedColumn(),
+                console=Console(stderr=True),
+                transient=True,
+            )
+            bar.start()
+            state["bar"] = bar
+            state["task"] = bar.add_task("run", total=time_limit)
+        state["bar"].update(state["task"], completed=sim_time)
+
+    def close() -> None:
+        if "bar" in state:
+            state["bar"].stop()
+
+    return update, close
+
+
+def execute(world: World, agent: Agent, seed: int | None, quiet: bool) -> tuple[RunResult, float]:
+    """Run the episode (with a progress bar when it is slow); returns the result and wall seconds."""
+    progress, close = progress_reporter(quiet)
+    started = time.perf_counter()
+    try:
+        result = run_episode(world, agent, seed, progress=progress)
+    finally:
+        close()
+    return result, time.perf_counter() - started
+
+
+def report(result: RunResult, args: argparse.Namespace, outputs: dict[str, Path | None], wall: float) -> None:
+    """Print the verdict table and metrics; write the JSON and JUnit reports."""
+    from rich.console import Console
+
+    to_stdout_json = args.json == "-"
+    console = Console(file=sys.stderr if to_stdout_json else sys.stdout, highlight=False)
+    console.print(verdict_table(result))
+    console.print(metrics_line(result, wall))
+    if to_stdout_json:
+        sys.stdout.write(json.dumps(result.to_dict(), indent=2) + "\n")
+        sys.stdout.flush()
+    json_path = outputs["json"]
+    if json_path is not None:
+        write_text(json_path, json.dumps(result.to_dict(), indent=2) + "\n")
+        note(args, f"wrote {json_path}")
+    junit_path = outputs["junit"]
+    if junit_path is not None:
+        write_text(junit_path, junit_xml(result))
+        note(args, f"wrote {junit_path}")
+
+
+def note(args: argparse.Namespace, message: str) -> None:
+    """A note on stderr, unless ``--quiet``."""
+    if not args.quiet:
+        print(message, file=sys.stderr)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Handle ``bt-linebot run``; returns the exit status."""
+    seed = parse_seed(args.seed)
+    outputs = check_outputs(args)
+    world = load_world(args.scenario)
+    tree_path = resolve_tree(args.tree, world)
+    agent = make_agent(world, tree_path)
+    result, wall = execute(world, agent, seed, args.quiet)
+    report(result, args, outputs, wall)
+    return 0 if result.passed else 1

@@ -1,0 +1,93 @@
+"""The verdict as people and CI systems read it: a rich table, a metrics line, JUnit XML.
+
+JUnit XML is what CI servers and course graders already display: one ``testsuite`` per run, one
+``testcase`` per criterion, and a ``failure`` (actual vs expected, then the deciding events) for
+each criterion that failed.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from typing import TYPE_CHECKING
+
+from rich.table import Table
+from rich.text import Text
+
+if TYPE_CHECKING:  # the runner imports the referee; only types flow back
+    from bt_linebot.runner import RunResult
+
+
+def verdict_table(result: "RunResult") -> Table:
+    """One row per criterion: name, expected, actual, PASS/FAIL."""
+    status = Text("PASSED", style="bold green") if result.passed else Text("FAILED", style="bold red")
+    title = Text.assemble(f"{result.scenario} (seed {result.seed}): ", status)
+    table = Table(title=title, title_justify="left")
+    table.add_column("criterion", no_wrap=True)
+    table.add_column("expected")
+    table.add_column("actual")
+    table.add_column("result", no_wrap=True)
+    for criterion in result.criteria:
+        mark = Text("PASS", style="green") if criterion.passed else Text("FAIL", style="bold red")
+        table.add_row(criterion.name, criterion.expected, criterion.actual, mark)
+    return table
+
+
+def _number(value: object, unit: str, digits: int) -> str:
+    return "n/a" if value is None else f"{float(value):.{digits}f} {unit}"  # type: ignore[arg-type]
+
+
+def metrics_line(result: "RunResult", wall: float | None = None) -> str:
+    """The run's metrics in one line (and the real-time factor when the wall time is given)."""
+    m = result.metrics
+    lap_times = m.get("lap_times") or []
+    laps = f"{m['laps']} laps"
+    if lap_times:
+        laps += " (" + ", ".join(f"{t:.2f}" for t in lap_times) + " s)"  # type: ignore[union-attr]
+    parts = [
+        f"sim {float(m['sim_time']):.2f} s",  # type: ignore[arg-type]
+        laps,
+        f"{float(m['distance']):.2f} m",  # type: ignore[arg-type]
+        f"{m['collisions']} collisions",
+        "cross-track rms " + _number(m.get("cross_track_error_rms"), "m", 4)
+        + ", max " + _number(m.get("cross_track_error_max"), "m", 4),
+        "off line " + _number(m.get("time_off_line"), "s", 2),
+        "stop error " + _number(m.get("stop_error"), "m", 3),
+    ]
+    if wall is not None and wall > 0:
+        parts.append(f"wall {wall:.2f} s ({float(m['sim_time']) / wall:.0f}x real time)")  # type: ignore[arg-type]
+    return " | ".join(parts)
+
+
+def junit_xml(result: "RunResult") -> str:
+    """The run as a JUnit XML document (one test case per criterion)."""
+    failures = sum(1 for c in result.criteria if not c.passed)
+    suites = ET.Element("testsuites", name="bt-linebot", tests=str(len(result.criteria)), failures=str(failures))
+    suite = ET.SubElement(
+        suites,
+        "testsuite",
+        name=result.scenario,
+        tests=str(len(result.criteria)),
+        failures=str(failures),
+        errors="0",
+        skipped="0",
+        time=f"{float(result.metrics['sim_time']):.3f}",  # type: ignore[arg-type]
+    )
+    properties = ET.SubElement(suite, "properties")
+    ET.SubElement(properties, "property", name="seed", value=str(result.seed))
+    ET.SubElement(properties, "property", name="scenario_file", value=result.source)
+    for criterion in result.criteria:
+        case = ET.SubElement(suite, "testcase", classname=f"bt_linebot.{result.scenario}", name=criterion.name)
+        if not criterion.passed:
+            failure = ET.SubElement(
+                case,
+                "failure",
+                message=f"expected {criterion.expected}; actual {criterion.actual}",
+                type="CriterionFailed",
+            )
+            lines = [f"expected: {criterion.expected}", f"actual: {criterion.actual}"]
+            lines += [
+                f"t={e['time']:.2f} s at ({e['x']:.3f}, {e['y']:.3f}): {e['what']}" for e in criterion.events
+            ]
+            failure.text = "\n".join(lines)
+    ET.indent(suites)
+    return '<?xml version="1.0" encoding="utf-8"?>\n' + ET.tostring(suites, encoding="unicode") + "\n"
