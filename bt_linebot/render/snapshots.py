@@ -1,11 +1,16 @@
 """Tree snapshots during a run: the tree's state each time the active branch changes.
 
-Recording happens in the control loop, so it is kept to almost nothing: a py_trees visitor notes which
-nodes were ticked, and a post-tick handler compares the tree's tip (the deepest running node, whose
-path from the root is the active branch) with the last one. Only when it changed are the statuses
-packed into a small ``bytes`` (one byte per node, pre-order) and kept, together with the sim time.
-Identical consecutive states are dropped and the count is bounded, so a long run cannot fill a disk.
-Drawing (text and SVG per snapshot) happens after the run, from the packed states.
+Recording happens in the control loop, so it is kept to almost nothing: a py_trees visitor notes each
+node as it is ticked, with the status it returned, and a post-tick handler finds the active leaf (the
+first leaf, left to right, that returned RUNNING) and compares it with the last one. Only when it
+changed are the statuses packed into a small ``bytes`` (one byte per node, pre-order) and kept with the
+sim time. The count is bounded, so a long run cannot fill a disk. Drawing (text and SVG per snapshot)
+happens after the run, from the packed states.
+
+Why not py_trees' ``tip()``: a parallel's tip is its last child, so in a tree whose root is a parallel
+of "sense and drive" and "apply motors" the tip is "apply motors" on every tick. The first running
+leaf is the branch in charge for selectors, sequences and parallels alike. When nothing is running the
+tree's ``tip()`` is used.
 
 Statuses: success, failure, running, or not visited on that tick. A node that was not ticked keeps its
 last status inside py_trees (a finished child of a sequence with memory still says SUCCESS), so "not
@@ -41,7 +46,7 @@ class Snapshot:
     Attributes:
         tick: The tree's tick count when it was taken (0 for the first tick).
         time: Sim time of that tick, in seconds.
-        tip: Pre-order index of the tip (the active leaf), -1 if nothing is running.
+        tip: Pre-order index of the active leaf, -1 if nothing was active.
         statuses: One byte per node in pre-order: 0 not visited, 1 success, 2 failure, 3 running.
     """
 
@@ -52,21 +57,25 @@ class Snapshot:
 
 
 class _TickedVisitor(py_trees.visitors.VisitorBase):
-    """Collects the nodes ticked during one tick (py_trees calls ``run`` for each, as it ticks)."""
+    """Collects the nodes ticked during one tick, with the status each returned.
+
+    py_trees calls ``run`` for each node right after ticking it; the status is read then, because a
+    parent may stop (invalidate) its children later in the same tick.
+    """
 
     def __init__(self) -> None:
         super().__init__(full=False)
-        self.ticked: list[py_trees.behaviour.Behaviour] = []
+        self.ticked: list[tuple[py_trees.behaviour.Behaviour, Status]] = []
 
     def initialise(self) -> None:
         self.ticked.clear()
 
     def run(self, behaviour: py_trees.behaviour.Behaviour) -> None:
-        self.ticked.append(behaviour)
+        self.ticked.append((behaviour, behaviour.status))
 
 
 class SnapshotRecorder:
-    """Records the tree's state each time its active branch changes.
+    """Records the tree's state each time its active branch (root to active leaf) changes.
 
     Args:
         tree: The agent's behaviour tree (the recorder adds a visitor and a post-tick handler).
@@ -96,7 +105,6 @@ class SnapshotRecorder:
         self._index: dict[uuid.UUID, int] = {node.id: i for i, node in enumerate(self.nodes)}
         self._visitor = _TickedVisitor()
         self._last_tip: py_trees.behaviour.Behaviour | None | bool = False  # False: nothing seen yet
-        self._last_statuses: bytes | None = None
         self.snapshots: list[Snapshot] = []
         self.dropped = 0
         self._ticks = 0
@@ -111,21 +119,25 @@ class SnapshotRecorder:
             self.tree.post_tick_handlers.remove(self._after_tick)
 
     def _after_tick(self, tree: py_trees.trees.BehaviourTree) -> None:
-        """Post-tick handler: cheap unless the tip moved."""
+        """Post-tick handler: cheap unless the active leaf changed."""
         tick = self._ticks
         self._ticks += 1
-        tip = tree.root.tip()
+        ticked = self._visitor.ticked
+        tip = None
+        for node, status in ticked:  # leaves are ticked left to right
+            if status is Status.RUNNING and not node.children:
+                tip = node
+                break
+        else:
+            tip = tree.root.tip()
         if tip is self._last_tip:
             return
         self._last_tip = tip
         packed = bytearray(len(self.nodes))
         index = self._index
-        for node in self._visitor.ticked:
-            packed[index[node.id]] = _CODE_OF[node.status]
+        for node, status in ticked:
+            packed[index[node.id]] = _CODE_OF[status]
         statuses = bytes(packed)
-        if statuses == self._last_statuses:
-            return
-        self._last_statuses = statuses
         if len(self.snapshots) >= self.max_snapshots:
             self.dropped += 1
             return
