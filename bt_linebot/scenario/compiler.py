@@ -233,7 +233,7 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     robot = _robot_config(scenario)
     robot_start = _robot_start(draft, scenario, length, robot, obstacles, errors)
     tree = _tree(scenario, located, dirs, errors)
-    challenge = _challenge(scenario)
+    challenge = _challenge(scenario, errors)
     noise = _noise(scenario)
     errors.raise_if_any()
 
@@ -420,9 +420,16 @@ def _tree(scenario: m.Scenario, located: Located, dirs: dict[str, Path], errors:
     return path
 
 
-def _challenge(scenario: m.Scenario) -> Challenge:
+def _challenge(scenario: m.Scenario, errors: _Errors) -> Challenge:
     steps: list[GoalStep] = []
-    for step in scenario.challenge.goal:
+    goal = scenario.challenge.goal
+    for k, step in enumerate(goal[:-1]):
+        if step == "stop_at_start":
+            errors.add(
+                ("challenge", "goal", k),
+                f"`stop_at_start` must be the last goal step (it is step {k + 1} of {len(goal)})",
+            )
+    for step in goal:
         if isinstance(step, m.LapsStep):
             # On an open path the referee counts a lap as driving from the start to the end.
             steps.append(GoalStep("laps", step.laps))

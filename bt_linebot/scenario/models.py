@@ -285,7 +285,7 @@ NoiseSetting = Annotated[
     Discriminator(
         _noise_tag,
         custom_error_type="scenario",
-        custom_error_message="`noise` must be `off` (or false), `on` (or true), or a mapping of noise levels",
+        custom_error_message="must be `off` (or false), `on` (or true), or a mapping of noise levels",
     ),
 ]
 
@@ -333,13 +333,6 @@ class Challenge(Strict):
     goal: Annotated[list[GoalItem], Field(min_length=1, max_length=MAX_ITEMS)] = Field(
         default_factory=lambda: [LapsStep(laps=1)], description="ordered steps judged by the referee"
     )
-
-    @model_validator(mode="after")
-    def _stop_last(self) -> "Challenge":
-        for i, step in enumerate(self.goal[:-1]):
-            if step == "stop_at_start":
-                raise fail(f"`stop_at_start` must be the last goal step (it is step {i + 1} of {len(self.goal)})")
-        return self
 
 
 # ---------------------------------------------------------------------------------------------- root

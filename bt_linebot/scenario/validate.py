@@ -122,6 +122,8 @@ def diagnostics(located: Located, errors: list[Any]) -> list[Diagnostic]:
         if e["type"] == "missing" and loc in typo_targets:
             continue
         message, at_key = _message(loc, e)
+        # A block mapping or list starts on the line after its key: point at the key instead.
+        at_key = at_key or isinstance(e.get("input"), (dict, list))
         position = located.locate(loc if not (e["type"] == "missing") else loc[:-1], key=at_key)
         ident = (position.file, position.line, position.column, message)
         if ident in seen:
@@ -160,7 +162,8 @@ def _message(loc: Path_, e: Any) -> tuple[str, bool]:
     if kind in _BOUNDS:
         symbol, key = _BOUNDS[kind]
         bound = ctx.get(key)
-        text = f"{name} must be {symbol} {bound} (got {describe(value)})"
+        shown = f"{bound:g}" if isinstance(bound, (int, float)) else str(bound)
+        text = f"{name} must be {symbol} {shown} (got {describe(value)})"
         if key in ("le", "lt") and bound in (MAX_LENGTH, MAX_COORD):
             text += "; that is an absurd size for a track (metres)"
         return text, False

@@ -161,6 +161,7 @@ class _Converter:
         self.result = Located(file=source, data=None)
         self.count = 0
         self.active: set[int] = set()
+        self.sizes: dict[int, int] = {}
         self.errors: list[Diagnostic] = []
 
     def loc(self, node: Node) -> Loc:
@@ -171,7 +172,36 @@ class _Converter:
         loc = self.loc(node)
         return ScenarioError.single(self.source, loc.line, loc.column, message)
 
+    def size(self, node: Node) -> int:
+        """How many values *node* expands to, aliases included (memoised, so linear in the graph)."""
+        key = id(node)
+        known = self.sizes.get(key)
+        if known is not None:
+            return known
+        if isinstance(node, ScalarNode):
+            return 1
+        if key in self.active:
+            raise self.fail(node, "recursive alias: a value contains itself")
+        self.active.add(key)
+        try:
+            if isinstance(node, MappingNode):
+                total = 1 + sum(self.size(k) + self.size(v) for k, v in node.value)
+            else:
+                total = 1 + sum(self.size(item) for item in node.value)
+        finally:
+            self.active.discard(key)
+        self.sizes[key] = total
+        return total
+
+    def too_big(self, size: int, what: str) -> str:
+        return (
+            f"{what} expands to {size} values, more than {MAX_NODES} (an alias bomb?); "
+            "scenarios may use aliases, but not to build huge documents"
+        )
+
     def convert(self, root: Node) -> Located:
+        if not isinstance(root, MappingNode) and self.size(root) > MAX_NODES:
+            raise self.fail(root, self.too_big(self.size(root), "the document"))
         self.result.data = self.node(root, (), 0)
         if self.errors:
             raise ScenarioError(self.errors)
@@ -238,6 +268,11 @@ class _Converter:
                 )
                 continue
             first[key] = key_loc
+            size = self.size(value_node)
+            if size > MAX_NODES:
+                raise ScenarioError.single(
+                    self.source, key_loc.line, key_loc.column, self.too_big(size, f"the value of `{key}`")
+                )
             child = (*path, key)
             self.result.keys.setdefault(child, key_loc)
             out[key] = self.node(value_node, child, depth + 1)

@@ -1,0 +1,5 @@
+# expect: 5: that is an absurd size
+track:
+  closed: false
+  path:
+    - straight: 1000

@@ -1,0 +1,2 @@
+# expect: 2: recursive alias
+a: &a [1, *a]

@@ -1,0 +1,2 @@
+# expect: 1: file is empty
+# (only comments)

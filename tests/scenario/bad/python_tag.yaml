@@ -1,0 +1,2 @@
+# expect: 2: unsupported YAML tag
+track: !!python/object/apply:os.system {args: [echo hi]}
