@@ -94,14 +94,15 @@ def resolve_tree(cli_tree: str | None, world: World) -> Path:
 
 
 def make_agent(world: World, tree_path: Path) -> Agent:
-    """The agent that drives the run.
+    """The agent that drives the run: the behaviour tree in ``tree_path``.
 
-    Until the behaviour-tree agent is wired in, this is the observation-only proportional line
-    follower (the seed agent's follow-line rule); the tree file is already resolved and checked.
+    The challenge's goal (laps before turning around, laps before stopping) is published with the
+    challenge, as it was to the paper's programmer, so it is passed to the tree's mission ports;
+    nothing else about the world is. An invalid tree raises a located ``TreeError``.
     """
-    from bt_linebot.sim.reference_driver import ProportionalLineFollower
+    from bt_linebot.agent.bt_agent import BehaviourTreeAgent, mission_inputs
 
-    return ProportionalLineFollower()
+    return BehaviourTreeAgent(tree_path, mission_inputs(world.challenge.goal))
 
 
 def progress_reporter(quiet: bool) -> tuple[Callable[[float, float], None] | None, Callable[[], None]]:

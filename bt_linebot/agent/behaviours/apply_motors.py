@@ -20,6 +20,7 @@ class ApplyMotors(LinebotBehaviour):
         "max_command": port(float, 100.0, "Largest motor command magnitude (the robot's: 100)."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"max_command": (0.0, 100.0)}
     READS = (keys.COMMAND,)
     WRITES = (keys.OUTPUT,)
     SERVICE = True

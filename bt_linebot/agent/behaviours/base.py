@@ -56,6 +56,29 @@ class LinebotBehaviour(BehaviourWithPorts):
     READS: ClassVar[tuple[str, ...]] = ()
     WRITES: ClassVar[tuple[str, ...]] = ()
     SERVICE: ClassVar[bool] = False
+    PORT_RANGES: ClassVar[dict[str, tuple[float | None, float | None]]] = {}
+    """Inclusive ``(low, high)`` bounds of numeric ports (None: unbounded), checked by the tree loader."""
+
+    @classmethod
+    def check_ports(cls, values: dict[str, Any]) -> list[str]:
+        """Problems with converted constant port values (the loader reports them, located).
+
+        Args:
+            values: Port name -> value, for the ports the XML sets to constants.
+
+        Returns:
+            One message per problem (empty when all is well).
+        """
+        problems = []
+        for name, (low, high) in cls.PORT_RANGES.items():
+            if name not in values:
+                continue
+            value = values[name]
+            if low is not None and value < low:
+                problems.append(f"port '{name}' must be at least {low}, got {value}")
+            if high is not None and value > high:
+                problems.append(f"port '{name}' must be at most {high}, got {value}")
+        return problems
 
     def __init__(self, name: str, **kwargs: Any) -> None:
         super().__init__(name=name, **kwargs)

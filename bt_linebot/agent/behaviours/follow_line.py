@@ -26,8 +26,18 @@ class FollowLine(LinebotBehaviour):
         "weights": port(list[float], [-3.0, -1.0, 0.0, 1.0, 3.0], "Sensor weights, leftmost first."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"kp": (0.0, None), "base_speed": (-100.0, 100.0)}
     READS = (keys.LINE, keys.SPEED_SCALE)
     WRITES = (keys.COMMAND,)
+
+    @classmethod
+    def check_ports(cls, values: dict[str, object]) -> list[str]:
+        """Also: one weight per sensor."""
+        problems = super().check_ports(values)
+        weights = values.get("weights")
+        if isinstance(weights, list) and len(weights) != 5:
+            problems.append(f"port 'weights' needs 5 values (one per sensor, leftmost first), got {len(weights)}")
+        return problems
 
     def configure(self) -> None:
         """Check the weights (one per sensor)."""

@@ -28,6 +28,7 @@ class GapCrossing(LinebotBehaviour):
         "lookback": port(float, 0.10, "Travel (m) over which the line's direction is measured."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"base_speed": (-100.0, 100.0), "kp_heading": (0.0, None), "lookback": (0.0, None)}
     READS = (keys.LINE, keys.POSE, keys.GROUND_HISTORY, keys.SPEED_SCALE)
     WRITES = (keys.COMMAND,)
 

@@ -33,6 +33,7 @@ class LapCheck(LinebotBehaviour):
         "snap_heading": port(float, 20.0, "Snap the heading on a lap when within this many degrees."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"window": (0.0, None), "start_tolerance": (0.0, None), "min_lap_distance": (0.0, None), "snap_heading": (0.0, 180.0)}
     READS = (keys.GROUND_HISTORY, keys.DISTANCE, keys.ROBOT, keys.TURNED)
     WRITES = (keys.LAPS, keys.LAP_DISTANCE, keys.POSE)
     SERVICE = True

@@ -22,6 +22,7 @@ class ObstacleSlowDown(LinebotBehaviour):
         "factor": port(float, 0.5, "Speed multiplier while slowed (the paper: half)."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"slow_range": (0, None), "factor": (0.0, None)}
     READS = (keys.RANGES,)
     WRITES = (keys.SPEED_SCALE,)
     SERVICE = True

@@ -20,6 +20,7 @@ class ReadSensors(LinebotBehaviour):
         "history_size": port(int, 100, "Readings kept in the ground history (the paper: 100)."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"history_size": (1, None)}
     READS = (keys.OBSERVATION, keys.POSE, keys.DISTANCE)
     WRITES = (keys.TIME, keys.LINE, keys.RANGES, keys.GROUND_HISTORY)
     SERVICE = True

@@ -22,6 +22,7 @@ class RotateInPlace(LinebotBehaviour):
         "speed": port(float, 50.0, "Motor command magnitude while rotating."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"speed": (0.0, 100.0)}
     READS = (keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND,)
 

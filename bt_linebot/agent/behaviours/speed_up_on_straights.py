@@ -22,6 +22,7 @@ class SpeedUpOnStraights(LinebotBehaviour):
         "straight_distance": port(float, 0.30, "Travel (m) without an outer detection that makes a straight."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"straight_scale": (0.0, None), "curve_scale": (0.0, None), "straight_distance": (0.0, None)}
     READS = (keys.GROUND_HISTORY, keys.DISTANCE)
     WRITES = (keys.SPEED_SCALE,)
     SERVICE = True

@@ -25,6 +25,7 @@ class StopOnStartLine(LinebotBehaviour):
         "min_command": port(float, 30.0, "Least forward motor command while driving on to the line."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"laps_total": (0, None), "stop_offset": (0.0, None), "rest_speed": (0.0, None), "min_command": (0.0, 100.0)}
     READS = (keys.LAPS, keys.LAP_DISTANCE, keys.DISTANCE, keys.SPEED, keys.ROBOT, keys.COMMAND)
     WRITES = (keys.COMMAND, keys.DONE)
 

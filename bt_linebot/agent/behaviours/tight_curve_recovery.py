@@ -30,6 +30,7 @@ class TightCurveRecovery(LinebotBehaviour):
         "min_weight": port(int, 150, "Recency weight one side needs to count as the line's side."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"gain": (0.0, None), "kp": (0.0, None), "base_speed": (-100.0, 100.0), "min_weight": (0, None)}
     READS = (keys.LINE, keys.GROUND_HISTORY)
     WRITES = (keys.COMMAND,)
 

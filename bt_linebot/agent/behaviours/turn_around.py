@@ -25,6 +25,7 @@ class TurnAround(LinebotBehaviour):
         "speed": port(float, 60.0, "Motor command magnitude while rotating."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"laps_before_turn": (0, None), "speed": (0.0, 100.0)}
     READS = (keys.LAPS, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.TURNED)
 

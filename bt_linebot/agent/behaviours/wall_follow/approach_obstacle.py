@@ -23,6 +23,7 @@ class ApproachObstacle(LinebotBehaviour):
         "confirm_time": port(float, 0.03, "Time (s) the obstacle must stay close."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"close_range": (0, None), "confirm_time": (0.0, None)}
     READS = (keys.RANGES, keys.TIME, keys.POSE)
     WRITES = (keys.COMMAND, keys.OBSTACLE_MET, keys.OBSTACLE_ACTIVE, keys.OBSTACLE_CORNERS, keys.OBSTACLE_WALL_SEEN)
 

@@ -24,6 +24,7 @@ class FindRememberedLine(LinebotBehaviour):
         "min_corners": port(int, 1, "Corners to turn before a line may be accepted."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"tolerance": (0.0, None), "min_corners": (0, None)}
     READS = (keys.LINE, keys.POSE, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CORNERS)
     WRITES = ()
 

@@ -27,6 +27,7 @@ class FollowWall(LinebotBehaviour):
         "front_min": port(int, 12, "Front range (cm) under which to turn right on the spot."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"min_distance": (0, None), "max_distance": (0, None), "kp": (0.0, None), "speed": (-100.0, 100.0), "lost_range": (0, None), "front_min": (0, None)}
     READS = (keys.RANGES,)
     WRITES = (keys.COMMAND, keys.OBSTACLE_WALL_SEEN)
 

@@ -27,6 +27,7 @@ class RejoinLine(LinebotBehaviour):
         "max_turn": port(float, 200.0, "Degrees to turn at most."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"forward": (0.0, None), "speed": (0.0, 100.0), "min_turn": (0.0, 360.0), "max_turn": (0.0, 720.0)}
     READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.OBSTACLE_ACTIVE)
 

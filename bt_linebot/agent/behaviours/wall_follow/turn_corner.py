@@ -28,6 +28,7 @@ class TurnCorner(LinebotBehaviour):
         "max_turn": port(float, 90.0, "Degrees to turn left before going forward again."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"forward": (0.0, None), "blind_forward": (0.0, None), "speed": (0.0, 100.0), "max_turn": (0.0, 360.0)}
     READS = (keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.OBSTACLE_CORNERS, keys.OBSTACLE_WALL_SEEN)
 

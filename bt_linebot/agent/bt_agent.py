@@ -1,0 +1,128 @@
+"""The agent: a behaviour tree from an XML file, driven one tick per control period.
+
+:class:`BehaviourTreeAgent` implements :class:`bt_linebot.agent.protocol.Agent`. Each ``act`` puts
+the observation on the blackboard (``/sensors/observation``), ticks the tree once and returns
+``/motors/output``, which the tree's ``ApplyMotors`` wrote. The tree never sees anything but the
+observation and the robot's nominal constants.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import py_trees
+from py_trees.common import Access, Status
+
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.behaviours.base import LinebotBehaviour
+from bt_linebot.agent.tree_loader import load_tree
+from bt_linebot.robot.config import RobotConfig
+from bt_linebot.scenario.world import GoalStep
+from bt_linebot.sim.observation import Observation
+
+IDLE_LABEL = "idle"
+"""The label before the first tick."""
+
+
+def mission_inputs(goal: tuple[GoalStep, ...] | list[GoalStep]) -> dict[str, str]:
+    """The main tree's mission ports for a challenge goal.
+
+    The goal is part of the published challenge (the paper's programmer knew it too), so the agent
+    may be told it: ``laps_before_turn`` is the number of laps before the first ``turn_around``
+    (0: never), ``laps_total`` the laps before ``stop_at_start`` (0: never stop).
+
+    Args:
+        goal: The challenge's ordered goal steps.
+    """
+    laps = 0
+    before_turn = 0
+    total = 0
+    for step in goal:
+        if step.kind == "laps":
+            laps += step.count
+        elif step.kind == "turn_around" and not before_turn:
+            before_turn = laps
+        elif step.kind == "stop_at_start":
+            total = laps
+    return {"laps_before_turn": str(before_turn), "laps_total": str(total)}
+
+
+class BehaviourTreeAgent:
+    """Drives the robot with a py_trees behaviour tree loaded from BehaviorTree.CPP v4 XML.
+
+    Args:
+        tree_path: The tree file.
+        input_mappings: Values for the main tree's ports, e.g. :func:`mission_inputs` of the goal.
+
+    Attributes:
+        tree: The :class:`py_trees.trees.BehaviourTree`; add post-tick handlers to it (snapshots).
+        tree_path: The file the tree came from.
+
+    Raises:
+        TreeError: The file is invalid (located diagnostics).
+    """
+
+    def __init__(self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None) -> None:
+        self.tree_path = Path(tree_path)
+        root = load_tree(self.tree_path, input_mappings)
+        self.tree = py_trees.trees.BehaviourTree(root=root)
+        self._nodes: list[LinebotBehaviour] = [n for n in root.iterate() if isinstance(n, LinebotBehaviour)]
+        # Candidates for the label, in tree order: the leaves that drive the robot.
+        self._actors = [n for n in self._nodes if not n.SERVICE]
+        self._short = {id(n): n.name.rsplit(".", 1)[-1] for n in self._nodes}
+        self._client = py_trees.blackboard.Client(name="BehaviourTreeAgent")
+        for key in keys.ALL_KEYS:
+            self._client.register_key(key=key, access=Access.WRITE)
+        self._label = IDLE_LABEL
+        self._ready = False
+
+    def reset(self, robot: RobotConfig) -> None:
+        """Seed the blackboard for a new run, read every node's ports and clear their memories.
+
+        Args:
+            robot: The robot's nominal constants (its spec sheet).
+        """
+        keys.seed_blackboard(robot)
+        self.tree.interrupt()
+        if not self._ready:
+            self.tree.setup()
+            self._ready = True
+        for node in self._nodes:
+            node.load_ports()  # again: the robot's constants may differ from the last run's
+            node.reset_state()
+        self._label = IDLE_LABEL
+
+    def act(self, observation: Observation) -> tuple[float, float]:
+        """Tick the tree once on ``observation`` and return its (left, right) motor commands."""
+        if not self._ready:
+            raise RuntimeError("BehaviourTreeAgent.reset(robot) must be called before act()")
+        client = self._client
+        setattr(client, keys.OBSERVATION, observation)
+        self.tree.tick()
+        for node in self._actors:
+            if node.status is Status.RUNNING:
+                self._label = self._short[id(node)]
+                break
+        else:
+            tip = self.tree.root.tip()
+            if tip is not None:
+                self._label = self._short.get(id(tip), tip.name.rsplit(".", 1)[-1])
+        left, right = getattr(client, keys.OUTPUT)
+        return float(left), float(right)
+
+    @property
+    def label(self) -> str:
+        """The name of the behaviour driving the robot in the last tick."""
+        return self._label
+
+    def belief(self) -> dict[str, object]:
+        """What the agent believes: its lap count, turn-arounds, whether it is done, its mode."""
+        client = self._client
+        return {
+            "laps": int(getattr(client, keys.LAPS)),
+            "turned": int(getattr(client, keys.TURNED)),
+            "done": bool(getattr(client, keys.DONE)),
+            "mode": "obstacle" if getattr(client, keys.OBSTACLE_ACTIVE) else "follow_line",
+            "activity": self._label,
+        }
