@@ -1,4 +1,5 @@
-"""``bt-linebot run SCENARIO [--tree FILE] [--seed N] [--json FILE|-] [--junit FILE] [--quiet]``.
+"""``bt-linebot run SCENARIO [--tree FILE] [--seed N] [--json FILE|-] [--junit FILE] [--quiet]
+[--plot FILE] [--gif FILE] [--snapshots DIR [--snapshots-max N]]``.
 
 Runs one challenge headless and prints the referee's verdict: a table with one row per criterion
 (expected, actual, PASS/FAIL) and a line of metrics. ``--json`` writes the report of SPEC section 2
@@ -51,6 +52,15 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--json", metavar="FILE|-", default=None, help="write the JSON report here (- for stdout)")
     parser.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report here")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
+    pictures = parser.add_argument_group("pictures (drawn after the run from its trace)")
+    pictures.add_argument("--plot", metavar="FILE", default=None,
+                          help="the track with the robot's path coloured by behaviour (.png, .svg or .pdf)")
+    pictures.add_argument("--gif", metavar="FILE", default=None,
+                          help="an animation of the run (.gif; .mp4 when ffmpeg is installed)")
+    pictures.add_argument("--snapshots", metavar="DIR", default=None,
+                          help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, index")
+    pictures.add_argument("--snapshots-max", metavar="N", type=int, default=200,
+                          help="keep at most N snapshots (default 200); later changes are counted, not kept")
     parser.set_defaults(handler=run)
 
 
@@ -75,7 +85,67 @@ def check_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
         outputs["json"] = check_output_file(args.json, option="--json")
     if args.junit is not None:
         outputs["junit"] = check_output_file(args.junit, option="--junit")
+    outputs.update(check_picture_outputs(args))
     return outputs
+
+
+def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
+    """Check the ``--plot``, ``--gif`` and ``--snapshots`` targets (the snapshot directory is created)."""
+    from bt_linebot.render.output import check_output_dir
+
+    outputs: dict[str, Path | None] = {"plot": None, "gif": None, "snapshots": None}
+    plot, gif, snapshots = (getattr(args, name, None) for name in ("plot", "gif", "snapshots"))
+    if plot is not None:
+        outputs["plot"] = check_output_file(plot, (".png", ".svg", ".pdf"), option="--plot")
+    if gif is not None:
+        from bt_linebot.render.animation import check_animation_target
+
+        outputs["gif"] = check_animation_target(gif, option="--gif")
+    if getattr(args, "snapshots_max", 1) < 1:
+        raise InputError.single("--snapshots-max", 0, 0, f"must be 1 or more, got {args.snapshots_max}")
+    if snapshots is not None:
+        outputs["snapshots"] = check_output_dir(snapshots, option="--snapshots")
+    return outputs
+
+
+def attach_snapshots(agent: Agent, directory: Path | None, limit: int) -> Any:
+    """Start recording tree snapshots on the agent's tree (None when ``--snapshots`` is not given)."""
+    if directory is None:
+        return None
+    tree = getattr(agent, "tree", None)
+    if tree is None:
+        raise InputError.single("--snapshots", 0, 0, "needs a behaviour-tree agent (this agent has no tree)")
+    import py_trees
+
+    from bt_linebot.agent import blackboard_keys as keys
+    from bt_linebot.render.snapshots import SnapshotRecorder
+
+    # The tick's sim time is the observation the agent put on the blackboard just before ticking.
+    return SnapshotRecorder(tree, clock=lambda: py_trees.blackboard.Blackboard.get(keys.OBSERVATION).time,
+                            max_snapshots=limit)
+
+
+def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, outputs: dict[str, Path | None],
+                  recorder: Any) -> None:
+    """Draw what was asked for, from the finished run (nothing is drawn during it)."""
+    plot_path = outputs.get("plot")
+    if plot_path is not None:
+        from bt_linebot.render.run_plot import plot_result
+
+        plot_result(world, result, plot_path)
+        note(args, f"wrote {plot_path}")
+    gif_path = outputs.get("gif")
+    if gif_path is not None:
+        from bt_linebot.render.animation import animate_run
+
+        info = animate_run(world, result.trace, gif_path)
+        note(args, f"wrote {gif_path} ({info.frames} frames, {info.speedup:.1f}x real time)")
+    snap_dir = outputs.get("snapshots")
+    if recorder is not None and snap_dir is not None:
+        recorder.detach()
+        rows = recorder.write(snap_dir)
+        dropped = f"; {recorder.dropped} later changes not kept (--snapshots-max)" if recorder.dropped else ""
+        note(args, f"wrote {len(rows)} snapshots to {snap_dir}{dropped}")
 
 
 def resolve_tree(cli_tree: str | None, world: World) -> Path:
@@ -187,6 +257,8 @@ def run(args: argparse.Namespace) -> int:
     world = load_world(args.scenario)
     tree_path = resolve_tree(args.tree, world)
     agent = make_agent(world, tree_path)
+    recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
     result, wall = execute(world, agent, seed, args.quiet)
     report(result, args, outputs, wall)
+    draw_pictures(world, result, args, outputs, recorder)
     return 0 if result.passed else 1

@@ -101,20 +101,29 @@ class _Scene:
 
     def __init__(self, world: World, trace: TraceLike, dpi: float, width_in: float) -> None:
         self.world = world
-        self.trace = trace
+        # Plain arrays, read once (the trace's properties flush and slice on every access).
+        self.t = np.asarray(trace.t, dtype=float)
+        self.x = np.asarray(trace.x, dtype=float)
+        self.y = np.asarray(trace.y, dtype=float)
+        self.heading = np.asarray(trace.heading, dtype=float)
+        self.line = np.asarray(trace.line, dtype=bool)
+        self.ranges = np.asarray(trace.ranges, dtype=float)
+        self.label = np.asarray(trace.label, dtype=int)
+        self.labels = list(trace.labels)
         robot = world.robot
-        self.figure: Figure = figure_for(world, width_in, dpi=dpi)
+        points = np.column_stack([self.x, self.y])
+        self.figure: Figure = figure_for(world, width_in, dpi=dpi, points=points)
         ax = self.figure.add_subplot()
         self.ax = ax
-        setup_axes(ax, world, grid=False)
+        setup_axes(ax, world, grid=False, points=points)
         ax.set_xticks([])
         ax.set_yticks([])
         draw_track(ax, world, tick_every=None, details=False)
         ax.set_title(world.name, fontsize=9)
-        self.segments = path_segments(trace) if len(trace.t) > 1 else np.zeros((0, 2, 2))
-        colours = label_colours(trace.labels) or [COLOURS[0]]
+        self.segments = path_segments(trace) if len(self.t) > 1 else np.zeros((0, 2, 2))
+        colours = label_colours(self.labels) or [COLOURS[0]]
         self.colour_table = np.array([_rgba(c) for c in colours])
-        self.seg_colours = self.colour_table[np.asarray(trace.label[:-1], dtype=int)] if len(self.segments) else None
+        self.seg_colours = self.colour_table[self.label[:-1]] if len(self.segments) else None
         self.path = LineCollection([], linewidths=1.8, capstyle="round", zorder=10, animated=True)
         self.body = Circle((0, 0), robot.body_radius, facecolor=BODY, alpha=0.25, edgecolor=BODY, linewidth=1.5,
                            zorder=12, animated=True)
@@ -122,8 +131,8 @@ class _Scene:
         self.rays = LineCollection([], linewidths=1.3, zorder=11, animated=True)
         self.sensors = ax.scatter(np.zeros(5), np.zeros(5), s=9, zorder=14, animated=True, edgecolors="none")
         self.clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, ha="left", va="top", fontsize=8, color="white",
-                             family="monospace", zorder=15, animated=True,
-                             bbox={"facecolor": "#000000", "alpha": 0.55, "edgecolor": "none", "pad": 2})
+                             family="monospace", fontweight="bold", zorder=15, animated=True,
+                             bbox={"facecolor": "#000000", "edgecolor": "none", "pad": 2})
         ax.add_collection(self.path)
         ax.add_collection(self.rays)
         ax.add_patch(self.body)
@@ -152,26 +161,26 @@ class _Scene:
             ax.draw_artist(self.path)
             self.background = canvas.copy_from_bbox(self.figure.bbox)
             self.drawn_until = i
-        tr = self.trace
-        x, y, h = float(tr.x[i]), float(tr.y[i]), float(tr.heading[i])
+        x, y, h = float(self.x[i]), float(self.y[i]), float(self.heading[i])
         c, s = math.cos(h), math.sin(h)
         self.body.center = (x, y)
         self.nose.set_data([x, x + c * self.radius], [y, y + s * self.radius])
         sx = x + self.ahead * c - self.lateral * s
         sy = y + self.ahead * s + self.lateral * c
         self.sensors.set_offsets(np.column_stack([sx, sy]))
-        lit = np.asarray(tr.line[i], dtype=bool)
+        lit = self.line[i]
         self.sensors.set_facecolors(np.where(lit[:, None], _rgba(SENSOR_LIT), _rgba(SENSOR_DARK)))
         angles = h + self.ranger_angles
         start = np.column_stack([x + self.radius * np.cos(angles), y + self.radius * np.sin(angles)])
-        reach = np.asarray(tr.ranges[i], dtype=float) / 100.0  # whole cm to metres
+        reach = self.ranges[i] / 100.0  # whole cm to metres
         end = start + reach[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
         self.rays.set_segments(np.stack([start, end], axis=1))
         seen = reach < self.ranger_max - 1e-6
         self.rays.set_color(np.where(seen[:, None], _rgba(RAY_SEEN), _rgba(RAY_CLEAR, 0.45)))
-        label = tr.labels[int(tr.label[i])] if len(tr.labels) else ""
-        self.clock.set_text(f"t = {float(tr.t[i]):6.2f} s  {label}")
-        self.clock.get_bbox_patch().set_facecolor(self.colour_table[int(tr.label[i])] if len(tr.labels) else "black")
+        label = self.labels[self.label[i]] if self.labels else ""
+        self.clock.set_text(f"t = {self.t[i]:6.2f} s  {label}")
+        # The box takes the behaviour's colour, as its stretch of path does.
+        self.clock.get_bbox_patch().set_facecolor(self.colour_table[self.label[i]] if self.labels else "black")
         for artist in (self.rays, self.body, self.nose, self.sensors, self.clock):
             ax.draw_artist(artist)
         rgba = np.asarray(canvas.buffer_rgba())

@@ -118,9 +118,10 @@ def plot_run(
         seed: The run's seed, for the title.
         dpi: Resolution of raster output.
     """
-    figure = figure_for(world, 7.5, extra_height_in=1.3, dpi=dpi)
+    points = np.column_stack([trace.x, trace.y])
+    figure = figure_for(world, 7.5, extra_height_in=1.3, dpi=dpi, points=points)
     ax = figure.add_subplot()
-    setup_axes(ax, world)
+    setup_axes(ax, world, points=points)
     handles: list[Artist] = draw_track(ax, world, tick_every=1.0, details=False)
     handles += _draw_path(ax, trace)
     handles += _draw_events(ax, events)
@@ -129,7 +130,7 @@ def plot_run(
         end = Circle((float(trace.x[-1]), float(trace.y[-1])), world.robot.body_radius, facecolor="none",
                      edgecolor="white", linewidth=1.2, linestyle="--", zorder=12)
         ax.add_patch(end)
-        handles.append(Line2D([], [], marker="o", linestyle="none", markerfacecolor="none", markeredgecolor="white",
+        handles.append(Line2D([], [], marker="o", linestyle="none", markerfacecolor="none", markeredgecolor="#555555",
                               markersize=9, label=f"robot at the end ({float(trace.t[-1]):.1f} s)"))
     ax.set_title(verdict_title(world.name, passed, criteria, seed), fontsize=9.5,
                  color="#1a7f1a" if passed else "#b00020")
@@ -151,7 +152,8 @@ def _draw_path(ax: Any, trace: TraceLike) -> list[Artist]:
         ax.add_collection(LineCollection(segments[mask], colors=colours[index], linewidths=2.2,
                                          capstyle="round", zorder=10))
         share = 100.0 * mask.mean()
-        handles.append(Line2D([], [], color=colours[index], linewidth=2.5, label=f"{name} ({share:.0f}% of time)"))
+        share_text = f"{share:.0f}%" if share >= 1 else "<1%"
+        handles.append(Line2D([], [], color=colours[index], linewidth=2.5, label=f"{name} ({share_text} of time)"))
     return handles
 
 

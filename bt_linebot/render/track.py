@@ -90,17 +90,37 @@ def _add_polygons(ax: Axes, geometry: shapely.geometry.base.BaseGeometry, **styl
         ax.add_patch(patch_from_polygon(polygon, **style))
 
 
-def view_limits(world: World, margin: float = MARGIN) -> tuple[float, float, float, float]:
-    """``(xmin, xmax, ymin, ymax)`` of the world plus a margin that also fits the robot's body."""
+def view_limits(
+    world: World, points: np.ndarray | None = None, margin: float = MARGIN
+) -> tuple[float, float, float, float]:
+    """``(xmin, xmax, ymin, ymax)`` of the world plus a margin that also fits the robot's body.
+
+    Args:
+        world: The compiled world.
+        points: Optional ``(N, 2)`` positions that must be in view too (a robot's path, which may
+            leave the painted area, e.g. going round an obstacle).
+        margin: Floor to show beyond the outermost thing, in metres.
+    """
     minx, miny, maxx, maxy = world.bounds
+    xs = [minx, maxx, world.robot_start.x]
+    ys = [miny, maxy, world.robot_start.y]
+    if points is not None and len(points):
+        xs += [float(np.min(points[:, 0])), float(np.max(points[:, 0]))]
+        ys += [float(np.min(points[:, 1])), float(np.max(points[:, 1]))]
     pad = margin + world.robot.body_radius
-    rx, ry = world.robot_start.x, world.robot_start.y
-    return (min(minx, rx) - pad, max(maxx, rx) + pad, min(miny, ry) - pad, max(maxy, ry) + pad)
+    return (min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad)
 
 
-def figure_for(world: World, long_side_in: float, *, extra_height_in: float = 0.0, dpi: float = 100.0) -> Figure:
-    """A figure whose axes area has the world's aspect ratio, the longer side *long_side_in* inches."""
-    xmin, xmax, ymin, ymax = view_limits(world)
+def figure_for(
+    world: World,
+    long_side_in: float,
+    *,
+    extra_height_in: float = 0.0,
+    dpi: float = 100.0,
+    points: np.ndarray | None = None,
+) -> Figure:
+    """A figure whose axes area has the view's aspect ratio, the longer side *long_side_in* inches."""
+    xmin, xmax, ymin, ymax = view_limits(world, points)
     width, height = xmax - xmin, ymax - ymin
     scale = long_side_in / max(width, height)
     # Keep very thin worlds readable: never less than a third of the long side.
@@ -109,9 +129,9 @@ def figure_for(world: World, long_side_in: float, *, extra_height_in: float = 0.
     return new_figure(w_in + 0.9, h_in + extra_height_in + 0.9, dpi=dpi)
 
 
-def setup_axes(ax: Axes, world: World, *, grid: bool = True) -> None:
-    """Equal aspect, the world's limits, a dark floor and a metre grid (minor lines every 0.25 m)."""
-    xmin, xmax, ymin, ymax = view_limits(world)
+def setup_axes(ax: Axes, world: World, *, grid: bool = True, points: np.ndarray | None = None) -> None:
+    """Equal aspect, the view's limits, a dark floor and a metre grid (minor lines every 0.25 m)."""
+    xmin, xmax, ymin, ymax = view_limits(world, points)
     ax.set_xlim(xmin, xmax)
     ax.set_ylim(ymin, ymax)
     ax.set_aspect("equal", adjustable="box")
