@@ -68,37 +68,55 @@ def poses_at(world: World, s: np.ndarray) -> np.ndarray:
 _LOOP_LIMIT = 160
 
 
-def _nearest(index: CenterlineIndex, lo: int, hi: int, x: float, y: float) -> tuple[float, int, float]:
-    """Nearest point on chords ``lo:hi``: ``(squared distance, chord, t)``."""
-    if hi - lo <= _LOOP_LIMIT:
-        rows = index.rows
-        best, best_k, best_t = math.inf, lo, 0.0
-        for k in range(lo, hi):
-            ax, ay, dx, dy, inv, _, _ = rows[k]
-            px = x - ax
-            py = y - ay
-            t = (px * dx + py * dy) * inv
-            if t < 0.0:
-                t = 0.0
-            elif t > 1.0:
-                t = 1.0
-            ex = px - t * dx
-            ey = py - t * dy
-            d2 = ex * ex + ey * ey
-            if d2 < best:
-                best, best_k, best_t = d2, k, t
-        return best, best_k, best_t
-    a = index.a[lo:hi]
-    d = index.d[lo:hi]
-    px = x - a[:, 0]
-    py = y - a[:, 1]
-    tt = (px * d[:, 0] + py * d[:, 1]) * index.inv_len2[lo:hi]
-    np.clip(tt, 0.0, 1.0, out=tt)
-    ex = px - tt * d[:, 0]
-    ey = py - tt * d[:, 1]
-    dist2 = ex * ex + ey * ey
-    k = int(np.argmin(dist2))
-    return float(dist2[k]), lo + k, float(tt[k])
+def _nearest(
+    index: CenterlineIndex, lo: int, hi: int, x: float, y: float, s_min: float, s_max: float
+) -> tuple[float, int, float]:
+    """Nearest point on chords ``lo:hi`` whose s lies in ``[s_min, s_max]``: ``(squared distance, chord, t)``.
+
+    Only the first and last chord of the range can straddle the window's ends, so only they get
+    their ``t`` range narrowed.
+    """
+    rows = index.rows
+    best, best_k, best_t = math.inf, lo, 0.0
+    if hi - lo > _LOOP_LIMIT:
+        a = index.a[lo:hi]
+        d = index.d[lo:hi]
+        px = x - a[:, 0]
+        py = y - a[:, 1]
+        tt = (px * d[:, 0] + py * d[:, 1]) * index.inv_len2[lo:hi]
+        np.clip(tt, 0.0, 1.0, out=tt)
+        ex = px - tt * d[:, 0]
+        ey = py - tt * d[:, 1]
+        dist2 = ex * ex + ey * ey
+        # The two end chords are redone below with their window limits.
+        dist2[0] = dist2[-1] = math.inf
+        k = int(np.argmin(dist2))
+        best, best_k, best_t = float(dist2[k]), lo + k, float(tt[k])
+        chords: tuple[int, ...] = (lo, hi - 1)
+    else:
+        chords = tuple(range(lo, hi))
+    last = hi - 1
+    for k in chords:
+        ax, ay, dx, dy, inv, s0, ds = rows[k]
+        px = x - ax
+        py = y - ay
+        t = (px * dx + py * dy) * inv
+        t_min, t_max = 0.0, 1.0
+        if (k == lo or k == last) and ds > 0.0:
+            t_min = max(0.0, (s_min - s0) / ds)
+            t_max = min(1.0, (s_max - s0) / ds)
+            if t_max < t_min:
+                t_max = t_min
+        if t < t_min:
+            t = t_min
+        elif t > t_max:
+            t = t_max
+        ex = px - t * dx
+        ey = py - t * dy
+        d2 = ex * ex + ey * ey
+        if d2 < best:
+            best, best_k, best_t = d2, k, t
+    return best, best_k, best_t
 
 
 def _range(index: CenterlineIndex, lo_s: float, hi_s: float) -> tuple[int, int]:
@@ -130,19 +148,20 @@ def project(
     length = index.length
     n = len(index.s0)
     if s_hint is None or 2.0 * window >= length:
-        ranges = [(0, n)]
+        ranges = [(0.0, length)]
     else:
         s_hint = wrap_s(world, float(s_hint))
         lo_s, hi_s = s_hint - window, s_hint + window
-        ranges = [_range(index, lo_s, hi_s)]
+        ranges = [(max(lo_s, 0.0), min(hi_s, length))]
         if index.closed:
             if lo_s < 0.0:
-                ranges.append(_range(index, lo_s + length, length))
+                ranges.append((lo_s + length, length))
             if hi_s > length:
-                ranges.append(_range(index, 0.0, hi_s - length))
+                ranges.append((0.0, hi_s - length))
     best = (math.inf, 0, 0.0)
-    for lo, hi in ranges:
-        found = _nearest(index, lo, hi, x, y)
+    for s_min, s_max in ranges:
+        lo, hi = (0, n) if (s_min <= 0.0 and s_max >= length) else _range(index, s_min, s_max)
+        found = _nearest(index, lo, hi, x, y, s_min, s_max)
         if found[0] < best[0]:
             best = found
     dist2, i, t = best
