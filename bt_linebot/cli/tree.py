@@ -58,9 +58,9 @@ def resolve_format(fmt: str | None, output: str | None) -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Handle ``bt-linebot tree``; returns the exit status."""
-    fmt = resolve_format(args.format, args.output)
     # Check where the picture goes before spending time on it.
     target = check_output_file(args.output) if args.output is not None else None
+    fmt = resolve_format(args.format, args.output)
     if target is None and fmt not in TEXT_FORMATS + ("dot",):
         raise InputError.single("--format", 0, 0, f"{fmt} is a binary format: give -o FILE to write it")
     from bt_linebot.agent.tree_loader import load_tree  # the agent layer; imported when needed
