@@ -236,3 +236,86 @@ def run_truth(world: World, driver: TruthDriver, seed: int | None = None) -> Run
     episode = Episode(world, driver, seed)
     driver.bind(episode.sim)
     return episode.run()
+
+
+# ---------------------------------------------------------------------- small inline worlds
+def oval_yaml(
+    *,
+    straight: float = 1.0,
+    radius: float = 0.3,
+    goal: str = "[{laps: 1}]",
+    time_limit: float = 60.0,
+    noise: str = "off",
+    obstacles: str = "[]",
+    gaps: str = "[]",
+    marks: str = "[]",
+    start: str = "{at: 0.10}",
+    seed: int = 1,
+    robot: str = "",
+) -> str:
+    """A small closed oval: ``straight`` along +x from (0, 0), a left half circle, back, a half circle.
+
+    Its length is ``2 * straight + 2 * pi * radius``; the start line crosses it at (0, 0). The
+    interior of the oval is at y > 0, so y < 0 is open floor.
+    """
+    noise_line = f"noise: {noise}" if noise else ""
+    robot_lines = f"  start: {start}\n{robot}"
+    half = straight / 2
+    return f"""
+version: 1
+name: oval
+seed: {seed}
+{noise_line}
+track:
+  line_width: 0.02
+  start: {{x: 0.0, y: 0.0, heading: 0}}
+  closed: true
+  start_line: {{length: 0.30}}
+  path:
+    - straight: {half}
+    - arc: {{radius: {radius}, angle: 180}}
+    - straight: {straight}
+    - arc: {{radius: {radius}, angle: 180}}
+    - straight: {half}
+  gaps: {gaps}
+  marks: {marks}
+obstacles: {obstacles}
+robot:
+{robot_lines}
+challenge:
+  time_limit: {time_limit}
+  goal: {goal}
+"""
+
+
+def oval_world(**kwargs: object) -> World:
+    """:func:`oval_yaml` compiled."""
+    from bt_linebot.scenario import load_world_from_string
+
+    return load_world_from_string(oval_yaml(**kwargs), source="<oval>")  # type: ignore[arg-type]
+
+
+FIGURE_EIGHT = """
+version: 1
+name: eight
+seed: 2
+noise: off
+track:
+  line_width: 0.02
+  start: {x: 0.1414213562373095, y: 0.1414213562373095, heading: 45}
+  closed: true
+  start_line: {length: 0.20}
+  path:
+    - straight: 0.2
+    - arc: {radius: 0.4, angle: -270}
+    - straight: 0.8
+    - arc: {radius: 0.4, angle: 270}
+    - straight: 0.6
+robot:
+  start: {at: 0.05}
+challenge:
+  time_limit: 120
+  goal: [{laps: 1}]
+"""
+"""A figure-eight (length 1.6 + 1.2 pi) crossing itself at right angles at (0, 0), at s = 0.6 + 0.6 pi and
+s = 1.4 + 1.2 pi (0.2 m before the start line)."""
