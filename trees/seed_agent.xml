@@ -25,7 +25,8 @@
           <TurnAround name="turn around" laps_before_turn="{laps_before_turn}" angle="180" speed="60"/>
           <SubTree ID="WallFollow" name="wall follow"/>
           <FollowLine name="follow line" kp="19" base_speed="60"/>
-          <TightCurveRecovery name="tight-curve recovery" gain="9" kp="19" base_speed="60" min_weight="150"/>
+          <TightCurveRecovery name="tight-curve recovery" gain="9" kp="19" base_speed="60" min_weight="150"
+                              recent_distance="0.20" min_run="2"/>
           <GapCrossing name="gap crossing" base_speed="60" lookback="0.10"/>
         </Fallback>
       </Sequence>
@@ -39,7 +40,7 @@
       <ApproachObstacle name="approach" close_range="11" confirm_time="0.03"/>
       <RotateInPlace name="rotate right 90" angle="-90" speed="50"/>
       <Fallback name="round the obstacle" memory="false">
-        <FindRememberedLine name="choose the right line" tolerance="0.10" min_corners="1"/>
+        <FindRememberedLine name="choose the right line" tolerance="0.08" min_corners="1" confirm_distance="0.004"/>
         <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
                     speed="40" lost_range="40"/>
         <TurnCorner name="corner" forward="0.20" blind_forward="0.10" speed="40"/>

@@ -85,30 +85,49 @@ class GroundHistory:
             raise IndexError(f"only {self.count} readings recorded")
         return self._bits[(self._head - age) % self.size]
 
-    def outer_weights(self) -> tuple[int, int]:
+    def outer_weights(self, within: float | None = None, min_run: int = 1) -> tuple[int, int]:
         """Recency-weighted detections of the outer sensors, as in the paper.
 
         The newest entry weighs ``size``, the oldest 1: ``sum(size - age)`` over the entries where
         the leftmost (rightmost) sensor saw the line.
 
+        Args:
+            within: Only entries recorded within this many metres of travel count (None: all). The
+                author's buffer spanned a fixed number of loop iterations; a distance keeps "recent"
+                meaning the same at any speed.
+            min_run: A detection counts only inside a run of at least this many consecutive readings
+                of that sensor, so a single flipped bit (sensor noise) is not a curve.
+
         Returns:
             ``(left, right)`` weights.
         """
-        left = 0
-        right = 0
         size = self.size
         bits = self._bits
+        distances = self._distance
         index = self._head
+        oldest = -math.inf if within is None else distances[index] - within
+        weights = [0, 0]
+        runs = [0, 0]
+        pending = [0, 0]  # weight of the current run, not yet long enough to count
         for age in range(self.count):
+            if distances[index] < oldest:
+                break
             entry = bits[index]
-            if entry[LEFTMOST]:
-                left += size - age
-            if entry[RIGHTMOST]:
-                right += size - age
+            for side, sensor in ((0, LEFTMOST), (1, RIGHTMOST)):
+                if entry[sensor]:
+                    runs[side] += 1
+                    if runs[side] >= min_run:
+                        weights[side] += pending[side] + size - age
+                        pending[side] = 0
+                    else:
+                        pending[side] += size - age
+                else:
+                    runs[side] = 0
+                    pending[side] = 0
             index -= 1
             if index < 0:
                 index = size - 1
-        return left, right
+        return weights[0], weights[1]
 
     def all_seen_within(self, distance: float, window: float) -> bool:
         """Whether every sensor saw the line within the last ``window`` metres travelled.

@@ -12,7 +12,9 @@ class TightCurveRecovery(LinebotBehaviour):
     """The paper's tight-curve routine.
 
     When no sensor sees the line, weigh the outer sensors' detections in the ground history by
-    recency (newest ``size``, oldest 1). If the heavier side weighs at least ``min_weight`` (and
+    recency (newest ``size``, oldest 1) — only those within ``recent_distance`` metres of travel, and
+    only in runs of ``min_run`` readings, so sensor noise does not fake a curve before a track
+    interruption. If the heavier side weighs at least ``min_weight`` (and
     more than the other), the line left on that side: steer with the error of that outer sensor
     (``-3`` left, ``+3`` right) multiplied by ``gain`` (the paper: 9), which saturates the motors
     into a spin toward the line. The side is chosen once and held until the line is seen again, so
@@ -28,9 +30,11 @@ class TightCurveRecovery(LinebotBehaviour):
         "base_speed": port(float, 60.0, "Base motor command, as in follow line."),
         "outer_weight": port(float, 3.0, "Weight of the outer sensors (the error they alone give)."),
         "min_weight": port(int, 150, "Recency weight one side needs to count as the line's side."),
+        "recent_distance": port(float, 0.20, "Only detections within this travel (m) count as recent."),
+        "min_run": port(int, 2, "Consecutive readings a detection needs (one flipped bit is noise)."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"gain": (0.0, None), "kp": (0.0, None), "base_speed": (-100.0, 100.0), "min_weight": (0, None)}
+    PORT_RANGES = {"gain": (0.0, None), "kp": (0.0, None), "base_speed": (-100.0, 100.0), "min_weight": (0, None), "recent_distance": (0.0, None), "min_run": (1, None)}
     READS = (keys.LINE, keys.GROUND_HISTORY)
     WRITES = (keys.COMMAND,)
 
@@ -49,7 +53,8 @@ class TightCurveRecovery(LinebotBehaviour):
             self._side = 0
             return Status.FAILURE
         if not self._side:
-            left, right = getattr(bb, keys.GROUND_HISTORY).outer_weights()
+            history = getattr(bb, keys.GROUND_HISTORY)
+            left, right = history.outer_weights(self.p.recent_distance, self.p.min_run)
             heavy = max(left, right)
             if heavy < self.p.min_weight or left == right:
                 return Status.FAILURE
