@@ -231,6 +231,24 @@ class ConstantDriver(TruthDriver):
         return self.commands
 
 
+class ScriptDriver(TruthDriver):
+    """Plays a fixed script of ``(seconds, left, right)`` commands, then stands still."""
+
+    def __init__(self, world: World, script: list[tuple[float, float, float]]) -> None:
+        super().__init__(world)
+        self.script = script
+        self._label = "script"
+
+    def act(self, observation: Observation) -> tuple[float, float]:
+        t = observation.time
+        for seconds, left, right in self.script:
+            if t < seconds - 1e-9:
+                return left, right
+            t -= seconds
+        self._label = "still"
+        return 0.0, 0.0
+
+
 def run_truth(world: World, driver: TruthDriver, seed: int | None = None) -> RunResult:
     """Play one judged run of *world* with a ground-truth driver."""
     episode = Episode(world, driver, seed)

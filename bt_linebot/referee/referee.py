@@ -278,6 +278,8 @@ class Referee:
                     return
         else:
             self._off_since = None
+            if dist > self._max_off:
+                self._max_off = dist
 
         if contacts:
             self._contacts(time, contacts)

@@ -1,0 +1,96 @@
+"""Benchmark of the simulator step: motors, kinematics, sensors, contacts and the referee.
+
+For each challenge a scripted ground-truth driver (``tests/drivers.py``: follows the centre line,
+goes around obstacles, plays the goal) drives a full judged run; only ``sim.step`` plus
+``referee.update`` is timed, per step, with ``time.perf_counter_ns`` (the driver's own time is left
+out). Prints steps per second, the median and 90th-percentile step time, and the real-time factor
+at the 10 ms control period.
+
+    python benchmarks/bench_sim.py [SCENARIO ...] [--repeat N] [--profile]
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import pstats
+import statistics
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "tests"))
+
+from drivers import GoalDriver  # noqa: E402  (test code: steers from ground truth)
+
+from bt_linebot.referee.referee import Referee  # noqa: E402
+from bt_linebot.scenario import load_world  # noqa: E402
+from bt_linebot.sim.simulation import Simulation  # noqa: E402
+
+DEFAULT_SCENARIOS = [REPO / "scenarios" / f"challenge{i}.yaml" for i in range(1, 5)]
+
+
+def bench(path: Path, seed: int | None = None) -> dict[str, float]:
+    """One judged run of the scenario; returns timing figures of the sim + referee step."""
+    world = load_world(path)
+    sim = Simulation(world, seed)
+    referee = Referee(world)
+    driver = GoalDriver(world, speed=0.35, avoid=0.06)
+    driver.bind(sim)
+    driver.reset(world.robot)
+    observation = sim.reset()
+    clock = time.perf_counter_ns
+    times: list[int] = []
+    record = times.append
+    while not referee.done:
+        left, right = driver.act(observation)
+        t0 = clock()
+        observation = sim.step(left, right)
+        referee.update(sim.time, sim.pose, sim.speed, sim.contacts)
+        record(clock() - t0)
+    total = sum(times) / 1e9
+    median_us = statistics.median(times) / 1e3
+    p90_us = statistics.quantiles(times, n=10)[-1] / 1e3
+    return {
+        "steps": len(times),
+        "sim_time": sim.time,
+        "steps_per_s": len(times) / total,
+        "median_us": median_us,
+        "mean_us": total / len(times) * 1e6,
+        "p90_us": p90_us,
+        "rtf_median": world.robot.control_period / (median_us * 1e-6),
+        "rtf_mean": sim.time / total,
+        "passed": float(referee.passed),
+    }
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("scenarios", nargs="*", type=Path, default=DEFAULT_SCENARIOS)
+    parser.add_argument("--repeat", type=int, default=3, help="runs per scenario; the best median is kept")
+    parser.add_argument("--profile", action="store_true", help="cProfile one run of each scenario instead")
+    args = parser.parse_args()
+    if args.profile:
+        for path in args.scenarios:
+            profiler = cProfile.Profile()
+            profiler.enable()
+            bench(path)
+            profiler.disable()
+            print(f"== {path.name}")
+            pstats.Stats(profiler).sort_stats("tottime").print_stats(18)
+        return 0
+    header = f"{'scenario':<14}{'steps':>7}{'sim s':>8}{'steps/s':>10}{'median us':>11}{'p90 us':>8}{'mean us':>9}{'RTF(med)':>10}{'RTF(mean)':>10}  goal"
+    print(header)
+    for path in args.scenarios:
+        best = min((bench(path) for _ in range(args.repeat)), key=lambda r: r["median_us"])
+        print(
+            f"{path.stem:<14}{best['steps']:>7.0f}{best['sim_time']:>8.1f}{best['steps_per_s']:>10.0f}"
+            f"{best['median_us']:>11.1f}{best['p90_us']:>8.1f}{best['mean_us']:>9.1f}"
+            f"{best['rtf_median']:>10.0f}{best['rtf_mean']:>10.0f}  {'passed' if best['passed'] else 'failed'}"
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
