@@ -99,7 +99,18 @@ class BehaviourTreeAgent:
             raise RuntimeError("BehaviourTreeAgent.reset(robot) must be called before act()")
         client = self._client
         setattr(client, keys.OBSERVATION, observation)
-        self.tree.tick()
+        tree = self.tree
+        if tree.visitors:
+            tree.tick()
+        else:
+            # BehaviourTree.tick with no visitors, minus its full-tree walk that only feeds them.
+            for handler in tree.pre_tick_handlers:
+                handler(tree)
+            for _ in tree.root.tick():
+                pass
+            for handler in tree.post_tick_handlers:
+                handler(tree)
+            tree.count += 1
         for node in self._actors:
             if node.status is Status.RUNNING:
                 self._label = self._short[id(node)]

@@ -11,9 +11,11 @@ client with exactly that access.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from types import SimpleNamespace
 from typing import Any, ClassVar
 
+import py_trees
 from py_trees.common import Access, Status
 from py_trees.ports import BehaviourWithPorts, PortInformation
 
@@ -108,6 +110,30 @@ class LinebotBehaviour(BehaviourWithPorts):
 
     def configure(self) -> None:
         """Derive constants from ``self.p`` (override; called once after the ports are read)."""
+
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        """py_trees' ``Behaviour.tick`` without its per-tick debug strings.
+
+        Same protocol: ``initialise`` when entered from a non-running status, ``update``, then
+        ``stop`` on a terminal status. py_trees formats a debug message (enum formatting included)
+        on every tick and stop even with logging off; over some twenty nodes at 100 Hz that was a
+        third of the agent's time.
+        """
+        if self.status is not Status.RUNNING:
+            self.initialise()
+        new_status = self.update()
+        if new_status.__class__ is not Status:
+            new_status = Status.INVALID
+        if new_status is not Status.RUNNING:
+            self.stop(new_status)
+        self.status = new_status
+        yield self
+
+    def stop(self, new_status: Status) -> None:
+        """py_trees' ``Behaviour.stop`` (terminate, set the status, renew the iterator) without logging."""
+        self.terminate(new_status)
+        self.status = new_status
+        self.iterator = self.tick()
 
     def update(self) -> Status:
         """Tick: make sure the ports are read, then run :meth:`step`."""

@@ -1,0 +1,107 @@
+"""Benchmark of the full control step with a behaviour tree: simulator + referee + one tree tick.
+
+For each challenge one judged run is played with the tree (the seed agent by default); each control
+step — ``agent.act`` (blackboard write, tree tick, label) plus ``sim.step`` plus ``referee.update`` —
+is timed with ``time.perf_counter_ns``, and the tree tick alone is timed too. Prints the median and
+90th-percentile step times, steps per second and the real-time factor at the 10 ms period.
+
+    python benchmarks/bench_agent.py [SCENARIO ...] [--tree FILE] [--repeat N] [--profile]
+
+Target (issue 4): full step median <= 250 us, real-time factor >= 40.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import pstats
+import statistics
+import sys
+import time
+from pathlib import Path
+
+from bt_linebot.agent.bt_agent import BehaviourTreeAgent, mission_inputs
+from bt_linebot.referee.referee import Referee
+from bt_linebot.scenario import load_world
+from bt_linebot.sim.simulation import Simulation
+
+REPO = Path(__file__).resolve().parent.parent
+DEFAULT_SCENARIOS = [REPO / "scenarios" / f"challenge{i}.yaml" for i in range(1, 5)]
+DEFAULT_TREE = REPO / "trees" / "seed_agent.xml"
+
+
+def bench(path: Path, tree: Path, seed: int | None = None) -> dict[str, float]:
+    """One judged run; returns timing figures of the full step and of the agent alone."""
+    world = load_world(path)
+    agent = BehaviourTreeAgent(tree, mission_inputs(world.challenge.goal))
+    sim = Simulation(world, seed)
+    referee = Referee(world)
+    agent.reset(world.robot)
+    observation = sim.reset()
+    clock = time.perf_counter_ns
+    full: list[int] = []
+    tick: list[int] = []
+    while not referee.done:
+        t0 = clock()
+        left, right = agent.act(observation)
+        _ = agent.label
+        t1 = clock()
+        observation = sim.step(left, right)
+        referee.update(sim.time, sim.pose, sim.speed, sim.contacts)
+        t2 = clock()
+        full.append(t2 - t0)
+        tick.append(t1 - t0)
+    total = sum(full) / 1e9
+    median_us = statistics.median(full) / 1e3
+    return {
+        "steps": len(full),
+        "sim_time": sim.time,
+        "steps_per_s": len(full) / total,
+        "median_us": median_us,
+        "p90_us": statistics.quantiles(full, n=10)[-1] / 1e3,
+        "agent_median_us": statistics.median(tick) / 1e3,
+        "rtf_median": world.robot.control_period / (median_us * 1e-6),
+        "rtf_mean": sim.time / total,
+        "passed": float(referee.passed),
+    }
+
+
+def main() -> int:
+    """Run the benchmark and print one line per scenario; exit 1 when a target is missed."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("scenarios", nargs="*", type=Path, default=DEFAULT_SCENARIOS)
+    parser.add_argument("--tree", type=Path, default=DEFAULT_TREE, help="tree XML (default: the seed agent)")
+    parser.add_argument("--repeat", type=int, default=3, help="runs per scenario; the best median is kept")
+    parser.add_argument("--profile", action="store_true", help="cProfile one run of each scenario instead")
+    args = parser.parse_args()
+    if args.profile:
+        for path in args.scenarios:
+            profiler = cProfile.Profile()
+            profiler.enable()
+            bench(path, args.tree)
+            profiler.disable()
+            print(f"== {path.name}")
+            pstats.Stats(profiler).sort_stats("tottime").print_stats(25)
+        return 0
+    print(f"tree: {args.tree}")
+    print(f"{'scenario':<14}{'steps':>7}{'median us':>11}{'p90 us':>9}{'agent us':>10}{'steps/s':>10}"
+          f"{'RTF med':>9}{'RTF mean':>10}  verdict")
+    medians: list[float] = []
+    rtfs: list[float] = []
+    for path in args.scenarios:
+        best = min((bench(path, args.tree) for _ in range(args.repeat)), key=lambda r: r["median_us"])
+        medians.append(best["median_us"])
+        rtfs.append(best["rtf_mean"])
+        print(f"{path.stem:<14}{best['steps']:>7.0f}{best['median_us']:>11.1f}{best['p90_us']:>9.1f}"
+              f"{best['agent_median_us']:>10.1f}{best['steps_per_s']:>10.0f}{best['rtf_median']:>9.1f}"
+              f"{best['rtf_mean']:>10.1f}  {'passed' if best['passed'] else 'FAILED'}")
+    worst_median = max(medians)
+    worst_rtf = min(rtfs)
+    ok = worst_median <= 250.0 and worst_rtf >= 40.0
+    print(f"worst median {worst_median:.1f} us (target <= 250), worst real-time factor {worst_rtf:.1f}x "
+          f"(target >= 40): {'met' if ok else 'MISSED'}")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
