@@ -125,8 +125,8 @@ def parse(text: str, source: str) -> Located:
         raise ScenarioError.single(source, line, column, "not a text file: it contains a NUL byte")
     if not text.strip():
         raise ScenarioError.single(source, 1, 1, "file is empty: a scenario needs at least `track: {path: [...]}`")
-    loader = _Loader(text)
     try:
+        loader = _Loader(text)
         try:
             root = loader.get_single_node()
         finally:
@@ -141,7 +141,7 @@ def parse(text: str, source: str) -> Located:
     except yaml.reader.ReaderError as error:
         line, column = _position(text, error.position)
         raise ScenarioError.single(
-            source, line, column, f"not a text file: character {error.character!r} is not allowed in YAML"
+            source, line, column, f"not a text file: character U+{int(error.character):04X} is not allowed in YAML"
         ) from None
     except yaml.YAMLError as error:
         raise ScenarioError.single(source, 1, 1, f"YAML: {error}") from None
