@@ -31,6 +31,9 @@ from bt_linebot.scenario import World, load_world
 DEFAULT_TREE = Path(bt_linebot.__file__).resolve().parent.parent / "trees" / "seed_agent.xml"
 """The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
 
+REPORT_WIDTH = 120
+"""Width of the verdict table when the output is not a terminal."""
+
 PROGRESS_AFTER = 2.0
 """Wall seconds a run must take before the progress bar appears."""
 
@@ -228,7 +231,10 @@ def report(result: RunResult, args: argparse.Namespace, outputs: dict[str, Path 
     from rich.console import Console
 
     to_stdout_json = args.json == "-"
-    console = Console(file=sys.stderr if to_stdout_json else sys.stdout, highlight=False)
+    stream = sys.stderr if to_stdout_json else sys.stdout
+    # A terminal sets its own width; a log file or CI page gets room for the expected/actual texts.
+    width = None if stream.isatty() else REPORT_WIDTH
+    console = Console(file=stream, highlight=False, width=width)
     console.print(verdict_table(result))
     console.print(metrics_line(result, wall))
     if to_stdout_json:

@@ -1,0 +1,184 @@
+"""``bt-linebot run``: verdict table, JSON, JUnit, exit codes and located errors for bad input."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from bt_linebot.cli import main
+from bt_linebot.cli import run as run_command
+from bt_linebot.cli.run import DEFAULT_TREE, progress_reporter, resolve_tree
+from bt_linebot.scenario import load_world
+from drivers import oval_world, oval_yaml
+
+REPO = Path(__file__).resolve().parents[2]
+ONE_LAP = oval_yaml(goal="[{laps: 1}]", time_limit=40, noise="{motor: 0.02, slip: 0.01, line_flip: 0.002, range_sigma: 0.005}")
+TOO_SHORT = oval_yaml(goal="[{laps: 1}]", time_limit=2)
+
+
+@pytest.fixture
+def scenario(tmp_path: Path):  # type: ignore[no-untyped-def]
+    def write(text: str, name: str = "oval.yaml") -> Path:
+        path = tmp_path / name
+        path.write_text(text)
+        return path
+
+    return write
+
+
+def test_a_passing_run_prints_the_verdict_table_and_exits_0(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    code = main(["run", str(scenario(ONE_LAP)), "--quiet"])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "PASSED" in out
+    for name in ("goal1_laps", "collisions", "stay_on_track", "progress", "time_limit"):
+        assert name in out
+    assert "FAIL" not in out
+    assert "1 laps" in out and "collisions" in out  # the metrics line
+
+
+def test_a_failing_run_exits_1_and_says_why(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    code = main(["run", str(scenario(TOO_SHORT)), "--quiet"])
+    out = capsys.readouterr().out
+    assert code == 1
+    assert "FAILED" in out and "FAIL" in out
+    assert "goal not complete at 2 s" in out
+
+
+def test_json_report_has_the_spec_keys(scenario, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    report = tmp_path / "out.json"
+    code = main(["run", str(scenario(ONE_LAP)), "--json", str(report), "--seed", "9", "--quiet"])
+    assert code == 0
+    data = json.loads(report.read_text())
+    assert {"scenario", "seed", "passed", "criteria", "metrics", "agent_belief"} <= data.keys()
+    assert data["scenario"] == "oval" and data["seed"] == 9 and data["passed"] is True
+    for criterion in data["criteria"]:
+        assert {"name", "passed", "expected", "actual"} <= criterion.keys()
+    assert {"sim_time", "laps", "lap_times", "collisions", "distance"} <= data["metrics"].keys()
+    assert data["metrics"]["laps"] == 1 and len(data["metrics"]["lap_times"]) == 1
+    assert isinstance(data["agent_belief"], dict)
+
+
+def test_json_to_stdout_is_pure_json_and_the_table_goes_to_stderr(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    code = main(["run", str(scenario(TOO_SHORT)), "--json", "-", "--quiet"])
+    captured = capsys.readouterr()
+    assert code == 1
+    data = json.loads(captured.out)
+    assert data["passed"] is False
+    assert "goal1_laps" in captured.err
+
+
+def test_seed_overrides_the_scenario_seed(scenario, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    path = scenario(TOO_SHORT)
+    seeds = []
+    for seed in ("1", "2"):
+        report = tmp_path / f"{seed}.json"
+        main(["run", str(path), "--seed", seed, "--json", str(report), "--quiet"])
+        seeds.append(json.loads(report.read_text())["seed"])
+    assert seeds == [1, 2]
+    report = tmp_path / "default.json"
+    main(["run", str(path), "--json", str(report), "--quiet"])
+    assert json.loads(report.read_text())["seed"] == 1  # the scenario's own seed
+
+
+def test_junit_has_one_testcase_per_criterion_with_failures(scenario, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    report = tmp_path / "junit.xml"
+    code = main(["run", str(scenario(TOO_SHORT)), "--junit", str(report), "--quiet"])
+    assert code == 1
+    root = ET.parse(report).getroot()
+    suite = root.find("testsuite")
+    assert suite is not None and suite.get("name") == "oval"
+    cases = suite.findall("testcase")
+    names = [c.get("name") for c in cases]
+    assert names[0] == "goal1_laps" and "time_limit" in names
+    assert int(suite.get("tests", "0")) == len(cases)
+    failed = {c.get("name"): c.find("failure") for c in cases if c.find("failure") is not None}
+    assert set(failed) == {"goal1_laps", "time_limit"}
+    assert int(suite.get("failures", "0")) == 2
+    message = failed["time_limit"].get("message", "")
+    assert "expected goal complete within 2 s" in message and "actual goal not complete" in message
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--seed", "-3"], "--seed:0:0: error: must be 0 or more"),
+        (["--seed", "abc"], "--seed:0:0: error: expected a whole number"),
+        (["--tree", "/no/such/tree.xml"], "/no/such/tree.xml:0:0: error: --tree: file not found"),
+        (["--json", "/no/such/dir/out.json"], "error: --json: directory '/no/such/dir' does not exist"),
+        (["--junit", "/no/such/dir/out.xml"], "error: --junit: directory '/no/such/dir' does not exist"),
+    ],
+)
+def test_invalid_options_exit_2_with_a_located_message(scenario, capsys, extra: list[str], message: str) -> None:  # type: ignore[no-untyped-def]
+    code = main(["run", str(scenario(TOO_SHORT)), *extra])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert message in err
+    assert "Traceback" not in err
+
+
+def test_junit_to_a_directory_is_invalid(scenario, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    code = main(["run", str(scenario(TOO_SHORT)), "--junit", str(tmp_path)])
+    assert code == 2
+    assert "is a directory" in capsys.readouterr().err
+
+
+def test_bad_scenarios_exit_2_with_located_errors(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    path = scenario(TOO_SHORT.replace("time_limit: 2", "time_limit: [2]"))
+    code = main(["run", str(path)])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.startswith(f"{path}:")
+    assert ": error: " in err and "Traceback" not in err
+    code = main(["run", str(Path(path).with_name("missing.yaml"))])
+    assert code == 2
+    assert "missing.yaml:0:0: error:" in capsys.readouterr().err
+
+
+def test_tree_resolution_order(tmp_path: Path) -> None:
+    world = oval_world()
+    assert world.tree is None
+    assert resolve_tree(None, world) == DEFAULT_TREE
+    assert DEFAULT_TREE.is_file()
+    challenge = load_world(REPO / "scenarios" / "challenge1.yaml")
+    assert challenge.tree is not None
+    assert resolve_tree(None, challenge) == challenge.tree
+    mine = tmp_path / "mine.xml"
+    mine.write_text("<root/>")
+    assert resolve_tree(str(mine), world) == mine
+
+
+def test_progress_bar_only_on_a_terminal_and_not_when_quiet(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    update, close = progress_reporter(quiet=True)
+    assert update is None
+    monkeypatch.setattr("sys.stderr.isatty", lambda: False, raising=False)
+    assert progress_reporter(quiet=False)[0] is None
+
+
+def test_progress_bar_appears_after_the_delay_and_is_removed(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-def]
+    class Tty:
+        def __init__(self) -> None:
+            self.text: list[str] = []
+
+        def isatty(self) -> bool:
+            return True
+
+        def write(self, text: str) -> int:
+            self.text.append(text)
+            return len(text)
+
+        def flush(self) -> None:
+            pass
+
+    tty = Tty()
+    monkeypatch.setattr("sys.stderr", tty)
+    monkeypatch.setattr(run_command, "PROGRESS_AFTER", 0.0)
+    update, close = progress_reporter(quiet=False)
+    assert update is not None
+    update(10.0, 100.0)
+    update(50.0, 100.0)
+    close()
+    assert any("sim" in chunk for chunk in tty.text)
