@@ -343,7 +343,9 @@ class Scenario(Strict):
 
     model_config = ConfigDict(title="bt-linebot scenario")
 
-    version: int = Field(1, description="scenario language version (1)")
+    version: int = Field(
+        1, description="scenario language version (1)", json_schema_extra={"enum": list(SUPPORTED_VERSIONS)}
+    )
     name: str | None = Field(None, description="scenario name (default: the file name)")
     description: str = ""
     seed: Annotated[int, Field(ge=0, lt=2**63)] = Field(0, description="default RNG seed; --seed overrides")
@@ -368,7 +370,21 @@ class Scenario(Strict):
 
 
 def json_schema() -> dict[str, Any]:
-    """The JSON Schema of the scenario language (draft 2020-12), for editors."""
+    """The JSON Schema of the scenario language (draft 2020-12), for editors.
+
+    One adjustment to the models' own schema: a file with ``extends`` is merged onto its base before
+    validation, so it may leave out ``track`` and ``track.path``; the schema requires them only in a
+    file without ``extends``. Everything else (types, bounds, unknown keys) is the models' schema.
+    """
     schema = Scenario.model_json_schema()
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["required"] = [k for k in schema.get("required", []) if k != "track"]
+    track = schema["$defs"]["Track"]
+    track["required"] = [k for k in track.get("required", []) if k != "path"]
+    if not track["required"]:
+        del track["required"]
+    if not schema["required"]:
+        del schema["required"]
+    schema["if"] = {"not": {"required": ["extends"]}}
+    schema["then"] = {"required": ["track"], "properties": {"track": {"required": ["path"]}}}
     return schema

@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import pytest
+import yaml
 
 from bt_linebot.cli import main
 from bt_linebot.scenario.models import Scenario
@@ -20,7 +21,11 @@ def test_schema_is_the_models_schema(capsys: pytest.CaptureFixture[str]) -> None
     printed = schema(capsys)
     expected = Scenario.model_json_schema()
     assert printed["properties"] == expected["properties"]
-    assert printed["$defs"] == expected["$defs"]
+    assert printed["$defs"].keys() == expected["$defs"].keys()
+    for name, definition in expected["$defs"].items():
+        assert printed["$defs"][name].get("properties") == definition.get("properties"), name
+    # The one adjustment: `track` and `track.path` are required only in a file without `extends`.
+    assert printed["then"] == {"required": ["track"], "properties": {"track": {"required": ["path"]}}}
     assert printed["$schema"].startswith("https://json-schema.org/")
 
 
@@ -51,3 +56,33 @@ def test_schema_to_file(tmp_path: Path) -> None:
     target = tmp_path / "scenario.schema.json"
     assert main(["schema", "-o", str(target)]) == 0
     assert json.loads(target.read_text())["title"] == "bt-linebot scenario"
+
+
+REPO = Path(__file__).resolve().parents[2]
+BAD = REPO / "tests" / "scenario" / "bad"
+
+
+def _validator(capsys: pytest.CaptureFixture[str]) -> "jsonschema.protocols.Validator":
+    jsonschema = pytest.importorskip("jsonschema")
+    printed = schema(capsys)
+    jsonschema.Draft202012Validator.check_schema(printed)
+    return jsonschema.Draft202012Validator(printed)
+
+
+def test_schema_accepts_every_shipped_scenario(capsys: pytest.CaptureFixture[str]) -> None:
+    validator = _validator(capsys)
+    for path in sorted((REPO / "scenarios").glob("*.yaml")):
+        errors = [e.message for e in validator.iter_errors(yaml.safe_load(path.read_text()))]
+        assert errors == [], path.name
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["unknown_key_deep", "unknown_key_top", "wrong_type_string", "negative_length", "absurd_size", "zero_radius",
+     "segment_two_kinds", "obstacle_no_shape", "obstacle_two_shapes", "goal_laps_zero", "unknown_goal_mapping",
+     "robot_override_typo", "noise_negative", "noise_bad", "unsupported_version"],
+)
+def test_schema_rejects_what_the_validator_rejects(name: str, capsys: pytest.CaptureFixture[str]) -> None:
+    validator = _validator(capsys)
+    data = yaml.safe_load((BAD / f"{name}.yaml").read_text())
+    assert list(validator.iter_errors(data)), name
