@@ -120,9 +120,9 @@ class CentreLineDriver(TruthDriver):
                 total += side * shift * 0.5 * (1.0 + math.cos(math.pi * gap / half_width))
         return total
 
-    def steer(self, speed: float) -> tuple[float, float]:
-        """Commands that pursue the point ``lookahead`` ahead in the driving direction."""
-        u = self.track()
+    def steer(self, speed: float, u: float | None = None) -> tuple[float, float]:
+        """Commands that pursue the point ``lookahead`` ahead (of progress *u*, tracked if None)."""
+        u = self.track() if u is None else u
         target_s = u + self.direction * self.lookahead
         target = pose_at(self.world, target_s)
         off = self.offset(target_s)
@@ -186,7 +186,7 @@ class GoalDriver(CentreLineDriver):
                 self.index += 1
                 self.target_u = None
                 return self.act(observation)
-            return self.steer(self.speed)
+            return self.steer(self.speed, u)
         if step.kind == "turn_around":
             self._label = "turn"
             h = self.pose.heading

@@ -29,6 +29,7 @@ import shapely
 from bt_linebot.pose import Pose
 from bt_linebot.referee.criteria import Criterion, Event, make_event, verdict
 from bt_linebot.referee.progress import ProgressTracker
+from bt_linebot.scenario.geometry import pose_at
 from bt_linebot.scenario.world import World
 from bt_linebot.sim.obstacles import Contact
 
@@ -109,11 +110,13 @@ class Referee:
         self._y = float(start.y)
         self._s = self._tracker.s
         self.u = self._tracker.s
-        self.direction = FORWARD
-        self._extreme = self.u
+        # A robot placed facing against the path travels backward from the start.
+        tangent = pose_at(world, self.u).heading
+        self.direction = FORWARD if math.cos(start.heading - tangent) >= 0.0 else BACKWARD
+        self._extreme = self.direction * self.u
         self._extreme_t = 0.0
         self._extreme_xy = (self._x, self._y)
-        self._boundary = self._first_boundary(self.u, FORWARD, cfg.lap_tolerance)
+        self._boundary = self._first_boundary(self.u, self.direction, cfg.lap_tolerance)
         self._lap_ref_time = 0.0
         self._reversals = 0
         self._turn_events: list[Event] = []
@@ -139,7 +142,7 @@ class Referee:
         self.time_off_line = 0.0
 
         # Progress.
-        self._progress_mark = self.u
+        self._progress_mark = self.direction * self.u
         self._progress_time = 0.0
         self._longest_stall = 0.0
         self._progress_events: list[Event] = []

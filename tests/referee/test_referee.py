@@ -229,3 +229,12 @@ def test_driving_forward_then_backward_is_one_turn_around() -> None:
     turn = by_name(result)["goal1_turn_around"]
     # The turning point is where the robot was farthest along, at 1.5 s (plus the motor lag).
     assert turn.events[0]["time"] == pytest.approx(1.5, abs=0.1)
+
+
+def test_a_robot_starting_against_the_path_laps_backward_without_a_turn_around() -> None:
+    world = oval_world(goal="[{laps: 1}]", start="{x: -0.10, y: 0.0, heading: 180}")
+    referee = Referee(world)
+    glide(referee, world, world.length - 0.10, 0.05, speed=0.5)
+    m = referee.metrics()
+    assert referee.done and referee.passed
+    assert m["turnarounds"] == 0 and m["lap_directions"] == ["backward"]
