@@ -171,6 +171,19 @@ def _html_label(title: str, extra_lines: list[str], ports: list[str], port_colou
     return "<" + "<BR/>".join(parts) + ">"
 
 
+def kind_words(node: py_trees.behaviour.Behaviour) -> str:
+    """What a composite or decorator does, in words: ``fallback``, ``sequence, memory``, ``parallel: SuccessOnOne``."""
+    if isinstance(node, py_trees.composites.Parallel):
+        return f"parallel: {type(node.policy).__name__}"
+    if isinstance(node, py_trees.composites.Selector):
+        return "fallback, memory" if node.memory else "fallback"
+    if isinstance(node, py_trees.composites.Sequence):
+        return "sequence, memory" if node.memory else "sequence"
+    if isinstance(node, py_trees.decorators.Decorator):
+        return f"decorator: {type(node).__name__}"
+    return type(node).__name__
+
+
 class TreeGraph:
     """A tree's graph as built by ``py_trees.display.dot_tree``, decorated with names, ports and statuses.
 
@@ -206,13 +219,11 @@ class TreeGraph:
         self._extra: list[list[str]] = []
         self._base_style: list[tuple[str, str]] = []
         self._ports: list[list[str]] = []
-        for info, node_id, dot_node in zip(self.nodes, self.ids, self._dot_nodes, strict=True):
-            label = str(dot_node.get("label") or "").strip('"')
-            first, *rest = label.split("\n")
-            # py_trees' first line is "<memory/synchronise symbols> <name>": keep the symbols.
-            prefix = first[: -len(node_id)].strip()
-            self._heading.append(f"{prefix} {info.short_name}" if prefix else info.short_name)
-            self._extra.append(rest)
+        for info, dot_node in zip(self.nodes, self._dot_nodes, strict=True):
+            # py_trees marks memory and synchronisation with symbols (Ⓜ, ⚡) that common fonts lack,
+            # and a parallel's policy on a second line: say the same in words instead.
+            self._heading.append(info.short_name)
+            self._extra.append([kind_words(info.node)] if info.node.children else [])
             self._base_style.append((str(dot_node.get("fillcolor") or "gray"), str(dot_node.get("fontcolor") or "black")))
             self._ports.append([view.label() for view in describe_ports(info.node)] if show_ports else [])
             dot_node.set("fontsize", "10")
