@@ -1,0 +1,85 @@
+"""FindRememberedLine: accept only the line the obstacle was met on, confirmed over a few mm."""
+
+from __future__ import annotations
+
+import math
+
+from py_trees.common import Status
+
+from behaviours.helpers import bits, tick
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.robot.config import DEFAULT_ROBOT
+
+AHEAD = DEFAULT_ROBOT.line_sensor_ahead
+
+
+def place_bar(board, bar_x: float, bar_y: float, heading: float, distance: float) -> None:
+    """Put the robot so that its sensor bar is at (bar_x, bar_y)."""
+    board[keys.POSE] = (bar_x - AHEAD * math.cos(heading), bar_y - AHEAD * math.sin(heading), heading)
+    board[keys.DISTANCE] = distance
+
+
+def met_heading_west(board) -> None:
+    board[keys.OBSTACLE_MET] = (0.30, 1.20, math.pi)
+    board[keys.OBSTACLE_CORNERS] = 2
+    board[keys.LINE] = bits("00100")
+
+
+def test_the_line_beyond_the_obstacle_is_accepted_once_confirmed(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_heading_west(board)
+    place_bar(board, -0.20, 1.21, -math.pi / 2, 3.000)
+    assert tick(node) is Status.FAILURE  # first reading: not yet confirmed
+    place_bar(board, -0.20, 1.207, -math.pi / 2, 3.005)
+    assert tick(node) is Status.SUCCESS
+
+
+def test_another_line_is_not_the_one(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_heading_west(board)
+    for i in range(3):
+        place_bar(board, -0.20, 1.45, -math.pi / 2, 3.0 + 0.005 * i)  # 25 cm to the side
+        assert tick(node) is Status.FAILURE
+
+
+def test_the_line_behind_the_meeting_point_is_not_the_one(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_heading_west(board)
+    for i in range(3):
+        place_bar(board, 0.45, 1.20, 0.0, 3.0 + 0.005 * i)
+        assert tick(node) is Status.FAILURE
+
+
+def test_not_armed_before_a_corner(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_heading_west(board)
+    board[keys.OBSTACLE_CORNERS] = 0
+    for i in range(3):
+        place_bar(board, -0.20, 1.20, -math.pi / 2, 3.0 + 0.005 * i)
+        assert tick(node) is Status.FAILURE
+
+
+def test_a_flipped_bit_is_not_a_line(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_heading_west(board)
+    place_bar(board, -0.20, 1.20, -math.pi / 2, 3.000)
+    tick(node)
+    board[keys.LINE] = bits("00000")
+    place_bar(board, -0.20, 1.20, -math.pi / 2, 3.005)
+    assert tick(node) is Status.FAILURE
+    board[keys.LINE] = bits("00100")
+    place_bar(board, -0.20, 1.20, -math.pi / 2, 3.006)
+    assert tick(node) is Status.FAILURE  # the confirmation started again
+
+
+def test_interrupted_it_confirms_afresh(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_heading_west(board)
+    place_bar(board, -0.20, 1.20, -math.pi / 2, 3.000)
+    tick(node)
+    node.stop(Status.INVALID)
+    board[keys.OBSTACLE_CORNERS] = 0
+    tick(node)  # disarmed: forgets the line being confirmed
+    board[keys.OBSTACLE_CORNERS] = 2
+    place_bar(board, -0.20, 1.20, -math.pi / 2, 3.010)
+    assert tick(node) is Status.FAILURE

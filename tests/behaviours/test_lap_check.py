@@ -1,0 +1,91 @@
+"""LapCheck: a perpendicular line near the start position counts a lap and re-anchors odometry."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from py_trees.common import Status
+
+from behaviours.helpers import bits, tick
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.robot.config import DEFAULT_ROBOT
+
+AHEAD = DEFAULT_ROBOT.line_sensor_ahead
+
+
+def cross_bar(board, x: float, y: float, heading: float, travelled: float) -> None:
+    """The robot at (x, y) after ``travelled`` metres has just driven over a perpendicular bar."""
+    history = board[keys.GROUND_HISTORY]
+    base = travelled - 0.02
+    for i, text in enumerate(["00100", "11111", "11111", "01110"]):
+        history.push(bits(text), x, y, base + 0.005 * i)
+    board[keys.DISTANCE] = travelled
+    board[keys.POSE] = (x, y, heading)
+
+
+def test_the_start_line_counts_a_lap_and_reanchors(board, make_node):
+    node = make_node("LapCheck")
+    # The start line is 0.10 m behind the start; the bar is over it with odometry 3 cm off.
+    cross_bar(board, x=-0.10 - AHEAD + 0.03, y=0.02, heading=0.05, travelled=6.5)
+    assert tick(node) is Status.SUCCESS
+    assert board[keys.LAPS] == 1
+    assert board[keys.LAP_DISTANCE] == 6.5
+    x, y, heading = board[keys.POSE]
+    assert (x, y, heading) == pytest.approx((-0.10 - AHEAD, 0.0, 0.0))
+
+
+def test_a_cross_elsewhere_is_not_a_lap(board, make_node):
+    node = make_node("LapCheck")
+    cross_bar(board, x=1.5, y=0.8, heading=0.0, travelled=3.0)
+    tick(node)
+    assert board[keys.LAPS] == 0
+    assert board[keys.POSE] == (1.5, 0.8, 0.0)
+
+
+def test_the_tolerance_is_the_papers_12_5_cm(board, make_node):
+    node = make_node("LapCheck")
+    cross_bar(board, x=-0.10 - AHEAD + 0.13, y=0.0, heading=0.0, travelled=6.5)
+    tick(node)
+    assert board[keys.LAPS] == 0
+    node = make_node("LapCheck", start_tolerance="0.20")
+    tick(node)
+    assert board[keys.LAPS] == 1
+
+
+def test_not_all_sensors_is_not_a_perpendicular_line(board, make_node):
+    node = make_node("LapCheck")
+    history = board[keys.GROUND_HISTORY]
+    for i, text in enumerate(["00100", "11100", "11100", "00100"]):  # a branch to the left only
+        history.push(bits(text), 0.0, 0.0, 6.48 + 0.005 * i)
+    board[keys.DISTANCE] = 6.5
+    board[keys.POSE] = (-0.10 - AHEAD, 0.0, 0.0)
+    tick(node)
+    assert board[keys.LAPS] == 0
+
+
+def test_a_second_detection_right_after_a_lap_is_ignored(board, make_node):
+    node = make_node("LapCheck")
+    cross_bar(board, x=-0.10 - AHEAD, y=0.0, heading=0.0, travelled=6.5)
+    tick(node)
+    cross_bar(board, x=-0.10 - AHEAD, y=0.0, heading=math.pi, travelled=6.7)  # turned around on it
+    tick(node)
+    assert board[keys.LAPS] == 1
+
+
+def test_after_turning_around_the_heading_snaps_to_the_reverse(board, make_node):
+    node = make_node("LapCheck")
+    board[keys.TURNED] = 1
+    cross_bar(board, x=-0.10 + AHEAD, y=0.01, heading=math.pi - 0.1, travelled=6.5)
+    tick(node)
+    assert board[keys.LAPS] == 1
+    assert board[keys.POSE] == pytest.approx((-0.10 + AHEAD, 0.0, math.pi))
+
+
+def test_interrupted_it_still_counts_the_next_lap(board, make_node):
+    node = make_node("LapCheck")
+    tick(node)
+    node.stop(Status.INVALID)
+    cross_bar(board, x=-0.10 - AHEAD, y=0.0, heading=0.0, travelled=6.5)
+    tick(node)
+    assert board[keys.LAPS] == 1

@@ -1,0 +1,78 @@
+"""TightCurveRecovery: recency-weighted outer history, error x9 toward the heavy side."""
+
+from __future__ import annotations
+
+import pytest
+from py_trees.common import Status
+
+from behaviours.helpers import bits, tick
+from bt_linebot.agent import blackboard_keys as keys
+
+
+def record(board, readings: list[str], step: float = 0.003) -> None:
+    """Push readings (oldest first) into the ground history, one every ``step`` metres."""
+    history = board[keys.GROUND_HISTORY]
+    distance = board[keys.DISTANCE]
+    for text in readings:
+        distance += step
+        history.push(bits(text), distance, 0.0, distance)
+    board[keys.DISTANCE] = distance
+    board[keys.LINE] = bits(readings[-1])
+
+
+def test_line_lost_to_the_left_spins_left(board, make_node):
+    node = make_node("TightCurveRecovery")
+    record(board, ["00100"] * 20 + ["01100", "11000", "10000", "10000", "00000"])
+    assert tick(node) is Status.RUNNING
+    left, right = board[keys.COMMAND]
+    # error -3 * 9 = -27: (60 - 19*27, 60 + 19*27), clipped later by ApplyMotors.
+    assert left == pytest.approx(60.0 - 19.0 * 27.0)
+    assert right == pytest.approx(60.0 + 19.0 * 27.0)
+
+
+def test_line_lost_to_the_right_spins_right(board, make_node):
+    node = make_node("TightCurveRecovery")
+    record(board, ["00100"] * 20 + ["00110", "00011", "00001", "00001", "00000"])
+    assert tick(node) is Status.RUNNING
+    left, right = board[keys.COMMAND]
+    assert left > 100 and right < -100
+
+
+def test_no_recent_outer_detection_is_not_a_curve(board, make_node):
+    node = make_node("TightCurveRecovery")
+    record(board, ["00100"] * 30 + ["00000"])
+    assert tick(node) is Status.FAILURE
+
+
+def test_a_single_flipped_outer_bit_is_noise(board, make_node):
+    node = make_node("TightCurveRecovery")
+    record(board, ["00100"] * 30 + ["10100", "00100", "00000"])
+    assert tick(node) is Status.FAILURE
+
+
+def test_detections_farther_back_than_recent_distance_do_not_count(board, make_node):
+    node = make_node("TightCurveRecovery", recent_distance="0.05")
+    record(board, ["10000"] * 4 + ["00100"] * 30 + ["00000"], step=0.003)
+    assert tick(node) is Status.FAILURE
+
+
+def test_the_side_is_held_until_the_line_returns(board, make_node):
+    node = make_node("TightCurveRecovery")
+    record(board, ["00100"] * 20 + ["11000", "10000", "10000", "00000"])
+    assert tick(node) is Status.RUNNING
+    # Many readings without the line later, the weights have decayed: still the same side.
+    record(board, ["00000"] * 90, step=0.0)
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND][0] < board[keys.COMMAND][1]
+    board[keys.LINE] = bits("10000")
+    assert tick(node) is Status.FAILURE
+
+
+def test_interrupted_it_chooses_its_side_again(board, make_node):
+    node = make_node("TightCurveRecovery")
+    record(board, ["00100"] * 20 + ["11000", "10000", "10000", "00000"])
+    assert tick(node) is Status.RUNNING
+    node.stop(Status.INVALID)
+    record(board, ["00100"] * 100 + ["00011", "00001", "00001", "00000"])
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND][0] > board[keys.COMMAND][1]

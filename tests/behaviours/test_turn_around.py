@@ -1,0 +1,46 @@
+"""TurnAround: after the goal's laps, rotate 180 degrees once."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from py_trees.common import Status
+
+from behaviours.helpers import spin, spin_until_done, tick
+from bt_linebot.agent import blackboard_keys as keys
+
+
+def test_not_due_before_the_laps(board, make_node):
+    node = make_node("TurnAround", laps_before_turn="2")
+    board[keys.LAPS] = 1
+    assert tick(node) is Status.FAILURE
+
+
+def test_never_when_the_goal_has_no_turn(board, make_node):
+    node = make_node("TurnAround", laps_before_turn="0")
+    board[keys.LAPS] = 5
+    assert tick(node) is Status.FAILURE
+
+
+def test_rotates_half_a_turn_then_counts_it(board, make_node):
+    node = make_node("TurnAround", laps_before_turn="2")
+    board[keys.LAPS] = 2
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND] == (-60.0, 60.0)  # counter-clockwise
+    turned = spin_until_done(board, node, 4.0)
+    assert node.status is Status.SUCCESS
+    assert math.degrees(turned) == pytest.approx(180.0 - math.degrees(4.0 * 0.07), abs=3.0)
+    assert board[keys.TURNED] == 1
+    assert tick(node) is Status.FAILURE  # done once
+
+
+def test_interrupted_it_restarts_the_half_turn(board, make_node):
+    node = make_node("TurnAround", laps_before_turn="1")
+    board[keys.LAPS] = 1
+    spin(board, node, 4.0, 40)  # about 92 degrees
+    assert node.status is Status.RUNNING
+    node.stop(Status.INVALID)
+    spin(board, node, 4.0, 40)
+    assert node.status is Status.RUNNING
+    assert board[keys.TURNED] == 0
