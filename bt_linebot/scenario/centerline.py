@@ -159,6 +159,7 @@ class CenterlineIndex:
         rows: The same per chord as plain Python tuples ``(ax, ay, dx, dy, inv_len2, s0, ds)``: a
             windowed projection touches only a few dozen chords, and plain floats beat numpy's
             per-call overhead there by an order of magnitude.
+        headings: ``(h0, dh)`` per chord as plain Python tuples (for ``pose_at``).
         s0_list: ``s0`` as a list, for :mod:`bisect`.
         s1_list: ``s1`` as a list, for :mod:`bisect`.
     """
@@ -174,6 +175,7 @@ class CenterlineIndex:
     length: float
     closed: bool
     rows: tuple[tuple[float, float, float, float, float, float, float], ...] = ()
+    headings: tuple[tuple[float, float], ...] = ()
     s0_list: tuple[float, ...] = ()
     s1_list: tuple[float, ...] = ()
 
@@ -208,5 +210,7 @@ class CenterlineIndex:
         columns = np.column_stack([a, d, inv, ss[:-1], ds]).tolist()
         return cls(
             a=a, d=d, inv_len2=inv, s0=ss[:-1], s1=ss[1:], ds=ds, h0=h0, dh=dh, length=float(ss[-1]), closed=closed,
-            rows=tuple(tuple(r) for r in columns), s0_list=tuple(ss[:-1].tolist()), s1_list=tuple(ss[1:].tolist()),
+            rows=tuple(tuple(r) for r in columns),
+            headings=tuple(tuple(r) for r in np.column_stack([h0, dh]).tolist()),
+            s0_list=tuple(ss[:-1].tolist()), s1_list=tuple(ss[1:].tolist()),
         )

@@ -42,14 +42,13 @@ def pose_at(world: World, s: float) -> Pose:
     """
     index = _index(world)
     s = wrap_s(world, float(s))
-    i = int(np.searchsorted(index.s0, s, side="right")) - 1
-    i = min(max(i, 0), len(index.s0) - 1)
-    ds = index.ds[i]
-    t = (s - index.s0[i]) / ds if ds > 0 else 0.0
+    i = bisect.bisect_right(index.s0_list, s) - 1
+    i = min(max(i, 0), len(index.s0_list) - 1)
+    ax, ay, dx, dy, _, s0, ds = index.rows[i]
+    h0, dh = index.headings[i]
+    t = (s - s0) / ds if ds > 0 else 0.0
     t = min(max(t, 0.0), 1.0)
-    ax, ay = index.a[i]
-    dx, dy = index.d[i]
-    return Pose(float(ax + t * dx), float(ay + t * dy), float(index.h0[i] + t * index.dh[i]))
+    return Pose(ax + t * dx, ay + t * dy, h0 + t * dh)
 
 
 def poses_at(world: World, s: np.ndarray) -> np.ndarray:

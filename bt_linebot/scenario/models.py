@@ -222,7 +222,10 @@ class RobotStart(Strict):
     def _one_form(self) -> "RobotStart":
         absolute = [k for k in ("x", "y", "heading") if getattr(self, k) is not None]
         if self.at is not None and absolute:
-            raise fail("give the robot's start either as `at` or as `x`, `y`, `heading`, not both")
+            raise fail(
+                "give the robot's start either as `at` or as `x`, `y`, `heading`, not both "
+                "(in a file with `extends`, set the base's other keys to null, e.g. `x: null`)"
+            )
         if self.at is None and len(absolute) != 3:
             raise fail("the robot's start needs `at` (s along the path) or all of `x`, `y`, `heading`")
         return self
