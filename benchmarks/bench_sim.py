@@ -3,8 +3,9 @@
 For each challenge a scripted ground-truth driver (``tests/drivers.py``: follows the centre line,
 goes around obstacles, plays the goal) drives a full judged run; only ``sim.step`` plus
 ``referee.update`` is timed, per step, with ``time.perf_counter_ns`` (the driver's own time is left
-out). Prints steps per second, the median and 90th-percentile step time, and the real-time factor
-at the 10 ms control period.
+out). Prints steps per second, the median, 90th-percentile and mean step time (and the medians of
+the simulator and referee parts), and the real-time factor at the 10 ms control period, from the
+median step and from the whole run.
 
     python benchmarks/bench_sim.py [SCENARIO ...] [--repeat N] [--profile]
 """
@@ -42,17 +43,24 @@ def bench(path: Path, seed: int | None = None) -> dict[str, float]:
     observation = sim.reset()
     clock = time.perf_counter_ns
     times: list[int] = []
+    sim_times: list[int] = []
     record = times.append
+    record_sim = sim_times.append
     while not referee.done:
         left, right = driver.act(observation)
         t0 = clock()
         observation = sim.step(left, right)
+        t1 = clock()
         referee.update(sim.time, sim.pose, sim.speed, sim.contacts)
-        record(clock() - t0)
+        t2 = clock()
+        record(t2 - t0)
+        record_sim(t1 - t0)
     total = sum(times) / 1e9
     median_us = statistics.median(times) / 1e3
     p90_us = statistics.quantiles(times, n=10)[-1] / 1e3
     return {
+        "sim_median_us": statistics.median(sim_times) / 1e3,
+        "referee_median_us": statistics.median(t - u for t, u in zip(times, sim_times)) / 1e3,
         "steps": len(times),
         "sim_time": sim.time,
         "steps_per_s": len(times) / total,
@@ -80,13 +88,17 @@ def main() -> int:
             print(f"== {path.name}")
             pstats.Stats(profiler).sort_stats("tottime").print_stats(18)
         return 0
-    header = f"{'scenario':<14}{'steps':>7}{'sim s':>8}{'steps/s':>10}{'median us':>11}{'p90 us':>8}{'mean us':>9}{'RTF(med)':>10}{'RTF(mean)':>10}  goal"
+    header = (
+        f"{'scenario':<14}{'steps':>7}{'sim s':>8}{'steps/s':>10}{'median us':>11}{'p90 us':>8}{'mean us':>9}"
+        f"{'sim us':>8}{'ref us':>8}{'RTF(med)':>10}{'RTF(mean)':>10}  goal"
+    )
     print(header)
     for path in args.scenarios:
         best = min((bench(path) for _ in range(args.repeat)), key=lambda r: r["median_us"])
         print(
             f"{path.stem:<14}{best['steps']:>7.0f}{best['sim_time']:>8.1f}{best['steps_per_s']:>10.0f}"
             f"{best['median_us']:>11.1f}{best['p90_us']:>8.1f}{best['mean_us']:>9.1f}"
+            f"{best['sim_median_us']:>8.1f}{best['referee_median_us']:>8.1f}"
             f"{best['rtf_median']:>10.0f}{best['rtf_mean']:>10.0f}  {'passed' if best['passed'] else 'failed'}"
         )
     return 0

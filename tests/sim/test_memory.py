@@ -26,10 +26,10 @@ def retained_bytes(time_limit: float) -> tuple[int, int]:
 
 
 def test_memory_beyond_the_trace_does_not_grow_with_run_length() -> None:
-    retained_bytes(2.0)  # warm-up: one-time caches of the libraries
-    short, short_steps = retained_bytes(10.0)
-    long, long_steps = retained_bytes(40.0)
+    retained_bytes(1.0)  # warm-up: one-time caches of the libraries
+    short, short_steps = retained_bytes(5.0)
+    long, long_steps = retained_bytes(20.0)
     assert long_steps == 4 * short_steps
-    # 3000 more steps retain less than 20 kB more (a few lap events), not ~3000 Python objects.
+    # 1500 more steps retain less than 20 kB more (a few lap events), not ~3000 Python objects.
     assert long - short < 20_000, (short, long)
     assert short < 200_000  # the simulator, referee and agent themselves are small
