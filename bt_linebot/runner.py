@@ -53,7 +53,11 @@ class RunResult:
     events: list[dict[str, object]]
 
     def to_dict(self) -> dict[str, object]:
-        """The JSON report of SPEC section 2 (the trace is left out: it is arrays, not a report)."""
+        """The JSON report of SPEC section 2.
+
+        The trace itself is arrays, not a report: only its length and digest are included (equal
+        digests mean bit-identical runs, across machines and processes).
+        """
         return {
             "scenario": self.scenario,
             "source": self.source,
@@ -63,6 +67,8 @@ class RunResult:
             "metrics": self.metrics,
             "agent_belief": self.belief,
             "events": self.events,
+            "steps": len(self.trace),
+            "trace_digest": self.trace.digest(),
         }
 
 

@@ -60,6 +60,7 @@ def test_json_report_has_the_spec_keys(scenario, tmp_path: Path, capsys) -> None
     assert {"sim_time", "laps", "lap_times", "collisions", "distance"} <= data["metrics"].keys()
     assert data["metrics"]["laps"] == 1 and len(data["metrics"]["lap_times"]) == 1
     assert isinstance(data["agent_belief"], dict)
+    assert len(data["trace_digest"]) == 64 and data["steps"] > 0
 
 
 def test_json_to_stdout_is_pure_json_and_the_table_goes_to_stderr(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
