@@ -14,7 +14,10 @@ the parent's name) and keep the full name as the SVG tooltip.
 from __future__ import annotations
 
 import html
+import os
 import re
+import sys
+import tempfile
 import uuid
 from collections.abc import Collection, Iterator, Mapping
 from contextlib import contextmanager
@@ -171,6 +174,43 @@ def _html_label(title: str, extra_lines: list[str], ports: list[str], port_colou
     return "<" + "<BR/>".join(parts) + ">"
 
 
+_fontconfig_started = False
+
+
+@contextmanager
+def _without_fontconfig_warnings() -> Iterator[None]:
+    """Hide the warnings Graphviz's bundled fontconfig prints about a newer system configuration.
+
+    The pygraphviz wheel bundles an older fontconfig; on machines whose ``/etc/fonts`` uses newer
+    elements it prints ``Fontconfig warning: ... unknown element`` once, when it starts, on the
+    process's stderr (C level, not Python's). Everything else written there meanwhile is passed on.
+    Only the first drawing in a process starts fontconfig, so only that one is filtered.
+    """
+    global _fontconfig_started
+    try:
+        fd = sys.stderr.fileno()
+    except (AttributeError, OSError, ValueError):  # stderr is not a real file (e.g. captured)
+        fd = -1
+    if _fontconfig_started or fd < 0:
+        yield
+        return
+    _fontconfig_started = True
+    sys.stderr.flush()
+    saved = os.dup(fd)
+    with tempfile.TemporaryFile() as capture:
+        os.dup2(capture.fileno(), fd)
+        try:
+            yield
+        finally:
+            os.dup2(saved, fd)
+            os.close(saved)
+            capture.seek(0)
+            for line in capture.read().decode("utf-8", "replace").splitlines(keepends=True):
+                if not line.startswith("Fontconfig warning:"):
+                    sys.stderr.write(line)
+            sys.stderr.flush()
+
+
 def kind_words(node: py_trees.behaviour.Behaviour) -> str:
     """What a composite or decorator does, in words: ``fallback``, ``sequence, memory``, ``parallel: SuccessOnOne``."""
     if isinstance(node, py_trees.composites.Parallel):
@@ -300,7 +340,8 @@ class TreeGraph:
         """Draw the tree as ``"svg"`` or ``"png"``, laying it out on the first call only."""
         if self._laid_out is None:
             self._laid_out = pygraphviz.AGraph(string=self.dot(statuses, active, title))
-            self._laid_out.layout(prog="dot")
+            with _without_fontconfig_warnings():
+                self._laid_out.layout(prog="dot")
         else:
             node_attrs, edge_attrs, graph_attrs = self._attributes(statuses, active, title)
             graph = self._laid_out
@@ -309,7 +350,8 @@ class TreeGraph:
             for (source, target, _), attrs in zip(self._edges, edge_attrs, strict=True):
                 graph.get_edge(self.ids[source], self.ids[target]).attr.update(attrs)
             graph.graph_attr.update(graph_attrs)
-        data = self._laid_out.draw(format=fmt)
+        with _without_fontconfig_warnings():
+            data = self._laid_out.draw(format=fmt)
         assert isinstance(data, bytes)
         return data
 
