@@ -204,19 +204,15 @@ def _draw_details(ax: Axes, world: World) -> list[Artist]:
         ax.add_patch(patch_from_polygon(mark, facecolor="none", edgecolor=STYLE.mark, linewidth=1.2, zorder=5))
     if world.marks:
         handles.append(Patch(facecolor="none", edgecolor=STYLE.mark, label="mark"))
-    if world.crosses:
-        kinds = sorted({c.kind for c in world.crosses})
-        for kind, marker in zip(kinds, ("o", "s"), strict=False):
-            pts = np.array([(c.x, c.y) for c in world.crosses if c.kind == kind])
-            ax.scatter(
-                pts[:, 0], pts[:, 1], s=70, marker=marker, facecolors="none", edgecolors=STYLE.cross,
-                linewidths=1.5, zorder=6,
-            )
-            text = "cross (path over itself)" if kind == "self" else f"cross ({kind})"
-            handles.append(
-                Line2D([], [], marker=marker, linestyle="none", markerfacecolor="none",
-                       markeredgecolor=STYLE.cross, markersize=8, label=text)
-            )
+    # The path over itself: circles; a mark across the path: squares.
+    for kind, marker, text in (("self", "o", "cross (path over itself)"), ("mark", "s", "cross (mark over the path)")):
+        pts = np.array([(c.x, c.y) for c in world.crosses if c.kind == kind]).reshape(-1, 2)
+        if not len(pts):
+            continue
+        ax.scatter(pts[:, 0], pts[:, 1], s=70, marker=marker, facecolors="none", edgecolors=STYLE.cross,
+                   linewidths=1.5, zorder=6)
+        handles.append(Line2D([], [], marker=marker, linestyle="none", markerfacecolor="none",
+                              markeredgecolor=STYLE.cross, markersize=8, label=text))
     handles.append(draw_robot_start(ax, world))
     return handles
 
