@@ -53,7 +53,7 @@ class Criterion:
             "events": [dict(e) for e in self.events],
         }
 
-    def copy(self) -> "Criterion":
+    def copy(self) -> Criterion:
         """An independent snapshot of this record."""
         return Criterion(self.name, self.expected, self.actual, self.passed, list(self.events))
 

@@ -8,7 +8,7 @@ each criterion that failed.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 from rich.table import Table
 from rich.text import Text
@@ -17,7 +17,7 @@ if TYPE_CHECKING:  # the runner imports the referee; only types flow back
     from bt_linebot.runner import RunResult
 
 
-def verdict_table(result: "RunResult") -> Table:
+def verdict_table(result: RunResult) -> Table:
     """One row per criterion: name, expected, actual, PASS/FAIL."""
     status = Text("PASSED", style="bold green") if result.passed else Text("FAILED", style="bold red")
     title = Text.assemble(f"{result.scenario} (seed {result.seed}): ", status)
@@ -33,20 +33,21 @@ def verdict_table(result: "RunResult") -> Table:
 
 
 def _number(value: object, unit: str, digits: int) -> str:
-    return "n/a" if value is None else f"{float(value):.{digits}f} {unit}"  # type: ignore[arg-type]
+    return "n/a" if value is None else f"{cast(float, value):.{digits}f} {unit}"
 
 
-def metrics_line(result: "RunResult", wall: float | None = None) -> str:
+def metrics_line(result: RunResult, wall: float | None = None) -> str:
     """The run's metrics in one line (and the real-time factor when the wall time is given)."""
     m = result.metrics
-    lap_times = m.get("lap_times") or []
+    sim_time = cast(float, m["sim_time"])
+    lap_times = cast(list[float], m.get("lap_times") or [])
     laps = f"{m['laps']} laps"
     if lap_times:
-        laps += " (" + ", ".join(f"{t:.2f}" for t in lap_times) + " s)"  # type: ignore[union-attr]
+        laps += " (" + ", ".join(f"{t:.2f}" for t in lap_times) + " s)"
     parts = [
-        f"sim {float(m['sim_time']):.2f} s",  # type: ignore[arg-type]
+        f"sim {sim_time:.2f} s",
         laps,
-        f"{float(m['distance']):.2f} m",  # type: ignore[arg-type]
+        _number(m["distance"], "m", 2),
         f"{m['collisions']} collisions",
         "cross-track rms " + _number(m.get("cross_track_error_rms"), "m", 4)
         + ", max " + _number(m.get("cross_track_error_max"), "m", 4),
@@ -54,11 +55,11 @@ def metrics_line(result: "RunResult", wall: float | None = None) -> str:
         "stop error " + _number(m.get("stop_error"), "m", 3),
     ]
     if wall is not None and wall > 0:
-        parts.append(f"wall {wall:.2f} s ({float(m['sim_time']) / wall:.0f}x real time)")  # type: ignore[arg-type]
+        parts.append(f"wall {wall:.2f} s ({sim_time / wall:.0f}x real time)")
     return " | ".join(parts)
 
 
-def junit_xml(result: "RunResult") -> str:
+def junit_xml(result: RunResult) -> str:
     """The run as a JUnit XML document (one test case per criterion)."""
     failures = sum(1 for c in result.criteria if not c.passed)
     suites = ET.Element("testsuites", name="bt-linebot", tests=str(len(result.criteria)), failures=str(failures))
@@ -70,7 +71,7 @@ def junit_xml(result: "RunResult") -> str:
         failures=str(failures),
         errors="0",
         skipped="0",
-        time=f"{float(result.metrics['sim_time']):.3f}",  # type: ignore[arg-type]
+        time=f"{cast(float, result.metrics['sim_time']):.3f}",
     )
     properties = ET.SubElement(suite, "properties")
     ET.SubElement(properties, "property", name="seed", value=str(result.seed))

@@ -27,8 +27,8 @@ from bt_linebot.pose import Pose
 from bt_linebot.scenario.world import World
 from bt_linebot.sim.line_sensors import LineSensors
 from bt_linebot.sim.noise import NoiseStream
-from bt_linebot.sim.obstacles import NEAR_BODY, NEAR_RANGER, Contact, ObstacleField
 from bt_linebot.sim.observation import Observation
+from bt_linebot.sim.obstacles import NEAR_BODY, NEAR_RANGER, Contact, ObstacleField
 
 COMMAND_LIMIT = 100.0
 """Motor commands are clipped to -COMMAND_LIMIT..COMMAND_LIMIT."""
@@ -75,13 +75,15 @@ class Simulation:
         self._body_radius = float(cfg.body_radius)
 
         self.line_sensors = LineSensors(world.paint, cfg.line_sensor_ahead, cfg.line_sensor_offsets)
-        self._ranger_min_cm = int(round(cfg.ranger_min * 100))
-        self._ranger_max_cm = int(round(cfg.ranger_max * 100))
+        self._ranger_min_cm = round(cfg.ranger_min * 100)
+        self._ranger_max_cm = round(cfg.ranger_max * 100)
         self._ranger_max = float(cfg.ranger_max)
         self._ranger_dirs = tuple((math.cos(math.radians(a)), math.sin(math.radians(a))) for a in cfg.ranger_angles)
         if len(self._ranger_dirs) != 3:
             raise ValueError("the robot has three rangers")
-        max_sub_travel = 1.2 * cfg.speed_at_100 * sub_dt * (1.0 + 5.0 * world.noise.motor) * (1.0 + 5.0 * world.noise.slip)
+        # Farthest a sub-step can move the body (5-sigma noise), for the contact grid's margin.
+        noise = world.noise
+        max_sub_travel = 1.2 * cfg.speed_at_100 * sub_dt * (1.0 + 5.0 * noise.motor) * (1.0 + 5.0 * noise.slip)
         self.field = ObstacleField(
             world.obstacles, self._body_radius, self._body_radius + self._ranger_max, max_sub_travel
         )

@@ -7,15 +7,16 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+from drivers import oval_world, oval_yaml
 
 from bt_linebot.cli import main
 from bt_linebot.cli import run as run_command
 from bt_linebot.cli.run import DEFAULT_TREE, progress_reporter, resolve_tree
 from bt_linebot.scenario import load_world
-from drivers import oval_world, oval_yaml
 
 REPO = Path(__file__).resolve().parents[2]
-ONE_LAP = oval_yaml(goal="[{laps: 1}]", time_limit=40, noise="{motor: 0.02, slip: 0.01, line_flip: 0.002, range_sigma: 0.005}")
+NOISY = "{motor: 0.02, slip: 0.01, line_flip: 0.002, range_sigma: 0.005}"
+ONE_LAP = oval_yaml(goal="[{laps: 1}]", time_limit=40, noise=NOISY)
 TOO_SHORT = oval_yaml(goal="[{laps: 1}]", time_limit=2)
 
 

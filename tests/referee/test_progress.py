@@ -5,13 +5,13 @@ from __future__ import annotations
 import math
 
 import pytest
+from drivers import FIGURE_EIGHT, oval_world
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from bt_linebot.referee.progress import ProgressTracker
 from bt_linebot.scenario import load_world_from_string
 from bt_linebot.scenario.geometry import pose_at, project
-from drivers import FIGURE_EIGHT, oval_world
 
 EIGHT = load_world_from_string(FIGURE_EIGHT)
 OVAL = oval_world()

@@ -6,13 +6,6 @@ import math
 
 import pytest
 import shapely
-
-from bt_linebot.pose import Pose
-from bt_linebot.referee import Referee
-from bt_linebot.referee.criteria import verdict
-from bt_linebot.scenario import load_world_from_string
-from bt_linebot.scenario.geometry import pose_at
-from bt_linebot.sim.obstacles import Contact
 from drivers import (
     FIGURE_EIGHT,
     ConstantDriver,
@@ -23,6 +16,13 @@ from drivers import (
     oval_world,
     run_truth,
 )
+
+from bt_linebot.pose import Pose
+from bt_linebot.referee import Referee
+from bt_linebot.referee.criteria import verdict
+from bt_linebot.scenario import load_world_from_string
+from bt_linebot.scenario.geometry import pose_at
+from bt_linebot.sim.obstacles import Contact
 
 BOX_ON_LINE = "[{box: {at: 1.2, offset: 0.0, size: [0.15, 0.15]}}]"
 
@@ -95,7 +95,7 @@ def test_collision_episodes_are_counted_once_each() -> None:
     for k in range(300):
         t = (k + 1) * 0.01
         # Contact for 0.5 s (one episode, even with a one-step flicker), off for 1 s, on again.
-        in_contact = 0.2 <= t < 0.7 and k != 40 or 1.7 <= t < 1.8
+        in_contact = (0.2 <= t < 0.7 and k != 40) or 1.7 <= t < 1.8
         referee.update(t, p, 0.0, touch if in_contact else ())
     collisions = {c.name: c for c in referee.criteria()}["collisions"]
     assert referee.collisions == 2 and not collisions.passed

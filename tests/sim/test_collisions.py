@@ -6,13 +6,13 @@ import math
 
 import pytest
 import shapely
+from drivers import oval_world
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from bt_linebot.pose import Pose
 from bt_linebot.sim.obstacles import CONTACT_TOLERANCE, NEAR_BODY, NEAR_RANGER, ObstacleField, convex_parts
 from bt_linebot.sim.simulation import Simulation
-from drivers import oval_world
 
 R = 0.10
 OBSTACLES = (

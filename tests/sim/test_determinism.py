@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+from drivers import GoalDriver, oval_world, run_truth
+
 from bt_linebot.runner import run_episode
 from bt_linebot.sim.reference_driver import ProportionalLineFollower
-from drivers import GoalDriver, oval_world, run_truth
 
 NOISY = "{motor: 0.02, slip: 0.01, line_flip: 0.002, range_sigma: 0.005}"
 BOX = "[{box: {at: 1.2, offset: 0.0, size: [0.15, 0.15]}}]"

@@ -5,10 +5,10 @@ from __future__ import annotations
 import math
 
 import pytest
+from drivers import oval_world
 
 from bt_linebot.pose import Pose
 from bt_linebot.sim.simulation import Simulation
-from drivers import oval_world
 
 TAU = 0.070
 V100 = 0.633

@@ -5,9 +5,10 @@ from __future__ import annotations
 import gc
 import tracemalloc
 
+from drivers import oval_world
+
 from bt_linebot.runner import Episode
 from bt_linebot.sim.reference_driver import ProportionalLineFollower
-from drivers import oval_world
 
 
 def retained_bytes(time_limit: float) -> tuple[int, int]:

@@ -10,10 +10,10 @@ import math
 import statistics
 
 import pytest
+from drivers import oval_world
 
 from bt_linebot.pose import Pose
 from bt_linebot.sim.simulation import Simulation
-from drivers import oval_world
 
 BOX = "[{box: {center: [0.5, -0.6], size: [1.0, 0.2]}}]"
 GAPS = "[{at: 0.25, length: 0.10}]"          # no paint for x in [0.25, 0.35]
