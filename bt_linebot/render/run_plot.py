@@ -77,8 +77,13 @@ def verdict_title(name: str, passed: bool, criteria: Sequence[CriterionLike], se
     if passed:
         return f"{head}: PASSED"
     failed = [c for c in criteria if not c.passed]
-    reasons = "; ".join(f"{c.name}: {c.actual} (expected {c.expected})" for c in failed) or "no criteria"
-    return "\n".join(textwrap.wrap(f"{head}: FAILED: {reasons}", width=90, max_lines=3, placeholder=" ..."))
+    # Goal steps after the first unmet one all read "not reached": one count says it better.
+    unreached = [c for c in failed if c.actual.strip().lower() == "not reached"]
+    reasons = [f"{c.name}: {c.actual} (expected {c.expected})" for c in failed if c not in unreached]
+    if unreached:
+        reasons.append(f"{len(unreached)} later goal step{'s' if len(unreached) > 1 else ''} not reached")
+    text = f"{head}: FAILED: {'; '.join(reasons) or 'no criteria'}"
+    return "\n".join(textwrap.wrap(text, width=90, max_lines=3, placeholder=" ..."))
 
 
 def path_segments(trace: TraceLike) -> np.ndarray:

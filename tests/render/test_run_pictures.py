@@ -38,6 +38,8 @@ def test_verdict_title_names_failed_criteria() -> None:
     failed = verdict_title("c2", False, criteria, 3)
     assert failed.startswith("c2 (seed 3): FAILED: goal1_laps: 1 lap (expected 2 laps)")
     assert "collisions" not in failed
+    later = [SimpleNamespace(name=f"goal{i}", expected="x", actual="not reached", passed=False) for i in (2, 3)]
+    assert verdict_title("c2", False, [criteria[0], *later]).endswith("; 2 later goal steps not reached")
 
 
 def test_run_plot_is_a_valid_png(tmp_path: Path) -> None:
