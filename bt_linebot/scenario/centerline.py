@@ -59,7 +59,7 @@ class Layout:
     end: Pose
 
 
-class TooManyChords(ValueError):
+class TooManyChordsError(ValueError):
     """The path would need more than :data:`MAX_CHORDS` chords."""
 
 
@@ -84,7 +84,7 @@ def lay_out(start: Pose, segments: list[tuple[str, float, float]]) -> Layout:
         The polyline with its true arc lengths and chord-end headings.
 
     Raises:
-        TooManyChords: The arcs would need an absurd number of chords.
+        TooManyChordsError: The arcs would need an absurd number of chords.
     """
     x, y, h = start
     s = 0.0
@@ -112,7 +112,7 @@ def lay_out(start: Pose, segments: list[tuple[str, float, float]]) -> Layout:
         radius = size
         n = arc_pieces(radius, angle)
         if len(pts) + n > MAX_CHORDS:
-            raise TooManyChords(index)
+            raise TooManyChordsError(index)
         side = 1.0 if angle > 0 else -1.0
         cx = x - side * radius * math.sin(h)
         cy = y + side * radius * math.cos(h)
@@ -187,7 +187,7 @@ class CenterlineIndex:
         closed: bool,
         heading0: np.ndarray | None = None,
         heading1: np.ndarray | None = None,
-    ) -> "CenterlineIndex":
+    ) -> CenterlineIndex:
         """Build the arrays from a polyline and its vertex arc lengths.
 
         Headings default to each chord's direction (right for polylines made only of straights).

@@ -19,7 +19,7 @@ from bt_linebot.errors import Diagnostic, ScenarioError
 from bt_linebot.pose import Pose
 from bt_linebot.robot.config import DEFAULT_ROBOT, NoiseConfig, RobotConfig
 from bt_linebot.scenario import models as m
-from bt_linebot.scenario.centerline import CenterlineIndex, Layout, TooManyChords, lay_out
+from bt_linebot.scenario.centerline import CenterlineIndex, Layout, TooManyChordsError, lay_out
 from bt_linebot.scenario.geometry import pose_at, project
 from bt_linebot.scenario.world import Challenge, Cross, GoalStep, Obstacle, World
 from bt_linebot.scenario.yamlio import Located, Path_
@@ -132,7 +132,7 @@ def self_crosses(index: CenterlineIndex, width: float) -> list[Cross]:
     points = shapely.centroid(shapely.intersection(chords[i], chords[j]))
     xy = shapely.get_coordinates(points)
     hits: list[tuple[float, float, float, float]] = []
-    for (x, y), a, b in zip(xy, i, j):
+    for (x, y), a, b in zip(xy, i, j, strict=True):
         sa = _s_on(index, int(a), x, y)
         sb = _s_on(index, int(b), x, y)
         if not index.closed and min(sa, sb) < 1e-9 and max(sa, sb) > index.length - 1e-9:
@@ -190,7 +190,7 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
             segments.append(("turn", 0.0, _deg(float(seg.turn or 0.0))))
     try:
         layout = lay_out(start, segments)
-    except TooManyChords as too_many:
+    except TooManyChordsError as too_many:
         errors.add(("track", "path", int(too_many.args[0])), "the path has too many or too large arcs to discretise")
         errors.raise_if_any()
         raise AssertionError("unreachable") from None
@@ -306,7 +306,9 @@ def _marks(
         poly = bar(pose.x, pose.y, pose.heading + _deg(mark.angle), mark.length, track.line_width)
         clash = next((j for j, other in placed if poly.intersects(other)), None)
         if clash is not None:
-            errors.add(("track", "marks", k), f"mark at s = {mark.at:g} overlaps the mark at s = {track.marks[clash].at:g}")
+            errors.add(
+                ("track", "marks", k), f"mark at s = {mark.at:g} overlaps the mark at s = {track.marks[clash].at:g}"
+            )
             continue
         if not start_line.is_empty and poly.intersects(start_line):
             errors.add(("track", "marks", k), f"mark at s = {mark.at:g} overlaps the start line (at s = 0)")
@@ -329,7 +331,9 @@ def _placed_centre(draft: World, shape: m.Box | m.Circle, length: float) -> tupl
     return pose.x - offset * math.sin(pose.heading), pose.y + offset * math.cos(pose.heading), pose.heading
 
 
-def _obstacles(draft: World, scenario: m.Scenario, length: float, paint: shapely.Geometry, errors: _Errors) -> list[Obstacle]:
+def _obstacles(
+    draft: World, scenario: m.Scenario, length: float, paint: shapely.Geometry, errors: _Errors
+) -> list[Obstacle]:
     out: list[Obstacle] = []
     minx, miny, maxx, maxy = paint.bounds
     world = shapely.box(minx, miny, maxx, maxy)

@@ -98,14 +98,14 @@ def merge(base: Located, over: Located) -> Located:
     def kept(path: Path_) -> bool:
         return not any(path[:n] in replaced for n in range(len(path) + 1))
 
-    values: dict[Path_, Loc] = {p: l for p, l in base.values.items() if kept(p)}
-    keys: dict[Path_, Loc] = {p: l for p, l in base.keys.items() if kept(p)}
-    for p, l in over.values.items():
+    values: dict[Path_, Loc] = {p: loc for p, loc in base.values.items() if kept(p)}
+    keys: dict[Path_, Loc] = {p: loc for p, loc in base.keys.items() if kept(p)}
+    for p, loc in over.values.items():
         if p[:1] != ("extends",):
-            values[p] = l
-    for p, l in over.keys.items():
+            values[p] = loc
+    for p, loc in over.keys.items():
         if p[:1] != ("extends",):
-            keys[p] = l
+            keys[p] = loc
     values[()] = over.values.get((), values.get((), Loc(over.file, 1, 1)))
     return Located(file=over.file, data=data, values=values, keys=keys)
 

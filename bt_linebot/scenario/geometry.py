@@ -89,17 +89,17 @@ def _nearest(
         dist2 = ex * ex + ey * ey
         # The two end chords are redone below with their window limits.
         dist2[0] = dist2[-1] = math.inf
-        k = int(np.argmin(dist2))
-        best, best_k, best_t = float(dist2[k]), lo + k, float(tt[k])
+        j = int(np.argmin(dist2))
+        best, best_k, best_t = float(dist2[j]), lo + j, float(tt[j])
         chords: tuple[int, ...] = (lo, hi - 1)
     else:
         chords = tuple(range(lo, hi))
     last = hi - 1
     for k in chords:
         ax, ay, dx, dy, inv, s0, ds = rows[k]
-        px = x - ax
-        py = y - ay
-        t = (px * dx + py * dy) * inv
+        qx = x - ax
+        qy = y - ay
+        t = (qx * dx + qy * dy) * inv
         t_min, t_max = 0.0, 1.0
         if (k == lo or k == last) and ds > 0.0:
             t_min = max(0.0, (s_min - s0) / ds)
@@ -110,9 +110,9 @@ def _nearest(
             t = t_min
         elif t > t_max:
             t = t_max
-        ex = px - t * dx
-        ey = py - t * dy
-        d2 = ex * ex + ey * ey
+        rx = qx - t * dx
+        ry = qy - t * dy
+        d2 = rx * rx + ry * ry
         if d2 < best:
             best, best_k, best_t = d2, k, t
     return best, best_k, best_t

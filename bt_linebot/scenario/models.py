@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 import typing
 from dataclasses import fields as dc_fields
-from typing import Annotated, Any, Literal, Union
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, create_model, field_validator, model_validator
 from pydantic_core import PydanticCustomError
@@ -66,7 +66,7 @@ class Arc(Strict):
     angle: Degrees = Field(description="degrees turned; + left, - right; not 0")
 
     @model_validator(mode="after")
-    def _nonzero(self) -> "Arc":
+    def _nonzero(self) -> Arc:
         if self.angle == 0:
             raise fail("an arc must turn: `angle` is 0 (use `straight:` for a straight piece)")
         return self
@@ -84,7 +84,7 @@ class Segment(Strict):
     )
 
     @model_validator(mode="after")
-    def _exactly_one(self) -> "Segment":
+    def _exactly_one(self) -> Segment:
         given = [k for k in ("straight", "arc", "turn") if getattr(self, k) is not None]
         if len(given) != 1:
             raise fail(
@@ -122,7 +122,7 @@ class Mark(Strict):
     angle: Degrees = Field(90.0, description="angle of the bar to the path (degrees)")
 
     @model_validator(mode="after")
-    def _not_along(self) -> "Mark":
+    def _not_along(self) -> Mark:
         if math.isclose(math.remainder(self.angle, 180.0), 0.0, abs_tol=1e-9):
             raise fail("a mark along the path (angle 0 or 180) would not cross it; use e.g. `angle: 90`")
         return self
@@ -132,13 +132,13 @@ class Track(Strict):
     """The painted track."""
 
     line_width: Annotated[float, Field(gt=0, le=1.0)] = Field(0.02, description="painted line width (metres)")
-    start: StartPose = Field(default_factory=StartPose)
+    start: StartPose = Field(StartPose())
     path: Annotated[list[Segment], Field(min_length=1, max_length=MAX_ITEMS)] = Field(
         description="segments laid end to end, turtle-style"
     )
     closed: bool = Field(True, description="the path must come back to its start pose (5 mm, 1 degree)")
     start_line: StartLine | None = Field(
-        default_factory=StartLine, description="the start line; null for none"
+        StartLine(), description="the start line; null for none"
     )
     gaps: Annotated[list[Gap], Field(max_length=MAX_ITEMS)] = Field(default_factory=list)
     marks: Annotated[list[Mark], Field(max_length=MAX_ITEMS)] = Field(default_factory=list)
@@ -155,7 +155,7 @@ class _Placed(Strict):
     center: Point | None = Field(None, description="absolute centre [x, y]")
 
     @model_validator(mode="after")
-    def _placement(self) -> "_Placed":
+    def _placement(self) -> _Placed:
         if (self.at is None) == (self.center is None):
             raise fail("place the obstacle with exactly one of `at` (along the path) or `center` ([x, y])")
         if self.offset is not None and self.at is None:
@@ -192,7 +192,7 @@ class ObstacleItem(Strict):
     polygon: Polygon | None = None
 
     @model_validator(mode="after")
-    def _exactly_one(self) -> "ObstacleItem":
+    def _exactly_one(self) -> ObstacleItem:
         given = [k for k in ("box", "circle", "polygon") if getattr(self, k) is not None]
         if len(given) != 1:
             raise fail(
@@ -219,7 +219,7 @@ class RobotStart(Strict):
     heading: Degrees | None = None
 
     @model_validator(mode="after")
-    def _one_form(self) -> "RobotStart":
+    def _one_form(self) -> RobotStart:
         absolute = [k for k in ("x", "y", "heading") if getattr(self, k) is not None]
         if self.at is not None and absolute:
             raise fail(
@@ -243,48 +243,56 @@ def _robot_field(name: str, annotation: Any, default: Any) -> tuple[Any, Any]:
         return Annotated[list[Degrees], Field(min_length=n, max_length=n)] | None, Field(None, description=description)
     if annotation is int:
         return Annotated[int, Field(ge=1, le=1_000_000)] | None, Field(None, description=description)
-    bound = {"ge": 0} if name in _NON_NEGATIVE else {"gt": 0}
-    return Annotated[float, Field(le=MAX_LENGTH, **bound)] | None, Field(None, description=description)
+    limits = Field(ge=0, le=MAX_LENGTH) if name in _NON_NEGATIVE else Field(gt=0, le=MAX_LENGTH)
+    return Annotated[float, limits] | None, Field(None, description=description)
 
 
-def _robot_model() -> type[Strict]:
+class RobotBase(Strict):
+    """The robot: its start, and optional overrides of any RobotConfig constant by name."""
+
+    start: RobotStart = Field(RobotStart(at=0.10), description="`{at: s}` or `{x, y, heading}`")
+
+
+def _robot_model() -> type[RobotBase]:
     hints = typing.get_type_hints(RobotConfig)
-    extra = {f.name: _robot_field(f.name, hints[f.name], f.default) for f in dc_fields(RobotConfig)}
-    return create_model(  # type: ignore[call-overload, no-any-return]
-        "Robot",
-        __base__=Strict,
-        __doc__="The robot: its start, and optional overrides of any RobotConfig constant by name.",
-        start=(RobotStart, Field(default_factory=lambda: RobotStart(at=0.10))),
-        **extra,
-    )
+    extra: dict[str, Any] = {f.name: _robot_field(f.name, hints[f.name], f.default) for f in dc_fields(RobotConfig)}
+    model: type[RobotBase] = create_model("Robot", __base__=RobotBase, __doc__=RobotBase.__doc__ or "", **extra)
+    return model
 
 
-Robot = _robot_model()
 
 
 def _noise_model() -> type[Strict]:
     extra: dict[str, Any] = {}
     for f in dc_fields(NoiseConfig):
         upper = 1.0 if f.name == "line_flip" else MAX_LENGTH
-        extra[f.name] = (Annotated[float, Field(ge=0, le=upper)], Field(f.default, description=f"default {f.default}"))
-    return create_model(  # type: ignore[call-overload, no-any-return]
+        default: Any = f.default
+        extra[f.name] = (Annotated[float, Field(ge=0, le=upper)], Field(default, description=f"default {default}"))
+    model: type[Strict] = create_model(
         "Noise", __base__=Strict, __doc__="Noise levels (NoiseConfig fields); 0 switches a source off.", **extra
     )
+    return model
 
 
-Noise = _noise_model()
+if TYPE_CHECKING:
+    Robot = RobotBase
+    Noise = Strict
+else:
+    # Built from the dataclasses, so a new RobotConfig or NoiseConfig field is a new scenario key.
+    Robot = _robot_model()
+    Noise = _noise_model()
 
 
 def _noise_tag(value: Any) -> str | None:
     if isinstance(value, bool):
         return "<switch>"
-    if isinstance(value, dict):
+    if isinstance(value, (dict, BaseModel)):  # a mapping when validating, a model when serialising
         return "<levels>"
     return None
 
 
 NoiseSetting = Annotated[
-    Union[Annotated[bool, Tag("<switch>")], Annotated[Noise, Tag("<levels>")]],  # type: ignore[valid-type]
+    Annotated[bool, Tag("<switch>")] | Annotated[Noise, Tag("<levels>")],
     Discriminator(
         _noise_tag,
         custom_error_type="scenario",
@@ -314,13 +322,13 @@ GOAL_WORDS = ("turn_around", "stop_at_start")
 def _goal_tag(value: Any) -> str | None:
     if isinstance(value, str):
         return "<word>"
-    if isinstance(value, dict):
+    if isinstance(value, (dict, LapsStep)):  # a mapping when validating, a model when serialising
         return "<laps>"
     return None
 
 
 GoalItem = Annotated[
-    Union[Annotated[Literal["turn_around", "stop_at_start"], Tag("<word>")], Annotated[LapsStep, Tag("<laps>")]],
+    Annotated[Literal["turn_around", "stop_at_start"], Tag("<word>")] | Annotated[LapsStep, Tag("<laps>")],
     Discriminator(
         _goal_tag,
         custom_error_type="scenario",
@@ -329,12 +337,16 @@ GoalItem = Annotated[
 ]
 
 
+def _default_goal() -> list[GoalItem]:
+    return [LapsStep(laps=1)]
+
+
 class Challenge(Strict):
     """The rules."""
 
     time_limit: Annotated[float, Field(gt=0, le=100_000)] = Field(300.0, description="sim seconds")
     goal: Annotated[list[GoalItem], Field(min_length=1, max_length=MAX_ITEMS)] = Field(
-        default_factory=lambda: [LapsStep(laps=1)], description="ordered steps judged by the referee"
+        default_factory=lambda: _default_goal(), description="ordered steps judged by the referee"
     )
 
 
@@ -355,10 +367,10 @@ class Scenario(Strict):
     extends: str | None = Field(None, description="deep-merge onto this scenario (path relative to this file)")
     track: Track
     obstacles: Annotated[list[ObstacleItem], Field(max_length=MAX_ITEMS)] = Field(default_factory=list)
-    robot: Robot = Field(default_factory=Robot)  # type: ignore[valid-type]
-    agent: Agent = Field(default_factory=Agent)
-    challenge: Challenge = Field(default_factory=Challenge)
-    noise: NoiseSetting | None = Field(None, description="`off`, or a mapping of noise levels")  # type: ignore[valid-type]
+    robot: Robot = Field(Robot())
+    agent: Agent = Field(Agent())
+    challenge: Challenge = Field(Challenge())
+    noise: NoiseSetting | None = Field(None, description="`off`, or a mapping of noise levels")
 
     @field_validator("version")
     @classmethod

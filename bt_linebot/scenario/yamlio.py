@@ -73,7 +73,7 @@ class Located:
         return self.values.get((), Loc(self.file, 1, 1))
 
 
-class _Loader(yaml.SafeLoader):
+class _Loader(yaml.SafeLoader):  # type: ignore[misc]
     """Safe loader used only for parsing, composing and typing scalars.
 
     Composition is recursive in PyYAML; we bound its depth so that ``[[[[...]]]]`` is refused at
@@ -90,7 +90,7 @@ class _Loader(yaml.SafeLoader):
                 raise yaml.composer.ComposerError(
                     None, None, f"nesting deeper than {MAX_DEPTH} levels", event.start_mark
                 )
-            return super().compose_node(parent, index)  # type: ignore[no-any-return]
+            return super().compose_node(parent, index)
         finally:
             self.depth -= 1
 
@@ -170,7 +170,7 @@ class _Converter:
 
     def fail(self, node: Node, message: str) -> ScenarioError:
         loc = self.loc(node)
-        return ScenarioError.single(self.source, loc.line, loc.column, message)
+        return ScenarioError([Diagnostic(self.source, loc.line, loc.column, message)])
 
     def size(self, node: Node) -> int:
         """How many values *node* expands to, aliases included (memoised, so linear in the graph)."""

@@ -31,7 +31,8 @@ def test_json_summary(capsys: pytest.CaptureFixture[str]) -> None:
     records = json.loads(capsys.readouterr().out)
     assert [r["name"] for r in records] == ["challenge1", "challenge2", "challenge3", "challenge4"]
     for record in records:
-        assert {"file", "name", "valid", "track_length", "crosses", "gaps", "obstacles", "bounds", "errors"} <= set(record)
+        required = {"file", "name", "valid", "track_length", "crosses", "gaps", "obstacles", "bounds", "errors"}
+        assert required <= set(record)
         assert record["valid"] is True and record["errors"] == []
         assert len(record["bounds"]) == 4
     assert records[1]["obstacles"] == 1

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import pytest
 import yaml
@@ -12,7 +13,7 @@ from bt_linebot.cli import main
 from bt_linebot.scenario.models import Scenario
 
 
-def schema(capsys: pytest.CaptureFixture[str]) -> dict:
+def schema(capsys: pytest.CaptureFixture[str]) -> dict[str, Any]:
     assert main(["schema"]) == 0
     return json.loads(capsys.readouterr().out)
 
@@ -62,7 +63,7 @@ REPO = Path(__file__).resolve().parents[2]
 BAD = REPO / "tests" / "scenario" / "bad"
 
 
-def _validator(capsys: pytest.CaptureFixture[str]) -> "jsonschema.protocols.Validator":
+def _validator(capsys: pytest.CaptureFixture[str]) -> Any:
     jsonschema = pytest.importorskip("jsonschema")
     printed = schema(capsys)
     jsonschema.Draft202012Validator.check_schema(printed)

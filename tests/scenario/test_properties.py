@@ -82,6 +82,9 @@ def test_random_valid_paths_compile(path: list[dict[str, Any]], heading: float, 
 
 # ---------------------------------------------------------------------------------------- mutations
 
+#: Characters that mean something to YAML, plus a few letters, digits and two bad ones.
+YAML_CHARACTERS = " \n\t:-[]{},&*!#'\"0123456789.abcx\x00\xff"
+
 JUNK = st.one_of(
     st.none(),
     st.booleans(),
@@ -144,7 +147,7 @@ def test_random_text_mutations_compile_or_raise_scenario_error(name: str, data: 
         if action == "delete":
             text = text[:where] + text[where + data.draw(st.integers(1, 20)) :]
         elif action == "insert":
-            text = text[:where] + data.draw(st.text(alphabet=" \n\t:-[]{},&*!#'\"0123456789.abcx\x00\xff", max_size=6)) + text[where:]
+            text = text[:where] + data.draw(st.text(alphabet=YAML_CHARACTERS, max_size=6)) + text[where:]
         elif action == "duplicate":
             lines = text.splitlines(keepends=True)
             k = where % max(len(lines), 1)
