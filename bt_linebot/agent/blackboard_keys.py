@@ -151,4 +151,4 @@ def seed_blackboard(robot: object, **overrides: object) -> None:
         client.register_key(key=key, access=py_trees.common.Access.WRITE)
         setattr(client, key, value)
     for key in list(values):
-        client.unregister_key(key=key)
+        client.unregister_key(key=key, clear=False)

@@ -85,7 +85,7 @@ class GroundHistory:
             raise IndexError(f"only {self.count} readings recorded")
         return self._bits[(self._head - age) % self.size]
 
-    def outer_weights(self, within: float | None = None, min_run: int = 1) -> tuple[int, int]:
+    def outer_weights(self, within: float | None = None, ignore_isolated: bool = False) -> tuple[int, int]:
         """Recency-weighted detections of the outer sensors, as in the paper.
 
         The newest entry weighs ``size``, the oldest 1: ``sum(size - age)`` over the entries where
@@ -95,8 +95,10 @@ class GroundHistory:
             within: Only entries recorded within this many metres of travel count (None: all). The
                 author's buffer spanned a fixed number of loop iterations; a distance keeps "recent"
                 meaning the same at any speed.
-            min_run: A detection counts only inside a run of at least this many consecutive readings
-                of that sensor, so a single flipped bit (sensor noise) is not a curve.
+            ignore_isolated: Count an outer detection only when it is supported: the same sensor in
+                the reading before or after, or its inner neighbour in that reading or the ones
+                around it. A line leaving the bar sweeps across neighbouring sensors; a single
+                flipped bit (sensor noise) does not, so it cannot fake a curve.
 
         Returns:
             ``(left, right)`` weights.
@@ -106,27 +108,29 @@ class GroundHistory:
         distances = self._distance
         index = self._head
         oldest = -math.inf if within is None else distances[index] - within
-        weights = [0, 0]
-        runs = [0, 0]
-        pending = [0, 0]  # weight of the current run, not yet long enough to count
-        for age in range(self.count):
+        entries: list[tuple[bool, ...]] = []
+        for _ in range(self.count):
             if distances[index] < oldest:
                 break
-            entry = bits[index]
-            for side, sensor in ((0, LEFTMOST), (1, RIGHTMOST)):
-                if entry[sensor]:
-                    runs[side] += 1
-                    if runs[side] >= min_run:
-                        weights[side] += pending[side] + size - age
-                        pending[side] = 0
-                    else:
-                        pending[side] += size - age
-                else:
-                    runs[side] = 0
-                    pending[side] = 0
+            entries.append(bits[index])
             index -= 1
             if index < 0:
                 index = size - 1
+        weights = [0, 0]
+        last = len(entries) - 1
+        for age, entry in enumerate(entries):
+            for side, outer, inner in ((0, LEFTMOST, LEFTMOST + 1), (1, RIGHTMOST, RIGHTMOST - 1)):
+                if not entry[outer]:
+                    continue
+                if ignore_isolated:
+                    before = entries[age + 1] if age < last else None
+                    after = entries[age - 1] if age > 0 else None
+                    supported = entry[inner] or any(
+                        e is not None and (e[outer] or e[inner]) for e in (before, after)
+                    )
+                    if not supported:
+                        continue
+                weights[side] += size - age
         return weights[0], weights[1]
 
     def all_seen_within(self, distance: float, window: float) -> bool:

@@ -13,8 +13,8 @@ class TightCurveRecovery(LinebotBehaviour):
 
     When no sensor sees the line, weigh the outer sensors' detections in the ground history by
     recency (newest ``size``, oldest 1) — only those within ``recent_distance`` metres of travel, and
-    only in runs of ``min_run`` readings, so sensor noise does not fake a curve before a track
-    interruption. If the heavier side weighs at least ``min_weight`` (and
+    (``ignore_isolated``) only those a neighbouring reading supports, so sensor noise does not fake a
+    curve before a track interruption. If the heavier side weighs at least ``min_weight`` (and
     more than the other), the line left on that side: steer with the error of that outer sensor
     (``-3`` left, ``+3`` right) multiplied by ``gain`` (the paper: 9), which saturates the motors
     into a spin toward the line. The side is chosen once and held until the line is seen again, so
@@ -31,10 +31,10 @@ class TightCurveRecovery(LinebotBehaviour):
         "outer_weight": port(float, 3.0, "Weight of the outer sensors (the error they alone give)."),
         "min_weight": port(int, 150, "Recency weight one side needs to count as the line's side."),
         "recent_distance": port(float, 0.20, "Only detections within this travel (m) count as recent."),
-        "min_run": port(int, 2, "Consecutive readings a detection needs (one flipped bit is noise)."),
+        "ignore_isolated": port(bool, True, "Ignore outer detections no neighbouring reading supports (noise)."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"gain": (0.0, None), "kp": (0.0, None), "base_speed": (-100.0, 100.0), "min_weight": (0, None), "recent_distance": (0.0, None), "min_run": (1, None)}
+    PORT_RANGES = {"gain": (0.0, None), "kp": (0.0, None), "base_speed": (-100.0, 100.0), "min_weight": (0, None), "recent_distance": (0.0, None)}
     READS = (keys.LINE, keys.GROUND_HISTORY)
     WRITES = (keys.COMMAND,)
 
@@ -54,7 +54,7 @@ class TightCurveRecovery(LinebotBehaviour):
             return Status.FAILURE
         if not self._side:
             history = getattr(bb, keys.GROUND_HISTORY)
-            left, right = history.outer_weights(self.p.recent_distance, self.p.min_run)
+            left, right = history.outer_weights(self.p.recent_distance, self.p.ignore_isolated)
             heavy = max(left, right)
             if heavy < self.p.min_weight or left == right:
                 return Status.FAILURE
