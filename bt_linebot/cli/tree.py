@@ -1,6 +1,6 @@
 """``bt-linebot tree TREE [--format unicode|ascii|dot|svg|png] [-o FILE]``: draw a behaviour tree.
 
-Text formats go to stdout unless ``-o`` is given; SVG and PNG are binary and need ``-o``. Without
+Text, DOT and SVG go to stdout unless ``-o`` is given; PNG is binary and needs ``-o``. Without
 ``--format``, the format is taken from the ending of ``-o`` (``tree.svg``), else ``unicode``.
 """
 
@@ -13,7 +13,7 @@ from typing import Any
 
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_bytes
-from bt_linebot.render.tree import FORMATS, TEXT_FORMATS, check_format, render_tree
+from bt_linebot.render.tree import FORMATS, check_format, render_tree
 
 # File endings that name a format, for ``-o`` without ``--format``.
 _SUFFIX_FORMATS: dict[str, str] = {".txt": "unicode", ".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png"}
@@ -61,8 +61,8 @@ def run(args: argparse.Namespace) -> int:
     # Check where the picture goes before spending time on it.
     target = check_output_file(args.output) if args.output is not None else None
     fmt = resolve_format(args.format, args.output)
-    if target is None and fmt not in TEXT_FORMATS + ("dot",):
-        raise InputError.single("--format", 0, 0, f"{fmt} is a binary format: give -o FILE to write it")
+    if target is None and fmt == "png":
+        raise InputError.single("--format", 0, 0, "png is a binary format: give -o FILE to write it")
     from bt_linebot.agent.tree_loader import load_tree  # the agent layer; imported when needed
 
     root = load_tree(args.tree)

@@ -38,6 +38,11 @@ def test_dot_to_stdout(capsys: pytest.CaptureFixture[str]) -> None:
     assert capsys.readouterr().out.startswith("digraph")
 
 
+def test_svg_to_stdout(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["tree", str(SEED_TREE), "--format", "svg"]) == 0
+    assert "<svg" in capsys.readouterr().out
+
+
 def test_svg_names_every_node(tmp_path: Path) -> None:
     out = tmp_path / "tree.svg"
     assert main(["tree", str(SEED_TREE), "-o", str(out)]) == 0  # format from the ending
