@@ -98,9 +98,15 @@ class Referee:
         self.closed = bool(world.closed)
         start = world.robot_start
         self._tracker = ProgressTracker(world, start.x, start.y)
-        self._obstacles = shapely.union_all([o.polygon for o in world.obstacles]) if world.obstacles else None
-        if self._obstacles is not None:
-            shapely.prepare(self._obstacles)
+        # Where being off the track counts as going around an obstacle: the obstacles grown by the
+        # clearance, prepared once (a point test is then about a microsecond).
+        self._near_area = (
+            shapely.union_all([o.polygon for o in world.obstacles]).buffer(cfg.obstacle_clearance)
+            if world.obstacles
+            else None
+        )
+        if self._near_area is not None:
+            shapely.prepare(self._near_area)
         shapely.prepare(world.start_line)
 
         self.time = 0.0
@@ -184,10 +190,9 @@ class Referee:
         return float(shapely.distance(self.world.start_line, shapely.Point(x, y)))
 
     def _near_obstacle(self, x: float, y: float) -> bool:
-        obstacles = self._obstacles
-        return obstacles is not None and bool(
-            shapely.dwithin(obstacles, shapely.Point(x, y), self.config.obstacle_clearance)
-        )
+        """Whether (x, y) is within ``obstacle_clearance`` of an obstacle."""
+        area = self._near_area
+        return area is not None and bool(shapely.intersects_xy(area, x, y))
 
     # ------------------------------------------------------------------ the step
     def update(self, time: float, pose: Pose, speed: float, contacts: Sequence[Contact] = ()) -> None:

@@ -167,3 +167,13 @@ def test_at_rest_speed_is_zero_and_moving_speed_counts_rotation(world) -> None:
     assert sim.speed == 0.0
     drive(sim, -50, 50, 1.0)
     assert sim.speed == pytest.approx(0.5 * V100, rel=0.01)  # spinning: each rim moves at v
+
+
+def test_scenario_robot_overrides_reach_the_kinematics() -> None:
+    world = oval_world(robot="  wheel_base: 0.20\n  speed_at_100: 0.40\n  motor_time_constant: 0.05\n  physics_substeps: 4\n")
+    assert world.robot.wheel_base == 0.20 and world.robot.physics_substeps == 4
+    sim = Simulation(world)
+    sim.reset(Pose(0.0, -1.0, 0.0))
+    drive(sim, -50, 50, 1.0)
+    turned = 2.0 * 0.5 * 0.40 * (1.0 - 0.05 * (1.0 - math.exp(-1.0 / 0.05))) / 0.20
+    assert sim.pose.heading == pytest.approx(math.remainder(turned, math.tau), abs=1e-9)
