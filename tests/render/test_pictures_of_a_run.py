@@ -37,6 +37,17 @@ def short_scenario(tmp_path: Path) -> Path:
     return write_short(tmp_path, 16)
 
 
+def wall_follow_steps() -> tuple[str, str]:
+    """Short names of the first and last steps of the seed tree's wall-follow subtree."""
+    from bt_linebot.agent.tree_loader import load_tree
+    from bt_linebot.render.tree import preorder
+
+    infos = preorder(load_tree(REPO / "trees" / "seed_agent.xml"))
+    wall = next(info for info in infos if info.short_name.startswith("wall follow"))
+    names = {id(info.node): info.short_name for info in infos}
+    return names[id(wall.node.children[0])], names[id(wall.node.children[-1])]
+
+
 def test_snapshots_show_the_wall_follow_subtree_entered_and_left(short_scenario: Path, tmp_path: Path) -> None:
     out = tmp_path / "snaps"
     status = main(["run", str(short_scenario), "--quiet", "--snapshots", str(out)])
@@ -49,9 +60,10 @@ def test_snapshots_show_the_wall_follow_subtree_entered_and_left(short_scenario:
     first_out = in_wall.index(False, first_in)
     entered, left = rows[first_in], rows[first_out]
     assert 5.0 < float(entered["time"]) < 12.0  # the box is 1.25 m of path ahead of the start
-    assert entered["active_leaf"] == "approach"
+    first_step, last_step = wall_follow_steps()
+    assert entered["active_leaf"] == first_step  # it came in through the first step ("approach")
     assert float(left["time"]) > float(entered["time"])
-    assert rows[first_out - 1]["active_leaf"] == "rejoin the line"  # it left by rejoining the line
+    assert rows[first_out - 1]["active_leaf"] == last_step  # and left through the last ("rejoin the line")
     # Each row's files exist; the SVG colours the running branch and greys what was not visited.
     svg = (out / entered["svg"]).read_text(encoding="utf-8")
     assert "approach" in svg and "#8cbcf2" in svg and "#ececec" in svg
