@@ -201,6 +201,7 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     if track.closed:
         _check_closure(layout, start, errors)
     index = CenterlineIndex.build(layout.points, layout.s, track.closed, layout.heading0, layout.heading1)
+    layout.points.setflags(write=False)  # the World is immutable, its arrays too
 
     # A provisional World gives pose_at/project to the rest of the compiler.
     def make(**kw: object) -> World:
@@ -343,11 +344,11 @@ def _obstacles(
         polygon: ShapelyPolygon
         if item.polygon is not None:
             polygon = ShapelyPolygon([tuple(p) for p in item.polygon.points])
-            if not polygon.is_valid:
-                errors.add(path, f"polygon is not simple: {shapely.is_valid_reason(polygon)}")
-                continue
             if polygon.area <= 0:
                 errors.add(path, "polygon has no area (its points are on a line)")
+                continue
+            if not polygon.is_valid:
+                errors.add(path, f"polygon is not simple (its edges cross): {shapely.is_valid_reason(polygon)}")
                 continue
         else:
             shape = item.box if item.box is not None else item.circle

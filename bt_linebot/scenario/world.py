@@ -128,3 +128,8 @@ class World:
         if self.index is None:
             # A World built by hand (e.g. in a test) gets chord-direction headings.
             object.__setattr__(self, "index", CenterlineIndex.build(self.centerline, self.cumulative_s, self.closed))
+
+    def __setstate__(self, state: dict[str, object]) -> None:
+        # Unpickled (e.g. in a worker process): shapely does not pickle the prepared state.
+        self.__dict__.update(state)
+        shapely.prepare(self.paint)

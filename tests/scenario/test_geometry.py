@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -309,3 +310,15 @@ def test_world_arrays_are_consistent() -> None:
     assert w.index is not None and w.index.length == pytest.approx(w.length)
     assert w.paint.is_valid
     assert shapely.is_prepared(w.paint)
+
+
+def test_world_is_immutable_and_pickles_prepared() -> None:
+    w = world(FIGURE_EIGHT)
+    with pytest.raises(ValueError):
+        w.centerline[0, 0] = 1.0
+    with pytest.raises(ValueError):
+        w.cumulative_s[0] = 1.0
+    copy = pickle.loads(pickle.dumps(w))
+    assert shapely.is_prepared(copy.paint)
+    assert copy.crosses == w.crosses
+    assert project(copy, 0.0, 0.0, s_hint=SECOND_PASS) == pytest.approx(project(w, 0.0, 0.0, s_hint=SECOND_PASS))

@@ -1,0 +1,2 @@
+# A base that is not a scenario at all.
+- straight: 1
