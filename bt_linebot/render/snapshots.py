@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import csv
 import json
+import re
 import uuid
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -216,7 +217,22 @@ class SnapshotRecorder:
                 f"(limit {self.max_snapshots}; raise it with --snapshots-max)"
             )
         write_text(out / "index.json", json.dumps(summary, indent=2) + "\n")
+        _remove_stale(out, len(rows), svg)
         return rows
+
+
+_SNAPSHOT_FILE = re.compile(r"^(\d{4,})\.(txt|svg)$")
+
+
+def _remove_stale(directory: Path, count: int, svg: bool) -> None:
+    """Delete snapshot files left in *directory* by an earlier, longer run (only ``NNNN.txt|svg``).
+
+    Otherwise a directory reused for a second run would mix two runs' pictures.
+    """
+    for path in directory.iterdir():
+        match = _SNAPSHOT_FILE.match(path.name)
+        if match and path.is_file() and (int(match.group(1)) > count or (match.group(2) == "svg" and not svg)):
+            path.unlink()
 
 
 def legend_line() -> str:

@@ -86,3 +86,13 @@ def test_detach_stops_recording() -> None:
     set_front(0.05)
     tree.tick()
     assert len(recorder.snapshots) == 1
+
+
+def test_rewriting_a_directory_removes_an_earlier_runs_extra_snapshots(tmp_path: Path) -> None:
+    out = tmp_path / "snaps"
+    out.mkdir()
+    (out / "0009.svg").write_text("old")
+    (out / "notes.txt").write_text("mine")
+    scripted_run().write(out)
+    assert sorted(p.name for p in out.iterdir()) == [
+        "0001.svg", "0001.txt", "0002.svg", "0002.txt", "0003.svg", "0003.txt", "index.csv", "index.json", "notes.txt"]
