@@ -344,7 +344,7 @@ def _obstacles(
         polygon: ShapelyPolygon
         if item.polygon is not None:
             polygon = ShapelyPolygon([tuple(p) for p in item.polygon.points])
-            if polygon.area <= 0:
+            if polygon.convex_hull.area <= 0:
                 errors.add(path, "polygon has no area (its points are on a line)")
                 continue
             if not polygon.is_valid:
