@@ -196,3 +196,12 @@ def test_scenario_error_carries_diagnostics_for_callers() -> None:
     d = caught.value.diagnostics[0]
     assert d.to_dict() == {"file": "s.yaml", "line": 1, "column": 9, "message": d.message}
     assert "at least 1 item" in d.message
+
+
+def test_the_example_in_the_docs_is_valid() -> None:
+    docs = (Path(__file__).resolve().parents[2] / "docs" / "scenarios.md").read_text(encoding="utf-8")
+    example = docs.split("```yaml\n", 1)[1].split("```", 1)[0]
+    w = load_world_from_string(example, source="docs.yaml", base_dir=Path(__file__).resolve().parents[2] / "scenarios")
+    assert w.name == "stadium"
+    assert w.length == pytest.approx(4.913, abs=5e-4)
+    assert (len(w.crosses), len(w.gaps), len(w.obstacles)) == (1, 1, 2)
