@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import NoReturn
 
 import numpy as np
 import shapely
@@ -46,6 +47,12 @@ class _Errors:
     def add(self, path: Path_, message: str, *, key: bool = False) -> None:
         loc = self.located.locate(path, key=key)
         self.items.append(Diagnostic(loc.file, loc.line, loc.column, message))
+
+    def fatal(self, path: Path_, message: str, *, key: bool = False) -> NoReturn:
+        """Add a problem that stops compilation, and raise everything found so far."""
+        self.add(path, message, key=key)
+        self.raise_if_any()
+        raise AssertionError("raise_if_any raises when there is a problem")  # pragma: no cover
 
     def raise_if_any(self) -> None:
         if self.items:
@@ -191,12 +198,9 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     try:
         layout = lay_out(start, segments)
     except TooManyChordsError as too_many:
-        errors.add(("track", "path", int(too_many.args[0])), "the path has too many or too large arcs to discretise")
-        errors.raise_if_any()
-        raise AssertionError("unreachable") from None
+        errors.fatal(("track", "path", int(too_many.args[0])), "the path has too many or too large arcs to discretise")
     if len(layout.points) < 2:
-        errors.add(("track", "path"), "the path has no length: it needs at least one `straight` or `arc`", key=True)
-        errors.raise_if_any()
+        errors.fatal(("track", "path"), "the path has no length: it needs at least one `straight` or `arc`", key=True)
     length = float(layout.s[-1])
     if track.closed:
         _check_closure(layout, start, errors)

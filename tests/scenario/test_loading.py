@@ -205,3 +205,12 @@ def test_the_example_in_the_docs_is_valid() -> None:
     assert w.name == "stadium"
     assert w.length == pytest.approx(4.913, abs=5e-4)
     assert (len(w.crosses), len(w.gaps), len(w.obstacles)) == (1, 1, 2)
+
+
+def test_a_path_too_detailed_to_discretise_is_refused() -> None:
+    arcs = "\n".join("    - arc: {radius: 99, angle: 360}" for _ in range(300))
+    with pytest.raises(ScenarioError) as caught:
+        load_world_from_string(f"track:\n  closed: false\n  path:\n{arcs}\n")
+    (d,) = caught.value.diagnostics
+    assert "too many or too large arcs" in d.message
+    assert d.line > 4
