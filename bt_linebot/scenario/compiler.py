@@ -392,11 +392,15 @@ def _robot_config(scenario: m.Scenario) -> RobotConfig:
 def _robot_start(
     draft: World, scenario: m.Scenario, length: float, robot: RobotConfig, obstacles: list[Obstacle], errors: _Errors
 ) -> Pose:
+    located = errors.located
     start = scenario.robot.start
     where: Path_ = ("robot", "start")
     if start.at is not None:
         if start.at > length + 1e-9:
-            errors.add((*where, "at"), f"robot start at s = {start.at:g} is off the path (length {length:.3f} m)")
+            message = f"robot start at s = {start.at:g} is off the path (length {length:.3f} m)"
+            if where not in located.values:
+                message += "; that is the default start (`robot: {start: {at: 0.10}}`): give `robot.start`"
+            errors.add((*where, "at"), message)
             return draft.start_pose
         pose = pose_at(draft, start.at)
     else:

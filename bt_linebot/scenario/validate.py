@@ -60,6 +60,8 @@ def describe(value: Any) -> str:
         return "a mapping"
     if isinstance(value, (int, float)):
         return repr(value)
+    if isinstance(value, bytes):
+        return "binary data"
     return f"a {type(value).__name__}"
 
 
@@ -162,7 +164,7 @@ def _message(loc: Path_, e: Any) -> tuple[str, bool]:
     if kind in _BOUNDS:
         symbol, key = _BOUNDS[kind]
         bound = ctx.get(key)
-        shown = f"{bound:g}" if isinstance(bound, (int, float)) else str(bound)
+        shown = f"{bound:g}" if isinstance(bound, float) else str(bound)
         text = f"{name} must be {symbol} {shown} (got {describe(value)})"
         if key in ("le", "lt") and bound in (MAX_LENGTH, MAX_COORD):
             text += "; that is an absurd size for a track (metres)"
