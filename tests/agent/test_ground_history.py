@@ -1,0 +1,68 @@
+"""GroundHistory: the paper's 100-entry ring buffer of line readings, with odometry."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from bt_linebot.agent.ground_history import GroundHistory
+
+
+def b(text: str) -> tuple[bool, ...]:
+    return tuple(c == "1" for c in text)
+
+
+def test_a_ring_of_the_last_size_readings_newest_first():
+    history = GroundHistory(3)
+    for i, text in enumerate(["10000", "01000", "00100", "00010"]):
+        history.push(b(text), float(i), 0.0, float(i))
+    assert history.count == 3
+    assert [history.newest(a) for a in range(3)] == [b("00010"), b("00100"), b("01000")]
+    with pytest.raises(IndexError):
+        history.newest(3)
+
+
+def test_outer_weights_follow_the_papers_recency_formula():
+    history = GroundHistory(100)
+    for text in ["10000", "00000", "00001", "00000"]:
+        history.push(b(text), 0.0, 0.0, 0.0)
+    # ages: 00000 -> 0, 00001 -> 1, 00000 -> 2, 10000 -> 3; weight = 100 - age
+    assert history.outer_weights() == (97, 99)
+
+
+def test_outer_weights_within_a_distance_and_without_isolated_bits():
+    history = GroundHistory(100)
+    history.push(b("11000"), 0.0, 0.0, 0.00)
+    history.push(b("10000"), 0.0, 0.0, 0.01)
+    history.push(b("00100"), 0.0, 0.0, 0.50)
+    history.push(b("00101"), 0.0, 0.0, 0.51)  # isolated: the inner neighbour never saw it
+    history.push(b("00100"), 0.0, 0.0, 0.52)
+    assert history.outer_weights(within=0.1, ignore_isolated=True) == (0, 0)
+    assert history.outer_weights(within=None, ignore_isolated=True) == (96 + 97, 0)
+    assert history.outer_weights(within=0.1) == (0, 99)
+
+
+def test_all_seen_within_a_travel_window():
+    history = GroundHistory(100)
+    history.push(b("11100"), 0.0, 0.0, 1.00)
+    history.push(b("00111"), 0.0, 0.0, 1.02)
+    assert history.all_seen_within(1.02, 0.05)
+    assert not history.all_seen_within(1.10, 0.05)
+
+
+def test_position_back_by_travel():
+    history = GroundHistory(100)
+    for i in range(30):
+        history.push(b("00100"), 0.01 * i, 0.0, 0.01 * i)
+    assert history.position_back(0.095) == pytest.approx((0.19, 0.0))
+    assert history.position_back(1.0) is None
+
+
+def test_reanchor_moves_the_recorded_path_with_the_odometry():
+    history = GroundHistory(10)
+    for i in range(5):
+        history.push(b("00100"), 0.1 * i, 0.0, 0.1 * i)
+    history.reanchor((0.4, 0.0, 0.0), (0.0, 1.0, math.pi / 2))
+    assert history.position_back(0.0) == pytest.approx((0.0, 1.0))
+    assert history.position_back(0.4) == pytest.approx((0.0, 0.6))
