@@ -144,6 +144,16 @@ def main() -> None:
         sizes = {p.name: p.stat().st_size for p in (out / "run.png", out / "run.gif", out / "track.png")}
         print("sizes:", ", ".join(f"{k} {v / 1024:.0f} KB" for k, v in sizes.items()))
 
+        # What recording snapshots costs in the loop: the same run with and without the recorder.
+        plain, recorded = [], []
+        for _ in range(max(args.repeat, 3)):
+            plain.append(median_time(lambda: simulate(world), 1)[0])
+            recorded.append(median_time(lambda: simulate(world, recorder=True), 1)[0])
+        extra = statistics.median(recorded) - statistics.median(plain)
+        steps = len(result.trace)
+        print(f"snapshot recording in the loop: run {statistics.median(plain):.3f} s without, "
+              f"{statistics.median(recorded):.3f} s with ({extra / steps * 1e6:+.1f} us per tick)")
+
         if args.memory:
             for laps in (None, 10, 25):
                 seconds, grown, frames = gif_peak_memory(laps, out / "memory.gif")

@@ -108,7 +108,6 @@ class SnapshotRecorder:
         self._last_tip: py_trees.behaviour.Behaviour | None | bool = False  # False: nothing seen yet
         self.snapshots: list[Snapshot] = []
         self.dropped = 0
-        self._ticks = 0
         tree.visitors.append(self._visitor)
         tree.add_post_tick_handler(self._after_tick)
 
@@ -121,8 +120,7 @@ class SnapshotRecorder:
 
     def _after_tick(self, tree: py_trees.trees.BehaviourTree) -> None:
         """Post-tick handler: cheap unless the active leaf changed."""
-        tick = self._ticks
-        self._ticks += 1
+        tick = tree.count  # incremented after the post-tick handlers: this tick's number
         ticked = self._visitor.ticked
         tip = None
         for node, status in ticked:  # leaves are ticked left to right
