@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+import shapely
 import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -168,3 +169,17 @@ def test_random_bytes_compile_or_raise_scenario_error(raw: bytes) -> None:
             load_world(path)
         except ScenarioError as error:
             assert all(d.message for d in error.diagnostics)
+
+
+@FAST
+@given(path=paths, data=st.data())
+def test_project_agrees_with_shapely(path: list[dict[str, Any]], data: st.DataObject) -> None:
+    text = yaml.safe_dump({"track": {"path": path, "closed": False}, "robot": {"start": {"at": 0.0}}})
+    world = load_world_from_string(text)
+    line = shapely.LineString(world.centerline)
+    x = data.draw(st.floats(world.bounds[0] - 0.5, world.bounds[2] + 0.5))
+    y = data.draw(st.floats(world.bounds[1] - 0.5, world.bounds[3] + 0.5))
+    s, distance = project(world, x, y)
+    assert distance == pytest.approx(line.distance(shapely.Point(x, y)), abs=1e-9)
+    nearest = pose_at(world, s)
+    assert math.hypot(nearest.x - x, nearest.y - y) == pytest.approx(distance, abs=1e-6)
