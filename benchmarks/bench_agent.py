@@ -20,7 +20,7 @@ import sys
 import time
 from pathlib import Path
 
-from bt_linebot.agent.bt_agent import BehaviourTreeAgent, mission_inputs
+from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
 from bt_linebot.referee.referee import Referee
 from bt_linebot.scenario import load_world
 from bt_linebot.sim.simulation import Simulation
@@ -33,7 +33,7 @@ DEFAULT_TREE = REPO / "trees" / "seed_agent.xml"
 def bench(path: Path, tree: Path, seed: int | None = None) -> dict[str, float]:
     """One judged run; returns timing figures of the full step and of the agent alone."""
     world = load_world(path)
-    agent = BehaviourTreeAgent(tree, mission_inputs(world.challenge.goal))
+    agent = BehaviourTreeAgent(tree, challenge_inputs(world))
     sim = Simulation(world, seed)
     referee = Referee(world)
     agent.reset(world.robot)

@@ -6,18 +6,21 @@
   Every control period the parallel ticks "sense and drive" and then "apply motors":
     sense: odometry, line bits and ground history, lap check, obstacle slow-down;
     drive: a reactive fallback (memory="false") tried in priority order, every period.
-  The mission (how many laps before turning around, after how many to stop) is a port of the main
-  tree: the defaults below are challenge 1's; `bt-linebot run` passes the challenge's own goal.
+  The mission is a set of ports of the main tree: laps_before_turn (the lap counts after which to
+  turn around, ";"-separated, empty for never), laps_total (laps before stopping on the start
+  line, -1 for never) and start_line_behind (how far behind the starting position the start line
+  is). The defaults below are challenge 1's; `bt-linebot run` passes the challenge's own.
   Parameters are the paper's where it gives them. Edit any attribute to tune; see docs/agent.md.
 -->
 <root BTCPP_format="4" main_tree_to_execute="SeedAgent">
 
-  <BehaviorTree ID="SeedAgent" laps_before_turn="2" laps_total="3">
+  <BehaviorTree ID="SeedAgent" laps_before_turn="2" laps_total="3"
+                start_line_behind="0.10">
     <Parallel name="control step" policy="success_on_one">
       <Sequence name="sense and drive" memory="false">
         <UpdateOdometry name="odometry"/>
         <ReadSensors name="read sensors" history_size="100"/>
-        <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="0.10"
+        <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>
         <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.5"/>
         <Fallback name="drive" memory="false">

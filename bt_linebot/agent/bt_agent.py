@@ -8,6 +8,7 @@ observation and the robot's nominal constants.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -16,9 +17,9 @@ from py_trees.common import Access, Status
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour
-from bt_linebot.agent.tree_loader import load_tree
+from bt_linebot.agent.tree_loader import load_tree, main_tree_ports
 from bt_linebot.robot.config import RobotConfig
-from bt_linebot.scenario.world import GoalStep
+from bt_linebot.scenario.world import GoalStep, World
 from bt_linebot.sim.observation import Observation
 
 IDLE_LABEL = "idle"
@@ -29,23 +30,47 @@ def mission_inputs(goal: tuple[GoalStep, ...] | list[GoalStep]) -> dict[str, str
     """The main tree's mission ports for a challenge goal.
 
     The goal is part of the published challenge (the paper's programmer knew it too), so the agent
-    may be told it: ``laps_before_turn`` is the number of laps before the first ``turn_around``
-    (0: never), ``laps_total`` the laps before ``stop_at_start`` (0: never stop).
+    may be told it: ``laps_before_turn`` lists the lap counts at which a ``turn_around`` is due
+    (``""``: never), ``laps_total`` the laps before ``stop_at_start`` (``-1``: never stop).
 
     Args:
         goal: The challenge's ordered goal steps.
     """
     laps = 0
-    before_turn = 0
-    total = 0
+    turns: list[int] = []
+    total = -1
     for step in goal:
         if step.kind == "laps":
             laps += step.count
-        elif step.kind == "turn_around" and not before_turn:
-            before_turn = laps
+        elif step.kind == "turn_around":
+            turns.append(laps)
         elif step.kind == "stop_at_start":
             total = laps
-    return {"laps_before_turn": str(before_turn), "laps_total": str(total)}
+    return {"laps_before_turn": ";".join(str(n) for n in turns), "laps_total": str(total)}
+
+
+def challenge_inputs(world: World) -> dict[str, str]:
+    """Everything the challenge publishes that a tree may be told: the goal and the start placement.
+
+    Besides :func:`mission_inputs`, ``start_line_behind``: how far behind the robot's starting
+    position the start line is, along its starting heading (the operator places the robot "just
+    after the start line"; the paper's programmer knew where). This is the initial placement the
+    challenge states, not the run-time pose: during the run the agent only has its odometry.
+    """
+    inputs = mission_inputs(world.challenge.goal)
+    start, line = world.robot_start, world.start_pose
+    behind = (start.x - line.x) * math.cos(start.heading) + (start.y - line.y) * math.sin(start.heading)
+    inputs["start_line_behind"] = f"{behind:.4f}"
+    return inputs
+
+
+def declared_inputs(tree_path: str | Path) -> frozenset[str]:
+    """The ports the tree file's main ``<BehaviorTree>`` declares (the inputs it accepts).
+
+    Raises:
+        TreeError: The file is invalid.
+    """
+    return main_tree_ports(tree_path)
 
 
 class BehaviourTreeAgent:

@@ -536,6 +536,27 @@ def load_tree(
     return _build(str(path), source, main_id, mappings, text)
 
 
+def main_tree_ports(path: str | Path) -> frozenset[str]:
+    """Names of the ports (attributes other than ``ID``) of the file's main ``<BehaviorTree>``.
+
+    Raises:
+        TreeError: The file is missing, malformed or invalid.
+    """
+    source = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise TreeError.single(source, 0, 0, "no such tree file") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise TreeError.single(source, 0, 0, f"cannot read the tree file: {error}") from None
+    main_id = validate_tree_text(text, source)
+    document = _parse(text, source)
+    for tree in document.root.findall("BehaviorTree"):
+        if tree.attrib.get("ID") == main_id:
+            return frozenset(k for k in tree.attrib if k != "ID")
+    return frozenset()  # validate_tree_text guarantees the main tree exists
+
+
 def _build(
     path: str, source: str, main_id: str, mappings: dict[str, str], text: str
 ) -> py_trees.behaviour.Behaviour:

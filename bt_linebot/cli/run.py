@@ -169,13 +169,16 @@ def resolve_tree(cli_tree: str | None, world: World) -> Path:
 def make_agent(world: World, tree_path: Path) -> Agent:
     """The agent that drives the run: the behaviour tree in ``tree_path``.
 
-    The challenge's goal (laps before turning around, laps before stopping) is published with the
-    challenge, as it was to the paper's programmer, so it is passed to the tree's mission ports;
-    nothing else about the world is. An invalid tree raises a located ``TreeError``.
+    What the challenge publishes — its goal (laps before turning around, laps before stopping) and
+    where the robot is placed relative to the start line — is passed to the tree's main ports, as
+    the paper's programmer knew it; nothing else about the world is. A tree receives only the inputs
+    its main ``<BehaviorTree>`` declares. An invalid tree raises a located ``TreeError``.
     """
-    from bt_linebot.agent.bt_agent import BehaviourTreeAgent, mission_inputs
+    from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs, declared_inputs
 
-    return BehaviourTreeAgent(tree_path, mission_inputs(world.challenge.goal))
+    accepted = declared_inputs(tree_path)
+    inputs = {k: v for k, v in challenge_inputs(world).items() if k in accepted}
+    return BehaviourTreeAgent(tree_path, inputs)
 
 
 def progress_reporter(quiet: bool) -> tuple[Callable[[float, float], None] | None, Callable[[], None]]:

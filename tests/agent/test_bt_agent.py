@@ -8,7 +8,7 @@ import numpy as np
 import py_trees
 import pytest
 
-from bt_linebot.agent.bt_agent import BehaviourTreeAgent, mission_inputs
+from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs, declared_inputs, mission_inputs
 from bt_linebot.agent.protocol import Agent
 from bt_linebot.robot.config import DEFAULT_ROBOT
 from bt_linebot.runner import run_episode
@@ -90,7 +90,7 @@ def test_post_tick_handlers_run_every_act():
 
 def test_reset_makes_a_second_run_identical():
     world = load_world_from_string(LOOP, source="loop.yaml")
-    agent = BehaviourTreeAgent(SEED_TREE, mission_inputs(world.challenge.goal))
+    agent = BehaviourTreeAgent(SEED_TREE, challenge_inputs(world))
     first = run_episode(world, agent, 5)
     second = run_episode(world, agent, 5)
     assert first.passed and second.passed
@@ -106,5 +106,14 @@ def test_mission_inputs_from_the_goal():
         "laps_before_turn": "2",
         "laps_total": "3",
     }
-    assert mission_inputs((laps, GoalStep("stop_at_start"))) == {"laps_before_turn": "0", "laps_total": "2"}
-    assert mission_inputs((GoalStep("laps", 4),)) == {"laps_before_turn": "0", "laps_total": "0"}
+    assert mission_inputs((laps, GoalStep("stop_at_start"))) == {"laps_before_turn": "", "laps_total": "2"}
+    assert mission_inputs((GoalStep("laps", 4),)) == {"laps_before_turn": "", "laps_total": "-1"}
+    twice = (GoalStep("laps", 1), GoalStep("turn_around"), GoalStep("laps", 1), GoalStep("turn_around"))
+    assert mission_inputs(twice)["laps_before_turn"] == "1;2"
+
+
+def test_challenge_inputs_add_where_the_start_line_is():
+    world = load_world_from_string(LOOP.replace("{at: 0.10}", "{at: 0.25}"), source="loop.yaml")
+    inputs = challenge_inputs(world)
+    assert float(inputs["start_line_behind"]) == pytest.approx(0.25)
+    assert declared_inputs(SEED_TREE) == frozenset({"laps_before_turn", "laps_total", "start_line_behind"})

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from bt_linebot.agent.bt_agent import BehaviourTreeAgent, mission_inputs
+from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import load_world_from_string
 
@@ -44,7 +44,7 @@ ONE_LAP = "    - laps: 1\n    - stop_at_start\n"
 
 def run(text: str, seed: int = 1, tree: Path = SEED_TREE) -> RunResult:
     world = load_world_from_string(text, source="inline.yaml")
-    agent = BehaviourTreeAgent(tree, mission_inputs(world.challenge.goal))
+    agent = BehaviourTreeAgent(tree, challenge_inputs(world))
     return run_episode(world, agent, seed)
 
 
@@ -144,4 +144,16 @@ def test_turn_around_then_lap_back_and_stop():
 def test_the_fast_tree_passes_the_same_gap_loop():
     extra = "  gaps:\n    - {at: 0.5, length: 0.25}\n"
     result = run(OVAL.format(name="gap", extra=extra, goal=ONE_LAP), tree=REPO / "trees" / "fast_straights.xml")
+    assert failures(result) == []
+
+
+def test_a_robot_placed_farther_from_the_start_line_still_counts_its_laps():
+    text = OVAL.format(name="placed", extra="", goal=ONE_LAP).replace("{at: 0.10}", "{at: 0.40}")
+    result = run(text)
+    assert failures(result) == []
+
+
+def test_a_goal_that_turns_around_first():
+    goal = "    - turn_around\n    - laps: 1\n    - stop_at_start\n"
+    result = run(OVAL.format(name="turn first", extra="", goal=goal))
     assert failures(result) == []

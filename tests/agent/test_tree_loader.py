@@ -61,12 +61,12 @@ def test_mission_ports_come_from_the_main_tree_and_the_input_mappings():
     seed_blackboard(DEFAULT_ROBOT)
     node = load_tree_from_string(text)
     node.load_ports()
-    assert node.p.laps_before_turn == 2
+    assert node.p.laps_before_turn == [2]
     py_trees.blackboard.Blackboard.clear()
     seed_blackboard(DEFAULT_ROBOT)
-    node = load_tree_from_string(text, input_mappings={"laps_before_turn": 0})
+    node = load_tree_from_string(text, input_mappings={"laps_before_turn": ""})
     node.load_ports()
-    assert node.p.laps_before_turn == 0
+    assert node.p.laps_before_turn == []
 
 
 def test_composites_decorators_and_subtrees_build():
@@ -93,6 +93,9 @@ def test_a_single_tree_needs_no_main_tree_attribute():
 @pytest.mark.parametrize("name", ["seed_agent.xml", "fast_straights.xml"])
 def test_the_shipped_trees_load(name):
     root = load_tree(REPO / "trees" / name, input_mappings={"laps_before_turn": "2", "laps_total": "3"})
+    assert any(isinstance(n, LapCheck) for n in root.iterate())
+    py_trees.blackboard.Blackboard.clear()
+    root = load_tree(REPO / "trees" / name, input_mappings={"laps_before_turn": "", "laps_total": "-1"})
     assert any(isinstance(n, LapCheck) for n in root.iterate())
 
 

@@ -15,7 +15,7 @@ def test_not_before_the_last_lap(board, make_node):
 
 
 def test_never_when_the_goal_does_not_stop(board, make_node):
-    node = make_node("StopOnStartLine", laps_total="0")
+    node = make_node("StopOnStartLine", laps_total="-1")
     board[keys.LAPS] = 9
     assert tick(node) is Status.FAILURE
 

@@ -18,8 +18,28 @@ def test_not_due_before_the_laps(board, make_node):
 
 
 def test_never_when_the_goal_has_no_turn(board, make_node):
-    node = make_node("TurnAround", laps_before_turn="0")
+    node = make_node("TurnAround", laps_before_turn="")
     board[keys.LAPS] = 5
+    assert tick(node) is Status.FAILURE
+
+
+def test_zero_laps_turns_right_at_the_start(board, make_node):
+    node = make_node("TurnAround", laps_before_turn="0")
+    assert tick(node) is Status.RUNNING
+
+
+def test_several_turns_each_at_its_lap_count(board, make_node):
+    node = make_node("TurnAround", laps_before_turn="1;3")
+    board[keys.LAPS] = 1
+    spin_until_done(board, node, 4.0)
+    assert board[keys.TURNED] == 1
+    board[keys.LAPS] = 2
+    assert tick(node) is Status.FAILURE
+    board[keys.LAPS] = 3
+    assert tick(node) is Status.RUNNING
+    spin_until_done(board, node, 4.0)
+    assert board[keys.TURNED] == 2
+    board[keys.LAPS] = 4
     assert tick(node) is Status.FAILURE
 
 

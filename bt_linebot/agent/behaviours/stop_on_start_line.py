@@ -19,13 +19,13 @@ class StopOnStartLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "laps_total": port(int, 0, "Laps after which to stop on the start line (0: never)."),
+        "laps_total": port(int, -1, "Laps after which to stop on the start line (-1: never)."),
         "stop_offset": port(float, 0.08, "Travel (m) after the lap's detection before stopping."),
         "rest_speed": port(float, 0.005, "Speed (m/s) below which the robot is at rest."),
         "min_command": port(float, 30.0, "Least forward motor command while driving on to the line."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"laps_total": (0, None), "stop_offset": (0.0, None), "rest_speed": (0.0, None), "min_command": (0.0, 100.0)}
+    PORT_RANGES = {"laps_total": (-1, None), "stop_offset": (0.0, None), "rest_speed": (0.0, None), "min_command": (0.0, 100.0)}
     READS = (keys.LAPS, keys.LAP_DISTANCE, keys.DISTANCE, keys.SPEED, keys.ROBOT, keys.COMMAND)
     WRITES = (keys.COMMAND, keys.DONE)
 
@@ -42,7 +42,7 @@ class StopOnStartLine(LinebotBehaviour):
         """Drive on to the line, then stop."""
         bb = self.bb
         total = self.p.laps_total
-        if total <= 0 or getattr(bb, keys.LAPS) < total:
+        if total < 0 or getattr(bb, keys.LAPS) < total:
             return Status.FAILURE
         v = getattr(bb, keys.SPEED)[0]
         if not self._braking:

@@ -11,23 +11,37 @@ from bt_linebot.agent.behaviours.rotation import RotationTracker
 
 
 class TurnAround(LinebotBehaviour):
-    """Rotate in place by ``angle`` degrees (odometry) once ``laps_before_turn`` laps are counted.
+    """Rotate in place by ``angle`` degrees (odometry) once the laps before a turn are counted.
 
-    ``laps_before_turn`` comes from the challenge's goal (the tree's input mapping); 0 means never
-    turn. The rotation is ended early by what the motor lag will still add (see
+    ``laps_before_turn`` comes from the challenge's goal (the tree's input mapping): the lap counts
+    at which to turn, in order (``"2"``: after the second lap; ``"1;3"``: after the first and the
+    third; ``""``: never; ``"0"``: right at the start). The n-th turn is due once
+    ``/mission/laps`` reaches the n-th count and ``/mission/turned`` is n - 1. The rotation is ended early by what the motor lag will still add (see
     :mod:`~bt_linebot.agent.behaviours.rotation`). When done it counts the turn in
     ``/mission/turned`` and succeeds; it fails whenever no turn is due.
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "laps_before_turn": port(int, 0, "Laps after which to turn around (0: never)."),
+        "laps_before_turn": port(list[int], [], "Lap counts after which to turn around, in order (empty: never)."),
         "angle": port(float, 180.0, "Rotation in degrees, counter-clockwise positive."),
         "speed": port(float, 60.0, "Motor command magnitude while rotating."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"laps_before_turn": (0, None), "speed": (0.0, 100.0)}
+    PORT_RANGES = {"speed": (0.0, 100.0)}
     READS = (keys.LAPS, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.TURNED)
+
+    @classmethod
+    def check_ports(cls, values: dict[str, object]) -> list[str]:
+        """Also: the lap counts never decrease and are not negative."""
+        problems = super().check_ports(values)
+        plan = values.get("laps_before_turn")
+        if isinstance(plan, list):
+            if any(n < 0 for n in plan):
+                problems.append(f"port 'laps_before_turn' needs lap counts of 0 or more, got {plan}")
+            elif plan != sorted(plan):
+                problems.append(f"port 'laps_before_turn' must list lap counts in order, got {plan}")
+        return problems
 
     def configure(self) -> None:
         """Constants of the rotation."""
@@ -45,8 +59,9 @@ class TurnAround(LinebotBehaviour):
     def step(self) -> Status:
         """Rotate while a turn is due."""
         bb = self.bb
-        due = self.p.laps_before_turn
-        if due <= 0 or getattr(bb, keys.TURNED) > 0 or getattr(bb, keys.LAPS) < due:
+        turned = getattr(bb, keys.TURNED)
+        plan = self.p.laps_before_turn
+        if turned >= len(plan) or getattr(bb, keys.LAPS) < plan[turned]:
             return Status.FAILURE
         heading = getattr(bb, keys.POSE)[2]
         if not self._rotation.started:
@@ -55,7 +70,7 @@ class TurnAround(LinebotBehaviour):
             self._rotation.update(heading)
         if self._rotation.reached(self._target, getattr(bb, keys.SPEED)[1], self._tau):
             setattr(bb, keys.COMMAND, (0.0, 0.0))
-            setattr(bb, keys.TURNED, getattr(bb, keys.TURNED) + 1)
+            setattr(bb, keys.TURNED, turned + 1)
             return Status.SUCCESS
         speed = self.p.speed if self._target >= 0 else -self.p.speed
         setattr(bb, keys.COMMAND, (-speed, speed))
