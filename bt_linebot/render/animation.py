@@ -5,15 +5,14 @@ subsampled so that there are never more than ``max_frames`` frames, which bounds
 memory whatever the run's length. Each frame is drawn by blitting on one reused figure: the track is
 drawn once as the background; the path so far is added to that background a piece at a time; the
 robot, its sensors and the texts are the only artists drawn per frame. GIF frames are quantised to one
-palette (built from the track and every colour an animated artist can take) and handed to Pillow one
-at a time from a generator. MP4 frames are piped to ``ffmpeg`` (the program matplotlib's FFMpegWriter uses) when it is on PATH.
+palette (built from the track and every colour an animated artist can take) and streamed to the file
+one at a time (:mod:`bt_linebot.render.gif`), so memory does not grow with the number of frames. MP4 frames are piped to ``ffmpeg`` (the program matplotlib's FFMpegWriter uses) when it is on PATH.
 """
 
 from __future__ import annotations
 
 import math
 import subprocess
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,6 +26,7 @@ from matplotlib.patches import Circle
 from PIL import Image
 
 from bt_linebot.errors import InputError
+from bt_linebot.render.gif import MAX_COLOURS, StreamingGifWriter
 from bt_linebot.render.output import check_output_file, output_error
 from bt_linebot.render.palette import COLOURS, label_colours
 from bt_linebot.render.run_plot import TraceLike, path_segments
@@ -260,16 +260,15 @@ def animate_run(
 def _write_gif(scene: _Scene, indices: np.ndarray, target: Path, fps: float) -> None:
     first = scene.frame(int(indices[0]))
     palette = _build_palette(first, scene.palette_colours())
-
-    def frames() -> Iterator[Image.Image]:
-        # One frame at a time: only the quantised (1 byte per pixel) frames are kept, by Pillow.
-        for i in indices[1:]:
-            yield Image.fromarray(scene.frame(int(i))).quantize(palette=palette, dither=Image.Dither.NONE)
-
-    head = Image.fromarray(first).quantize(palette=palette, dither=Image.Dither.NONE)
+    colours = bytes(palette.getpalette() or [])[: 3 * MAX_COLOURS]
+    table = colours + bytes(768 - len(colours))
+    height, width = first.shape[:2]
     try:
-        head.save(target, save_all=True, append_images=frames(), duration=int(round(1000 / fps)), loop=0,
-                  optimize=True, disposal=1)
+        with StreamingGifWriter(target, table, (width, height), int(round(1000 / fps))) as writer:
+            for k, i in enumerate(indices):
+                rgb = first if k == 0 else scene.frame(int(i))
+                quantised = Image.fromarray(rgb).quantize(palette=palette, dither=Image.Dither.NONE)
+                writer.add(np.asarray(quantised))
     except OSError as error:
         raise output_error(target, f"cannot write file: {error.strerror or error}") from error
 
