@@ -20,6 +20,7 @@ import matplotlib
 import numpy as np
 from matplotlib.animation import FFMpegWriter
 from matplotlib.collections import LineCollection
+from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
@@ -142,6 +143,8 @@ class _Scene:
         self.ranger_angles = np.radians(np.array(robot.ranger_angles))
         self.radius = robot.body_radius
         self.ranger_max = robot.ranger_max
+        self._lit, self._dark = _rgba(SENSOR_LIT), _rgba(SENSOR_DARK)
+        self._ray_seen, self._ray_clear = _rgba(RAY_SEEN), _rgba(RAY_CLEAR, 0.45)
         # Lay out once, then freeze the layout so that blitting stays valid from frame to frame.
         canvas = self.figure.canvas
         canvas.draw()
@@ -169,14 +172,14 @@ class _Scene:
         sy = y + self.ahead * s + self.lateral * c
         self.sensors.set_offsets(np.column_stack([sx, sy]))
         lit = self.line[i]
-        self.sensors.set_facecolors(np.where(lit[:, None], _rgba(SENSOR_LIT), _rgba(SENSOR_DARK)))
+        self.sensors.set_facecolors(np.where(lit[:, None], self._lit, self._dark))
         angles = h + self.ranger_angles
         start = np.column_stack([x + self.radius * np.cos(angles), y + self.radius * np.sin(angles)])
         reach = self.ranges[i] / 100.0  # whole cm to metres
         end = start + reach[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
         self.rays.set_segments(np.stack([start, end], axis=1))
         seen = reach < self.ranger_max - 1e-6
-        self.rays.set_color(np.where(seen[:, None], _rgba(RAY_SEEN), _rgba(RAY_CLEAR, 0.45)))
+        self.rays.set_color(np.where(seen[:, None], self._ray_seen, self._ray_clear))
         label = self.labels[self.label[i]] if self.labels else ""
         self.clock.set_text(f"t = {self.t[i]:6.2f} s  {label}")
         # The box takes the behaviour's colour, as its stretch of path does.
@@ -195,8 +198,6 @@ class _Scene:
 
 
 def _rgba(colour: str, alpha: float = 1.0) -> np.ndarray:
-    from matplotlib.colors import to_rgba
-
     return np.array(to_rgba(colour, alpha))
 
 
