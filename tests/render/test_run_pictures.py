@@ -107,3 +107,38 @@ def test_mp4_without_ffmpeg_is_a_clear_error(tmp_path: Path, monkeypatch: pytest
     monkeypatch.setattr(FFMpegWriter, "isAvailable", classmethod(lambda cls: False))
     with pytest.raises(InputError, match="needs ffmpeg on PATH; write a .gif instead"):
         check_animation_target(tmp_path / "run.mp4")
+
+
+def test_mp4_frames_are_piped_to_ffmpeg(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """With a stand-in ffmpeg (a script that counts the bytes it is piped), check what an .mp4 run sends."""
+    import matplotlib
+
+    fake = tmp_path / "ffmpeg"
+    fake.write_text(
+        "#!/usr/bin/env python3\n"
+        "import sys\n"
+        "data = sys.stdin.buffer.read()\n"
+        "args = sys.argv[1:]\n"
+        "open(args[-1], 'w').write(f\"{len(data)} {args[args.index('-s') + 1]} {args[args.index('-r') + 1]}\")\n"
+    )
+    fake.chmod(0o755)
+    monkeypatch.setitem(matplotlib.rcParams, "animation.ffmpeg_path", str(fake))
+    world = oval_world()
+    out = tmp_path / "run.mp4"
+    info = animate_run(world, oval_trace(world, 1.0), out, fps=10.0, dpi=40)
+    size, geometry, rate = out.read_text().split()
+    width, height = (int(v) for v in geometry.split("x"))
+    assert rate == "10"
+    assert int(size) == info.frames * width * height * 3  # raw RGB, every frame
+
+
+def test_ffmpeg_failure_is_reported(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import matplotlib
+
+    fake = tmp_path / "ffmpeg"
+    fake.write_text("#!/bin/sh\ncat > /dev/null\necho 'Unknown encoder libx264' >&2\nexit 1\n")
+    fake.chmod(0o755)
+    monkeypatch.setitem(matplotlib.rcParams, "animation.ffmpeg_path", str(fake))
+    world = oval_world()
+    with pytest.raises(InputError, match="ffmpeg failed: Unknown encoder libx264"):
+        animate_run(world, oval_trace(world, 0.5), tmp_path / "run.mp4", dpi=40)
