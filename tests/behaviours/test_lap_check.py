@@ -89,3 +89,18 @@ def test_interrupted_it_still_counts_the_next_lap(board, make_node):
     cross_bar(board, x=-0.10 - AHEAD, y=0.0, heading=0.0, travelled=6.5)
     tick(node)
     assert board[keys.LAPS] == 1
+
+
+def test_nothing_counts_round_an_obstacle_and_just_after(board, make_node):
+    node = make_node("LapCheck", after_obstacle="0.15")
+    board[keys.OBSTACLE_ACTIVE] = True
+    cross_bar(board, x=-0.10 - AHEAD, y=0.0, heading=0.0, travelled=6.5)
+    tick(node)
+    assert board[keys.LAPS] == 0
+    board[keys.OBSTACLE_ACTIVE] = False
+    cross_bar(board, x=-0.10 - AHEAD, y=0.0, heading=0.0, travelled=6.6)
+    tick(node)
+    assert board[keys.LAPS] == 0  # 0.10 m after: still waiting
+    cross_bar(board, x=-0.10 - AHEAD, y=0.0, heading=0.0, travelled=6.7)
+    tick(node)
+    assert board[keys.LAPS] == 1

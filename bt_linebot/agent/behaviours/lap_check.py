@@ -20,7 +20,9 @@ class LapCheck(LinebotBehaviour):
     the robot is placed just after it. On a lap the odometry is re-anchored on the start line (the
     paper resets it "to RESET the error"), and the heading is snapped to the start line's normal
     when it is close to it. ``min_lap_distance`` of travel must separate two laps, so the start
-    line is counted once, even after turning around on it.
+    line is counted once, even after turning around on it. While the robot goes round an obstacle,
+    and for ``after_obstacle`` metres after, nothing counts: rejoining the line means crossing it
+    and sweeping the sensors over it, which looks like a perpendicular line.
 
     Always succeeds (it is a check, not an action).
     """
@@ -31,10 +33,11 @@ class LapCheck(LinebotBehaviour):
         "start_line_behind": port(float, 0.10, "How far (m) behind the starting position the start line is."),
         "min_lap_distance": port(float, 1.0, "Travel (m) needed between two laps."),
         "snap_heading": port(float, 20.0, "Snap the heading on a lap when within this many degrees."),
+        "after_obstacle": port(float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"window": (0.0, None), "start_tolerance": (0.0, None), "min_lap_distance": (0.0, None), "snap_heading": (0.0, 180.0)}
-    READS = (keys.GROUND_HISTORY, keys.DISTANCE, keys.ROBOT, keys.TURNED)
+    PORT_RANGES = {"window": (0.0, None), "start_tolerance": (0.0, None), "min_lap_distance": (0.0, None), "snap_heading": (0.0, 180.0), "after_obstacle": (0.0, None)}
+    READS = (keys.GROUND_HISTORY, keys.DISTANCE, keys.ROBOT, keys.TURNED, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.LAPS, keys.LAP_DISTANCE, keys.POSE)
     SERVICE = True
 
@@ -44,10 +47,19 @@ class LapCheck(LinebotBehaviour):
         self._start = (-self.p.start_line_behind, 0.0)
         self._snap = math.radians(self.p.snap_heading)
 
+    def reset_state(self) -> None:
+        """No obstacle manoeuvre to wait out."""
+        self._blocked_until = -math.inf
+
     def step(self) -> Status:
         """Count a lap when the start line passes under the sensors."""
         bb = self.bb
         distance = getattr(bb, keys.DISTANCE)
+        if getattr(bb, keys.OBSTACLE_ACTIVE):
+            self._blocked_until = distance + self.p.after_obstacle
+            return Status.SUCCESS
+        if distance < self._blocked_until:
+            return Status.SUCCESS
         if distance - getattr(bb, keys.LAP_DISTANCE) < self.p.min_lap_distance:
             return Status.SUCCESS
         history = getattr(bb, keys.GROUND_HISTORY)
