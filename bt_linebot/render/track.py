@@ -269,9 +269,9 @@ def track_title(world: World) -> str:
 
 
 def add_legend(figure: Figure, ax: Axes, handles: list[Artist]) -> None:
-    """A legend under the axes, out of the way of the track."""
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=min(3, len(handles)),
-              fontsize=7.5, frameon=False)
+    """A legend under the axes, out of the way of the track (constrained layout makes room for it)."""
+    figure.legend(handles=handles, loc="outside lower center", ncol=min(3, len(handles)), fontsize=7.5,
+                  frameon=False)
 
 
 def plot_world(world: World, out: Path, *, dpi: float = 110.0, tick_every: float = 0.5) -> None:
