@@ -37,6 +37,7 @@ def new_figure(width_in: float, height_in: float, dpi: float = 100.0, *, constra
 def save_figure(figure: Figure, path: Path, *, dpi: float | None = None) -> None:
     """Save *figure* to *path* (format from the ending), turning an OS failure into a located error."""
     try:
-        figure.savefig(path, dpi=dpi if dpi is not None else figure.dpi)
+        # A tight box: equal-aspect axes leave bands of empty figure that carry nothing.
+        figure.savefig(path, dpi=dpi if dpi is not None else figure.dpi, bbox_inches="tight", pad_inches=0.08)
     except OSError as error:
         raise output_error(path, f"cannot write file: {error.strerror or error}") from error
