@@ -15,6 +15,7 @@ from typing import Any, Protocol
 
 import numpy as np
 from matplotlib.artist import Artist
+from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
@@ -143,7 +144,7 @@ def plot_run(
     save_figure(figure, out)
 
 
-def _draw_path(ax: Any, trace: TraceLike) -> list[Artist]:
+def _draw_path(ax: Axes, trace: TraceLike) -> list[Artist]:
     if len(trace.t) < 2:
         return []
     segments = path_segments(trace)
@@ -162,7 +163,7 @@ def _draw_path(ax: Any, trace: TraceLike) -> list[Artist]:
     return handles
 
 
-def _draw_time_marks(ax: Any, trace: TraceLike) -> None:
+def _draw_time_marks(ax: Axes, trace: TraceLike) -> None:
     duration = float(trace.t[-1] - trace.t[0])
     step = time_marks_every(duration)
     times = np.arange(step, duration + 1e-9, step) + float(trace.t[0])
@@ -176,7 +177,7 @@ def _draw_time_marks(ax: Any, trace: TraceLike) -> None:
                     fontsize=6, color="white", ha="center", va="center", zorder=11)
 
 
-def _draw_events(ax: Any, events: Sequence[Mapping[str, Any]]) -> list[Artist]:
+def _draw_events(ax: Axes, events: Sequence[Mapping[str, Any]]) -> list[Artist]:
     grouped: dict[str, list[Mapping[str, Any]]] = {}
     for event in events:
         grouped.setdefault(event_kind(str(event.get("what", ""))), []).append(event)
