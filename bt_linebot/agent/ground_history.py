@@ -85,7 +85,9 @@ class GroundHistory:
             raise IndexError(f"only {self.count} readings recorded")
         return self._bits[(self._head - age) % self.size]
 
-    def outer_weights(self, within: float | None = None, ignore_isolated: bool = False) -> tuple[int, int]:
+    def outer_weights(
+        self, within: float | None = None, ignore_isolated: bool = False, ignore_crossings: bool = False
+    ) -> tuple[int, int]:
         """Recency-weighted detections of the outer sensors, as in the paper.
 
         The newest entry weighs ``size``, the oldest 1: ``sum(size - age)`` over the entries where
@@ -99,6 +101,8 @@ class GroundHistory:
                 the reading before or after, or its inner neighbour in that reading or the ones
                 around it. A line leaving the bar sweeps across neighbouring sensors; a single
                 flipped bit (sensor noise) does not, so it cannot fake a curve.
+            ignore_crossings: Skip readings where both outer sensors saw the line: a line across the
+                bar (start line, cross) says nothing about which way a curve goes.
 
         Returns:
             ``(left, right)`` weights.
@@ -119,6 +123,8 @@ class GroundHistory:
         weights = [0, 0]
         last = len(entries) - 1
         for age, entry in enumerate(entries):
+            if ignore_crossings and entry[LEFTMOST] and entry[RIGHTMOST]:
+                continue
             for side, outer, inner in ((0, LEFTMOST, LEFTMOST + 1), (1, RIGHTMOST, RIGHTMOST - 1)):
                 if not entry[outer]:
                     continue

@@ -76,3 +76,15 @@ def test_interrupted_it_chooses_its_side_again(board, make_node):
     record(board, ["00100"] * 100 + ["00011", "00001", "00001", "00000"])
     assert tick(node) is Status.RUNNING
     assert board[keys.COMMAND][0] > board[keys.COMMAND][1]
+
+
+def test_a_line_across_the_bar_says_nothing_about_a_side(board, make_node):
+    node = make_node("TightCurveRecovery")
+    record(board, ["00100"] * 10 + ["11111", "11111", "11111", "00111"] + ["00100"] * 10 + ["00000"])
+    assert tick(node) is Status.FAILURE
+
+
+def test_no_clear_side_is_not_a_curve(board, make_node):
+    node = make_node("TightCurveRecovery", dominance="2")
+    record(board, ["00100"] * 10 + ["11000", "11000", "00100", "00011", "00011", "00000"])
+    assert tick(node) is Status.FAILURE

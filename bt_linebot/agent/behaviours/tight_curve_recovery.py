@@ -14,9 +14,11 @@ class TightCurveRecovery(LinebotBehaviour):
     When no sensor sees the line, weigh the outer sensors' detections in the ground history by
     recency (newest ``size``, oldest 1) — only those within ``recent_distance`` metres of travel, and
     (``ignore_isolated``) only those a neighbouring reading supports, so sensor noise does not fake a
-    curve before a track interruption. If the heavier side weighs at least ``min_weight`` (and
-    more than the other), the line left on that side: steer with the error of that outer sensor
-    (``-3`` left, ``+3`` right) multiplied by ``gain`` (the paper: 9), which saturates the motors
+    curve before a track interruption. Readings with both outer sensors on the line (a line across
+    the bar: the start line, a cross) are skipped. If the heavier side weighs at least
+    ``min_weight`` and ``dominance`` times the other, the line left on that side: steer with the
+    error of that outer sensor (``-3`` left, ``+3`` right) multiplied by ``gain`` (the paper: 9),
+    which saturates the motors
     into a spin toward the line. The side is chosen once and held until the line is seen again, so
     the decaying weights cannot hand over to gap crossing mid-turn.
 
@@ -32,9 +34,10 @@ class TightCurveRecovery(LinebotBehaviour):
         "min_weight": port(int, 150, "Recency weight one side needs to count as the line's side."),
         "recent_distance": port(float, 0.20, "Only detections within this travel (m) count as recent."),
         "ignore_isolated": port(bool, True, "Ignore outer detections no neighbouring reading supports (noise)."),
+        "dominance": port(float, 2.0, "How many times the other side the heavy side must weigh."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"gain": (0.0, None), "kp": (0.0, None), "base_speed": (-100.0, 100.0), "min_weight": (0, None), "recent_distance": (0.0, None)}
+    PORT_RANGES = {"gain": (0.0, None), "kp": (0.0, None), "base_speed": (-100.0, 100.0), "min_weight": (0, None), "recent_distance": (0.0, None), "dominance": (1.0, None)}
     READS = (keys.LINE, keys.GROUND_HISTORY)
     WRITES = (keys.COMMAND,)
 
@@ -54,10 +57,10 @@ class TightCurveRecovery(LinebotBehaviour):
             return Status.FAILURE
         if not self._side:
             history = getattr(bb, keys.GROUND_HISTORY)
-            left, right = history.outer_weights(self.p.recent_distance, self.p.ignore_isolated)
+            left, right = history.outer_weights(self.p.recent_distance, self.p.ignore_isolated, True)
             heavy = max(left, right)
-            if heavy < self.p.min_weight or left == right:
-                return Status.FAILURE
+            if heavy < self.p.min_weight or heavy < self.p.dominance * min(left, right):
+                return Status.FAILURE  # no curve, or no clear side: hold the heading instead
             self._side = -1 if left > right else 1
         error = self._side * self.p.outer_weight * self.p.gain
         turn = self.p.kp * error
