@@ -6,8 +6,8 @@ sim second, at most 300 frames), the tree snapshots (text + SVG + index) and the
 Targets: PNG under 5 s, GIF under 30 s.
 
 With ``--memory`` it also measures how much the process's peak memory grows while the GIF is written,
-for the 60 s run and for runs of 10 and 25 laps (about 220 s and 550 s), to show that it does not grow
-with the run's length (the frame count is capped).
+for the 60 s trace and for it repeated 5 and 20 times (300 s, 1200 s), to show that it does not grow
+with the run's length (the frame count is capped and frames are streamed).
 
     python benchmarks/bench_render.py [--repeat N] [--memory] [--keep DIR]
 """
@@ -20,7 +20,11 @@ import tempfile
 import time
 import multiprocessing
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
+
+import numpy as np
 
 from bt_linebot.agent.bt_agent import BehaviourTreeAgent, mission_inputs
 from bt_linebot.render.animation import animate_run
@@ -72,17 +76,47 @@ def median_time(action: Callable[[], object], repeat: int) -> tuple[float, list[
     return statistics.median(times), times
 
 
-def _gif_growth(laps: int | None, out: str, queue: "multiprocessing.Queue[tuple[float, float, int]]") -> None:
-    """In a fresh process: simulate, then report how much the peak RSS grew while writing the GIF."""
-    if laps is None:
-        world = short_world("challenge2-60s", 60)
-    else:
-        world = short_world("challenge2-long", 600, f"  goal:\n    - laps: {laps}")
+@dataclass
+class TiledTrace:
+    """The 60 s trace repeated end to end (sim time running on), to animate runs of any length.
+
+    Used for the memory measurement only: it must not depend on how far the agent gets in a long run.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    heading: np.ndarray
+    line: np.ndarray
+    ranges: np.ndarray
+    label: np.ndarray
+    labels: list[str]
+
+    @classmethod
+    def of(cls, trace: Any, times: int) -> "TiledTrace":
+        t = np.asarray(trace.t)
+        period = float(t[-1] - t[0]) + float(t[1] - t[0])
+        return cls(
+            t=np.concatenate([t + k * period for k in range(times)]),
+            x=np.tile(trace.x, times),
+            y=np.tile(trace.y, times),
+            heading=np.tile(trace.heading, times),
+            line=np.tile(trace.line, (times, 1)),
+            ranges=np.tile(trace.ranges, (times, 1)),
+            label=np.tile(trace.label, times),
+            labels=list(trace.labels),
+        )
+
+
+def _gif_growth(times: int, out: str, queue: "multiprocessing.Queue[tuple[float, float, int]]") -> None:
+    """In a fresh process: simulate, tile the trace, then report how much the peak RSS grew in the GIF."""
+    world = short_world("challenge2-60s", 60)
     result, _ = simulate(world)
+    trace = TiledTrace.of(result.trace, times)
     before = peak_rss_kb()
-    info = animate_run(world, result.trace, Path(out))
+    info = animate_run(world, trace, Path(out))
     after = peak_rss_kb()
-    queue.put((float(result.trace.t[-1]), (after - before) / 1024, info.frames))
+    queue.put((float(trace.t[-1]), (after - before) / 1024, info.frames))
 
 
 def peak_rss_kb() -> int:
@@ -97,7 +131,7 @@ def peak_rss_kb() -> int:
     raise RuntimeError("no VmHWM in /proc/self/status (Linux only)")
 
 
-def gif_peak_memory(laps: int | None, out: Path) -> tuple[float, float, int]:
+def gif_peak_memory(times: int, out: Path) -> tuple[float, float, int]:
     """(sim seconds, MB the peak RSS grew while writing the GIF, frames), measured in a child process.
 
     Pillow's frame buffers are C allocations that tracemalloc does not see, so the process's peak
@@ -105,7 +139,7 @@ def gif_peak_memory(laps: int | None, out: Path) -> tuple[float, float, int]:
     """
     context = multiprocessing.get_context("spawn")
     queue = context.Queue()
-    process = context.Process(target=_gif_growth, args=(laps, str(out), queue))
+    process = context.Process(target=_gif_growth, args=(times, str(out), queue))
     process.start()
     value = queue.get()
     process.join()
@@ -155,8 +189,8 @@ def main() -> None:
               f"{statistics.median(recorded):.3f} s with ({extra / steps * 1e6:+.1f} us per tick)")
 
         if args.memory:
-            for laps in (None, 10, 25):
-                seconds, grown, frames = gif_peak_memory(laps, out / "memory.gif")
+            for times in (1, 5, 20):
+                seconds, grown, frames = gif_peak_memory(times, out / "memory.gif")
                 print(f"GIF of a {seconds:5.0f} s run: peak RSS grew {grown:6.1f} MB while writing {frames} frames")
 
 

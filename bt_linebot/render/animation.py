@@ -30,7 +30,7 @@ from bt_linebot.errors import InputError
 from bt_linebot.render.gif import MAX_COLOURS, StreamingGifWriter
 from bt_linebot.render.output import check_output_file, output_error
 from bt_linebot.render.palette import COLOURS, label_colours
-from bt_linebot.render.run_plot import TraceLike, path_segments
+from bt_linebot.render.run_plot import TraceLike
 from bt_linebot.render.track import STYLE, draw_track, figure_for, setup_axes
 from bt_linebot.scenario.world import World
 
@@ -102,29 +102,29 @@ class _Scene:
 
     def __init__(self, world: World, trace: TraceLike, dpi: float, width_in: float) -> None:
         self.world = world
-        # Plain arrays, read once (the trace's properties flush and slice on every access).
-        self.t = np.asarray(trace.t, dtype=float)
-        self.x = np.asarray(trace.x, dtype=float)
-        self.y = np.asarray(trace.y, dtype=float)
-        self.heading = np.asarray(trace.heading, dtype=float)
-        self.line = np.asarray(trace.line, dtype=bool)
-        self.ranges = np.asarray(trace.ranges, dtype=float)
-        self.label = np.asarray(trace.label, dtype=int)
+        # The trace's arrays, read once (its properties flush and slice on every access) and not
+        # copied: everything per step is derived a frame's worth at a time, so the animation adds
+        # no memory proportional to the run's length.
+        self.t = np.asarray(trace.t)
+        self.x = np.asarray(trace.x)
+        self.y = np.asarray(trace.y)
+        self.heading = np.asarray(trace.heading)
+        self.line = np.asarray(trace.line)
+        self.ranges = np.asarray(trace.ranges)
+        self.label = np.asarray(trace.label)
         self.labels = list(trace.labels)
         robot = world.robot
-        points = np.column_stack([self.x, self.y])
-        self.figure: Figure = figure_for(world, width_in, dpi=dpi, points=points)
+        extent = np.array([[self.x.min(), self.y.min()], [self.x.max(), self.y.max()]])
+        self.figure: Figure = figure_for(world, width_in, dpi=dpi, points=extent)
         ax = self.figure.add_subplot()
         self.ax = ax
-        setup_axes(ax, world, grid=False, points=points)
+        setup_axes(ax, world, grid=False, points=extent)
         ax.set_xticks([])
         ax.set_yticks([])
         draw_track(ax, world, tick_every=None, details=False)
         ax.set_title(world.name, fontsize=9)
-        self.segments = path_segments(trace) if len(self.t) > 1 else np.zeros((0, 2, 2))
         colours = label_colours(self.labels) or [COLOURS[0]]
         self.colour_table = np.array([_rgba(c) for c in colours])
-        self.seg_colours = self.colour_table[self.label[:-1]] if len(self.segments) else None
         self.path = LineCollection([], linewidths=1.8, capstyle="round", zorder=10, animated=True)
         self.body = Circle((0, 0), robot.body_radius, facecolor=BODY, alpha=0.25, edgecolor=BODY, linewidth=1.5,
                            zorder=12, animated=True)
@@ -157,10 +157,13 @@ class _Scene:
         canvas = self.figure.canvas
         ax = self.ax
         canvas.restore_region(self.background)
-        if i > self.drawn_until and self.seg_colours is not None:
+        if i > self.drawn_until:
             # Add the new piece of path to the background, so earlier pieces are never redrawn.
-            self.path.set_segments(self.segments[self.drawn_until:i])
-            self.path.set_color(self.seg_colours[self.drawn_until:i])
+            a, b = self.drawn_until, i
+            start = np.column_stack([self.x[a:b], self.y[a:b]])
+            end = np.column_stack([self.x[a + 1:b + 1], self.y[a + 1:b + 1]])
+            self.path.set_segments(np.stack([start, end], axis=1))
+            self.path.set_color(self.colour_table[self.label[a:b]])
             ax.draw_artist(self.path)
             self.background = canvas.copy_from_bbox(self.figure.bbox)
             self.drawn_until = i
@@ -175,7 +178,7 @@ class _Scene:
         self.sensors.set_facecolors(np.where(lit[:, None], self._lit, self._dark))
         angles = h + self.ranger_angles
         start = np.column_stack([x + self.radius * np.cos(angles), y + self.radius * np.sin(angles)])
-        reach = self.ranges[i] / 100.0  # whole cm to metres
+        reach = self.ranges[i].astype(float) / 100.0  # whole cm to metres
         end = start + reach[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
         self.rays.set_segments(np.stack([start, end], axis=1))
         seen = reach < self.ranger_max - 1e-6
