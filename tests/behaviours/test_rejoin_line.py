@@ -21,9 +21,24 @@ def test_forward_then_right_until_the_centre_sensor(board, make_node):
     spin(board, node, -3.0, 20)  # about 34 degrees
     assert node.status is Status.RUNNING
     board[keys.LINE] = bits("00100")
-    assert tick(node) is Status.SUCCESS
+    spin(board, node, -3.0, 1)
+    assert node.status is Status.RUNNING  # seen once: not yet confirmed
+    spin(board, node, -3.0, 2)  # seen over 3.4 degrees (confirm_turn = 2)
+    assert node.status is Status.SUCCESS
     assert board[keys.COMMAND] == (0.0, 0.0)
     assert board[keys.OBSTACLE_ACTIVE] is False
+
+
+def test_a_flipped_centre_bit_does_not_stop_the_turn(board, make_node):
+    node = make_node("RejoinLine", forward="0")
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    spin(board, node, -3.0, 20)
+    board[keys.LINE] = bits("00100")
+    spin(board, node, -3.0, 1)
+    board[keys.LINE] = bits("00000")
+    spin(board, node, -3.0, 3)
+    assert node.status is Status.RUNNING
 
 
 def test_the_centre_sensor_does_not_count_before_min_turn(board, make_node):

@@ -16,8 +16,9 @@ class RejoinLine(LinebotBehaviour):
     The robot went round with the wall on its left, so it meets the line heading across it and must
     turn right to follow it on. First it drives ``forward`` metres (the sensor bar's distance ahead
     of the axle, so the axle is over the line and turning on the spot sweeps the bar back onto it),
-    then rotates right until the centre sensor sees the line, at most ``max_turn`` degrees. It then
-    clears ``/obstacle/active`` and succeeds, handing back to line following.
+    then rotates right until the centre sensor sees the line — steadily, over ``confirm_turn``
+    degrees of rotation, so one flipped bit does not stop it off the line — at most ``max_turn``
+    degrees. It then clears ``/obstacle/active`` and succeeds, handing back to line following.
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
@@ -25,9 +26,10 @@ class RejoinLine(LinebotBehaviour):
         "speed": port(float, 40.0, "Motor command, forward and while rotating."),
         "min_turn": port(float, 20.0, "Degrees to turn before the centre sensor counts."),
         "max_turn": port(float, 200.0, "Degrees to turn at most."),
+        "confirm_turn": port(float, 2.0, "Degrees over which the centre sensor must keep seeing the line."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"forward": (0.0, None), "speed": (0.0, 100.0), "min_turn": (0.0, 360.0), "max_turn": (0.0, 720.0)}
+    PORT_RANGES = {"forward": (0.0, None), "speed": (0.0, 100.0), "min_turn": (0.0, 360.0), "max_turn": (0.0, 720.0), "confirm_turn": (0.0, 90.0)}
     READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.OBSTACLE_ACTIVE)
 
@@ -36,17 +38,20 @@ class RejoinLine(LinebotBehaviour):
         self._tau = self.read(keys.ROBOT).motor_time_constant
         self._min_turn = math.radians(self.p.min_turn)
         self._max_turn = math.radians(self.p.max_turn)
+        self._confirm = math.radians(self.p.confirm_turn)
 
     def reset_state(self) -> None:
         """No manoeuvre in progress."""
         self._rotation = RotationTracker()
         self._goal: float | None = None
         self._turning = False
+        self._seen_at: float | None = None
 
     def initialise(self) -> None:
         """Start with the forward stretch."""
         self._goal = None
         self._turning = False
+        self._seen_at = None
 
     def step(self) -> Status:
         """Forward, then turn right onto the line."""
@@ -65,7 +70,13 @@ class RejoinLine(LinebotBehaviour):
         else:
             self._rotation.update(getattr(bb, keys.POSE)[2])
         turned = -self._rotation.turned
-        if (turned >= self._min_turn and getattr(bb, keys.LINE)[2]) or turned >= self._max_turn:
+        if turned >= self._min_turn and getattr(bb, keys.LINE)[2]:
+            if self._seen_at is None:
+                self._seen_at = turned
+        else:
+            self._seen_at = None
+        found = self._seen_at is not None and turned - self._seen_at >= self._confirm
+        if found or turned >= self._max_turn:
             setattr(bb, keys.COMMAND, (0.0, 0.0))
             setattr(bb, keys.OBSTACLE_ACTIVE, False)
             return Status.SUCCESS
