@@ -136,14 +136,17 @@ class BehaviourTreeAgent:
             for handler in tree.post_tick_handlers:
                 handler(tree)
             tree.count += 1
+        # The label: the driving leaf still running, else one that finished this tick (a turn that
+        # just completed, the final stop); bookkeeping nodes never count.
         for node in self._actors:
             if node.status is Status.RUNNING:
                 self._label = self._short[id(node)]
                 break
         else:
-            tip = self.tree.root.tip()
-            if tip is not None:
-                self._label = self._short.get(id(tip), tip.name.rsplit(".", 1)[-1])
+            for node in self._actors:
+                if node.status is Status.SUCCESS:
+                    self._label = self._short[id(node)]
+                    break
         left, right = getattr(client, keys.OUTPUT)
         return float(left), float(right)
 
