@@ -117,3 +117,32 @@ def test_challenge_inputs_add_where_the_start_line_is():
     inputs = challenge_inputs(world)
     assert float(inputs["start_line_behind"]) == pytest.approx(0.25)
     assert declared_inputs(SEED_TREE) == frozenset({"laps_before_turn", "laps_total", "start_line_behind"})
+
+
+def test_the_docs_describe_every_node_and_port():
+    from bt_linebot.agent.behaviours import REGISTRY
+
+    text = (REPO / "docs" / "agent.md").read_text()
+    for tag, cls in REGISTRY.items():
+        section = text.split(f"### `{tag}`", 1)
+        assert len(section) == 2, f"docs/agent.md has no section for {tag}"
+        body = section[1].split("### ", 1)[0]
+        for port_name in cls.INPUT_PORTS:
+            assert f"`{port_name}`" in body, f"docs/agent.md: {tag} lacks its port {port_name}"
+
+
+def test_a_tree_without_mission_ports_gets_no_mission_inputs(tmp_path):
+    from bt_linebot.cli.run import make_agent
+
+    plain = tmp_path / "plain.xml"
+    plain.write_text(
+        '<root BTCPP_format="4"><BehaviorTree ID="Plain">'
+        '<Parallel name="step" policy="success_on_one">'
+        '<Sequence name="sense" memory="false"><UpdateOdometry name="odometry"/><ReadSensors name="read"/>'
+        '<FollowLine name="follow line"/></Sequence><ApplyMotors name="apply"/></Parallel>'
+        "</BehaviorTree></root>"
+    )
+    world = load_world_from_string(LOOP, source="loop.yaml")
+    agent = make_agent(world, plain)
+    agent.reset(world.robot)
+    assert agent.act(seen("00100")) == (60.0, 60.0)
