@@ -157,3 +157,36 @@ def test_a_goal_that_turns_around_first():
     goal = "    - turn_around\n    - laps: 1\n    - stop_at_start\n"
     result = run(OVAL.format(name="turn first", extra="", goal=goal))
     assert failures(result) == []
+
+
+TWO_LINES = """
+version: 1
+name: two lines
+track:
+  line_width: 0.02
+  start: {x: 0.0, y: 0.0, heading: 0}
+  closed: true
+  start_line: {length: 0.30}
+  path:
+    - straight: 1.4
+    - arc: {radius: 0.15, angle: -180}
+    - straight: 1.4
+    - arc: {radius: 0.15, angle: -180}
+obstacles:
+  - box: {center: [0.7, -0.15], size: [0.20, 0.50]}
+robot:
+  start: {at: 0.10}
+challenge:
+  time_limit: 60
+  goal:
+    - laps: 1
+    - stop_at_start
+"""
+
+
+def test_an_obstacle_over_two_lines_is_left_on_the_line_it_was_met_on():
+    # Clockwise, so going round with the box on its left the robot crosses the other line first
+    # (both ways along the box); taking it would send the robot back the way it came.
+    result = run(TWO_LINES)
+    assert failures(result) == []
+    assert not [e for e in result.events if "turned around" in str(e["what"])]
