@@ -223,3 +223,19 @@ def test_the_command_line_reports_a_bad_tree_and_exits_2(tmp_path, capsys):
     status = main(["run", str(REPO / "scenarios" / "challenge3.yaml"), "--tree", str(bad), "--quiet"])
     assert status == 2
     assert f"{bad}:3:5: error: port 'kp' of <FollowLine> expects a number, got 'fast'" in capsys.readouterr().err
+
+
+def test_groot_node_models_are_ignored():
+    text = tree('<FollowLine name="f"/>', extra='  <TreeNodesModel><Action ID="FollowLine"/></TreeNodesModel>\n')
+    assert isinstance(load_tree_from_string(text), FollowLine)
+
+
+def test_whatever_py_trees_still_raises_becomes_a_located_error(monkeypatch):
+    import bt_linebot.agent.tree_loader as loader
+
+    def broken(*args: object, **kwargs: object) -> None:
+        raise ValueError("Duplicate node name found: x")
+
+    monkeypatch.setattr(loader, "parse_behaviour_tree_xml", broken)
+    (message,) = errors(tree('<FollowLine name="f"/>'))
+    assert message == "t.xml:1:1: error: py_trees could not build the tree: Duplicate node name found: x"
