@@ -13,7 +13,7 @@ class StopOnStartLine(LinebotBehaviour):
 
     The lap is counted when the sensor bar reaches the line, ``stop_offset`` metres ahead of the
     axle; the robot drives on that far (less what the motor lag will coast, ``v * tau``) and then
-    commands zero. ``laps_total`` comes from the challenge's goal; 0 means never stop.
+    commands zero. ``laps_total`` comes from the challenge's goal; -1 means never stop.
 
     Fails while laps remain; RUNNING while braking; SUCCESS once at rest (``/mission/done``).
     """
