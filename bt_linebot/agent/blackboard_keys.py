@@ -19,6 +19,7 @@ Writers, by key (a key with several writers says so):
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Final
 
 # --- sensors: what the robot senses this control period --------------------------------------
@@ -132,23 +133,29 @@ def initial_values(robot: object) -> dict[str, object]:
     }
 
 
-def seed_blackboard(robot: object, **overrides: object) -> None:
+def seed_blackboard(robot: object, overrides: Mapping[str, object] | None = None) -> None:
     """Write every key's initial value (then ``overrides``, by key) through a writing client.
 
-    The agent calls this on ``reset``; behaviour tests call it to seed the blackboard. Override
-    keys are given by constant name, e.g. ``seed_blackboard(robot, LINE=(True,) * 5)``.
+    The agent calls this on ``reset``; behaviour tests call it to seed the blackboard.
+
+    Args:
+        robot: The robot's nominal constants.
+        overrides: Values to write instead of the initial ones, e.g. ``{LINE: (True,) * 5}``.
+
+    Raises:
+        KeyError: An override names a key that is not in :data:`ALL_KEYS`.
     """
     import py_trees
 
     values = initial_values(robot)
-    for name, value in overrides.items():
-        key = globals().get(name)
-        if not isinstance(key, str) or key not in values and key != OBSERVATION:
-            raise KeyError(f"unknown blackboard key constant {name!r}")
+    for key, value in (overrides or {}).items():
+        if key not in ALL_KEYS:
+            raise KeyError(f"unknown blackboard key {key!r}")
         values[key] = value
     client = py_trees.blackboard.Client(name="seed_blackboard")
     for key, value in values.items():
         client.register_key(key=key, access=py_trees.common.Access.WRITE)
         setattr(client, key, value)
     for key in list(values):
+        # clear=False: the values stay on the blackboard for the tree's clients.
         client.unregister_key(key=key, clear=False)
