@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
+import py_trees
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from py_trees.common import Status
 
-from behaviours.helpers import bits, tick
+from behaviours.helpers import Board, bits, tick
 from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.blackboard_keys import seed_blackboard
+from bt_linebot.agent.tree_loader import load_tree_from_string
+from bt_linebot.robot.config import DEFAULT_ROBOT
 
 
 @pytest.mark.parametrize(
@@ -62,3 +68,22 @@ def test_interrupted_while_running_it_resumes_cleanly(board, make_node):
     board[keys.LINE] = bits("00110")
     assert tick(node) is Status.RUNNING
     assert board[keys.COMMAND] == pytest.approx((69.5, 50.5))
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.tuples(*[st.booleans()] * 5).filter(any))
+def test_a_mirrored_line_mirrors_the_command(line):
+    py_trees.blackboard.Blackboard.clear()
+    seed_blackboard(DEFAULT_ROBOT)
+    board = Board()
+    node = load_tree_from_string(
+        '<root BTCPP_format="4"><BehaviorTree ID="T"><FollowLine name="f"/></BehaviorTree></root>'
+    )
+    node.setup()
+    board[keys.LINE] = line
+    tick(node)
+    left, right = board[keys.COMMAND]
+    board[keys.LINE] = tuple(reversed(line))
+    tick(node)
+    assert board[keys.COMMAND] == pytest.approx((right, left))
+    assert left + right == pytest.approx(120.0)
