@@ -23,6 +23,26 @@ RIGHTMOST = SENSORS - 1
 """Index of the outermost right sensor (the author's ``G_MR``)."""
 
 
+def _one_run(bits: tuple[bool, ...]) -> bool:
+    """Whether the sensors that see the line are side by side (no dark sensor between two lit ones)."""
+    lit = [i for i, bit in enumerate(bits) if bit]
+    return not lit or lit[-1] - lit[0] + 1 == len(lit)
+
+
+ONE_LINE: dict[tuple[bool, ...], bool] = {
+    tuple(bool(n >> (SENSORS - 1 - i) & 1) for i in range(SENSORS)): False for n in range(1 << SENSORS)
+}
+"""Every reading, mapped to whether one line could light it: its lit sensors form one run.
+
+A line (2 cm) is narrower than the gap between two sensors plus a sensor (the outer and inner ones
+are 2.4 cm apart), so one line lights one sensor or two neighbours, never two with a dark one
+between them. A reading such as ``10100`` (the centre on the line, the outer left on, the inner
+left dark) is a flipped bit or a second line, and says nothing about a curve.
+"""
+for _reading in ONE_LINE:
+    ONE_LINE[_reading] = _one_run(_reading)
+
+
 class GroundHistory:
     """A ring buffer of line readings with the odometry at each.
 
@@ -97,10 +117,14 @@ class GroundHistory:
             within: Only entries recorded within this many metres of travel count (None: all). The
                 author's buffer spanned a fixed number of loop iterations; a distance keeps "recent"
                 meaning the same at any speed.
-            ignore_isolated: Count an outer detection only when it is supported: the same sensor in
-                the reading before or after, or its inner neighbour in that reading or the ones
-                around it. A line leaving the bar sweeps across neighbouring sensors; a single
-                flipped bit (sensor noise) does not, so it cannot fake a curve.
+            ignore_isolated: Count an outer detection only when one line could have made its
+                reading (the lit sensors side by side, :data:`ONE_LINE`) and it is supported: the
+                same sensor in the reading before or after, or its inner neighbour in that reading
+                or the ones around it. A line leaving the bar sweeps across neighbouring sensors; a
+                single flipped bit (sensor noise) does not, so it cannot fake a curve. Nor can the
+                same bit flipped twice in a row while the centre sensor holds the line (``10100``
+                twice: about once in 50,000 periods at the default noise, which sent the robot
+                spinning back at a track interruption in lap 9 of a long run).
             ignore_crossings: Skip readings where both outer sensors saw the line: a line across the
                 bar (start line, cross) says nothing about which way a curve goes.
 
@@ -129,6 +153,8 @@ class GroundHistory:
                 if not entry[outer]:
                     continue
                 if ignore_isolated:
+                    if not ONE_LINE[entry]:
+                        continue
                     before = entries[age + 1] if age < last else None
                     after = entries[age - 1] if age > 0 else None
                     supported = entry[inner] or any(

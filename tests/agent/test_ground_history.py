@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from bt_linebot.agent.ground_history import GroundHistory
+from bt_linebot.agent.ground_history import ONE_LINE, GroundHistory
 
 
 def b(text: str) -> tuple[bool, ...]:
@@ -41,6 +41,27 @@ def test_outer_weights_within_a_distance_and_without_isolated_bits():
     assert history.outer_weights(within=0.1, ignore_isolated=True) == (0, 0)
     assert history.outer_weights(within=None, ignore_isolated=True) == (96 + 97, 0)
     assert history.outer_weights(within=0.1) == (0, 99)
+
+
+def test_one_line_lights_side_by_side_sensors_only():
+    assert all(ONE_LINE[b(t)] for t in ["00000", "10000", "11000", "01110", "00011", "11111"])
+    assert not any(ONE_LINE[b(t)] for t in ["10100", "00101", "10001", "11011", "01010"])
+    assert len(ONE_LINE) == 32
+
+
+def test_an_outer_bit_flipped_twice_beside_the_centre_is_not_a_curve():
+    # The centre sensor holds the line; the outer left bit reads 1 twice in a row (noise): the two
+    # readings support each other, but no single line lights the outer sensor and the centre
+    # with the sensor between them dark.
+    history = GroundHistory(100)
+    for i, text in enumerate(["00100"] * 5 + ["10100", "10100"] + ["00100"] * 5 + ["00000"]):
+        history.push(b(text), 0.0, 0.0, 0.004 * i)
+    assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 0)
+    # A real line leaving to the left, by way of the inner sensor, still counts.
+    history = GroundHistory(100)
+    for i, text in enumerate(["00100", "01100", "01000", "11000", "10000", "10000", "00000"]):
+        history.push(b(text), 0.0, 0.0, 0.004 * i)
+    assert history.outer_weights(within=0.2, ignore_isolated=True) == (99 + 98 + 97, 0)
 
 
 def test_all_seen_within_a_travel_window():

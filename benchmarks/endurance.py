@@ -1,0 +1,187 @@
+"""Endurance: each challenge track driven for many laps over many seeds, to find rare failures.
+
+The paper's robot "was tested on a run with 40 laps with an obstacle without any failures"; a
+challenge's own goal (two or three laps) hides failures that come once in ten laps. This script
+takes each challenge (its track, obstacle, gaps, start placement and noise), replaces only its goal
+(``--goal``) and its time limit, and runs it over seeds with worker processes. The agent is made as
+``bt-linebot run`` makes it (:func:`bt_linebot.cli.run.make_agent`), so it is told the new goal.
+
+Prints one row per run: pass/fail, laps the referee counted (and the agent believed), the end
+reason, and for a failure when and where it happened (sim time, x, y, arc length s along the path
+and the lap it was in) and what the agent was doing then.
+
+Usage::
+
+    python benchmarks/endurance.py [--tree trees/seed_agent.xml] [--goal laps:10]
+                                   [--seeds 0-9] [--workers 2] [--time-limit S] [SCENARIO ...]
+
+``--goal`` is a comma-separated list of goal steps: ``laps:N``, ``turn_around``, ``stop_at_start``,
+e.g. ``laps:5,turn_around,laps:5,stop_at_start``. Exit status 0 when every run passed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import multiprocessing
+import sys
+import time
+from pathlib import Path
+
+from rich.console import Console
+from rich.table import Table
+
+from bt_linebot.scenario.world import GoalStep, World
+
+REPO = Path(__file__).resolve().parent.parent
+DEFAULT_SCENARIOS = [REPO / "scenarios" / f"challenge{n}.yaml" for n in (1, 2, 3, 4)]
+SECONDS_PER_LAP = 45.0
+"""Default time budget per lap (challenge 3's lap takes about 30 s, the slowest of the four)."""
+
+
+def parse_goal(text: str) -> tuple[GoalStep, ...]:
+    """``laps:5,turn_around,laps:5,stop_at_start`` as goal steps.
+
+    Raises:
+        argparse.ArgumentTypeError: A step is not one of the three kinds.
+    """
+    steps: list[GoalStep] = []
+    for part in (p.strip() for p in text.split(",")):
+        kind, _, count = part.partition(":")
+        if kind == "laps" and count.isdigit() and int(count) > 0:
+            steps.append(GoalStep("laps", int(count)))
+        elif kind in ("turn_around", "stop_at_start") and not count:
+            steps.append(GoalStep(kind))
+        else:
+            raise argparse.ArgumentTypeError(f"bad goal step {part!r}: expected laps:N, turn_around or stop_at_start")
+    return tuple(steps)
+
+
+def endurance_world(world: World, goal: tuple[GoalStep, ...], time_limit: float | None) -> World:
+    """The same world with ``goal``, and ``time_limit`` (default: 45 s a lap, at least the original)."""
+    laps = sum(step.count for step in goal)
+    limit = time_limit if time_limit is not None else max(world.challenge.time_limit, SECONDS_PER_LAP * laps)
+    challenge = dataclasses.replace(world.challenge, goal=goal, time_limit=limit)
+    return dataclasses.replace(world, challenge=challenge)
+
+
+def run_one(job: tuple[str, int, str | None, str, float | None]) -> dict[str, object]:
+    """Run one scenario with one seed and the endurance goal; return a small picklable summary."""
+    scenario, seed, tree, goal_text, time_limit = job
+    from bt_linebot.cli.run import make_agent, resolve_tree
+    from bt_linebot.runner import run_episode
+    from bt_linebot.scenario import load_world
+    from bt_linebot.scenario.geometry import project
+
+    base = load_world(scenario)
+    world = endurance_world(base, parse_goal(goal_text), time_limit)
+    agent = make_agent(world, resolve_tree(tree, world))
+    started = time.perf_counter()
+    result = run_episode(world, agent, seed)
+    wall = time.perf_counter() - started
+    metrics = result.metrics
+    failed = [c for c in result.criteria if not c.passed]
+    where = ""
+    doing = ""
+    # The referee restarts the lap count after a turn-around, wherever it happens; a turn-around the
+    # goal did not ask for (the robot reversed on the track) is a failure of the agent all the same.
+    planned = sum(1 for step in world.challenge.goal if step.kind == "turn_around")
+    turns = [e for c in result.criteria for e in c.events if str(e["what"]).startswith("turned around")]
+    unplanned = turns[planned:] if len(turns) > planned else []
+    passed = result.passed and not unplanned
+    if unplanned and not failed:
+        event = unplanned[0]
+        s, _ = project(world, event["x"], event["y"])
+        where = f"t={event['time']:.1f} s ({event['x']:+.2f}, {event['y']:+.2f}) s={s:.2f} m"
+        index = min(int(event["time"] / world.robot.control_period), len(result.trace) - 1)
+        doing = result.trace.labels[int(result.trace.label[index])]
+    elif failed:
+        # The decisive moment: the last event of a final failure (off track, no progress, time
+        # limit), else of the first failed criterion (a collision, an unfinished goal step).
+        final = [c for c in failed if c.name in ("stay_on_track", "progress", "time_limit") and c.events]
+        decisive = final[0] if final else failed[0]
+        if decisive.events:
+            event = decisive.events[0] if decisive.name == "collisions" else decisive.events[-1]
+            s, _ = project(world, event["x"], event["y"])
+            lap_times = list(metrics.get("lap_times", []))  # type: ignore[call-overload]
+            where = (f"t={event['time']:.1f} s ({event['x']:+.2f}, {event['y']:+.2f}) "
+                     f"s={s:.2f} m, lap {len(lap_times) + 1}")
+            trace = result.trace
+            index = min(int(event["time"] / world.robot.control_period), len(trace) - 1)
+            if index >= 0:
+                doing = trace.labels[int(trace.label[index])]
+    return {
+        "scenario": base.name,
+        "seed": seed,
+        "passed": passed,
+        "laps": metrics.get("laps"),
+        "belief_laps": result.belief.get("laps"),
+        "end_reason": str(metrics.get("end_reason", "")),
+        "sim_time": float(metrics.get("sim_time", 0.0)),  # type: ignore[arg-type]
+        "failed": f"{failed[0].name}: {failed[0].actual}" if failed else (
+            f"unplanned turn-around ({len(turns)} made, {planned} asked for)" if unplanned else ""),
+        "where": where,
+        "doing": doing,
+        "wall": wall,
+    }
+
+
+def parse_seeds(text: str) -> list[int]:
+    """``0-9`` or ``1,2,5``."""
+    seeds: list[int] = []
+    for part in text.split(","):
+        if "-" in part:
+            low, high = part.split("-", 1)
+            seeds.extend(range(int(low), int(high) + 1))
+        else:
+            seeds.append(int(part))
+    return seeds
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the endurance matrix and print the table; exit 0 when every run passed."""
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("scenarios", nargs="*", type=Path, default=DEFAULT_SCENARIOS)
+    parser.add_argument("--tree", default=None, help="tree XML (default: each scenario's agent.tree)")
+    parser.add_argument("--goal", default="laps:10", type=str,
+                        help="goal steps replacing each challenge's, e.g. laps:10 (default) or "
+                        "laps:5,turn_around,laps:5,stop_at_start")
+    parser.add_argument("--seeds", default="0-9", help="seeds, e.g. 0-9 or 1,4,7 (default 0-9)")
+    parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    parser.add_argument("--time-limit", type=float, default=None,
+                        help=f"sim seconds per run (default {SECONDS_PER_LAP:.0f} s a lap, at least the challenge's)")
+    args = parser.parse_args(argv)
+    try:
+        parse_goal(args.goal)
+    except argparse.ArgumentTypeError as error:
+        parser.error(str(error))
+
+    jobs = [(str(s), seed, args.tree, args.goal, args.time_limit)
+            for s in args.scenarios for seed in parse_seeds(args.seeds)]
+    started = time.perf_counter()
+    with multiprocessing.get_context("spawn").Pool(args.workers) as pool:
+        results = pool.map(run_one, jobs, chunksize=1)
+    elapsed = time.perf_counter() - started
+
+    table = Table(title=f"endurance: goal {args.goal}, tree {args.tree or 'scenario trees'}")
+    for column in ("scenario", "seed", "result", "laps", "agent laps", "end reason", "sim (s)",
+                   "failure: when, where", "doing", "first failed criterion"):
+        table.add_column(column)
+    for r in results:
+        table.add_row(
+            str(r["scenario"]), str(r["seed"]), "[green]PASS[/]" if r["passed"] else "[red]FAIL[/]",
+            str(r["laps"]), str(r["belief_laps"]), str(r["end_reason"]), f"{r['sim_time']:.1f}",
+            str(r["where"]), str(r["doing"]), str(r["failed"]),
+        )
+    console = Console(width=240)
+    console.print(table)
+    passed = sum(1 for r in results if r["passed"])
+    console.print(f"{passed} of {len(results)} runs passed; {elapsed:.1f} s wall with {args.workers} workers")
+    for name in dict.fromkeys(str(r["scenario"]) for r in results):
+        rows = [r for r in results if r["scenario"] == name]
+        console.print(f"  {name}: {sum(1 for r in rows if r['passed'])}/{len(rows)}")
+    return 0 if passed == len(results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
