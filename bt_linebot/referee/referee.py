@@ -7,15 +7,22 @@ and its contacts with obstacles. From those the referee keeps:
   right pass at a cross) unwrapped into a continuous coordinate ``u`` (it grows by one path length per
   forward lap and shrinks going the other way);
 * the direction of travel, which reverses when ``u`` has moved back by ``reversal_distance`` from
-  its extreme in the current direction (so wobbling on the line is not a turn-around);
+  its extreme in the current direction (so wobbling on the line is not a turn-around). While the
+  robot is going around an obstacle (off the line, near the obstacle) its projection says little
+  about where it is headed — inside a curve it can run backward, and at a curve's centre jump — so
+  neither the extreme nor a reversal is judged there; both resume when it is back on the line or
+  away from the obstacle;
 * laps: a lap is completed when the robot reaches the start line in the current direction; the body's
   front reaching it counts, i.e. the centre within ``lap_tolerance``, because an agent sees the start
-  line with sensors ahead of its axle and may stop or turn there;
-* the ordered goal steps, collisions (one per contact episode), leaving the track, stalls and the
-  time limit, each as a :class:`~bt_linebot.referee.criteria.Criterion` record.
+  line with sensors ahead of its axle and may stop or turn there. A lap counts toward a ``laps`` step
+  only in that step's direction: the direction at the start, flipped by each ``turn_around`` step;
+* the ordered goal steps, collisions (one per contact episode), reversals the goal did not ask for,
+  leaving the track, stalls and the time limit, each as a
+  :class:`~bt_linebot.referee.criteria.Criterion` record.
 
-The run is over (``done``) when the goal is complete, when a failure is final (off the track for too
-long, no progress for too long, the time limit), and the verdict is derived from the records.
+The run is over (``done``) when the goal is complete, when a failure is final (a reversal the goal
+did not ask for, off the track for too long, no progress for too long, the time limit), and the
+verdict is derived from the records.
 """
 
 from __future__ import annotations
@@ -48,7 +55,8 @@ class RefereeConfig:
         turn_margin: After a turn-around, the next lap ends at the first start-line passage at least
             this fraction of a lap away (turning around on the start line is not a lap).
         reversal_distance: How far the robot must travel back along the path for its direction of
-            travel to count as reversed.
+            travel to count as reversed (not judged while going around an obstacle: off the line,
+            i.e. farther than ``on_line_distance``, and within ``obstacle_clearance`` of one).
         rest_speed: Below this speed (of the faster wheel over the ground) the robot is at rest.
         rest_time: It must stay at rest this long for a stop to count.
         stop_tolerance: A stop is on the start line when the centre is within this of the line.
@@ -125,7 +133,12 @@ class Referee:
         self._boundary = self._first_boundary(self.u, self.direction, cfg.lap_tolerance)
         self._lap_ref_time = 0.0
         self._reversals = 0
-        self._turn_events: list[Event] = []
+        # A reversal the goal did not ask for: the failure record (final).
+        self._direction_failed = False
+        self._direction_actual = ""
+        self._direction_events: list[Event] = []
+        # Where the goal asked for the reversals that happened: (goal step name, turning time).
+        self._requested_turns: list[tuple[str, float]] = []
 
         # Goal steps.
         self._step = 0
@@ -135,6 +148,13 @@ class Referee:
         self._step_actual = ["not reached"] * len(self.goal)
         self._step_done_time: list[float | None] = [None] * len(self.goal)
         self.goal_time: float | None = None if self.goal else 0.0
+        # The direction each step asks for: the starting direction, flipped by each turn_around.
+        self._step_direction: list[int] = []
+        wanted = self.direction
+        for step in self.goal:
+            self._step_direction.append(wanted)
+            if step.kind == "turn_around":
+                wanted = -wanted
 
         # Laps.
         self.lap_times: list[float] = []
@@ -226,6 +246,7 @@ class Referee:
         self._x = x
         self._y = y
 
+        around = False
         if dist <= cfg.on_line_distance:
             self._on_line_steps += 1
             self._sq_error += dist * dist
@@ -233,17 +254,23 @@ class Referee:
                 self._max_error = dist
         else:
             self.time_off_line += dt
+            around = self._near_obstacle(x, y)
 
         direction = self.direction
         v = direction * u
-        if v > self._extreme:
-            self._extreme = v
-            self._extreme_t = time
-            self._extreme_xy = (x, y)
-        elif self._extreme - v > cfg.reversal_distance:
-            self._reverse(time)
-            direction = self.direction
-            v = direction * u
+        # Off the line going around an obstacle, the projection is no guide to the direction of
+        # travel (it may run back along a curve's inside), so the direction is judged on either side.
+        if not around:
+            if v > self._extreme:
+                self._extreme = v
+                self._extreme_t = time
+                self._extreme_xy = (x, y)
+            elif self._extreme - v > cfg.reversal_distance:
+                self._reverse(time)
+                if self._direction_failed:
+                    return
+                direction = self.direction
+                v = direction * u
 
         if v >= self._progress_mark + cfg.progress_step:
             self._progress_mark = v
@@ -264,7 +291,7 @@ class Referee:
             self._lap(time, x, y)
 
         if dist > cfg.off_track_distance:
-            if self._near_obstacle(x, y):
+            if around:
                 self._off_since = None
             else:
                 if dist > self._max_off:
@@ -325,7 +352,10 @@ class Referee:
             self._finish(time, "goal complete")
 
     def _reverse(self, time: float) -> None:
-        """The direction of travel has reversed (sustained); the turning point was the extreme."""
+        """The direction of travel has reversed (sustained); the turning point was the extreme.
+
+        It completes the goal's current ``turn_around`` step; anywhere else it is a final failure.
+        """
         old = self.direction
         new = -old
         tx, ty = self._extreme_xy
@@ -342,21 +372,23 @@ class Referee:
         self._progress_mark = new * self.u
         self._progress_time = time
         what = f"turned around: now travelling {DIRECTION_NAMES[new]}"
-        event = make_event(turn_time, tx, ty, what)
-        self._turn_events.append(event)
-        kind = self._current()
-        if kind is None:
-            return
-        self._step_events[self._step].append(event)
-        if kind == "turn_around":
-            self._step_actual[self._step] = f"turned around at {turn_time:.2f} s"
+        step = self._step
+        if self._current() == "turn_around":
+            self._step_events[step].append(make_event(turn_time, tx, ty, what))
+            self._step_actual[step] = f"turned around at {turn_time:.2f} s"
+            self._requested_turns.append((self._step_name(step), turn_time))
             self._advance(time)
-        elif kind == "laps":
-            if self._step_laps:
-                self._step_events[self._step].append(
-                    make_event(turn_time, tx, ty, f"lap count restarts after {_plural(self._step_laps, 'lap')}")
-                )
-            self._step_laps = 0
+            return
+        # The goal's current step (laps or a stop; a finished goal has ended the run) did not ask
+        # for this: the robot is heading back the way it came, e.g. on the wrong line after an
+        # obstacle, and nothing it does from here can meet the goal as written.
+        during = f"during {self._step_name(step)}" if step < len(self.goal) else "after the goal"
+        self._direction_failed = True
+        self._direction_actual = f"reversed at {turn_time:.2f} s ({tx:.3f}, {ty:.3f}) {during}"
+        self._direction_events.append(
+            make_event(turn_time, tx, ty, f"{what}, which the goal did not ask for ({during})")
+        )
+        self._finish(time, "reversed")
 
     def _lap(self, time: float, x: float, y: float) -> None:
         """The robot has reached the start line in its direction of travel: one lap more."""
@@ -371,13 +403,21 @@ class Referee:
         if kind is None:
             return
         step = self._step
-        if kind == "laps":
+        if kind == "laps" and direction == self._step_direction[step]:
             self._step_laps += 1
             self._step_events[step].append(
                 make_event(time, x, y, f"lap {number} ({DIRECTION_NAMES[direction]}) in {lap_time:.2f} s")
             )
             if self._step_laps >= self.goal[step].count:
                 self._advance(time)
+        elif kind == "laps":
+            self._step_events[step].append(
+                make_event(
+                    time, x, y,
+                    f"lap {number} ({DIRECTION_NAMES[direction]}) does not count: the step asks for "
+                    f"{DIRECTION_NAMES[self._step_direction[step]]} laps",
+                )
+            )
         else:
             self._step_events[step].append(
                 make_event(time, x, y, f"lap {number} ({DIRECTION_NAMES[direction]}) while waiting to {kind}")
@@ -412,12 +452,16 @@ class Referee:
             )
 
     # ------------------------------------------------------------------ records
+    def _step_name(self, i: int) -> str:
+        """The criterion name of goal step *i* (``goal2_turn_around``)."""
+        return f"goal{i + 1}_{self.goal[i].kind}"
+
     def _goal_criteria(self) -> list[Criterion]:
         records = []
         for i, step in enumerate(self.goal):
             if step.kind == "laps":
                 name = f"goal{i + 1}_laps"
-                expected = f"{_plural(step.count, 'lap')} in one direction"
+                expected = f"{_plural(step.count, 'lap')} travelling {DIRECTION_NAMES[self._step_direction[i]]}"
                 done_time = self._step_done_time[i]
                 if done_time is not None:
                     actual = f"{_plural(step.count, 'lap')} done at {done_time:.2f} s"
@@ -447,6 +491,7 @@ class Referee:
         """Every criterion's record as of now (goal steps in order, then the rules)."""
         cfg = self.config
         records = self._goal_criteria()
+        records.append(self._direction_criterion())
         records.append(
             Criterion(
                 "collisions",
@@ -494,6 +539,24 @@ class Referee:
         )
         return records
 
+    def _direction_criterion(self) -> Criterion:
+        """Reversals only where the goal says ``turn_around``."""
+        if self._direction_failed:
+            actual = self._direction_actual
+        elif self._requested_turns:
+            actual = "reversed only where asked: " + ", ".join(
+                f"{name} at {t:.2f} s" for name, t in self._requested_turns
+            )
+        else:
+            actual = f"no reversal (travelling {DIRECTION_NAMES[self.direction]})"
+        return Criterion(
+            "direction",
+            "travel direction changes only where the goal says turn_around",
+            actual,
+            not self._direction_failed,
+            list(self._direction_events),
+        )
+
     @property
     def passed(self) -> bool:
         """The verdict as of now: every criterion passes."""
@@ -502,9 +565,6 @@ class Referee:
     def events(self) -> list[dict[str, object]]:
         """Every criterion's events in time order, each tagged with its criterion's name."""
         tagged = [{**e, "criterion": c.name} for c in self.criteria() for e in c.events]
-        # Turn-arounds outside a turn_around step are also worth seeing on a timeline.
-        seen = {(e["time"], e["what"]) for e in tagged}
-        tagged += [{**e, "criterion": "direction"} for e in self._turn_events if (e["time"], e["what"]) not in seen]
         return sorted(tagged, key=lambda e: float(e["time"]))  # type: ignore[arg-type]
 
     def metrics(self) -> dict[str, object]:
