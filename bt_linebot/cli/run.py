@@ -22,7 +22,7 @@ from typing import Any
 
 import bt_linebot
 from bt_linebot.agent.protocol import Agent
-from bt_linebot.referee.report import junit_xml, metrics_line, verdict_table
+from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_table
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
@@ -241,11 +241,11 @@ def report(result: RunResult, args: argparse.Namespace, outputs: dict[str, Path 
     console.print(verdict_table(result))
     console.print(metrics_line(result, wall))
     if to_stdout_json:
-        sys.stdout.write(json.dumps(result.to_dict(), indent=2) + "\n")
+        sys.stdout.write(json.dumps(json_report(result), indent=2) + "\n")
         sys.stdout.flush()
     json_path = outputs["json"]
     if json_path is not None:
-        write_text(json_path, json.dumps(result.to_dict(), indent=2) + "\n")
+        write_text(json_path, json.dumps(json_report(result), indent=2) + "\n")
         note(args, f"wrote {json_path}")
     junit_path = outputs["junit"]
     if junit_path is not None:

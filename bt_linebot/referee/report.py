@@ -1,8 +1,12 @@
-"""The verdict as people and CI systems read it: a rich table, a metrics line, JUnit XML.
+"""The verdict as people and CI systems read it: a rich table, a metrics line, the JSON report, JUnit XML.
 
 JUnit XML is what CI servers and course graders already display: one ``testsuite`` per run, one
 ``testcase`` per criterion, and a ``failure`` (actual vs expected, then the deciding events) for
 each criterion that failed.
+
+Every form shows the agent's own lap count (its lap check's belief) next to the referee's, because
+when the two differ the agent's lap check is wrong (a cross taken for the start line, a lap missed),
+and that is the first thing a student debugging a tree needs to see.
 """
 
 from __future__ import annotations
@@ -17,11 +21,52 @@ if TYPE_CHECKING:  # the runner imports the referee; only types flow back
     from bt_linebot.runner import RunResult
 
 
+DISAGREE_STYLE = "bold yellow"
+"""How the agent's lap count is shown when it differs from the referee's."""
+
+
+def agent_laps(result: RunResult) -> int | None:
+    """The agent's own lap count (``belief()["laps"]``), or None when the agent keeps none."""
+    laps = result.belief.get("laps")
+    # bool is an int too, but not a count.
+    return laps if isinstance(laps, int) and not isinstance(laps, bool) else None
+
+
+def laps_disagree(result: RunResult) -> bool:
+    """Whether the agent counted a different number of laps than the referee."""
+    believed = agent_laps(result)
+    return believed is not None and believed != result.metrics["laps"]
+
+
+def laps_comparison(result: RunResult) -> Text:
+    """``2 laps (agent believes 2)``; highlighted, with the difference, when the two disagree."""
+    laps = cast(int, result.metrics["laps"])
+    text = Text(f"{laps} laps")
+    believed = agent_laps(result)
+    if believed is None:
+        return text
+    if believed == laps:
+        text.append(f" (agent believes {believed})")
+    else:
+        text.append(f" (agent believes {believed}: disagrees with the referee)", style=DISAGREE_STYLE)
+    return text
+
+
 def verdict_table(result: RunResult) -> Table:
-    """One row per criterion: name, expected, actual, PASS/FAIL."""
+    """One row per criterion: name, expected, actual, PASS/FAIL.
+
+    When the agent's lap count differs from the referee's, a highlighted caption says so (the
+    metrics line shows both counts either way).
+    """
     status = Text("PASSED", style="bold green") if result.passed else Text("FAILED", style="bold red")
     title = Text.assemble(f"{result.scenario} (seed {result.seed}): ", status)
-    table = Table(title=title, title_justify="left")
+    caption = None
+    if laps_disagree(result):
+        caption = Text(
+            f"laps: the referee counted {result.metrics['laps']}, the agent believes {agent_laps(result)}",
+            style=DISAGREE_STYLE,
+        )
+    table = Table(title=title, title_justify="left", caption=caption, caption_justify="left")
     table.add_column("criterion", no_wrap=True)
     table.add_column("expected")
     table.add_column("actual")
@@ -36,15 +81,19 @@ def _number(value: object, unit: str, digits: int) -> str:
     return "n/a" if value is None else f"{cast(float, value):.{digits}f} {unit}"
 
 
-def metrics_line(result: RunResult, wall: float | None = None) -> str:
-    """The run's metrics in one line (and the real-time factor when the wall time is given)."""
+def metrics_line(result: RunResult, wall: float | None = None) -> Text:
+    """The run's metrics in one line (and the real-time factor when the wall time is given).
+
+    The referee's lap count comes with the agent's (``2 laps (agent believes 2)``), highlighted when
+    they disagree; ``str()`` of the result is the plain line.
+    """
     m = result.metrics
     sim_time = cast(float, m["sim_time"])
     lap_times = cast(list[float], m.get("lap_times") or [])
-    laps = f"{m['laps']} laps"
+    laps = laps_comparison(result)
     if lap_times:
-        laps += " (" + ", ".join(f"{t:.2f}" for t in lap_times) + " s)"
-    parts = [
+        laps.append(": " + ", ".join(f"{t:.2f}" for t in lap_times) + " s")
+    parts: list[str | Text] = [
         f"sim {sim_time:.2f} s",
         laps,
         _number(m["distance"], "m", 2),
@@ -56,7 +105,23 @@ def metrics_line(result: RunResult, wall: float | None = None) -> str:
     ]
     if wall is not None and wall > 0:
         parts.append(f"wall {wall:.2f} s ({sim_time / wall:.0f}x real time)")
-    return " | ".join(parts)
+    return Text(" | ").join(Text(p) if isinstance(p, str) else p for p in parts)
+
+
+def json_report(result: RunResult) -> dict[str, object]:
+    """The ``--json`` report: :meth:`RunResult.to_dict` with ``metrics.agent_laps`` beside ``laps``.
+
+    ``agent_laps`` is the agent's own count (null when the agent keeps none); the whole belief stays
+    under ``agent_belief``.
+    """
+    report = result.to_dict()
+    metrics: dict[str, object] = {}
+    for key, value in cast(dict[str, object], report["metrics"]).items():
+        metrics[key] = value
+        if key == "laps":
+            metrics["agent_laps"] = agent_laps(result)
+    report["metrics"] = metrics
+    return report
 
 
 def junit_xml(result: RunResult) -> str:
@@ -76,6 +141,10 @@ def junit_xml(result: RunResult) -> str:
     properties = ET.SubElement(suite, "properties")
     ET.SubElement(properties, "property", name="seed", value=str(result.seed))
     ET.SubElement(properties, "property", name="scenario_file", value=result.source)
+    ET.SubElement(properties, "property", name="laps", value=str(result.metrics["laps"]))
+    believed = agent_laps(result)
+    if believed is not None:
+        ET.SubElement(properties, "property", name="agent_laps", value=str(believed))
     for criterion in result.criteria:
         case = ET.SubElement(suite, "testcase", classname=f"bt_linebot.{result.scenario}", name=criterion.name)
         if not criterion.passed:

@@ -13,10 +13,14 @@ from bt_linebot.cli import main
 from bt_linebot.cli import run as run_command
 from bt_linebot.cli.run import DEFAULT_TREE, progress_reporter, resolve_tree
 from bt_linebot.scenario import load_world
+from bt_linebot.sim.reference_driver import ProportionalLineFollower
 
 REPO = Path(__file__).resolve().parents[2]
 NOISY = "{motor: 0.02, slip: 0.01, line_flip: 0.002, range_sigma: 0.005}"
-ONE_LAP = oval_yaml(goal="[{laps: 1}]", time_limit=40, noise=NOISY)
+# Ending on a stop: a run whose last step is a lap ends on the referee's lap, a moment before the
+# agent's sensors cross the start line and its lap check counts it.
+ONE_LAP = oval_yaml(goal="[{laps: 1}, stop_at_start]", time_limit=40, noise=NOISY)
+LAP_ONLY = oval_yaml(goal="[{laps: 1}]", time_limit=40, noise=NOISY)
 TOO_SHORT = oval_yaml(goal="[{laps: 1}]", time_limit=2)
 
 
@@ -35,10 +39,11 @@ def test_a_passing_run_prints_the_verdict_table_and_exits_0(scenario, capsys) ->
     out = capsys.readouterr().out
     assert code == 0
     assert "PASSED" in out
-    for name in ("goal1_laps", "collisions", "stay_on_track", "progress", "time_limit"):
+    for name in ("goal1_laps", "direction", "collisions", "stay_on_track", "progress", "time_limit"):
         assert name in out
     assert "FAIL" not in out
-    assert "1 laps" in out and "collisions" in out  # the metrics line
+    assert "1 laps (agent believes 1)" in out and "collisions" in out  # the metrics line
+    assert "disagrees" not in out
 
 
 def test_a_failing_run_exits_1_and_says_why(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
@@ -61,7 +66,33 @@ def test_json_report_has_the_spec_keys(scenario, tmp_path: Path, capsys) -> None
     assert {"sim_time", "laps", "lap_times", "collisions", "distance"} <= data["metrics"].keys()
     assert data["metrics"]["laps"] == 1 and len(data["metrics"]["lap_times"]) == 1
     assert isinstance(data["agent_belief"], dict)
+    # The agent's own count sits next to the referee's.
+    assert data["metrics"]["agent_laps"] == data["agent_belief"]["laps"] == 1
+    keys = list(data["metrics"])
+    assert keys.index("agent_laps") == keys.index("laps") + 1
     assert len(data["trace_digest"]) == 64 and data["steps"] > 0
+
+
+class MiscountingFollower(ProportionalLineFollower):
+    """Follows the line and believes it has done five laps (a lap check gone wrong)."""
+
+    def belief(self) -> dict[str, object]:
+        return {"laps": 5}
+
+
+def test_an_agent_that_miscounts_its_laps_is_shown_disagreeing(scenario, tmp_path: Path, capsys, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setattr(run_command, "make_agent", lambda world, tree: MiscountingFollower())
+    report = tmp_path / "out.json"
+    junit = tmp_path / "junit.xml"
+    code = main(["run", str(scenario(LAP_ONLY)), "--json", str(report), "--junit", str(junit), "--quiet"])
+    out = capsys.readouterr().out
+    assert code == 0  # the referee's verdict does not depend on what the agent believes
+    assert "1 laps (agent believes 5: disagrees with the referee)" in out
+    assert "laps: the referee counted 1, the agent believes 5" in out  # the table's caption
+    data = json.loads(report.read_text())
+    assert data["metrics"]["laps"] == 1 and data["metrics"]["agent_laps"] == 5
+    properties = {p.get("name"): p.get("value") for p in ET.parse(junit).getroot().iter("property")}
+    assert properties["laps"] == "1" and properties["agent_laps"] == "5"
 
 
 def test_json_to_stdout_is_pure_json_and_the_table_goes_to_stderr(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
@@ -95,7 +126,7 @@ def test_junit_has_one_testcase_per_criterion_with_failures(scenario, tmp_path: 
     assert suite is not None and suite.get("name") == "oval"
     cases = suite.findall("testcase")
     names = [c.get("name") for c in cases]
-    assert names[0] == "goal1_laps" and "time_limit" in names
+    assert names[0] == "goal1_laps" and "direction" in names and "time_limit" in names
     assert int(suite.get("tests", "0")) == len(cases)
     failed = {c.get("name"): c.find("failure") for c in cases if c.find("failure") is not None}
     assert set(failed) == {"goal1_laps", "time_limit"}
