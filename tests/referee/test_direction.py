@@ -162,12 +162,17 @@ def test_laps_after_an_unrequested_turn_around_do_not_count() -> None:
     assert criteria["direction"].actual.endswith("during goal1_laps")
 
 
+def end_curve(x: float, side: int) -> list[tuple[float, float]]:
+    """Points along TWO_LINES' end curve at *x* (side +1: the east end, -1: the west end), in path order."""
+    steps = (k * math.pi / 12 for k in range(1, 12))
+    return [(x + side * 0.15 * math.sin(a), -0.15 + side * 0.15 * math.cos(a)) for a in steps]
+
+
 def test_taking_the_other_line_after_an_obstacle_is_a_reversal() -> None:
     world = load_world_from_string(TWO_LINES, source="two_lines.yaml")
     # Along the first line toward the box, down onto the other line before it, back along that
     # one and round the end curve to the start line: the way it came, twice over.
-    curve = [(-0.15 * math.sin(a), -0.15 - 0.15 * math.cos(a)) for a in (k * math.pi / 12 for k in range(1, 13))]
-    loop = [(0.42, 0.0), (0.42, -0.3), (0.0, -0.3), *curve]
+    loop = [(0.42, 0.0), (0.42, -0.3), (0.0, -0.3), *end_curve(0.0, -1), (0.0, 0.0)]
     result = run_truth(world, PolylineDriver(world, [(0.1, 0.0), *loop, *loop, (0.02, 0.0)]))
     criteria = by_name(result)
     assert not result.passed
@@ -177,6 +182,20 @@ def test_taking_the_other_line_after_an_obstacle_is_a_reversal() -> None:
     # It turned where it left the first line for the other one, beside the box.
     assert 0.35 < turn["x"] < 0.5 and turn["y"] > -0.06
     assert result.metrics["end_reason"] == "reversed" and result.metrics["laps"] == 0
+
+
+def test_going_around_the_obstacle_over_two_lines_and_rejoining_the_first_is_not_a_reversal() -> None:
+    world = load_world_from_string(TWO_LINES, source="two_lines.yaml")
+    # Square detours around the box on either line, crossing the other line on the way out and back.
+    loop = [
+        (0.42, 0.0), (0.42, -0.62), (0.98, -0.62), (0.98, 0.0), (1.4, 0.0), *end_curve(1.4, 1),
+        (1.4, -0.3), (0.98, -0.3), (0.98, -0.62), (0.42, -0.62), (0.42, -0.3), (0.0, -0.3),
+        *end_curve(0.0, -1), (0.0, 0.0),
+    ]
+    result = run_truth(world, PolylineDriver(world, [(0.1, 0.0), *loop, *loop[:-1], (0.02, 0.0)]))
+    assert result.passed, [f"{c.name}: {c.actual}" for c in result.criteria if not c.passed]
+    assert result.metrics["turnarounds"] == 0 and result.metrics["laps"] == 2
+    assert result.metrics["time_off_line"] > 10.0  # most of each lap is spent off the line
 
 
 def test_a_challenge_1_goal_with_its_turn_around_passes() -> None:
