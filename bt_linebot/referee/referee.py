@@ -379,10 +379,10 @@ class Referee:
             self._requested_turns.append((self._step_name(step), turn_time))
             self._advance(time)
             return
-        # The goal's current step (laps or a stop; a finished goal has ended the run) did not ask
-        # for this: the robot is heading back the way it came, e.g. on the wrong line after an
-        # obstacle, and nothing it does from here can meet the goal as written.
-        during = f"during {self._step_name(step)}" if step < len(self.goal) else "after the goal"
+        # The goal's current step (laps or a stop; a finished goal has already ended the run) did
+        # not ask for this: the robot is heading back the way it came, e.g. on the wrong line after
+        # an obstacle. That is final, so every lap a laps step counts is in the step's direction.
+        during = f"during {self._step_name(step)}"
         self._direction_failed = True
         self._direction_actual = f"reversed at {turn_time:.2f} s ({tx:.3f}, {ty:.3f}) {during}"
         self._direction_events.append(
