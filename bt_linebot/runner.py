@@ -25,6 +25,15 @@ ProgressCallback = Callable[[float, float], None]
 PROGRESS_EVERY = 100
 """Control steps between progress callbacks."""
 
+SETTLE_AFTER_GOAL = 0.3
+"""Sim seconds the agent keeps driving, unjudged and unrecorded, after the goal is complete.
+
+The referee counts a lap when the robot's centre is within reach of the start line, a few
+centimetres before the agent's sensors have crossed all of the bar; like a robot rolling on past a
+judge's line, the agent gets this short settle time so that its own belief (its lap count) is read
+after it has seen what the referee saw. The verdict, the metrics and the trace end with the goal.
+"""
+
 
 @dataclass
 class RunResult:
@@ -113,6 +122,9 @@ class Episode:
         trace.flush()
         if progress is not None:
             progress(sim.time, time_limit)
+        if referee.end_reason == "goal complete":
+            for _ in range(round(SETTLE_AFTER_GOAL / self.world.robot.control_period)):
+                observation = sim.step(*agent.act(observation))
         criteria = referee.criteria()
         return RunResult(
             scenario=self.world.name,
