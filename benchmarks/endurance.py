@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import itertools
 import multiprocessing
 import sys
 import time
@@ -96,16 +97,19 @@ def run_one(job: tuple[str, int, str | None, str, float | None]) -> dict[str, ob
         index = min(int(event["time"] / world.robot.control_period), len(result.trace) - 1)
         doing = result.trace.labels[int(result.trace.label[index])]
     elif failed:
-        # The decisive moment: the last event of a final failure (off track, no progress, time
-        # limit), else of the first failed criterion (a collision, an unfinished goal step).
-        final = [c for c in failed if c.name in ("stay_on_track", "progress", "time_limit") and c.events]
-        decisive = final[0] if final else failed[0]
+        # The decisive moment: the first event of a failed rule of conduct (direction, collisions,
+        # off track, no progress: whatever the referee judges beyond the goal), else the last
+        # event of the time limit or of the unfinished goal step.
+        conduct = [c for c in failed if not c.name.startswith("goal") and c.name != "time_limit" and c.events]
+        others = [c for c in failed if c.events]
+        decisive = conduct[0] if conduct else (others[-1] if others else failed[0])
         if decisive.events:
-            event = decisive.events[0] if decisive.name == "collisions" else decisive.events[-1]
+            event = decisive.events[0] if conduct else decisive.events[-1]
             s, _ = project(world, event["x"], event["y"])
-            lap_times = list(metrics.get("lap_times", []))  # type: ignore[call-overload]
+            lap_ends = list(itertools.accumulate(metrics.get("lap_times", [])))  # type: ignore[call-overload]
+            lap = 1 + sum(1 for end in lap_ends if end <= event["time"])
             where = (f"t={event['time']:.1f} s ({event['x']:+.2f}, {event['y']:+.2f}) "
-                     f"s={s:.2f} m, lap {len(lap_times) + 1}")
+                     f"s={s:.2f} m, lap {lap}")
             trace = result.trace
             index = min(int(event["time"] / world.robot.control_period), len(trace) - 1)
             if index >= 0:

@@ -42,6 +42,19 @@ left dark) is a flipped bit or a second line, and says nothing about a curve.
 for _reading in ONE_LINE:
     ONE_LINE[_reading] = _one_run(_reading)
 
+SWEEP_DISTANCE = 0.02
+"""Travel (m) within which an outer detection must have its inner neighbour lit to be a line leaving.
+
+The band where a line lights neither the inner nor the outer sensor is 4 mm wide (line centre 22 to
+26 mm off the bar's middle); 2 cm of travel covers crossing it at any angle the track makes.
+"""
+
+LONG_RUN = 3
+"""Consecutive readings of an outer sensor that count as a line even with no inner detection near.
+
+Three flips of the same bit in a row happen about once in 10**8 periods at the default noise.
+"""
+
 
 class GroundHistory:
     """A ring buffer of line readings with the odometry at each.
@@ -118,13 +131,15 @@ class GroundHistory:
                 author's buffer spanned a fixed number of loop iterations; a distance keeps "recent"
                 meaning the same at any speed.
             ignore_isolated: Count an outer detection only when one line could have made its
-                reading (the lit sensors side by side, :data:`ONE_LINE`) and it is supported: the
-                same sensor in the reading before or after, or its inner neighbour in that reading
-                or the ones around it. A line leaving the bar sweeps across neighbouring sensors; a
-                single flipped bit (sensor noise) does not, so it cannot fake a curve. Nor can the
-                same bit flipped twice in a row while the centre sensor holds the line (``10100``
-                twice: about once in 50,000 periods at the default noise, which sent the robot
-                spinning back at a track interruption in lap 9 of a long run).
+                reading (the lit sensors side by side, :data:`ONE_LINE`) and it is part of a line
+                leaving the bar: its run (the consecutive readings in which that outer sensor saw
+                the line) has the inner neighbour lit in it or within :data:`SWEEP_DISTANCE` of
+                travel around it — a line leaving sweeps across neighbouring sensors — or lasts
+                :data:`LONG_RUN` readings or more. Sensor noise does neither: not a single flipped
+                bit, nor the same bit flipped twice in a row (about once in 50,000 periods at the
+                default noise), which faked a curve twice in long runs: ``10100`` twice with the
+                centre on the line before a track interruption, and ``00001`` twice in the middle
+                of one; each spun the robot round to drive the track backward.
             ignore_crossings: Skip readings where both outer sensors saw the line: a line across the
                 bar (start line, cross) says nothing about which way a curve goes.
 
@@ -137,33 +152,54 @@ class GroundHistory:
         index = self._head
         oldest = -math.inf if within is None else distances[index] - within
         entries: list[tuple[bool, ...]] = []
+        dists: list[float] = []
         for _ in range(self.count):
             if distances[index] < oldest:
                 break
             entries.append(bits[index])
+            dists.append(distances[index])
             index -= 1
             if index < 0:
                 index = size - 1
         weights = [0, 0]
-        last = len(entries) - 1
-        for age, entry in enumerate(entries):
-            if ignore_crossings and entry[LEFTMOST] and entry[RIGHTMOST]:
-                continue
-            for side, outer, inner in ((0, LEFTMOST, LEFTMOST + 1), (1, RIGHTMOST, RIGHTMOST - 1)):
-                if not entry[outer]:
-                    continue
-                if ignore_isolated:
-                    if not ONE_LINE[entry]:
-                        continue
-                    before = entries[age + 1] if age < last else None
-                    after = entries[age - 1] if age > 0 else None
-                    supported = entry[inner] or any(
-                        e is not None and (e[outer] or e[inner]) for e in (before, after)
-                    )
-                    if not supported:
-                        continue
-                weights[side] += size - age
+        for side, outer, inner in ((0, LEFTMOST, LEFTMOST + 1), (1, RIGHTMOST, RIGHTMOST - 1)):
+            counted = [
+                entry[outer]
+                and not (ignore_crossings and entry[LEFTMOST] and entry[RIGHTMOST])
+                and (not ignore_isolated or ONE_LINE[entry])
+                for entry in entries
+            ]
+            if ignore_isolated:
+                self._keep_supported_runs(entries, dists, counted, inner)
+            weights[side] = sum(size - age for age, kept in enumerate(counted) if kept)
         return weights[0], weights[1]
+
+    @staticmethod
+    def _keep_supported_runs(
+        entries: list[tuple[bool, ...]], dists: list[float], counted: list[bool], inner: int
+    ) -> None:
+        """Clear, in place, the runs of ``counted`` readings that no inner detection supports.
+
+        A run (consecutive ``counted`` readings, newest first) is kept when it is at least
+        :data:`LONG_RUN` readings long, or when the ``inner`` sensor saw the line in a reading within
+        :data:`SWEEP_DISTANCE` of travel of the run.
+        """
+        n = len(counted)
+        age = 0
+        while age < n:
+            if not counted[age]:
+                age += 1
+                continue
+            end = age
+            while end + 1 < n and counted[end + 1]:
+                end += 1
+            if end - age + 1 < LONG_RUN:
+                low = dists[end] - SWEEP_DISTANCE
+                high = dists[age] + SWEEP_DISTANCE
+                if not any(entry[inner] and low <= d <= high for entry, d in zip(entries, dists)):
+                    for k in range(age, end + 1):
+                        counted[k] = False
+            age = end + 1
 
     def all_seen_within(self, distance: float, window: float) -> bool:
         """Whether every sensor saw the line within the last ``window`` metres travelled.

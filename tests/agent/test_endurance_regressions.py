@@ -58,6 +58,40 @@ def turnarounds(result: RunResult) -> list[dict[str, object]]:
     return [e for e in result.events if str(e["what"]).startswith("turned around")]
 
 
+def run_with_flips(tree: Path, gap_at: float, flip_at: float, bits: tuple[bool, ...]) -> tuple[RunResult, int]:
+    """One lap of a noiseless oval with a 25 cm gap at ``gap_at`` on its first straight; ``bits``
+    flipped in two consecutive periods once the sensor bar reaches arc length ``flip_at``.
+    Returns the result and how many periods were corrupted."""
+    world = load_world_from_string(oval_yaml(straight=2.0, gaps=f"[{{at: {gap_at}, length: 0.25}}]",
+                                             goal="[{laps: 1}, stop_at_start]"), source="<gap>")
+    agent = BehaviourTreeAgent(tree, challenge_inputs(world))
+    ahead = world.robot.line_sensor_ahead
+    state = {"s": 0.0, "flipped": 0}
+
+    def flips() -> tuple[bool, ...] | None:
+        x, y, _ = episode.sim.pose
+        s, _ = project(world, x, y, state["s"])
+        state["s"] = s
+        if state["flipped"] < 2 and s + ahead >= flip_at and s < 1.0:
+            state["flipped"] += 1
+            return bits
+        return None
+
+    episode = Episode(world, Corrupted(agent, flips), seed=1)
+    return episode.run(), int(state["flipped"])
+
+
+def test_an_outer_bit_flipped_twice_inside_an_interruption_does_not_fake_a_curve():
+    # Challenge 4, seed 33, lap 8: 4 cm into the 25 cm interruption, the outer right bit read 1
+    # twice in a row (00001, 00001); line following steered at it, then the recovery took the pair
+    # for the line leaving to the right and spun the robot round.
+    for tree in TREES:
+        result, flipped = run_with_flips(tree, 0.5, 0.54, (False, False, False, False, True))
+        assert flipped == 2
+        assert [c.name for c in result.criteria if not c.passed] == [], tree.name
+        assert turnarounds(result) == [], tree.name
+
+
 def test_a_bit_flipped_twice_before_an_interruption_does_not_fake_a_curve():
     # Challenge 4, seed 4, lap 9: with the centre sensor on the line, the outer left bit read 1
     # in two periods in a row (10100, 10100), 9 cm before the 25 cm interruption. The two

@@ -64,6 +64,30 @@ def test_an_outer_bit_flipped_twice_beside_the_centre_is_not_a_curve():
     assert history.outer_weights(within=0.2, ignore_isolated=True) == (99 + 98 + 97, 0)
 
 
+def test_an_outer_bit_flipped_twice_in_a_gap_is_not_a_curve():
+    # In a track interruption no sensor sees the line; the outer right bit reads 1 twice in a row.
+    history = GroundHistory(100)
+    texts = ["00100"] * 5 + ["00000"] * 10 + ["00001", "00001"] + ["00000"] * 2
+    for i, text in enumerate(texts):
+        history.push(b(text), 0.0, 0.0, 0.004 * i)
+    assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 0)
+    assert history.outer_weights(within=0.2) == (0, 98 + 97)
+    # Three in a row is a line (the gap ended off to the side), inner neighbour or not.
+    history.push(b("00001"), 0.0, 0.0, 0.08)
+    history.push(b("00001"), 0.0, 0.0, 0.084)
+    history.push(b("00001"), 0.0, 0.0, 0.088)
+    history.push(b("00000"), 0.0, 0.0, 0.092)
+    assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 99 + 98 + 97)
+
+
+def test_a_line_leaving_across_the_dark_band_between_inner_and_outer_still_counts():
+    # The line (2 cm) is lost between the inner and the outer sensor for a reading or two.
+    history = GroundHistory(100)
+    for i, text in enumerate(["00100", "00110", "00010", "00000", "00001", "00000"]):
+        history.push(b(text), 0.0, 0.0, 0.004 * i)
+    assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 99)
+
+
 def test_all_seen_within_a_travel_window():
     history = GroundHistory(100)
     history.push(b("11100"), 0.0, 0.0, 1.00)
