@@ -85,26 +85,29 @@ class ObstacleField:
         self.grid = self._build_grid(body_radius + CONTACT_TOLERANCE + max_step, ranger_reach)
 
     def _build_grid(self, body_reach: float, ranger_reach: float) -> dict[int, int]:
-        """Flag every grid cell from which an obstacle is within body or ranger reach."""
+        """Flag every grid cell from which an obstacle is within body or ranger reach.
+
+        Each obstacle flags only the cells around its own bounds, so obstacles far apart on a long
+        track cost a few hundred cells each, not the whole rectangle that spans them all.
+        """
         grid: dict[int, int] = {}
-        if not self.obstacles:
-            return grid
-        polygons = [o.polygon for o in self.obstacles]
-        minx, miny, maxx, maxy = shapely.total_bounds(polygons)
         pad = ranger_reach + CELL
-        ix = np.arange(math.floor((minx - pad) / CELL), math.floor((maxx + pad) / CELL) + 1)
-        iy = np.arange(math.floor((miny - pad) / CELL), math.floor((maxy + pad) / CELL) + 1)
-        gx, gy = np.meshgrid(ix, iy, indexing="ij")
-        centres = shapely.points((gx.ravel() + 0.5) * CELL, (gy.ravel() + 0.5) * CELL)
         # A point anywhere in a cell is within half a diagonal of the cell's centre.
         half_diagonal = CELL * math.sqrt(0.5)
-        distance = np.min([shapely.distance(centres, p) for p in polygons], axis=0)
-        flags = np.where(distance <= body_reach + half_diagonal, NEAR_BODY, 0) | np.where(
-            distance <= ranger_reach + half_diagonal, NEAR_RANGER, 0
-        )
-        for kx, ky, flag in zip(gx.ravel().tolist(), gy.ravel().tolist(), flags.tolist()):
-            if flag:
-                grid[kx * _KEY + ky] = flag
+        for obstacle in self.obstacles:
+            minx, miny, maxx, maxy = obstacle.polygon.bounds
+            ix = np.arange(math.floor((minx - pad) / CELL), math.floor((maxx + pad) / CELL) + 1)
+            iy = np.arange(math.floor((miny - pad) / CELL), math.floor((maxy + pad) / CELL) + 1)
+            gx, gy = np.meshgrid(ix, iy, indexing="ij")
+            centres = shapely.points((gx.ravel() + 0.5) * CELL, (gy.ravel() + 0.5) * CELL)
+            distance = shapely.distance(centres, obstacle.polygon)
+            flags = np.where(distance <= body_reach + half_diagonal, NEAR_BODY, 0) | np.where(
+                distance <= ranger_reach + half_diagonal, NEAR_RANGER, 0
+            )
+            near = np.flatnonzero(flags)
+            for kx, ky, flag in zip(gx.ravel()[near].tolist(), gy.ravel()[near].tolist(), flags[near].tolist()):
+                key = kx * _KEY + ky
+                grid[key] = grid.get(key, 0) | flag
         return grid
 
     def flags(self, x: float, y: float) -> int:
