@@ -35,6 +35,13 @@ WORLD_MARGIN = 2.0
 START_TOLERANCE = 0.15
 #: Mitre joins longer than this many half-widths are bevelled (only corners sharper than ~170 deg).
 MITRE_LIMIT = 12.0
+#: Most places where the centre line may meet itself: a track crosses itself at a few places; more
+#: means it runs along itself (a loop laid over another), which cannot be painted or followed.
+MAX_SELF_MEETINGS = 5000
+#: Chords queried at once when looking for places where the path meets itself: the first block,
+#: and the largest (each block doubles).
+_FIRST_BLOCK = 16
+_LAST_BLOCK = 4096
 
 
 class _Errors:
@@ -121,19 +128,56 @@ def _buffer(coords: list[tuple[float, float]], width: float) -> shapely.Geometry
     )
 
 
+class PathOverlapsItselfError(ValueError):
+    """The centre line meets itself at more than :data:`MAX_SELF_MEETINGS` places: it runs along itself.
+
+    ``args[0]`` is the first chord found to meet too many others.
+    """
+
+
+def _meeting_pairs(index: CenterlineIndex, chords: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs ``(i, j)``, ``j > i + 1``, of chords that meet (closing chords of a ring excluded).
+
+    Queried in blocks that start small and double, so that a path laid over itself (every chord
+    meeting hundreds of others) is refused after a small block instead of materialising millions of
+    pairs, while an ordinary path needs only a handful of queries.
+
+    Raises:
+        PathOverlapsItselfError: More than :data:`MAX_SELF_MEETINGS` pairs.
+    """
+    m_chords = len(chords)
+    tree = shapely.STRtree(chords)
+    found_i: list[np.ndarray] = []
+    found_j: list[np.ndarray] = []
+    total, lo, block = 0, 0, _FIRST_BLOCK
+    while lo < m_chords:
+        i, j = tree.query(chords[lo : lo + block], predicate="intersects")
+        i = i + lo
+        keep = j - i > 1
+        if index.closed:
+            keep &= ~((i == 0) & (j == m_chords - 1))
+        i, j = i[keep], j[keep]
+        total += len(i)
+        if total > MAX_SELF_MEETINGS:
+            raise PathOverlapsItselfError(int(i[0]))
+        found_i.append(i)
+        found_j.append(j)
+        lo, block = lo + block, min(2 * block, _LAST_BLOCK)
+    return np.concatenate(found_i), np.concatenate(found_j)
+
+
 def self_crosses(index: CenterlineIndex, width: float) -> list[Cross]:
-    """Where the centre line crosses itself, one :class:`Cross` per place, with every pass's s."""
+    """Where the centre line crosses itself, one :class:`Cross` per place, with every pass's s.
+
+    Raises:
+        PathOverlapsItselfError: The path runs along itself rather than crossing itself.
+    """
     m_chords = len(index.s0)
     if m_chords < 3:
         return []
     ends = index.a + index.d
     chords = shapely.linestrings(np.stack([index.a, ends], axis=1))
-    tree = shapely.STRtree(chords)
-    i, j = tree.query(chords, predicate="intersects")
-    keep = j - i > 1
-    if index.closed:
-        keep &= ~((i == 0) & (j == m_chords - 1))
-    i, j = i[keep], j[keep]
+    i, j = _meeting_pairs(index, chords)
     if len(i) == 0:
         return []
     points = shapely.centroid(shapely.intersection(chords[i], chords[j]))
@@ -147,13 +191,17 @@ def self_crosses(index: CenterlineIndex, width: float) -> list[Cross]:
         hits.append((x, y, sa, sb))
     crosses: list[Cross] = []
     used = [False] * len(hits)
+    hx = np.array([h[0] for h in hits])
+    hy = np.array([h[1] for h in hits])
     for k, (x, y, _, _) in enumerate(hits):
         if used[k]:
             continue
-        group = [h for n, h in enumerate(hits) if not used[n] and math.hypot(h[0] - x, h[1] - y) <= width]
-        for n, h in enumerate(hits):
-            if not used[n] and math.hypot(h[0] - x, h[1] - y) <= width:
-                used[n] = True
+        # numpy picks the few candidates near this hit; the exact test is the scalar one.
+        near = np.flatnonzero(np.abs(hx - x) + np.abs(hy - y) <= 2 * width)
+        members = [int(n) for n in near if not used[n] and math.hypot(hits[n][0] - x, hits[n][1] - y) <= width]
+        group = [hits[n] for n in members]
+        for n in members:
+            used[n] = True
         passes = _distinct(sorted(s for h in group for s in h[2:]), 2 * width, index)
         if len(passes) >= 2:
             gx = float(np.mean([h[0] for h in group]))
@@ -222,6 +270,15 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
 
     draft = make()
     start_pose = pose_at(draft, 0.0)
+    # Before any buffering: a path laid over itself makes GEOS's buffer crawl, so refuse it first.
+    try:
+        path_crosses = self_crosses(index, width)
+    except PathOverlapsItselfError as overlap:
+        errors.fatal(
+            ("track", "path", _segment_of(layout, float(index.s0[int(overlap.args[0])]))),
+            f"the path runs along itself: its centre line meets itself at more than {MAX_SELF_MEETINGS} "
+            "places (a track may cross itself, not lie over itself)",
+        )
 
     gaps = _check_gaps(track, length, errors)
     start_line = shapely.Polygon()
@@ -232,7 +289,7 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     pieces = [_buffer(c, width) for c in _painted_pieces(layout, track.closed, gaps)]
     paint = shapely.unary_union([*pieces, start_line, *marks])
     shapely.prepare(paint)
-    crosses = sorted(self_crosses(index, width) + mark_crosses, key=lambda c: c.s[0])
+    crosses = sorted(path_crosses + mark_crosses, key=lambda c: c.s[0])
 
     obstacles = _obstacles(draft, scenario, length, paint, errors)
     robot = _robot_config(scenario)
@@ -249,6 +306,12 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
         crosses=tuple(crosses), obstacles=tuple(obstacles), robot_start=robot_start, robot=robot, noise=noise,
         tree=tree, challenge=challenge, bounds=(float(minx), float(miny), float(maxx), float(maxy)),
     )
+
+
+def _segment_of(layout: Layout, s: float) -> int:
+    """The index in ``track.path`` of the segment (straight or arc) that covers arc length *s*."""
+    drawn = [p for p in layout.primitives if p.kind != "turn"]
+    return next((p.index for p in drawn if p.s0 <= s < p.s1), drawn[-1].index)
 
 
 def _default_name(source: Path) -> str:
@@ -427,8 +490,17 @@ def _tree(scenario: m.Scenario, located: Located, dirs: dict[str, Path], errors:
         return None
     loc = located.locate(("agent", "tree"))
     base = dirs.get(loc.file, Path.cwd())
-    path = (base / name).resolve()
-    if not path.is_file():
+    try:
+        path = (base / name).resolve()
+        is_file = path.is_file()
+    except (OSError, ValueError) as error:  # a NUL byte in the name, a name too long for the system
+        reason = "it contains a NUL byte" if isinstance(error, ValueError) else (error.strerror or str(error))
+        shown = name.replace("\0", "\\0")
+        errors.add(("agent", "tree"), f"cannot use the behaviour-tree file name `{shown}`: {reason}")
+        return None
+    if path.is_dir():
+        errors.add(("agent", "tree"), f"behaviour-tree file `{name}` is a directory (looked for {path})")
+    elif not is_file:
         errors.add(("agent", "tree"), f"behaviour-tree file not found: `{name}` (looked for {path})")
     return path
 

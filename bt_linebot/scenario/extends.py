@@ -61,13 +61,19 @@ def resolve(located: Located, base_dir: Path, stack: tuple[Path, ...] = ()) -> t
     loc = located.locate(("extends",))
     if not isinstance(target, str) or not target.strip():
         raise ScenarioError.single(loc.file, loc.line, loc.column, "`extends` must be a file name (a string)")
-    base_path = (base_dir / target).resolve()
+    try:
+        base_path = (base_dir / target).resolve()
+        is_file = base_path.is_file()
+    except (OSError, ValueError) as error:  # a NUL byte in the name, a name too long for the system
+        reason = "it contains a NUL byte" if isinstance(error, ValueError) else (error.strerror or str(error))
+        shown = target.replace("\0", "\\0")
+        raise ScenarioError.single(loc.file, loc.line, loc.column, f"`extends`: cannot use `{shown}`: {reason}") from None
     if base_path in stack:
         chain = " -> ".join(p.name for p in (*stack, base_path))
         raise ScenarioError.single(loc.file, loc.line, loc.column, f"`extends` cycle: {chain}")
     if len(stack) >= MAX_CHAIN:
         raise ScenarioError.single(loc.file, loc.line, loc.column, f"`extends` chain longer than {MAX_CHAIN} files")
-    if not base_path.is_file():
+    if not is_file:
         raise ScenarioError.single(
             loc.file, loc.line, loc.column, f"`extends`: no such file `{target}` (looked for {base_path})"
         )
