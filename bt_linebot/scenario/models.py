@@ -233,6 +233,14 @@ class RobotStart(Strict):
 
 _POSITIVE_INTS = {"encoder_counts", "physics_substeps"}
 _NON_NEGATIVE = {"motor_time_constant", "line_sensor_ahead"}
+#: Tighter bounds where the general ones would let one line of YAML stall a run: the number of
+#: steps, the sub-steps per step and the obstacle grid around each obstacle grow with these.
+_ROBOT_LIMITS: dict[str, dict[str, float]] = {
+    "control_period": {"ge": 0.0005, "le": 1.0},  # 0.5 ms .. 1 s (default 10 ms)
+    "physics_substeps": {"ge": 1, "le": 100},
+    "ranger_min": {"gt": 0, "le": 10.0},
+    "ranger_max": {"gt": 0, "le": 10.0},  # the grid around each obstacle reaches this far
+}
 
 
 def _robot_field(name: str, annotation: Any, default: Any) -> tuple[Any, Any]:
@@ -242,8 +250,14 @@ def _robot_field(name: str, annotation: Any, default: Any) -> tuple[Any, Any]:
         n = len(typing.get_args(annotation))
         return Annotated[list[Degrees], Field(min_length=n, max_length=n)] | None, Field(None, description=description)
     if annotation is int:
-        return Annotated[int, Field(ge=1, le=1_000_000)] | None, Field(None, description=description)
-    limits = Field(ge=0, le=MAX_LENGTH) if name in _NON_NEGATIVE else Field(gt=0, le=MAX_LENGTH)
+        bounds = _ROBOT_LIMITS.get(name, {"ge": 1, "le": 1_000_000})
+        return Annotated[int, Field(**bounds)] | None, Field(None, description=description)  # type: ignore[arg-type]
+    if name in _ROBOT_LIMITS:
+        limits = Field(**_ROBOT_LIMITS[name])  # type: ignore[arg-type]
+    elif name in _NON_NEGATIVE:
+        limits = Field(ge=0, le=MAX_LENGTH)
+    else:
+        limits = Field(gt=0, le=MAX_LENGTH)
     return Annotated[float, limits] | None, Field(None, description=description)
 
 
@@ -251,6 +265,16 @@ class RobotBase(Strict):
     """The robot: its start, and optional overrides of any RobotConfig constant by name."""
 
     start: RobotStart = Field(RobotStart(at=0.10), description="`{at: s}` or `{x, y, heading}`")
+
+    @model_validator(mode="after")
+    def _ranger_span(self) -> RobotBase:
+        low = getattr(self, "ranger_min", None)
+        high = getattr(self, "ranger_max", None)
+        low = RobotConfig.ranger_min if low is None else low
+        high = RobotConfig.ranger_max if high is None else high
+        if low >= high:
+            raise fail(f"ranger_min ({low:g} m) must be less than ranger_max ({high:g} m)")
+        return self
 
 
 def _robot_model() -> type[RobotBase]:

@@ -137,6 +137,15 @@ def diagnostics(located: Located, errors: list[Any]) -> list[Diagnostic]:
     return [d for _, d in out]
 
 
+#: Keys whose upper bound happens to equal MAX_LENGTH or MAX_COORD but which are not sizes in metres.
+_NOT_SIZES = frozenset({"laps", "physics_substeps", "encoder_counts"})
+
+
+def _is_size(loc: Path_) -> bool:
+    """Whether the value at *loc* is a length or coordinate (noise levels and counts are not)."""
+    return loc[:1] != ("noise",) and not (loc and loc[-1] in _NOT_SIZES)
+
+
 def _message(loc: Path_, e: Any) -> tuple[str, bool]:
     """The user-facing message for one pydantic error, and whether it points at the key."""
     kind = e["type"]
@@ -166,7 +175,7 @@ def _message(loc: Path_, e: Any) -> tuple[str, bool]:
         bound = ctx.get(key)
         shown = f"{bound:g}" if isinstance(bound, float) else str(bound)
         text = f"{name} must be {symbol} {shown} (got {describe(value)})"
-        if key in ("le", "lt") and bound in (MAX_LENGTH, MAX_COORD):
+        if key in ("le", "lt") and bound in (MAX_LENGTH, MAX_COORD) and _is_size(loc):
             text += "; that is an absurd size for a track (metres)"
         return text, False
     if kind == "too_short":

@@ -11,13 +11,18 @@ plain Python data ourselves instead of letting the constructor do it, so that we
   expansion gets expensive, and we refuse recursive aliases and absurd nesting.
 
 Scalars are still typed by PyYAML's safe resolver/constructor (``1`` is an int, ``off`` is False,
-``.nan`` is a float NaN), so the schema sees YAML 1.1 values as users expect from PyYAML.
+``.nan`` is a float NaN), so the schema sees YAML 1.1 values as users expect from PyYAML, with one
+addition from YAML 1.2: ``1e-3`` and ``2.5E3`` are numbers. YAML 1.1 wants a dot and a signed
+exponent (``1.0e-3``), so PyYAML reads ``1e-3`` as the *string* "1e-3" and a user who wrote a
+number would be told it is not one.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Any
+
+import re
 
 import yaml
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
@@ -93,6 +98,14 @@ class _Loader(yaml.SafeLoader):  # type: ignore[misc]
             return super().compose_node(parent, index)
         finally:
             self.depth -= 1
+
+
+# YAML 1.2 exponent forms that YAML 1.1 misses: no dot (``1e3``) or an unsigned exponent (``1.5e3``).
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
 
 
 def _position(text: str, index: int) -> tuple[int, int]:
