@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
 from collections.abc import Sequence
+from typing import NoReturn
 
 from bt_linebot import __version__
 from bt_linebot.errors import InputError
@@ -27,9 +29,31 @@ SUBCOMMANDS: tuple[str, ...] = (
 EXIT_INVALID_INPUT = 2
 
 
+_ARGUMENT = re.compile(r"argument (?P<name>[^:\s]+): (?P<message>.*)", re.DOTALL)
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with its usage errors in the located form every other bad input gets.
+
+    ``bt-linebot run x.yaml --seed`` prints the usage line and then
+    ``--seed:0:0: error: expected one argument`` (the option is the "file"; a missing positional or
+    an unknown option is reported against the command, ``bt-linebot run``), with exit status 2.
+    Subcommand parsers are of this class too (argparse builds them with the parent's class).
+    """
+
+    def error(self, message: str) -> NoReturn:
+        """Print the usage and a located diagnostic on stderr, and exit with status 2."""
+        self.print_usage(sys.stderr)
+        where = self.prog
+        match = _ARGUMENT.fullmatch(message)
+        if match is not None and match["name"].startswith("-"):
+            where, message = match["name"], match["message"]
+        self.exit(EXIT_INVALID_INPUT, f"{where}:0:0: error: {message}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Build the top-level parser with every subcommand registered."""
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="bt-linebot",
         description="Behaviour-tree line-following robots: validate challenges, run and judge them, draw them.",
     )

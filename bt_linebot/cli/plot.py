@@ -7,6 +7,7 @@ crosses, marks, start line, obstacles, the robot's start pose) with arc-length t
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from typing import Any
 
@@ -15,6 +16,8 @@ from bt_linebot.render.output import check_output_file
 
 # Matplotlib picks the writer from the file's ending.
 PLOT_SUFFIXES: tuple[str, ...] = (".png", ".svg", ".pdf")
+#: Most arc-length ticks drawn along the path (each gets a label: more is unreadable, and slow).
+MAX_TICKS = 1000
 
 
 def register(subparsers: Any) -> None:
@@ -43,9 +46,16 @@ def run(args: argparse.Namespace) -> int:
     from bt_linebot.scenario import load_world
 
     target = check_output_file(args.output, PLOT_SUFFIXES)
-    if not args.tick_every > 0:
+    if not (args.tick_every > 0 and math.isfinite(args.tick_every)):
         raise InputError.single("--tick-every", 0, 0, f"must be a positive length in metres, not {args.tick_every}")
     world = load_world(args.scenario)
+    ticks = world.length / args.tick_every
+    if ticks > MAX_TICKS:
+        raise InputError.single(
+            "--tick-every", 0, 0,
+            f"{args.tick_every:g} m would draw {ticks:.0f} ticks along the {world.length:.2f} m path "
+            f"(at most {MAX_TICKS}); give a larger spacing",
+        )
     plot_world(world, target, tick_every=args.tick_every)
     print(f"wrote {target}", file=sys.stderr)
     return 0

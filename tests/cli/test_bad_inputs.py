@@ -1,0 +1,208 @@
+"""Hostile input to the command line: every case gets located diagnostics, exit status 2, no traceback.
+
+Each case here once crashed or misreported (found by fuzzing the CLI): a traceback, a silent
+acceptance of something that stalls a run, or a message that told the user the wrong thing.
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from bt_linebot.cli import main
+
+REPO = Path(__file__).resolve().parents[2]
+CHALLENGE = str(REPO / "scenarios" / "challenge1.yaml")
+LOCATED = re.compile(r"^.+:\d+:\d+: error: .+$")
+
+# A small valid closed track (3.88 m) that the cases below extend with one bad line.
+TRACK = """version: 1
+name: t
+track:
+  start: {x: 0, y: 0, heading: 0}
+  path:
+    - straight: 1.0
+    - arc: {radius: 0.3, angle: 180}
+    - straight: 1.0
+    - arc: {radius: 0.3, angle: 180}
+"""
+
+
+def invalid(argv: list[str], capsys: pytest.CaptureFixture[str]) -> list[str]:
+    """Run the CLI in-process; assert exit 2, only located lines on stderr; return those lines."""
+    try:
+        status = main(argv)
+    except SystemExit as stop:  # argparse exits itself
+        status = stop.code
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    assert status == 2, err
+    lines = [line for line in err.splitlines() if line.strip() and not line.startswith(("usage:", " "))]
+    assert lines, "no diagnostic printed"
+    for line in lines:
+        assert LOCATED.match(line), line
+    return lines
+
+
+def scenario(tmp_path: Path, text: str, name: str = "s.yaml") -> str:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return str(path)
+
+
+# ------------------------------------------------------------------------------ command-line options
+@pytest.mark.parametrize(
+    ("argv", "where", "words"),
+    [
+        ([], "bt-linebot", "required: COMMAND"),
+        (["bogus"], "bt-linebot", "invalid choice"),
+        (["run"], "bt-linebot run", "required: SCENARIO"),
+        (["run", CHALLENGE, "--seed"], "--seed", "expected one argument"),
+        (["run", CHALLENGE, "--snapshots-max", "x"], "--snapshots-max", "invalid int value"),
+        (["plot", CHALLENGE], "bt-linebot plot", "-o/--output"),
+        (["check", CHALLENGE, "--nope"], "bt-linebot", "unrecognized arguments: --nope"),
+        (["tree", "-o"], "-o/--output", "expected one argument"),
+    ],
+)
+def test_usage_errors_are_located(
+    argv: list[str], where: str, words: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    lines = invalid(argv, capsys)
+    assert lines[-1].startswith(f"{where}:0:0: error: ")
+    assert words in lines[-1]
+
+
+@pytest.mark.parametrize("spacing", ["inf", "1e-9", "0.001"])
+def test_plot_tick_spacing_that_cannot_be_drawn(
+    spacing: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # inf crashed numpy.arange; 1e-9 asked matplotlib for billions of labels.
+    lines = invalid(["plot", CHALLENGE, "-o", str(tmp_path / "t.png"), "--tick-every", spacing], capsys)
+    assert lines[0].startswith("--tick-every:0:0: error: ")
+    assert not (tmp_path / "t.png").exists()
+
+
+# ---------------------------------------------------------------------------------- file names
+@pytest.mark.parametrize(
+    ("line", "words"),
+    [
+        ('extends: "base\\0.yaml"', "NUL byte"),
+        ("extends: " + "a" * 300 + ".yaml", "cannot use"),
+        ('agent: {tree: "t\\0.xml"}', "NUL byte"),
+        ("agent: {tree: " + "a" * 300 + ".xml}", "cannot use"),
+    ],
+)
+def test_unusable_file_names_in_a_scenario(
+    line: str, words: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # Both were tracebacks (ValueError: embedded null byte; OSError: File name too long).
+    text = f"{line}\n{TRACK}" if line.startswith("extends") else f"{TRACK}{line}\n"
+    path = scenario(tmp_path, text)
+    lines = invalid(["check", path], capsys)
+    assert lines[0].startswith(f"{path}:")
+    assert words in lines[0]
+    assert "\0" not in lines[0]
+
+
+def test_tree_that_is_a_directory(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    (tmp_path / "trees").mkdir()
+    path = scenario(tmp_path, f"{TRACK}agent: {{tree: trees}}\n")
+    (line,) = invalid(["check", path], capsys)
+    assert line.startswith(f"{path}:10:15: error: ") and "is a directory" in line
+
+
+# ------------------------------------------------------------------------------ scenario values
+def test_a_path_laid_over_itself_is_refused_quickly(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # 500 nearly coincident circles took minutes (millions of meeting chords, GEOS buffer) before.
+    text = "version: 1\ntrack:\n  closed: false\n  path:\n" + "    - arc: {radius: 0.5, angle: 359}\n" * 500
+    path = scenario(tmp_path, text)
+    started = time.perf_counter()
+    (line,) = invalid(["check", path], capsys)
+    assert time.perf_counter() - started < 10.0
+    assert line.startswith(f"{path}:5:7: error: the path runs along itself")
+
+
+def test_many_microscopic_loops_are_refused_quickly(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # Every chord of 1000 loops 0.1 micrometre across meets every other: minutes, and GEOS warnings.
+    text = "version: 1\ntrack:\n  closed: false\n  path:\n" + "    - arc: {radius: 1.0e-7, angle: 360}\n" * 1000
+    path = scenario(tmp_path, text)
+    started = time.perf_counter()
+    (line,) = invalid(["check", path], capsys)
+    assert time.perf_counter() - started < 10.0
+    assert "runs along itself" in line
+
+
+@pytest.mark.parametrize(
+    ("line", "words"),
+    [
+        # Each was accepted and would stall `run` (a million sub-steps per step, 2e9 steps, ...).
+        ("robot: {physics_substeps: 1000000}", "robot.physics_substeps must be <= 100 (got 1000000)"),
+        ("robot: {control_period: 0.000000001}", "robot.control_period must be >= 0.0005"),
+        ("robot: {ranger_max: 100}", "robot.ranger_max must be <= 10"),
+        ("robot: {ranger_min: 0.9}", "ranger_min (0.9 m) must be less than ranger_max (0.8 m)"),
+    ],
+)
+def test_robot_overrides_that_would_stall_a_run(
+    line: str, words: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (message,) = invalid(["check", scenario(tmp_path, f"{TRACK}{line}\n")], capsys)
+    assert words in message
+    assert "metres" not in message or "ranger" in message
+
+
+@pytest.mark.parametrize(
+    ("line", "words"),
+    [
+        # YAML 1.1 reads `1e300` as a string: the user was told "must be a number, not the string '1e300'".
+        ("challenge: {time_limit: 1e300}", "challenge.time_limit must be <= 100000 (got 1e+300)"),
+        ("challenge: {time_limit: -2e1}", "challenge.time_limit must be > 0 (got -20.0)"),
+        # A lap count is not a size: no "absurd size for a track (metres)".
+        ("challenge: {goal: [{laps: 5000}]}", "challenge.goal[0].laps must be <= 1000 (got 5000)"),
+        ("noise: {motor: 500}", "noise.motor must be <= 100 (got 500)"),
+    ],
+)
+def test_numbers_are_reported_as_numbers(
+    line: str, words: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (message,) = invalid(["check", scenario(tmp_path, f"{TRACK}{line}\n")], capsys)
+    assert message.endswith(words)
+
+
+def test_exponent_without_a_dot_is_a_number(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = scenario(tmp_path, TRACK.replace("version: 1", "version: 1\nchallenge: {time_limit: 6e1}"))
+    assert main(["check", "--json", path]) == 0
+    assert '"time_limit": 60.0' in capsys.readouterr().out
+
+
+# ------------------------------------------------------------------------------------ tree XML
+def test_billion_laughs_tree_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    entities = '<!ENTITY l0 "lol">' + "".join(
+        f'<!ENTITY l{k} "{f"&l{k - 1};" * 10}">' for k in range(1, 10)
+    )
+    text = (
+        f'<?xml version="1.0"?><!DOCTYPE root [{entities}]>'
+        '<root BTCPP_format="4" main_tree_to_execute="Main"><BehaviorTree ID="Main">'
+        '<FollowLine name="&l9;"/></BehaviorTree></root>'
+    )
+    path = tmp_path / "laughs.xml"
+    path.write_text(text, encoding="utf-8")
+    started = time.perf_counter()
+    (line,) = invalid(["tree", str(path)], capsys)
+    assert time.perf_counter() - started < 5.0
+    assert line.startswith(f"{path}:1:")
+
+
+# -------------------------------------------------------------------------------- python -m
+def test_python_dash_m_reports_bad_input_like_the_command(tmp_path: Path) -> None:
+    path = scenario(tmp_path, "track: [1\n")
+    done = subprocess.run(
+        [sys.executable, "-m", "bt_linebot", "check", path], capture_output=True, text=True, timeout=60, check=False
+    )
+    assert done.returncode == 2
+    assert "Traceback" not in done.stderr
+    assert done.stderr.splitlines()[0].startswith(f"{path}:2:1: error: YAML syntax")
