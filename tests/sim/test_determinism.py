@@ -2,6 +2,12 @@
 
 from __future__ import annotations
 
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 from drivers import GoalDriver, oval_world, run_truth
 
 from bt_linebot.runner import run_episode
@@ -41,3 +47,28 @@ def test_ground_truth_driver_runs_are_reproducible_too() -> None:
     second = run_truth(world, GoalDriver(world), seed=3)
     assert first.trace.digest() == second.trace.digest()
     assert first.metrics == second.metrics
+
+
+def test_separate_processes_agree_bit_for_bit(tmp_path: Path) -> None:
+    """End to end through the command line: two processes (different hash seeds), same digest."""
+    scenario = tmp_path / "oval.yaml"
+    scenario.write_text(
+        "version: 1\nname: oval\ntrack:\n  path:\n    - straight: 1.0\n    - arc: {radius: 0.4, angle: 180}\n"
+        "    - straight: 1.0\n    - arc: {radius: 0.4, angle: 180}\n"
+        f"obstacles: {BOX}\nnoise: {NOISY}\nchallenge: {{time_limit: 6}}\n",
+        encoding="utf-8",
+    )
+
+    def run(seed: int, hash_seed: str) -> dict[str, object]:
+        env = {**os.environ, "PYTHONHASHSEED": hash_seed}
+        done = subprocess.run(
+            [sys.executable, "-m", "bt_linebot", "run", str(scenario), "--seed", str(seed), "--quiet", "--json", "-"],
+            capture_output=True, text=True, env=env, timeout=120, check=False,
+        )
+        assert done.returncode in (0, 1), done.stderr
+        return json.loads(done.stdout)  # type: ignore[no-any-return]
+
+    first, second, other = run(5, "1"), run(5, "2"), run(6, "1")
+    assert first["trace_digest"] == second["trace_digest"]
+    assert first["metrics"] == second["metrics"]
+    assert other["trace_digest"] != first["trace_digest"]
