@@ -22,6 +22,7 @@ from bt_linebot.robot.config import DEFAULT_ROBOT, NoiseConfig, RobotConfig
 from bt_linebot.scenario import models as m
 from bt_linebot.scenario.centerline import CenterlineIndex, Layout, TooManyChordsError, lay_out
 from bt_linebot.scenario.geometry import pose_at, project
+from bt_linebot.scenario.paths import UnusableNameError, resolve_name
 from bt_linebot.scenario.world import Challenge, Cross, GoalStep, Obstacle, World
 from bt_linebot.scenario.yamlio import Located, Path_
 
@@ -491,12 +492,9 @@ def _tree(scenario: m.Scenario, located: Located, dirs: dict[str, Path], errors:
     loc = located.locate(("agent", "tree"))
     base = dirs.get(loc.file, Path.cwd())
     try:
-        path = (base / name).resolve()
-        is_file = path.is_file()
-    except (OSError, ValueError) as error:  # a NUL byte in the name, a name too long for the system
-        reason = "it contains a NUL byte" if isinstance(error, ValueError) else (error.strerror or str(error))
-        shown = name.replace("\0", "\\0")
-        errors.add(("agent", "tree"), f"cannot use the behaviour-tree file name `{shown}`: {reason}")
+        path, is_file = resolve_name(base, name)
+    except UnusableNameError as bad:
+        errors.add(("agent", "tree"), f"cannot use the behaviour-tree file name `{bad.shown}`: {bad}")
         return None
     if path.is_dir():
         errors.add(("agent", "tree"), f"behaviour-tree file `{name}` is a directory (looked for {path})")

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from bt_linebot.errors import ScenarioError
+from bt_linebot.scenario.paths import UnusableNameError, resolve_name
 from bt_linebot.scenario.yamlio import Loc, Located, Path_, decode, parse
 
 #: How many files an ``extends`` chain may span.
@@ -62,12 +63,10 @@ def resolve(located: Located, base_dir: Path, stack: tuple[Path, ...] = ()) -> t
     if not isinstance(target, str) or not target.strip():
         raise ScenarioError.single(loc.file, loc.line, loc.column, "`extends` must be a file name (a string)")
     try:
-        base_path = (base_dir / target).resolve()
-        is_file = base_path.is_file()
-    except (OSError, ValueError) as error:  # a NUL byte in the name, a name too long for the system
-        reason = "it contains a NUL byte" if isinstance(error, ValueError) else (error.strerror or str(error))
-        shown = target.replace("\0", "\\0")
-        raise ScenarioError.single(loc.file, loc.line, loc.column, f"`extends`: cannot use `{shown}`: {reason}") from None
+        base_path, is_file = resolve_name(base_dir, target)
+    except UnusableNameError as bad:
+        message = f"`extends`: cannot use `{bad.shown}`: {bad}"
+        raise ScenarioError.single(loc.file, loc.line, loc.column, message) from None
     if base_path in stack:
         chain = " -> ".join(p.name for p in (*stack, base_path))
         raise ScenarioError.single(loc.file, loc.line, loc.column, f"`extends` cycle: {chain}")

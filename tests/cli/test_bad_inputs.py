@@ -117,24 +117,24 @@ def test_tree_that_is_a_directory(tmp_path: Path, capsys: pytest.CaptureFixture[
 
 
 # ------------------------------------------------------------------------------ scenario values
-def test_a_path_laid_over_itself_is_refused_quickly(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    # 500 nearly coincident circles took minutes (millions of meeting chords, GEOS buffer) before.
-    text = "version: 1\ntrack:\n  closed: false\n  path:\n" + "    - arc: {radius: 0.5, angle: 359}\n" * 500
-    path = scenario(tmp_path, text)
+@pytest.mark.parametrize(
+    "segment",
+    [
+        # 500 nearly coincident circles: millions of meeting chords, then a crawling GEOS buffer.
+        "arc: {radius: 0.5, angle: 359}",
+        # 1000 loops 0.1 micrometre across: every chord meets every other, and GEOS warned.
+        "arc: {radius: 1.0e-7, angle: 360}",
+    ],
+)
+def test_a_path_laid_over_itself_is_refused_quickly(
+    segment: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    count = 500 if "0.5" in segment else 1000
+    path = scenario(tmp_path, "version: 1\ntrack:\n  closed: false\n  path:\n" + f"    - {segment}\n" * count)
     started = time.perf_counter()
-    (line,) = invalid(["check", path], capsys)
+    (line,) = invalid(["check", path], capsys)  # took minutes before
     assert time.perf_counter() - started < 10.0
     assert line.startswith(f"{path}:5:7: error: the path runs along itself")
-
-
-def test_many_microscopic_loops_are_refused_quickly(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    # Every chord of 1000 loops 0.1 micrometre across meets every other: minutes, and GEOS warnings.
-    text = "version: 1\ntrack:\n  closed: false\n  path:\n" + "    - arc: {radius: 1.0e-7, angle: 360}\n" * 1000
-    path = scenario(tmp_path, text)
-    started = time.perf_counter()
-    (line,) = invalid(["check", path], capsys)
-    assert time.perf_counter() - started < 10.0
-    assert "runs along itself" in line
 
 
 @pytest.mark.parametrize(
