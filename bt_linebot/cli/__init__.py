@@ -8,7 +8,10 @@ as :class:`bt_linebot.errors.InputError` and printed here as located diagnostics
 from __future__ import annotations
 
 import argparse
+import errno
 import importlib
+import io
+import os
 import re
 import sys
 from collections.abc import Sequence
@@ -75,15 +78,39 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.handler(args))
+        status = int(args.handler(args))
+        sys.stdout.flush()  # a full disk or a closed pipe shows up here, not as a traceback at exit
+        return status
     except InputError as error:
         report(error)
         return EXIT_INVALID_INPUT
     except KeyboardInterrupt:
         print("bt-linebot: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
+    except BrokenPipeError:  # `bt-linebot schema | head`: the reader has all it wanted
+        _discard_stdout()
         return 0
+    except OSError as error:
+        # Only failures to write stdout itself (file writes name their file and are located already).
+        if error.errno not in _OUTPUT_ERRNOS or error.filename is not None:
+            raise
+        _discard_stdout()
+        print(f"<stdout>:0:0: error: cannot write the output: {error.strerror}", file=sys.stderr)
+        return EXIT_INVALID_INPUT
+
+
+#: errno values of a stdout that cannot take the output (full disk, quota, file size limit, I/O error).
+_OUTPUT_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO})
+
+
+def _discard_stdout() -> None:
+    """Point stdout at /dev/null so that Python's final flush does not fail again at exit."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError, io.UnsupportedOperation):
+        pass  # stdout is not a real file (captured in tests): nothing will flush it at exit
 
 
 if __name__ == "__main__":  # pragma: no cover

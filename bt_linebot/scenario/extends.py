@@ -13,7 +13,7 @@ from typing import Any
 
 from bt_linebot.errors import ScenarioError
 from bt_linebot.scenario.paths import UnusableNameError, resolve_name
-from bt_linebot.scenario.yamlio import Loc, Located, Path_, decode, parse
+from bt_linebot.scenario.yamlio import MAX_BYTES, Loc, Located, Path_, decode, parse
 
 #: How many files an ``extends`` chain may span.
 MAX_CHAIN = 16
@@ -22,7 +22,9 @@ MAX_CHAIN = 16
 def read_file(path: Path, display: str) -> Located:
     """Read and parse one YAML file (no ``extends`` processing)."""
     try:
-        raw = path.read_bytes()
+        # Bounded: `check /dev/zero` must not read forever (decode refuses anything this long).
+        with path.open("rb") as stream:
+            raw = stream.read(MAX_BYTES + 1)
     except IsADirectoryError:
         raise ScenarioError.single(display, 0, 0, "is a directory, not a scenario file") from None
     except FileNotFoundError:

@@ -118,7 +118,7 @@ def _position(text: str, index: int) -> tuple[int, int]:
 def decode(raw: bytes, source: str) -> str:
     """Decode a scenario file's bytes as UTF-8, with a located error for binary garbage."""
     if len(raw) > MAX_BYTES:
-        raise ScenarioError.single(source, 1, 1, f"file is too large ({len(raw)} bytes; at most {MAX_BYTES})")
+        raise ScenarioError.single(source, 1, 1, f"file is too large (more than {MAX_BYTES} bytes)")
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as error:

@@ -206,3 +206,24 @@ def test_python_dash_m_reports_bad_input_like_the_command(tmp_path: Path) -> Non
     assert done.returncode == 2
     assert "Traceback" not in done.stderr
     assert done.stderr.splitlines()[0].startswith(f"{path}:2:1: error: YAML syntax")
+
+
+# ------------------------------------------------------------------------------ devices and pipes
+@pytest.mark.skipif(not Path("/dev/zero").exists(), reason="needs /dev/zero")
+def test_an_endless_scenario_file_is_refused(capsys: pytest.CaptureFixture[str]) -> None:
+    # `check /dev/zero` read forever.
+    (line,) = invalid(["check", "/dev/zero"], capsys)
+    assert line == "/dev/zero:1:1: error: file is too large (more than 5000000 bytes)"
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
+@pytest.mark.parametrize("argv", [["schema"], ["check", CHALLENGE], ["check", "--json", CHALLENGE]])
+def test_a_full_stdout_is_reported_not_a_traceback(argv: list[str]) -> None:
+    with open("/dev/full", "w", encoding="utf-8") as full:
+        done = subprocess.run(
+            [sys.executable, "-m", "bt_linebot", *argv], stdout=full, stderr=subprocess.PIPE, text=True,
+            timeout=60, check=False,
+        )
+    assert "Traceback" not in done.stderr
+    assert done.returncode == 2
+    assert done.stderr.strip() == "<stdout>:0:0: error: cannot write the output: No space left on device"
