@@ -124,9 +124,14 @@ def _painted_pieces(layout: Layout, closed: bool, gaps: list[tuple[float, float]
 
 
 def _buffer(coords: list[tuple[float, float]], width: float) -> shapely.Geometry:
-    return LineString(coords).buffer(
-        width / 2, cap_style="flat", join_style="mitre", mitre_limit=MITRE_LIMIT
-    )
+    # A corner that almost reverses the path (`turn: -179.9`) makes GEOS divide by ~0 while it works
+    # out the mitre it then bevels (MITRE_LIMIT); the polygon is valid, but numpy's ufunc wrapper would
+    # print a RuntimeWarning among the located diagnostics. The result is checked instead.
+    with np.errstate(divide="ignore", invalid="ignore"):
+        paint = LineString(coords).buffer(width / 2, cap_style="flat", join_style="mitre", mitre_limit=MITRE_LIMIT)
+    if not paint.is_valid:  # pragma: no cover - GEOS's buffer returns valid polygons
+        raise AssertionError(f"the painted line is not a valid polygon: {shapely.is_valid_reason(paint)}")
+    return paint
 
 
 class PathOverlapsItselfError(ValueError):

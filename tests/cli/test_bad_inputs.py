@@ -227,3 +227,19 @@ def test_a_full_stdout_is_reported_not_a_traceback(argv: list[str]) -> None:
     assert "Traceback" not in done.stderr
     assert done.returncode == 2
     assert done.stderr.strip() == "<stdout>:0:0: error: cannot write the output: No space left on device"
+
+
+def test_a_corner_that_almost_reverses_prints_no_numpy_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # Found by mutating track2.yaml: GEOS divides by ~0 on the mitre of `turn: -179.9`, and numpy
+    # printed two RuntimeWarnings on stderr (not located) although the paint is valid.
+    segments = [
+        "straight: 0.5", "arc: {radius: 0.15, angle: 45}", "straight: 1.0", "arc: {radius: 0.15, angle: -45}",
+        "straight: 1.0", "turn: -179.9", "straight: 0.795", "turn: -90", "straight: 1.0",
+        "arc: {radius: 0.15, angle: -45}", "straight: 1.0", "arc: {radius: 0.15, angle: 45}", "straight: 1.0",
+        "turn: 90", "turn: 90", "straight: 0.5",
+    ]
+    path = scenario(tmp_path, "version: 1\ntrack:\n  closed: false\n  path:\n" + "".join(f"    - {s}\n" for s in segments))
+    assert main(["check", path]) == 0
+    assert capsys.readouterr().err == ""
