@@ -13,8 +13,10 @@ class TightCurveRecovery(LinebotBehaviour):
 
     When no sensor sees the line, weigh the outer sensors' detections in the ground history by
     recency (newest ``size``, oldest 1) — only those within ``recent_distance`` metres of travel, and
-    (``ignore_isolated``) only those a neighbouring reading supports, so sensor noise does not fake a
-    curve before a track interruption. Readings with both outer sensors on the line (a line across
+    (``ignore_isolated``) only those a line leaving the bar explains (one line lit the reading, and
+    the inner neighbour saw it too, or the outer sensor kept seeing it for several readings; see
+    :meth:`~bt_linebot.agent.ground_history.GroundHistory.outer_weights`), so sensor noise does not
+    fake a curve before or inside a track interruption. Readings with both outer sensors on the line (a line across
     the bar: the start line, a cross) are skipped. If the heavier side weighs at least
     ``min_weight`` and ``dominance`` times the other, the line left on that side: steer with the
     error of that outer sensor (``-3`` left, ``+3`` right) multiplied by ``gain`` (the paper: 9),
@@ -33,7 +35,7 @@ class TightCurveRecovery(LinebotBehaviour):
         "outer_weight": port(float, 3.0, "Weight of the outer sensors (the error they alone give)."),
         "min_weight": port(int, 150, "Recency weight one side needs to count as the line's side."),
         "recent_distance": port(float, 0.20, "Only detections within this travel (m) count as recent."),
-        "ignore_isolated": port(bool, True, "Ignore outer detections no neighbouring reading supports (noise)."),
+        "ignore_isolated": port(bool, True, "Ignore outer detections no line leaving the bar explains (noise)."),
         "dominance": port(float, 2.0, "How many times the other side the heavy side must weigh."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
