@@ -356,18 +356,6 @@ class TreeGraph:
         return data
 
 
-def tree_dot(
-    root: py_trees.behaviour.Behaviour,
-    *,
-    statuses: Mapping[uuid.UUID, Status] | None = None,
-    active: Collection[uuid.UUID] = (),
-    title: str | None = None,
-    show_ports: bool = True,
-) -> str:
-    """Render *root* as Graphviz DOT source (see :class:`TreeGraph`)."""
-    return TreeGraph(root, show_ports=show_ports).dot(statuses, active, title)
-
-
 def check_format(fmt: str, source: str = "--format") -> str:
     """Return *fmt* lower-cased if it is one of :data:`FORMATS`, else raise a located error."""
     value = fmt.lower()
