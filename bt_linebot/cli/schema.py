@@ -9,10 +9,9 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 from typing import Any
 
-from bt_linebot.errors import InputError
+from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.scenario.models import json_schema
 
 
@@ -33,8 +32,5 @@ def run(args: argparse.Namespace) -> int:
     if args.output is None:
         print(text, end="")
         return 0
-    try:
-        Path(args.output).write_text(text, encoding="utf-8")
-    except OSError as error:
-        raise InputError.single(args.output, 0, 0, f"cannot write: {error.strerror or error}") from None
+    write_text(check_output_file(args.output, option="-o"), text)
     return 0

@@ -37,6 +37,8 @@ def check_output_file(path: str | Path, suffixes: Iterable[str] | None = None, *
         InputError: The path is a directory, its directory is missing or not writable, or its ending
             is not one of *suffixes*.
     """
+    if not str(path).strip():  # Path("") is ".", which would be reported as a directory
+        raise output_error(repr(str(path)), f"{option}: the file name is empty")
     target = Path(path)
     allowed = tuple(s.lower() for s in suffixes) if suffixes is not None else None
     if target.is_dir():
@@ -70,6 +72,8 @@ def check_output_dir(path: str | Path, *, option: str) -> Path:
     Raises:
         InputError: It is an existing file, or cannot be created or written.
     """
+    if not str(path).strip():
+        raise output_error(repr(str(path)), f"{option}: the directory name is empty")
     target = Path(path)
     if target.exists() and not target.is_dir():
         raise output_error(target, f"{option}: exists and is not a directory")

@@ -363,6 +363,8 @@ def _check_gaps(track: m.Track, length: float, errors: _Errors) -> list[tuple[fl
                 continue
         previous = k
         gaps.append((gap.at, gap.length))
+    if gaps and sum(size for _, size in gaps) >= length - 1e-9:
+        errors.add(("track", "gaps"), "the gaps cover the whole path: no line is left to follow", key=True)
     return gaps
 
 

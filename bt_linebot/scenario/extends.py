@@ -31,6 +31,8 @@ def read_file(path: Path, display: str) -> Located:
         raise ScenarioError.single(display, 0, 0, "no such file") from None
     except OSError as error:
         raise ScenarioError.single(display, 0, 0, f"cannot read: {error.strerror or error}") from None
+    except ValueError:  # only from Python callers: a command line cannot carry a NUL byte
+        raise ScenarioError.single(display.replace("\0", "\\0"), 0, 0, "the file name contains a NUL byte") from None
     return parse(decode(raw, display), display)
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from bt_linebot.errors import ScenarioError
 from bt_linebot.scenario.compiler import compile_world
 from bt_linebot.scenario.extends import read_file, require_mapping, resolve
 from bt_linebot.scenario.models import Scenario
@@ -18,8 +19,9 @@ def load_world(path: str | Path) -> World:
     Raises:
         ScenarioError: With every located problem found (``FILE:LINE:COL`` diagnostics).
     """
+    display = _display_name(path)
     path = Path(path)
-    located = read_file(path, str(path))
+    located = read_file(path, display)
     return _build(located, path.parent, source=path, stack=(path.resolve(),))
 
 
@@ -37,11 +39,19 @@ def load_world_from_string(text: str, source: str = "<string>", base_dir: Path |
 
 def load_scenario(path: str | Path) -> tuple[Scenario, Located]:
     """Read and validate a scenario file without compiling it (for tools that want the parsed model)."""
+    display = _display_name(path)
     path = Path(path)
-    located = read_file(path, str(path))
+    located = read_file(path, display)
     require_mapping(located)
     merged, _ = resolve(located, path.parent, (path.resolve(),))
     return validate(merged), merged
+
+
+def _display_name(path: str | Path) -> str:
+    """The file's name as the user typed it; an empty name is refused (``Path("")`` would mean ".")."""
+    if isinstance(path, str) and not path.strip():
+        raise ScenarioError.single(repr(path), 0, 0, "the scenario file name is empty")
+    return str(path)
 
 
 def _build(located: Located, base_dir: Path, source: Path, stack: tuple[Path, ...]) -> World:

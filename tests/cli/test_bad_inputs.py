@@ -243,3 +243,26 @@ def test_a_corner_that_almost_reverses_prints_no_numpy_warning(
     path = scenario(tmp_path, "version: 1\ntrack:\n  closed: false\n  path:\n" + "".join(f"    - {s}\n" for s in segments))
     assert main(["check", path]) == 0
     assert capsys.readouterr().err == ""
+
+
+# ------------------------------------------------------------------------------ empty names, no paint
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        # Path("") is ".": these were reported as ".:0:0: error: is a directory".
+        (["check", ""], "'':0:0: error: the scenario file name is empty"),
+        (["plot", " ", "-o", "t.png"], "' ':0:0: error: the scenario file name is empty"),
+        (["plot", CHALLENGE, "-o", ""], "'':0:0: error: -o: the file name is empty"),
+        (["schema", "-o", ""], "'':0:0: error: -o: the file name is empty"),
+    ],
+)
+def test_empty_file_names(argv: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:
+    assert invalid(argv, capsys) == [message]
+
+
+def test_gaps_over_the_whole_path(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # Accepted before: a track with no paint left but the start line.
+    text = "version: 1\ntrack:\n  closed: false\n  path: [{straight: 1.0}]\n  gaps: [{at: 0.0, length: 1.0}]\n"
+    path = scenario(tmp_path, text)
+    (line,) = invalid(["check", path], capsys)
+    assert line == f"{path}:5:3: error: the gaps cover the whole path: no line is left to follow"
