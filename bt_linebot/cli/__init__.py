@@ -15,7 +15,7 @@ import os
 import re
 import sys
 from collections.abc import Sequence
-from typing import NoReturn
+from typing import Any, NoReturn
 
 from bt_linebot import __version__
 from bt_linebot.errors import InputError
@@ -35,6 +35,23 @@ EXIT_INVALID_INPUT = 2
 _ARGUMENT = re.compile(r"argument (?P<name>[^:\s]+): (?P<message>.*)", re.DOTALL)
 
 
+class _StoreOnce(argparse._StoreAction):
+    """argparse's ``store``, refusing an option given twice (argparse would keep the last silently)."""
+
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: object,
+        option_string: str | None = None,
+    ) -> None:
+        seen: dict[str, object] = namespace.__dict__.setdefault("_given", {})
+        if option_string is not None and self.dest in seen:
+            parser.error(f"argument {option_string}: given twice ({seen[self.dest]!s} and {values!s}); give it once")
+        seen[self.dest] = values
+        super().__call__(parser, namespace, values, option_string)
+
+
 class Parser(argparse.ArgumentParser):
     """argparse with its usage errors in the located form every other bad input gets.
 
@@ -43,6 +60,11 @@ class Parser(argparse.ArgumentParser):
     an unknown option is reported against the command, ``bt-linebot run``), with exit status 2.
     Subcommand parsers are of this class too (argparse builds them with the parent's class).
     """
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.register("action", "store", _StoreOnce)
+        self.register("action", None, _StoreOnce)
 
     def error(self, message: str) -> NoReturn:
         """Print the usage and a located diagnostic on stderr, and exit with status 2."""

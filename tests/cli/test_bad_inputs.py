@@ -266,3 +266,17 @@ def test_gaps_over_the_whole_path(tmp_path: Path, capsys: pytest.CaptureFixture[
     path = scenario(tmp_path, text)
     (line,) = invalid(["check", path], capsys)
     assert line == f"{path}:5:3: error: the gaps cover the whole path: no line is left to follow"
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        # argparse kept the last one silently: which seed did the run use?
+        (["run", CHALLENGE, "--seed", "1", "--seed", "2"], "--seed:0:0: error: given twice (1 and 2); give it once"),
+        (["plot", CHALLENGE, "-o", "a.png", "--output", "b.png"], "--output:0:0: error: given twice (a.png and b.png)"),
+        (["tree", CHALLENGE, "--format", "dot", "--format=ascii"], "--format:0:0: error: given twice (dot and ascii)"),
+    ],
+)
+def test_an_option_given_twice(argv: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:
+    (line,) = invalid(argv, capsys)
+    assert line.startswith(message)
