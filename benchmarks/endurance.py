@@ -87,7 +87,10 @@ def run_one(job: tuple[str, int, str | None, str, float | None]) -> dict[str, ob
     # The referee restarts the lap count after a turn-around, wherever it happens; a turn-around the
     # goal did not ask for (the robot reversed on the track) is a failure of the agent all the same.
     planned = sum(1 for step in world.challenge.goal if step.kind == "turn_around")
-    turns = [e for c in result.criteria for e in c.events if str(e["what"]).startswith("turned around")]
+    # One turn-around may be reported by more than one criterion: count distinct moments.
+    turns = list({e["time"]: e for c in result.criteria for e in c.events
+                  if str(e["what"]).startswith("turned around")}.values())
+    turns.sort(key=lambda e: e["time"])
     unplanned = turns[planned:] if len(turns) > planned else []
     passed = result.passed and not unplanned
     if unplanned and not failed:
