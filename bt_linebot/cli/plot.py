@@ -18,6 +18,12 @@ from bt_linebot.render.output import check_output_file
 PLOT_SUFFIXES: tuple[str, ...] = (".png", ".svg", ".pdf")
 #: Most arc-length ticks drawn along the path (each gets a label: more is unreadable, and slow).
 MAX_TICKS = 1000
+#: Tick spacing when ``--tick-every`` is not given (metres) ...
+DEFAULT_TICK_EVERY = 0.5
+#: ... the most ticks the default aims for (beyond it labels overlap), ...
+_DEFAULT_MAX_TICKS = 100
+#: ... and the round spacings tried in turn when the path is too long for the default.
+_COARSER = (1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0, 5000.0, 10000.0, 100000.0)
 
 
 def register(subparsers: Any) -> None:
@@ -33,8 +39,9 @@ def register(subparsers: Any) -> None:
         "-o", "--output", dest="output", required=True, metavar="FILE", help="image to write (.png, .svg or .pdf)"
     )
     parser.add_argument(
-        "--tick-every", dest="tick_every", type=float, default=0.5, metavar="M",
-        help="arc-length tick spacing along the path in metres (default 0.5)",
+        "--tick-every", dest="tick_every", type=float, default=None, metavar="M",
+        help=f"arc-length tick spacing along the path in metres (default {DEFAULT_TICK_EVERY:g}, "
+        f"coarser on a path longer than {DEFAULT_TICK_EVERY * _DEFAULT_MAX_TICKS:g} m; at most {MAX_TICKS} ticks)",
     )
     parser.set_defaults(handler=run)
 
@@ -46,16 +53,18 @@ def run(args: argparse.Namespace) -> int:
     from bt_linebot.scenario import load_world
 
     target = check_output_file(args.output, PLOT_SUFFIXES)
-    if not (args.tick_every > 0 and math.isfinite(args.tick_every)):
-        raise InputError.single("--tick-every", 0, 0, f"must be a positive length in metres, not {args.tick_every}")
+    every = args.tick_every
+    if every is not None and not (every > 0 and math.isfinite(every)):
+        raise InputError.single("--tick-every", 0, 0, f"must be a positive length in metres, not {every}")
     world = load_world(args.scenario)
-    ticks = world.length / args.tick_every
-    if ticks > MAX_TICKS:
+    if every is None:
+        every = next(e for e in (DEFAULT_TICK_EVERY, *_COARSER) if world.length / e <= _DEFAULT_MAX_TICKS)
+    elif world.length / every > MAX_TICKS:
         raise InputError.single(
             "--tick-every", 0, 0,
-            f"{args.tick_every:g} m would draw {ticks:.0f} ticks along the {world.length:.2f} m path "
+            f"{every:g} m would draw {world.length / every:.0f} ticks along the {world.length:.2f} m path "
             f"(at most {MAX_TICKS}); give a larger spacing",
         )
-    plot_world(world, target, tick_every=args.tick_every)
+    plot_world(world, target, tick_every=every)
     print(f"wrote {target}", file=sys.stderr)
     return 0

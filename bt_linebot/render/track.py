@@ -129,17 +129,36 @@ def figure_for(
     return new_figure(w_in + 0.9, h_in + extra_height_in + 0.9, dpi=dpi)
 
 
+#: Most major grid lines across the view; a bigger world gets a coarser (1-2-5) grid.
+MAX_GRID_LINES = 40
+
+
+def grid_step(extent: float) -> float:
+    """Major grid spacing in metres: 1 m, or the first of 2, 5, 10, 20, 50, ... m that keeps the
+    view within :data:`MAX_GRID_LINES` lines (a 2 km track must not ask matplotlib for 8000 ticks)."""
+    decade = 1.0
+    while True:
+        for mantissa in (1.0, 2.0, 5.0):
+            if extent / (mantissa * decade) <= MAX_GRID_LINES:
+                return mantissa * decade
+        decade *= 10.0
+
+
 def setup_axes(ax: Axes, world: World, *, grid: bool = True, points: np.ndarray | None = None) -> None:
-    """Equal aspect, the view's limits, a dark floor and a metre grid (minor lines every 0.25 m)."""
+    """Equal aspect, the view's limits, a dark floor and a metre grid (minor lines every 0.25 m).
+
+    Views wider than :data:`MAX_GRID_LINES` metres get a coarser grid (see :func:`grid_step`).
+    """
     xmin, xmax, ymin, ymax = view_limits(world, points)
     ax.set_xlim(xmin, xmax)
     ax.set_ylim(ymin, ymax)
     ax.set_aspect("equal", adjustable="box")
     ax.set_facecolor(STYLE.floor)
     if grid:
+        major = grid_step(max(xmax - xmin, ymax - ymin))
         for axis in (ax.xaxis, ax.yaxis):
-            axis.set_major_locator(MultipleLocator(1.0))
-            axis.set_minor_locator(MultipleLocator(0.25))
+            axis.set_major_locator(MultipleLocator(major))
+            axis.set_minor_locator(MultipleLocator(major / 4))
         ax.grid(True, which="major", color=STYLE.grid, alpha=0.35, linewidth=0.8, zorder=0)
         ax.grid(True, which="minor", color=STYLE.grid, alpha=0.12, linewidth=0.5, zorder=0)
         ax.set_axisbelow(True)

@@ -280,3 +280,13 @@ def test_gaps_over_the_whole_path(tmp_path: Path, capsys: pytest.CaptureFixture[
 def test_an_option_given_twice(argv: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:
     (line,) = invalid(argv, capsys)
     assert line.startswith(message)
+
+
+def test_plot_of_a_very_long_track(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # A 300 m track made matplotlib generate thousands of grid ticks (warnings on stderr, ~10 s), and
+    # the default 0.5 m spacing drew 600 overlapping labels.
+    text = "version: 1\ntrack:\n  closed: false\n  path: [{straight: 100}, {turn: 90}, {straight: 100}, {straight: 100}]\n"
+    out = tmp_path / "long.png"
+    assert main(["plot", scenario(tmp_path, text), "-o", str(out)]) == 0
+    assert capsys.readouterr().err == f"wrote {out}\n"
+    assert out.stat().st_size > 0
