@@ -14,6 +14,7 @@ from typing import Any
 
 from rich.console import Console
 from rich.table import Table
+from rich.text import Text
 
 from bt_linebot.cli import EXIT_INVALID_INPUT
 from bt_linebot.errors import InputError
@@ -92,6 +93,12 @@ def _bounds(bounds: list[float]) -> str:
     return f"x {x0:.2f}..{x1:.2f}, y {y0:.2f}..{y1:.2f}"
 
 
+def _plain(text: str) -> Text:
+    """User text for a table cell: never read as rich markup (``name: "[/b]"`` raised MarkupError), and
+    control characters shown escaped rather than sent to the terminal."""
+    return Text("".join(c if c.isprintable() else f"\\x{ord(c):02x}" for c in text))
+
+
 def _table(records: list[dict[str, Any]]) -> None:
     console = Console()
     if not console.is_terminal:
@@ -106,10 +113,10 @@ def _table(records: list[dict[str, Any]]) -> None:
     for r in records:
         if r["valid"]:
             table.add_row(
-                r["file"], r["name"], "[green]yes[/green]", f"{r['track_length']:.3f}", str(r["crosses"]),
+                _plain(r["file"]), _plain(r["name"]), "[green]yes[/green]", f"{r['track_length']:.3f}", str(r["crosses"]),
                 str(r["gaps"]), str(r["marks"]), str(r["obstacles"]), _bounds(r["bounds"]),
             )
         else:
             count = len(r["errors"])
-            table.add_row(r["file"], "", "[red]no[/red]", "", "", "", "", "", f"{count} error{'s' * (count != 1)}")
+            table.add_row(_plain(r["file"]), "", "[red]no[/red]", "", "", "", "", "", f"{count} error{'s' * (count != 1)}")
     console.print(table)

@@ -290,3 +290,13 @@ def test_plot_of_a_very_long_track(tmp_path: Path, capsys: pytest.CaptureFixture
     assert main(["plot", scenario(tmp_path, text), "-o", str(out)]) == 0
     assert capsys.readouterr().err == f"wrote {out}\n"
     assert out.stat().st_size > 0
+
+
+def test_scenario_names_are_not_rich_markup(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # `name: "[/bold]"` raised rich's MarkupError (a traceback) in check's table; an ESC went to the terminal.
+    path = scenario(tmp_path, TRACK.replace("name: t", 'name: "[/bold] [red]x \\e[31m"'))
+    assert main(["check", path]) == 0
+    out = capsys.readouterr()
+    assert "Traceback" not in out.err
+    assert "[/bold] [red]x \\x1b[31m" in out.out
+    assert "\x1b" not in out.out
