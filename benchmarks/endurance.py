@@ -13,7 +13,8 @@ and the lap it was in) and what the agent was doing then.
 Usage::
 
     python benchmarks/endurance.py [--tree trees/seed_agent.xml] [--goal laps:10]
-                                   [--seeds 0-9] [--workers 2] [--time-limit S] [SCENARIO ...]
+                                   [--seeds 0-9] [--workers 2] [--time-limit S] [--line-flip P]
+                                   [SCENARIO ...]
 
 ``--goal`` is a comma-separated list of goal steps: ``laps:N``, ``turn_around``, ``stop_at_start``,
 e.g. ``laps:5,turn_around,laps:5,stop_at_start``. Exit status 0 when every run passed.
@@ -58,24 +59,31 @@ def parse_goal(text: str) -> tuple[GoalStep, ...]:
     return tuple(steps)
 
 
-def endurance_world(world: World, goal: tuple[GoalStep, ...], time_limit: float | None) -> World:
-    """The same world with ``goal``, and ``time_limit`` (default: 45 s a lap, at least the original)."""
+def endurance_world(
+    world: World, goal: tuple[GoalStep, ...], time_limit: float | None, line_flip: float | None = None
+) -> World:
+    """The same world with ``goal``, and ``time_limit`` (default: 45 s a lap, at least the original).
+
+    ``line_flip`` replaces the line sensors' bit-flip probability (a stress test: rare noise
+    coincidences come sooner).
+    """
     laps = sum(step.count for step in goal)
     limit = time_limit if time_limit is not None else max(world.challenge.time_limit, SECONDS_PER_LAP * laps)
     challenge = dataclasses.replace(world.challenge, goal=goal, time_limit=limit)
-    return dataclasses.replace(world, challenge=challenge)
+    noise = world.noise if line_flip is None else dataclasses.replace(world.noise, line_flip=line_flip)
+    return dataclasses.replace(world, challenge=challenge, noise=noise)
 
 
-def run_one(job: tuple[str, int, str | None, str, float | None]) -> dict[str, object]:
+def run_one(job: tuple[str, int, str | None, str, float | None, float | None]) -> dict[str, object]:
     """Run one scenario with one seed and the endurance goal; return a small picklable summary."""
-    scenario, seed, tree, goal_text, time_limit = job
+    scenario, seed, tree, goal_text, time_limit, line_flip = job
     from bt_linebot.cli.run import make_agent, resolve_tree
     from bt_linebot.runner import run_episode
     from bt_linebot.scenario import load_world
     from bt_linebot.scenario.geometry import project
 
     base = load_world(scenario)
-    world = endurance_world(base, parse_goal(goal_text), time_limit)
+    world = endurance_world(base, parse_goal(goal_text), time_limit, line_flip)
     agent = make_agent(world, resolve_tree(tree, world))
     started = time.perf_counter()
     result = run_episode(world, agent, seed)
@@ -157,20 +165,24 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     parser.add_argument("--time-limit", type=float, default=None,
                         help=f"sim seconds per run (default {SECONDS_PER_LAP:.0f} s a lap, at least the challenge's)")
+    parser.add_argument("--line-flip", type=float, default=None,
+                        help="line-sensor bit-flip probability per period instead of the scenario's "
+                        "(a stress test; default noise: 0.002)")
     args = parser.parse_args(argv)
     try:
         parse_goal(args.goal)
     except argparse.ArgumentTypeError as error:
         parser.error(str(error))
 
-    jobs = [(str(s), seed, args.tree, args.goal, args.time_limit)
+    jobs = [(str(s), seed, args.tree, args.goal, args.time_limit, args.line_flip)
             for s in args.scenarios for seed in parse_seeds(args.seeds)]
     started = time.perf_counter()
     with multiprocessing.get_context("spawn").Pool(args.workers) as pool:
         results = pool.map(run_one, jobs, chunksize=1)
     elapsed = time.perf_counter() - started
 
-    table = Table(title=f"endurance: goal {args.goal}, tree {args.tree or 'scenario trees'}")
+    flip = "" if args.line_flip is None else f", line flip {args.line_flip}"
+    table = Table(title=f"endurance: goal {args.goal}, tree {args.tree or 'scenario trees'}{flip}")
     for column in ("scenario", "seed", "result", "laps", "agent laps", "end reason", "sim (s)",
                    "failure: when, where", "doing", "first failed criterion"):
         table.add_column(column)

@@ -21,6 +21,8 @@ LEFTMOST = 0
 """Index of the outermost left sensor (the author's ``G_ML``)."""
 RIGHTMOST = SENSORS - 1
 """Index of the outermost right sensor (the author's ``G_MR``)."""
+CENTRE = SENSORS // 2
+"""Index of the centre sensor."""
 
 
 def _one_run(bits: tuple[bool, ...]) -> bool:
@@ -47,6 +49,14 @@ SWEEP_DISTANCE = 0.02
 
 The band where a line lights neither the inner nor the outer sensor is 4 mm wide (line centre 22 to
 26 mm off the bar's middle); 2 cm of travel covers crossing it at any angle the track makes.
+"""
+
+DARK_DISTANCE = 0.015
+"""Travel (m) without any sensor on the line that parts an outer detection from the line followed.
+
+A line leaving the bar is dark only while it crosses the 4 mm band between the inner and the outer
+sensor: a few millimetres of travel in a curve tight enough to lose it. Sensor noise in a track
+interruption comes after centimetres of darkness.
 """
 
 LONG_RUN = 3
@@ -151,11 +161,14 @@ class GroundHistory:
         distances = self._distance
         index = self._head
         oldest = -math.inf if within is None else distances[index] - within
+        # Every reading held (newest first); only the first ``recent`` of them are weighed, the
+        # older ones can still join a recent detection to the line followed before.
         entries: list[tuple[bool, ...]] = []
         dists: list[float] = []
+        recent = 0
         for _ in range(self.count):
-            if distances[index] < oldest:
-                break
+            if distances[index] >= oldest and recent == len(entries):
+                recent += 1
             entries.append(bits[index])
             dists.append(distances[index])
             index -= 1
@@ -167,7 +180,7 @@ class GroundHistory:
                 entry[outer]
                 and not (ignore_crossings and entry[LEFTMOST] and entry[RIGHTMOST])
                 and (not ignore_isolated or ONE_LINE[entry])
-                for entry in entries
+                for entry in entries[:recent]
             ]
             if ignore_isolated:
                 self._keep_supported_runs(entries, dists, counted, inner)
@@ -178,11 +191,14 @@ class GroundHistory:
     def _keep_supported_runs(
         entries: list[tuple[bool, ...]], dists: list[float], counted: list[bool], inner: int
     ) -> None:
-        """Clear, in place, the runs of ``counted`` readings that no inner detection supports.
+        """Clear, in place, the runs of ``counted`` readings that no line leaving the bar explains.
 
         A run (consecutive ``counted`` readings, newest first) is kept when it is at least
-        :data:`LONG_RUN` readings long, or when the ``inner`` sensor saw the line in a reading within
-        :data:`SWEEP_DISTANCE` of travel of the run.
+        :data:`LONG_RUN` readings long, or when both hold: the ``inner`` sensor saw the line in a
+        reading within :data:`SWEEP_DISTANCE` of travel of the run, and the run is joined to the
+        line the robot was following — going back in time from it, some sensor saw the line at
+        least every :data:`DARK_DISTANCE` of travel until the centre sensor did (or the history
+        ended).
         """
         n = len(counted)
         age = 0
@@ -196,10 +212,25 @@ class GroundHistory:
             if end - age + 1 < LONG_RUN:
                 low = dists[end] - SWEEP_DISTANCE
                 high = dists[age] + SWEEP_DISTANCE
-                if not any(entry[inner] and low <= d <= high for entry, d in zip(entries, dists)):
+                swept = any(entry[inner] and low <= d <= high for entry, d in zip(entries, dists))
+                if not swept or not GroundHistory._joined(entries, dists, age, end):
                     for k in range(age, end + 1):
                         counted[k] = False
             age = end + 1
+
+    @staticmethod
+    def _joined(entries: list[tuple[bool, ...]], dists: list[float], newest: int, oldest: int) -> bool:
+        """Whether readings ``newest..oldest`` connect back to a centre detection without a long dark stretch."""
+        last_lit = dists[oldest]
+        for k in range(newest, len(entries)):
+            entry = entries[k]
+            if entry[CENTRE]:
+                return True
+            if True in entry:
+                last_lit = dists[k]
+            elif last_lit - dists[k] > DARK_DISTANCE:
+                return False
+        return True  # the history ends with no darkness parting them: no sign of a gap
 
     def all_seen_within(self, distance: float, window: float) -> bool:
         """Whether every sensor saw the line within the last ``window`` metres travelled.

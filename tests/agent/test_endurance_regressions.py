@@ -58,27 +58,32 @@ def turnarounds(result: RunResult) -> list[dict[str, object]]:
     return [e for e in result.events if str(e["what"]).startswith("turned around")]
 
 
-def run_with_flips(tree: Path, gap_at: float, flip_at: float, bits: tuple[bool, ...]) -> tuple[RunResult, int]:
-    """One lap of a noiseless oval with a 25 cm gap at ``gap_at`` on its first straight; ``bits``
-    flipped in two consecutive periods once the sensor bar reaches arc length ``flip_at``.
-    Returns the result and how many periods were corrupted."""
+def bits(text: str) -> tuple[bool, ...] | None:
+    """``"01000"`` as the bits to flip; ``"-"`` for a period left alone."""
+    return None if text == "-" else tuple(c == "1" for c in text)
+
+
+def run_with_flips(tree: Path, gap_at: float, flip_at: float, sequence: list[str]) -> tuple[RunResult, int]:
+    """One lap of a noiseless oval with a 25 cm gap at ``gap_at`` on its first straight; from the
+    period the sensor bar reaches arc length ``flip_at``, the periods' bits are flipped as
+    ``sequence`` says (one entry a period). Returns the result and how many periods were corrupted."""
     world = load_world_from_string(oval_yaml(straight=2.0, gaps=f"[{{at: {gap_at}, length: 0.25}}]",
                                              goal="[{laps: 1}, stop_at_start]"), source="<gap>")
     agent = BehaviourTreeAgent(tree, challenge_inputs(world))
     ahead = world.robot.line_sensor_ahead
-    state = {"s": 0.0, "flipped": 0}
+    state = {"s": 0.0, "played": 0}
 
     def flips() -> tuple[bool, ...] | None:
         x, y, _ = episode.sim.pose
         s, _ = project(world, x, y, state["s"])
         state["s"] = s
-        if state["flipped"] < 2 and s + ahead >= flip_at and s < 1.0:
-            state["flipped"] += 1
-            return bits
+        if state["played"] < len(sequence) and s + ahead >= flip_at and s < 1.0:
+            state["played"] += 1
+            return bits(sequence[int(state["played"]) - 1])
         return None
 
     episode = Episode(world, Corrupted(agent, flips), seed=1)
-    return episode.run(), int(state["flipped"])
+    return episode.run(), int(state["played"])
 
 
 def test_an_outer_bit_flipped_twice_inside_an_interruption_does_not_fake_a_curve():
@@ -86,8 +91,20 @@ def test_an_outer_bit_flipped_twice_inside_an_interruption_does_not_fake_a_curve
     # twice in a row (00001, 00001); line following steered at it, then the recovery took the pair
     # for the line leaving to the right and spun the robot round.
     for tree in TREES:
-        result, flipped = run_with_flips(tree, 0.5, 0.54, (False, False, False, False, True))
-        assert flipped == 2
+        result, played = run_with_flips(tree, 0.5, 0.54, ["00001", "00001"])
+        assert played == 2
+        assert [c.name for c in result.criteria if not c.passed] == [], tree.name
+        assert turnarounds(result) == [], tree.name
+
+
+def test_scattered_flips_inside_an_interruption_do_not_fake_a_curve():
+    # Challenge 4, seed 8, at 5x the default bit-flip rate (a stress test), lap 3: 9 cm into the
+    # 30 cm interruption the inner left bit, then twice the outer left bit read 1, with dark
+    # readings between. Each outer reading had its inner neighbour near, so the pair counted; but
+    # a line leaving the bar is not parted from the line followed by centimetres of darkness.
+    for tree in TREES:
+        result, played = run_with_flips(tree, 0.5, 0.59, ["01000", "-", "10000", "-", "-", "10000"])
+        assert played == 6
         assert [c.name for c in result.criteria if not c.passed] == [], tree.name
         assert turnarounds(result) == [], tree.name
 

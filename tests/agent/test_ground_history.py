@@ -80,6 +80,21 @@ def test_an_outer_bit_flipped_twice_in_a_gap_is_not_a_curve():
     assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 99 + 98 + 97)
 
 
+def test_detections_parted_from_the_line_by_darkness_are_not_a_curve():
+    # Noise in an interruption: inner, then outer twice, scattered among dark readings.
+    history = GroundHistory(100)
+    texts = ["00100"] * 5 + ["00000"] * 20 + ["01000", "00000", "10000", "00000", "00000", "10000", "00000"]
+    for i, text in enumerate(texts):
+        history.push(b(text), 0.0, 0.0, 0.004 * i)
+    assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 0)
+    # The same readings right after the line followed (no dark stretch between): a curve.
+    history = GroundHistory(100)
+    texts = ["00100"] * 5 + ["01000", "00000", "10000", "00000", "00000", "10000", "00000"]
+    for i, text in enumerate(texts):
+        history.push(b(text), 0.0, 0.0, 0.004 * i)
+    assert history.outer_weights(within=0.2, ignore_isolated=True) == (99 + 96, 0)
+
+
 def test_a_line_leaving_across_the_dark_band_between_inner_and_outer_still_counts():
     # The line (2 cm) is lost between the inner and the outer sensor for a reading or two.
     history = GroundHistory(100)
