@@ -10,13 +10,27 @@ and validates it completely — tags, attributes, port types, subtree references
 of the main tree — reporting every problem as ``FILE:LINE:COL: error: ...`` in one
 :class:`~bt_linebot.errors.TreeError`. Only a file that passes is handed to py_trees; anything py_trees
 still raises becomes a located error too, never a traceback.
+
+A file is read like a scenario file: at most :data:`~bt_linebot.scenario.yamlio.MAX_BYTES` bytes
+(``tree /dev/zero`` must not read forever), only regular files, UTF-8 unless the XML declaration
+names another encoding (``<?xml version="1.0" encoding="latin-1"?>`` is honoured, as any XML parser
+does). Whatever no tree needs is refused rather than ignored: ``<!DOCTYPE>`` and entity declarations
+(so an entity bomb is refused whatever the expat version), text between elements, and nesting deeper
+than :data:`MAX_DEPTH` levels, counted both in the file and through ``<SubTree>`` expansion (py_trees
+builds and ticks trees recursively), or more than :data:`MAX_NODES` nodes once expanded.
+
+``Sequence`` and ``Fallback`` / ``Selector`` without ``memory=`` have memory (``memory="true"``),
+as py_trees' parser and BehaviorTree.CPP files read them; write ``memory="false"`` for a reactive one.
 """
 
 from __future__ import annotations
 
+import codecs
 import difflib
 import inspect
+import math
 import os
+import stat
 import re
 import tempfile
 import xml.etree.ElementTree as ET
@@ -31,7 +45,8 @@ from py_trees.parsers.behaviour_tree_xml import parse_behaviour_tree_xml
 from py_trees.ports_utils import convert_str_to_type
 
 from bt_linebot.agent.behaviours import REGISTRY
-from bt_linebot.errors import Diagnostic, TreeError
+from bt_linebot.errors import Diagnostic, ScenarioError, TreeError
+from bt_linebot.scenario.yamlio import MAX_BYTES, decode
 
 COMPOSITES: dict[str, frozenset[str]] = {
     "Sequence": frozenset({"name", "memory"}),
@@ -78,7 +93,19 @@ FORBIDDEN: dict[str, str] = {
 IGNORED_TOP_LEVEL = frozenset({"TreeNodesModel"})
 """Top-level elements Groot2 writes that describe nodes for the editor and are not trees."""
 
+MAX_DEPTH = 64
+"""Deepest nesting of elements in a file, and of nodes in the tree once subtrees are expanded."""
+
+MAX_NODES = 10_000
+"""Most nodes a tree may have once subtrees are expanded (each use of a subtree copies it)."""
+
+TEXT_ALLOWED_UNDER = frozenset({"TreeNodesModel"})
+"""Elements whose descendants may hold text (Groot2 writes port descriptions there)."""
+
 _KEY = re.compile(r"^\{([^{}]+)\}$")
+
+# The encoding an XML declaration names; the declaration is ASCII in every ASCII-compatible encoding.
+_DECLARED_ENCODING = re.compile(rb"""^<\?xml[^>]*?\sencoding\s*=\s*["']([A-Za-z0-9._-]+)["']""")
 
 
 @dataclass
@@ -96,6 +123,8 @@ class _Document:
     source: str
     root: ET.Element
     positions: dict[int, _Located]
+    # Problems found while parsing that do not stop it (text between elements), in file order.
+    problems: list[Diagnostic] = field(default_factory=list)
     # Keep the elements alive so their ids stay unique for the life of the document.
     elements: list[ET.Element] = field(default_factory=list)
 
@@ -104,31 +133,135 @@ class _Document:
         return (located.line, located.column) if located else (0, 0)
 
 
-def _parse(text: str, source: str) -> _Document:
-    """Parse XML text, recording element positions; a syntax error becomes a located TreeError.
+class _Refused(Exception):
+    """Raised from an expat handler to stop parsing at something refused outright."""
+
+    def __init__(self, line: int, column: int, message: str) -> None:
+        super().__init__(message)
+        self.line, self.column, self.message = line, column, message
+
+
+def _text_problem(element: ET.Element, data: str, line: int, column: int) -> tuple[int, int, str]:
+    """Where the first non-blank character of ``data`` (starting at ``line:column``) is, and what to say."""
+    leading = data[: len(data) - len(data.lstrip())]
+    newlines = leading.count("\n")
+    if newlines:
+        line, column = line + newlines, len(leading) - leading.rfind("\n")
+    else:
+        column += len(leading)
+    shown = data.strip()
+    shown = shown if len(shown) <= 40 else shown[:37] + "..."
+    return line, column, (
+        f"unexpected text {shown!r} inside <{element.tag}>: a tree holds only elements "
+        "(write values as attributes, notes as <!-- comments -->)"
+    )
+
+
+def _decode(raw: bytes, source: str) -> str | bytes:
+    """The file's text, or its bytes when its XML declaration names an encoding other than UTF-8.
+
+    UTF-8 (the default) is decoded here, so that a stray byte gets the scenario loader's message
+    ("not a text file: byte 0x.. is not valid UTF-8" at its line and column) rather than expat's
+    "not well-formed"; any other declared encoding (or a UTF-16 byte-order mark) is left to expat.
+    """
+    if len(raw) > MAX_BYTES:
+        raise TreeError.single(source, 1, 1, f"file is too large (more than {MAX_BYTES} bytes)")
+    if raw.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
+        return raw
+    declared = _DECLARED_ENCODING.match(raw)
+    if declared is not None:
+        name = declared.group(1).decode("ascii")
+        try:
+            is_utf8 = codecs.lookup(name).name == "utf-8"
+        except LookupError:
+            is_utf8 = False  # expat names the unknown encoding, located at the declaration
+        if not is_utf8:
+            return raw
+    try:
+        return decode(raw, source)
+    except ScenarioError as error:  # same rules, same messages: only the error's class differs
+        raise TreeError(error.diagnostics) from None
+
+
+def _parse(text: str | bytes, source: str) -> _Document:
+    """Parse XML text (or bytes in a declared encoding), recording element positions.
 
     The elements are built by an ``ElementTree.TreeBuilder`` fed from an expat parser, whose
     ``CurrentLineNumber`` / ``CurrentColumnNumber`` at each start tag are the element's position
-    (the C ``XMLParser`` does not expose its expat parser, so expat is driven directly).
+    (the C ``XMLParser`` does not expose its expat parser, so expat is driven directly). A syntax
+    error, a ``<!DOCTYPE>`` and nesting deeper than :data:`MAX_DEPTH` stop the parse with a located
+    :class:`TreeError`; text between elements is recorded in ``problems``.
     """
+    if isinstance(text, str):
+        nul = text.find("\0")
+        if nul >= 0:
+            line = text.count("\n", 0, nul) + 1
+            raise TreeError.single(source, line, nul - text.rfind("\n", 0, nul), "not a text file: it contains a NUL byte")
+        if not text.strip():
+            raise TreeError.single(source, 1, 1, 'file is empty: a tree file needs <root BTCPP_format="4">')
     builder = ET.TreeBuilder()
     positions: dict[int, _Located] = {}
+    problems: list[Diagnostic] = []
+    open_elements: list[ET.Element] = []
+    texts_allowed = [False]  # one entry per open element (and one for the document)
+    reported: set[int] = set()  # elements whose stray text is already reported
     parser = expat.ParserCreate()
+    # No DTD of any kind is read: a tree needs none, and refusing it refuses every entity bomb.
+    parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
+
+    def here() -> tuple[int, int]:
+        return parser.CurrentLineNumber, parser.CurrentColumnNumber + 1
 
     def start(tag: str, attrs: dict[str, str]) -> None:
+        if len(open_elements) >= MAX_DEPTH:
+            raise _Refused(*here(), f"<{tag}> is nested deeper than {MAX_DEPTH} levels")
         element = builder.start(tag, attrs)
-        positions[id(element)] = _Located(parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
+        positions[id(element)] = _Located(*here())
+        open_elements.append(element)
+        texts_allowed.append(texts_allowed[-1] or tag in TEXT_ALLOWED_UNDER)
+
+    def end(tag: str) -> None:
+        builder.end(tag)
+        open_elements.pop()
+        texts_allowed.pop()
+
+    def data(chunk: str) -> None:
+        builder.data(chunk)
+        if chunk.strip() and open_elements and not texts_allowed[-1] and id(open_elements[-1]) not in reported:
+            reported.add(id(open_elements[-1]))
+            line, column, message = _text_problem(open_elements[-1], chunk, *here())
+            problems.append(Diagnostic(source, line, column, message))
+
+    def doctype(name: str, *_: object) -> None:
+        # expat reports the position after the name; point at the declaration's "<!" instead.
+        line, column = here()
+        before = (text.encode("utf-8") if isinstance(text, str) else text)[: parser.CurrentByteIndex]
+        opening = before.rfind(b"<!DOCTYPE")
+        if opening >= 0:
+            line = before.count(b"\n", 0, opening) + 1
+            column = opening - before.rfind(b"\n", 0, opening)
+        raise _Refused(line, column, "<!DOCTYPE> is not allowed in a tree file (nor are entity declarations): "
+                       "a tree needs no DTD")
+
+    def entity(name: str, *_: object) -> None:
+        raise _Refused(*here(), f"the entity declaration '{name}' is not allowed in a tree file")
 
     parser.StartElementHandler = start
-    parser.EndElementHandler = builder.end
-    parser.CharacterDataHandler = builder.data
+    parser.EndElementHandler = end
+    parser.CharacterDataHandler = data
+    parser.StartDoctypeDeclHandler = doctype
+    parser.EntityDeclHandler = entity
     try:
         parser.Parse(text, True)
         root = builder.close()
+    except _Refused as refused:
+        raise TreeError.single(source, refused.line, refused.column, refused.message) from None
     except expat.ExpatError as error:
         message = expat.ErrorString(error.code)
         raise TreeError.single(source, error.lineno, error.offset + 1, f"malformed XML: {message}") from None
-    document = _Document(source=source, root=root, positions=positions)
+    except (LookupError, ValueError) as error:  # an encoding Python knows but expat cannot use
+        raise TreeError.single(source, 1, 1, f"cannot read the declared encoding: {error}") from None
+    document = _Document(source=source, root=root, positions=positions, problems=problems)
     document.elements = list(root.iter())
     return document
 
@@ -158,6 +291,8 @@ class _Validator:
         self.trees: dict[str, ET.Element] = {}
         self.main_id: str | None = None
         self.known_tags = sorted({*REGISTRY, *COMPOSITES, *DECORATORS, "SubTree"})
+        self.nodes = 0  # nodes visited, subtrees expanded: bounded by MAX_NODES
+        self.too_many = False
 
     def error(self, element: ET.Element | None, message: str) -> None:
         line, column = self.doc.where(element) if element is not None else (0, 0)
@@ -167,6 +302,7 @@ class _Validator:
     def validate(self) -> str | None:
         """Validate everything; return the main tree's ID (None when it cannot be determined)."""
         root = self.doc.root
+        self.diagnostics.extend(self.doc.problems)
         if root.tag != "root":
             self.error(root, f"the document element must be <root BTCPP_format=\"4\">, not <{root.tag}>")
             return None
@@ -230,16 +366,16 @@ class _Validator:
                 )
         scope = {k: v for k, v in main.attrib.items() if k != "ID"}
         scope.update(self.input_mappings)
-        self._tree(main, scope, stack=(main_id,))
+        self._tree(main, scope, stack=(main_id,), depth=0)
         return main_id
 
-    def _tree(self, tree: ET.Element, scope: dict[str, Any], stack: tuple[str, ...]) -> None:
+    def _tree(self, tree: ET.Element, scope: dict[str, Any], stack: tuple[str, ...], depth: int) -> None:
         children = list(tree)
         if len(children) != 1:
             self.error(tree, f"<BehaviorTree ID=\"{tree.attrib.get('ID')}\"> must hold exactly one root node, "
                        f"found {len(children)}")
         for child in children:
-            self._node(child, scope, stack)
+            self._node(child, scope, stack, depth + 1)
 
     # ---------------------------------------------------------------- values
     def _resolve(self, value: str, scope: Mapping[str, Any]) -> Any:
@@ -256,16 +392,28 @@ class _Validator:
         return True
 
     # ---------------------------------------------------------------- nodes
-    def _node(self, element: ET.Element, scope: dict[str, Any], stack: tuple[str, ...]) -> None:
+    def _node(self, element: ET.Element, scope: dict[str, Any], stack: tuple[str, ...], depth: int) -> None:
+        if self.too_many:
+            return
+        self.nodes += 1
+        if self.nodes > MAX_NODES:
+            self.too_many = True
+            self.error(element, f"the tree has more than {MAX_NODES} nodes once its subtrees are expanded "
+                       "(each <SubTree> use copies its tree)")
+            return
+        if depth > MAX_DEPTH:
+            self.error(element, f"<{element.tag}> is nested deeper than {MAX_DEPTH} levels once subtrees are "
+                       f"expanded ({' -> '.join(stack)})")
+            return
         tag = element.tag
         if tag in REGISTRY:
             self._leaf(element, scope)
         elif tag.lower() in {t.lower() for t in COMPOSITES}:
-            self._composite(element, scope, stack)
+            self._composite(element, scope, stack, depth)
         elif tag.lower() in {t.lower() for t in DECORATORS}:
-            self._decorator(element, scope, stack)
+            self._decorator(element, scope, stack, depth)
         elif tag == "SubTree":
-            self._subtree(element, scope, stack)
+            self._subtree(element, scope, stack, depth)
         elif tag.lower() in FORBIDDEN:
             self.error(element, FORBIDDEN[tag.lower()])
         else:
@@ -285,7 +433,7 @@ class _Validator:
     def _name(self, element: ET.Element) -> None:
         name = element.attrib.get("name")
         if name is not None and not name.strip():
-            self.error(element, "name=\"\" is empty")
+            self.error(element, f"name=\"{name}\" is empty" + (" (only blanks)" if name else ""))
         elif name is not None and "." in name:
             self.error(element, f"name=\"{name}\" contains '.', which py_trees uses to join parent names")
 
@@ -330,6 +478,10 @@ class _Validator:
                 self.error(element, f"port '{attribute}' of <{element.tag}> expects {_type_name(port_type)}, "
                            f"got {shown}")
                 continue
+            if not _finite(converted):
+                shown = f"'{value}'" if raw == value else f"'{value}' (from {raw})"
+                self.error(element, f"port '{attribute}' of <{element.tag}> must be a finite number, got {shown}")
+                continue
             values[attribute] = converted
         for port_name, info in ports.items():
             if info.required and not info.has_default and port_name not in element.attrib:
@@ -337,7 +489,7 @@ class _Validator:
         for problem in cls.check_ports(values):
             self.error(element, f"<{element.tag}>: {problem}")
 
-    def _composite(self, element: ET.Element, scope: dict[str, Any], stack: tuple[str, ...]) -> None:
+    def _composite(self, element: ET.Element, scope: dict[str, Any], stack: tuple[str, ...], depth: int) -> None:
         canonical = next(t for t in COMPOSITES if t.lower() == element.tag.lower())
         self._name(element)
         allowed = COMPOSITES[canonical]
@@ -355,9 +507,9 @@ class _Validator:
         if not len(element):
             self.error(element, f"<{element.tag}> needs at least one child node")
         for child in element:
-            self._node(child, scope, stack)
+            self._node(child, scope, stack, depth + 1)
 
-    def _decorator(self, element: ET.Element, scope: dict[str, Any], stack: tuple[str, ...]) -> None:
+    def _decorator(self, element: ET.Element, scope: dict[str, Any], stack: tuple[str, ...], depth: int) -> None:
         canonical = next(t for t in DECORATORS if t.lower() == element.tag.lower())
         cls = DECORATORS[canonical]
         self._name(element)
@@ -384,20 +536,22 @@ class _Validator:
             target = hints.get(attribute)
             if target is not None:
                 try:
-                    ok, _ = convert_str_to_type(str(value), target)
+                    ok, converted = convert_str_to_type(str(value), target)
                 except (ValueError, TypeError):
-                    ok = False
+                    ok, converted = False, None
                 if not ok:
                     self.error(element, f"{attribute}=\"{value}\" of <{element.tag}> expects {_type_name(target)}")
+                elif not _finite(converted):
+                    self.error(element, f"{attribute}=\"{value}\" of <{element.tag}> must be a finite number")
         for name, parameter in parameters.items():
             if parameter.default is inspect.Parameter.empty and name not in element.attrib:
                 self.error(element, f"<{element.tag}> needs the attribute '{name}'")
         if len(element) != 1:
             self.error(element, f"the decorator <{element.tag}> needs exactly one child node, found {len(element)}")
         for child in element:
-            self._node(child, scope, stack)
+            self._node(child, scope, stack, depth + 1)
 
-    def _subtree(self, element: ET.Element, scope: dict[str, Any], stack: tuple[str, ...]) -> None:
+    def _subtree(self, element: ET.Element, scope: dict[str, Any], stack: tuple[str, ...], depth: int) -> None:
         subtree_id = element.attrib.get("ID")
         self._name(element)
         if len(element):
@@ -430,7 +584,16 @@ class _Validator:
                 continue
             inner[attribute] = self._resolve(raw, scope)
         inner = {k: v for k, v in inner.items() if v is not _UNDEFINED}
-        self._tree(body, inner, (*stack, subtree_id))
+        self._tree(body, inner, (*stack, subtree_id), depth)
+
+
+def _finite(value: Any) -> bool:
+    """False for a float (or a list holding one) that is NaN or infinite (``1e400`` reads as inf)."""
+    if isinstance(value, float):
+        return math.isfinite(value)
+    if isinstance(value, (list, tuple)):
+        return all(_finite(item) for item in value)
+    return True
 
 
 def _keys_used(element: ET.Element) -> set[str]:
@@ -470,13 +633,68 @@ def validate_tree_text(text: str, source: str, input_mappings: Mapping[str, str]
     Raises:
         TreeError: Every problem found, located.
     """
-    document = _parse(text, source)
-    validator = _Validator(document, input_mappings or {})
+    return _validate(text, source, input_mappings or {})[0]
+
+
+def _validate(data: str | bytes, source: str, input_mappings: Mapping[str, str]) -> tuple[str, _Document]:
+    """Parse and validate; return the main tree's ID and the parsed document."""
+    document = _parse(data, source)
+    validator = _Validator(document, input_mappings)
     main_id = validator.validate()
     if validator.diagnostics:
         raise TreeError(validator.diagnostics)
     assert main_id is not None
-    return main_id
+    return main_id, document
+
+
+def _read(path: str | Path) -> tuple[str | bytes, bytes, str]:
+    """Read a tree file like the scenario loader reads a scenario: bounded, with located messages.
+
+    Returns:
+        What to parse (text, or bytes in a declared encoding), the raw bytes, and the name to show.
+    """
+    check_tree_file(path)
+    source = str(path)
+    try:
+        with open(path, "rb") as stream:
+            raw = stream.read(MAX_BYTES + 1)
+    except FileNotFoundError:  # removed since the check
+        raise TreeError.single(source, 0, 0, "no such tree file") from None
+    except OSError as error:
+        raise TreeError.single(source, 0, 0, f"cannot read the tree file: {error.strerror or error}") from None
+    return _decode(raw, source), raw, source
+
+
+def _file_kind(mode: int) -> str:
+    """What a file that is not a regular file is, in words."""
+    for test, kind in ((stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                       (stat.S_ISFIFO, "a pipe"), (stat.S_ISSOCK, "a socket")):
+        if test(mode):
+            return kind
+    return "a special file"
+
+
+def check_tree_file(path: str | Path) -> None:
+    """Check that ``path`` names a readable regular tree file (not yet that it is a valid tree).
+
+    Raises:
+        TreeError: Empty name, NUL byte, missing, a directory, a device or pipe, unreadable; located.
+    """
+    if isinstance(path, str) and not path.strip():
+        raise TreeError.single(repr(path), 0, 0, "the tree file name is empty")  # Path("") would mean "."
+    source = str(path)
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        raise TreeError.single(source, 0, 0, "no such tree file") from None
+    except OSError as error:
+        raise TreeError.single(source, 0, 0, f"cannot read the tree file: {error.strerror or error}") from None
+    except ValueError:  # only from Python callers: a command line cannot carry a NUL byte
+        raise TreeError.single(source.replace("\0", "\\0"), 0, 0, "the file name contains a NUL byte") from None
+    if stat.S_ISDIR(mode):
+        raise TreeError.single(source, 0, 0, "is a directory, not a tree file")
+    if not stat.S_ISREG(mode):
+        raise TreeError.single(source, 0, 0, f"is not a regular file ({_file_kind(mode)}), not a tree file")
 
 
 def _check_mappings(input_mappings: Mapping[str, object] | None, source: str) -> dict[str, str]:
@@ -496,15 +714,16 @@ def load_tree_from_string(
 ) -> py_trees.behaviour.Behaviour:
     """Validate and build a tree from XML text (see :func:`load_tree`)."""
     mappings = _check_mappings(input_mappings, source)
-    main_id = validate_tree_text(text, source, mappings)
-    # py_trees' parser reads a file: hand it exactly the text that was validated.
-    handle, temporary = tempfile.mkstemp(suffix=".xml", prefix="bt_linebot_tree_")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        return _build(temporary, source, main_id, mappings, text)
-    finally:
-        os.unlink(temporary)
+    main_id, document = _validate(text, source, mappings)
+    # py_trees reads bytes and honours the XML declaration: encode the text the way it declares.
+    declared = _DECLARED_ENCODING.match(text[:200].encode("utf-8", errors="replace"))
+    encoding = "utf-8"
+    if declared is not None:
+        try:
+            encoding = codecs.lookup(declared.group(1).decode("ascii")).name
+        except LookupError:
+            encoding = "utf-8"
+    return _build(text.encode(encoding, errors="xmlcharrefreplace"), document, main_id, mappings)
 
 
 def load_tree(
@@ -522,50 +741,45 @@ def load_tree(
         seeds the blackboard and calls ``setup``).
 
     Raises:
-        TreeError: The file is missing, malformed or invalid; every problem found, located.
+        TreeError: The file is missing, unreadable, malformed or invalid; every problem found, located.
     """
-    source = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise TreeError.single(source, 0, 0, "no such tree file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise TreeError.single(source, 0, 0, f"cannot read the tree file: {error}") from None
+    data, raw, source = _read(path)
     mappings = _check_mappings(input_mappings, source)
-    main_id = validate_tree_text(text, source, mappings)
-    return _build(str(path), source, main_id, mappings, text)
+    main_id, document = _validate(data, source, mappings)
+    return _build(raw, document, main_id, mappings)
 
 
 def main_tree_ports(path: str | Path) -> frozenset[str]:
     """Names of the ports (attributes other than ``ID``) of the file's main ``<BehaviorTree>``.
 
     Raises:
-        TreeError: The file is missing, malformed or invalid.
+        TreeError: The file is missing, unreadable, malformed or invalid.
     """
-    source = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise TreeError.single(source, 0, 0, "no such tree file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise TreeError.single(source, 0, 0, f"cannot read the tree file: {error}") from None
-    main_id = validate_tree_text(text, source)
-    document = _parse(text, source)
+    data, _, source = _read(path)
+    main_id, document = _validate(data, source, {})
     for tree in document.root.findall("BehaviorTree"):
         if tree.attrib.get("ID") == main_id:
             return frozenset(k for k in tree.attrib if k != "ID")
-    return frozenset()  # validate_tree_text guarantees the main tree exists
+    return frozenset()  # _validate guarantees the main tree exists
 
 
 def _build(
-    path: str, source: str, main_id: str, mappings: dict[str, str], text: str
+    data: bytes, document: _Document, main_id: str, mappings: dict[str, str]
 ) -> py_trees.behaviour.Behaviour:
-    """Run py_trees' parser on a validated file; whatever it still raises is located at the root."""
+    """Run py_trees' parser on exactly the validated bytes; whatever it still raises is located at the root.
+
+    The bytes go through a private temporary file (py_trees' parser reads a path), so a file that
+    changes after validation cannot slip past it.
+    """
+    handle, temporary = tempfile.mkstemp(suffix=".xml", prefix="bt_linebot_tree_")
     try:
+        with os.fdopen(handle, "wb") as stream:
+            stream.write(data)
         return parse_behaviour_tree_xml(
-            path, main_tree_id=main_id, node_registry=dict(REGISTRY), input_mappings=mappings or None
+            temporary, main_tree_id=main_id, node_registry=dict(REGISTRY), input_mappings=mappings or None
         )
-    except Exception as error:  # py_trees raises ValueError, KeyError, AssertionError, ...
-        document = _parse(text, source)
+    except Exception as error:  # py_trees raises ValueError, KeyError, AssertionError, RecursionError, ...
         line, column = document.where(document.root)
-        raise TreeError.single(source, line, column, f"py_trees could not build the tree: {error}") from None
+        raise TreeError.single(document.source, line, column, f"py_trees could not build the tree: {error}") from None
+    finally:
+        os.unlink(temporary)
