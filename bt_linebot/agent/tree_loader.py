@@ -102,6 +102,9 @@ MAX_NODES = 10_000
 TEXT_ALLOWED_UNDER = frozenset({"TreeNodesModel"})
 """Elements whose descendants may hold text (Groot2 writes port descriptions there)."""
 
+NO_SUCH_FILE = "no such tree file"
+"""The message for a tree file that does not exist (callers that word it their own way compare with it)."""
+
 _KEY = re.compile(r"^\{([^{}]+)\}$")
 
 # The encoding an XML declaration names; the declaration is ASCII in every ASCII-compatible encoding.
@@ -195,8 +198,8 @@ def _parse(text: str | bytes, source: str) -> _Document:
     if isinstance(text, str):
         nul = text.find("\0")
         if nul >= 0:
-            line = text.count("\n", 0, nul) + 1
-            raise TreeError.single(source, line, nul - text.rfind("\n", 0, nul), "not a text file: it contains a NUL byte")
+            line, column = text.count("\n", 0, nul) + 1, nul - text.rfind("\n", 0, nul)
+            raise TreeError.single(source, line, column, "not a text file: it contains a NUL byte")
         if not text.strip():
             raise TreeError.single(source, 1, 1, 'file is empty: a tree file needs <root BTCPP_format="4">')
     builder = ET.TreeBuilder()
@@ -659,7 +662,7 @@ def _read(path: str | Path) -> tuple[str | bytes, bytes, str]:
         with open(path, "rb") as stream:
             raw = stream.read(MAX_BYTES + 1)
     except FileNotFoundError:  # removed since the check
-        raise TreeError.single(source, 0, 0, "no such tree file") from None
+        raise TreeError.single(source, 0, 0, NO_SUCH_FILE) from None
     except OSError as error:
         raise TreeError.single(source, 0, 0, f"cannot read the tree file: {error.strerror or error}") from None
     return _decode(raw, source), raw, source
@@ -686,7 +689,7 @@ def check_tree_file(path: str | Path) -> None:
     try:
         mode = os.stat(path).st_mode
     except FileNotFoundError:
-        raise TreeError.single(source, 0, 0, "no such tree file") from None
+        raise TreeError.single(source, 0, 0, NO_SUCH_FILE) from None
     except OSError as error:
         raise TreeError.single(source, 0, 0, f"cannot read the tree file: {error.strerror or error}") from None
     except ValueError:  # only from Python callers: a command line cannot carry a NUL byte

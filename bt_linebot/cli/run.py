@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import re
 import sys
 import time
 from collections.abc import Callable
@@ -68,17 +70,37 @@ def register(subparsers: Any) -> None:
 
 
 # ---------------------------------------------------------------------- the steps
+_SEED = re.compile(r"[0-9]+")
+
+
+def seed_limit() -> int:
+    """The exclusive upper bound of a seed: the scenario's ``seed`` field's, so both refuse alike."""
+    from annotated_types import Lt
+
+    from bt_linebot.scenario.models import Scenario
+
+    return next(int(m.lt) for m in Scenario.model_fields["seed"].metadata if isinstance(m, Lt))
+
+
 def parse_seed(text: str | None) -> int | None:
-    """The ``--seed`` value as a non-negative int (None when not given)."""
+    """The ``--seed`` value as a non-negative int (None when not given).
+
+    Only ASCII digits: ``int()`` would also take `` 7``, ``1_000`` and full-width or Arabic-Indic
+    digits, none of which a user means as a seed written on a command line.
+    """
     if text is None:
         return None
-    try:
-        seed = int(text)
-    except ValueError:
-        raise InputError.single("--seed", 0, 0, f"expected a whole number, got {text!r}") from None
-    if seed < 0:
-        raise InputError.single("--seed", 0, 0, f"must be 0 or more, got {seed}")
-    return seed
+    if text.startswith("-") and _SEED.fullmatch(text[1:]) is not None:
+        raise InputError.single("--seed", 0, 0, f"must be 0 or more, got {text}")
+    if _SEED.fullmatch(text) is None:
+        raise InputError.single("--seed", 0, 0, f"expected a whole number of digits 0-9, got {text!r}")
+    limit = seed_limit()
+    digits = text.lstrip("0") or "0"
+    # Compare lengths first: int() refuses strings of more than 4300 digits with its own error.
+    if len(digits) > len(str(limit)) or int(digits) >= limit:
+        shown = digits if len(digits) <= 40 else f"{digits[:20]}... ({len(digits)} digits)"
+        raise InputError.single("--seed", 0, 0, f"must be < {limit} (got {shown}), like the scenario's seed")
+    return int(digits)
 
 
 def check_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
@@ -93,9 +115,11 @@ def check_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
 
 
 def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
-    """Check the ``--plot``, ``--gif`` and ``--snapshots`` targets (the snapshot directory is created)."""
-    from bt_linebot.render.output import check_output_dir
+    """Check the ``--plot``, ``--gif`` and ``--snapshots`` targets.
 
+    The snapshot directory is only checked here (see :func:`check_snapshot_dir`); it is created by
+    :func:`make_snapshot_dir` once every input is valid, so a refused run leaves nothing behind.
+    """
     outputs: dict[str, Path | None] = {"plot": None, "gif": None, "snapshots": None}
     plot, gif, snapshots = (getattr(args, name, None) for name in ("plot", "gif", "snapshots"))
     if plot is not None:
@@ -107,8 +131,50 @@ def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
     if getattr(args, "snapshots_max", 1) < 1:
         raise InputError.single("--snapshots-max", 0, 0, f"must be 1 or more, got {args.snapshots_max}")
     if snapshots is not None:
-        outputs["snapshots"] = check_output_dir(snapshots, option="--snapshots")
+        outputs["snapshots"] = check_snapshot_dir(snapshots)
     return outputs
+
+
+def check_snapshot_dir(path: str) -> Path:
+    """Check, without creating anything, that ``--snapshots DIR`` can be used as a directory.
+
+    It must be an existing writable directory, or not exist and have a nearest existing ancestor
+    that is a writable directory (``mkdir -p`` will then succeed).
+    """
+    from bt_linebot.render.output import output_error
+
+    option = "--snapshots"
+    if not path.strip():
+        raise output_error(repr(path), f"{option}: the directory name is empty")
+    if "\0" in path:  # only from Python callers: a command line cannot carry a NUL byte
+        raise output_error(path.replace("\0", "\\0"), f"{option}: the directory name contains a NUL byte")
+    target = Path(path)
+    ancestor = target
+    try:
+        while not ancestor.exists():
+            if ancestor.parent == ancestor:
+                break
+            ancestor = ancestor.parent
+    except OSError as error:  # e.g. a component longer than the file system allows
+        raise output_error(target, f"{option}: cannot create directory: {error.strerror or error}") from None
+    if ancestor == target:
+        if not target.is_dir():
+            raise output_error(target, f"{option}: exists and is not a directory")
+        if not os.access(target, os.W_OK | os.X_OK):
+            raise output_error(target, f"{option}: directory is not writable")
+    elif not ancestor.is_dir():
+        raise output_error(target, f"{option}: cannot create directory: {ancestor} is not a directory")
+    elif not os.access(ancestor, os.W_OK | os.X_OK):
+        raise output_error(target, f"{option}: cannot create directory: {ancestor} is not writable")
+    return target
+
+
+def make_snapshot_dir(directory: Path | None) -> None:
+    """Create the ``--snapshots`` directory (checked earlier), right before the run."""
+    if directory is not None:
+        from bt_linebot.render.output import check_output_dir
+
+        check_output_dir(directory, option="--snapshots")
 
 
 def attach_snapshots(agent: Agent, directory: Path | None, limit: int) -> Any:
@@ -154,11 +220,16 @@ def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, out
 def resolve_tree(cli_tree: str | None, world: World) -> Path:
     """The tree to run: ``--tree``, else the scenario's ``agent.tree``, else the seed agent's."""
     if cli_tree is not None:
-        path = Path(cli_tree)
-        if not path.is_file():
-            reason = "is a directory" if path.is_dir() else "file not found"
-            raise InputError.single(cli_tree, 0, 0, f"--tree: {reason}")
-        return path
+        from bt_linebot.agent.tree_loader import NO_SUCH_FILE, check_tree_file
+        from bt_linebot.errors import TreeError
+
+        try:
+            check_tree_file(cli_tree)  # the loader's own messages: a directory, a device, a NUL byte, ...
+        except TreeError as error:
+            problem = error.diagnostics[0]
+            reason = "file not found" if problem.message == NO_SUCH_FILE else problem.message
+            raise InputError.single(problem.file, problem.line, problem.column, f"--tree: {reason}") from None
+        return Path(cli_tree)
     if world.tree is not None:
         return Path(world.tree)
     if not DEFAULT_TREE.is_file():
@@ -267,6 +338,7 @@ def run(args: argparse.Namespace) -> int:
     tree_path = resolve_tree(args.tree, world)
     agent = make_agent(world, tree_path)
     recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
+    make_snapshot_dir(outputs.get("snapshots"))  # every input is valid: only now is anything created
     result, wall = execute(world, agent, seed, args.quiet)
     report(result, args, outputs, wall)
     draw_pictures(world, result, args, outputs, recorder)

@@ -179,7 +179,8 @@ def test_non_finite_numbers_are_refused(value: str) -> None:
 def test_a_non_finite_number_in_a_list_or_from_a_key_is_refused() -> None:
     lines = diagnostics(tree('<FollowLine name="f" weights="-3,-1,nan,1,3"/>'))
     assert lines == ["t.xml:3:1: error: port 'weights' of <FollowLine> must be a finite number, got '-3,-1,nan,1,3'"]
-    text = tree('<FollowLine name="f" kp="{gain}"/>').replace('<BehaviorTree ID="Main">', '<BehaviorTree ID="Main" gain="inf">')
+    text = tree('<FollowLine name="f" kp="{gain}"/>')
+    text = text.replace('<BehaviorTree ID="Main">', '<BehaviorTree ID="Main" gain="inf">')
     assert diagnostics(text) == [
         "t.xml:3:1: error: port 'kp' of <FollowLine> must be a finite number, got 'inf' (from {gain})"
     ]
@@ -217,7 +218,10 @@ def test_text_between_trees_and_in_root_is_located_once_per_element() -> None:
 
 
 def test_port_descriptions_in_the_groot_model_are_text_and_allowed() -> None:
-    model = '<TreeNodesModel><Action ID="FollowLine"><input_port name="kp">the gain</input_port></Action></TreeNodesModel>\n'
+    model = (
+        '<TreeNodesModel><Action ID="FollowLine"><input_port name="kp">the gain</input_port></Action>'
+        "</TreeNodesModel>\n"
+    )
     root = load_tree_from_string(tree('<FollowLine name="f"/>  <!-- a comment is fine -->', extra=model))
     assert isinstance(root, FollowLine)
 

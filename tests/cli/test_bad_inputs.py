@@ -300,3 +300,96 @@ def test_scenario_names_are_not_rich_markup(tmp_path: Path, capsys: pytest.Captu
     assert "Traceback" not in out.err
     assert "[/bold] [red]x \\x1b[31m" in out.out
     assert "\x1b" not in out.out
+
+
+# ------------------------------------------------------------------------------------ --seed
+@pytest.mark.parametrize(
+    ("seed", "message"),
+    [
+        # The scenario's `seed:` refuses these; --seed accepted them (and numpy took them modulo 2**64?).
+        ("9223372036854775808", "--seed:0:0: error: must be < 9223372036854775808 (got 9223372036854775808)"),
+        ("9" * 5000, "--seed:0:0: error: must be < 9223372036854775808 (got 99999999999999999999... (5000 digits))"),
+        # int() took all three.
+        (" 7", "--seed:0:0: error: expected a whole number of digits 0-9, got ' 7'"),
+        ("1_000", "--seed:0:0: error: expected a whole number of digits 0-9, got '1_000'"),
+        ("\uff17", "--seed:0:0: error: expected a whole number of digits 0-9, got '\uff17'"),
+        ("\u0663", "--seed:0:0: error: expected a whole number of digits 0-9, got '\u0663'"),
+        ("7\n", "--seed:0:0: error: expected a whole number of digits 0-9, got '7\\n'"),
+    ],
+    ids=["2**63", "5000-digits", "space", "underscore", "full-width", "arabic-indic", "newline"],
+)
+def test_seeds_the_scenario_would_refuse(seed: str, message: str, capsys: pytest.CaptureFixture[str]) -> None:
+    (line,) = invalid(["run", CHALLENGE, "--seed", seed], capsys)
+    assert line.startswith(message)
+
+
+def test_the_largest_seed_is_accepted() -> None:
+    from bt_linebot.cli.run import parse_seed
+
+    assert parse_seed("9223372036854775807") == 2**63 - 1
+    assert parse_seed("007") == 7
+
+
+# ------------------------------------------------------------------------------------ --tree
+@pytest.mark.skipif(not Path("/dev/zero").exists(), reason="needs /dev/zero")
+def test_a_tree_that_is_a_device(capsys: pytest.CaptureFixture[str]) -> None:
+    # Was "--tree: file not found", and `tree /dev/zero` read forever.
+    started = time.perf_counter()
+    (line,) = invalid(["run", CHALLENGE, "--tree", "/dev/zero"], capsys)
+    assert line == "/dev/zero:0:0: error: --tree: is not a regular file (a character device), not a tree file"
+    (line,) = invalid(["tree", "/dev/zero"], capsys)
+    assert line == "/dev/zero:0:0: error: is not a regular file (a character device), not a tree file"
+    assert time.perf_counter() - started < 10.0
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [
+        ("", "'':0:0: error: the tree file name is empty"),  # was ".:0:0: ... [Errno 21] Is a directory: '.'"
+        (".", ".:0:0: error: is a directory, not a tree file"),
+    ],
+)
+def test_tree_command_names_unusable_files(name: str, message: str, capsys: pytest.CaptureFixture[str]) -> None:
+    assert invalid(["tree", name], capsys) == [message]
+    (line,) = invalid(["run", CHALLENGE, "--tree", name], capsys)
+    assert line == message.replace("error: ", "error: --tree: ")
+
+
+def test_tree_command_refuses_deep_nesting(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # 800 nested Sequences: a RecursionError traceback.
+    body = '<Sequence name="s" memory="true">' * 800 + '<FollowLine name="f"/>' + "</Sequence>" * 800
+    path = tmp_path / "deep.xml"
+    path.write_text(f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>', encoding="utf-8")
+    (line,) = invalid(["tree", str(path)], capsys)
+    assert line.startswith(f"{path}:1:") and line.endswith("error: <Sequence> is nested deeper than 64 levels")
+
+
+def test_tree_command_locates_a_bad_byte(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "bin.xml"
+    path.write_bytes(b'<root BTCPP_format="4">\n  <\xff/></root>')
+    assert invalid(["tree", str(path)], capsys) == [f"{path}:2:4: error: not a text file: byte 0xff is not valid UTF-8"]
+
+
+# ------------------------------------------------------------------------------------ --snapshots
+def test_an_invalid_scenario_leaves_no_snapshot_directory(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # The directory was created before the scenario was read, and stayed behind.
+    bad = scenario(tmp_path, "track: [1\n")
+    snaps = tmp_path / "snaps" / "deeper"
+    invalid(["run", bad, "--snapshots", str(snaps)], capsys)
+    assert not (tmp_path / "snaps").exists()
+    tree = tmp_path / "bad.xml"
+    tree.write_text("<root/>", encoding="utf-8")
+    invalid(["run", CHALLENGE, "--tree", str(tree), "--snapshots", str(snaps)], capsys)
+    assert not (tmp_path / "snaps").exists()
+
+
+@pytest.mark.parametrize("under_a_file", [True, False], ids=["under-a-file", "is-a-file"])
+def test_a_snapshot_directory_that_cannot_be_created(
+    under_a_file: bool, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    file = tmp_path / "file"
+    file.write_text("x", encoding="utf-8")
+    target = file / "snaps" if under_a_file else file
+    (line,) = invalid(["run", CHALLENGE, "--snapshots", str(target)], capsys)
+    reason = f"cannot create directory: {file} is not a directory" if under_a_file else "exists and is not a directory"
+    assert line == f"{target}:0:0: error: --snapshots: {reason}"
