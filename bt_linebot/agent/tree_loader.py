@@ -38,6 +38,7 @@ from xml.parsers import expat
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+import typing
 from typing import Any, get_type_hints
 
 import py_trees
@@ -106,6 +107,11 @@ NO_SUCH_FILE = "no such tree file"
 """The message for a tree file that does not exist (callers that word it their own way compare with it)."""
 
 _KEY = re.compile(r"^\{([^{}]+)\}$")
+
+# Numbers as a user writes them: ASCII digits, an optional sign, dot and exponent. Python's float()
+# and int() also take " 7", "1_000" and other scripts' digits, which no one means in a tree file.
+_FLOAT_TEXT = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|[+-]?(?:nan|inf|infinity)", re.I)
+_INT_TEXT = re.compile(r"[+-]?[0-9]+")
 
 # The encoding an XML declaration names; the declaration is ASCII in every ASCII-compatible encoding.
 _DECLARED_ENCODING = re.compile(rb"""^<\?xml[^>]*?\sencoding\s*=\s*["']([A-Za-z0-9._-]+)["']""")
@@ -481,6 +487,11 @@ class _Validator:
                 self.error(element, f"port '{attribute}' of <{element.tag}> expects {_type_name(port_type)}, "
                            f"got {shown}")
                 continue
+            if not _plain_number(str(value), port_type):
+                shown = f"'{value}'" if raw == value else f"'{value}' (from {raw})"
+                self.error(element, f"port '{attribute}' of <{element.tag}> expects {_type_name(port_type)} written "
+                           f"with the digits 0-9 (like 19, -0.5 or 1e-3), got {shown}")
+                continue
             if not _finite(converted):
                 shown = f"'{value}'" if raw == value else f"'{value}' (from {raw})"
                 self.error(element, f"port '{attribute}' of <{element.tag}> must be a finite number, got {shown}")
@@ -544,6 +555,9 @@ class _Validator:
                     ok, converted = False, None
                 if not ok:
                     self.error(element, f"{attribute}=\"{value}\" of <{element.tag}> expects {_type_name(target)}")
+                elif not _plain_number(str(value), target):
+                    self.error(element, f"{attribute}=\"{value}\" of <{element.tag}> expects {_type_name(target)} "
+                               "written with the digits 0-9")
                 elif not _finite(converted):
                     self.error(element, f"{attribute}=\"{value}\" of <{element.tag}> must be a finite number")
         for name, parameter in parameters.items():
@@ -590,6 +604,25 @@ class _Validator:
         self._tree(body, inner, (*stack, subtree_id), depth)
 
 
+def _plain_number(text: str, data_type: Any) -> bool:
+    """Whether ``text`` for a number (or list of numbers) port is written plainly (see ``_FLOAT_TEXT``).
+
+    Ports of other types are not concerned. A list's items are separated by ',' or ';', with blanks
+    allowed around them (as py_trees splits them); a blank text is the empty list.
+    """
+    if data_type is float:
+        return _FLOAT_TEXT.fullmatch(text) is not None
+    if data_type is int:
+        return _INT_TEXT.fullmatch(text) is not None
+    if typing.get_origin(data_type) is list:
+        (item_type,) = typing.get_args(data_type) or (str,)
+        if item_type in (float, int):
+            if not text.strip():
+                return True  # the empty list
+            return all(_plain_number(item.strip(), item_type) for item in re.split(r"[,;]", text))
+    return True
+
+
 def _finite(value: Any) -> bool:
     """False for a float (or a list holding one) that is NaN or infinite (``1e400`` reads as inf)."""
     if isinstance(value, float):
@@ -618,7 +651,11 @@ def _type_name(data_type: Any) -> str:
         )
     text = str(data_type)
     if text.startswith("list["):
-        return f"a list of {_type_name(getattr(data_type, '__args__', (str,))[0])}s separated by ',' or ';'"
+        item = getattr(data_type, "__args__", (str,))[0]
+        plural = {"float": "numbers", "int": "integers", "bool": "true/false values", "str": "texts"}.get(
+            getattr(item, "__name__", ""), f"{_type_name(item)} values"
+        )
+        return f"a list of {plural} separated by ',' or ';'"
     return text
 
 

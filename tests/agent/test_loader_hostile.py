@@ -253,3 +253,22 @@ def test_a_sequence_without_memory_has_memory() -> None:
     # Documented default, as BehaviorTree.CPP files and py_trees' parser read it.
     root = load_tree_from_string(tree('<Sequence name="s"><FollowLine name="f"/></Sequence>'))
     assert isinstance(root, py_trees.composites.Sequence) and root.memory is True
+
+
+@pytest.mark.parametrize("value", [" 7", "1_000", "\u0663", "\uff17", "0x10"])
+def test_numbers_are_written_with_ascii_digits(value: str) -> None:
+    # float() took all but the last as numbers (Arabic-Indic 3 read as 3.0).
+    (line,) = diagnostics(tree(f'<FollowLine name="f" kp="{value}"/>'))
+    assert line.startswith("t.xml:3:1: error: port 'kp' of <FollowLine> expects a number")
+    assert line.endswith(f"got '{value}'")
+
+
+def test_list_items_are_written_with_ascii_digits() -> None:
+    assert diagnostics(tree('<FollowLine name="f" weights="-3,-1,0,1,\u0663"/>')) == [
+        "t.xml:3:1: error: port 'weights' of <FollowLine> expects a list of numbers separated by ',' or ';' "
+        "written with the digits 0-9 (like 19, -0.5 or 1e-3), got '-3,-1,0,1,\u0663'"
+    ]
+    root = load_tree_from_string(tree('<FollowLine name="f" weights="-3, -1; 0 ,1e0,+3.0"/>'))
+    assert isinstance(root, FollowLine)
+    root.load_ports()
+    assert root.p.weights == [-3.0, -1.0, 0.0, 1.0, 3.0]
