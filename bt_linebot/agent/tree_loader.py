@@ -97,8 +97,9 @@ IGNORED_TOP_LEVEL = frozenset({"TreeNodesModel"})
 MAX_DEPTH = 64
 """Deepest nesting of elements in a file, and of nodes in the tree once subtrees are expanded."""
 
-MAX_NODES = 10_000
-"""Most nodes a tree may have once subtrees are expanded (each use of a subtree copies it)."""
+MAX_NODES = 2_000
+"""Most nodes a tree may have once subtrees are expanded (each use of a subtree copies it). py_trees
+builds about 2000 leaves a second, and real trees have tens of nodes: 2000 bounds the build at ~1 s."""
 
 TEXT_ALLOWED_UNDER = frozenset({"TreeNodesModel"})
 """Elements whose descendants may hold text (Groot2 writes port descriptions there)."""

@@ -76,7 +76,7 @@ def test_depth_through_subtrees_is_bounded_too() -> None:
 
 
 def test_a_subtree_fan_out_that_explodes_is_refused_quickly() -> None:
-    # Each tree uses the next ten times: 10**6 leaves once expanded, from a 2 kB file.
+    # Each tree uses the next ten times: 10**6 leaves once expanded, from a 2 kB file (py_trees alone would take minutes).
     trees = "".join(
         f'<BehaviorTree ID="T{k}"><Sequence name="s">'
         + "".join(f'<SubTree ID="T{k + 1}" name="u{i}"/>' for i in range(10))
