@@ -505,6 +505,8 @@ def _tree(scenario: m.Scenario, located: Located, dirs: dict[str, Path], errors:
         return None
     if path.is_dir():
         errors.add(("agent", "tree"), f"behaviour-tree file `{name}` is a directory (looked for {path})")
+    elif path.exists() and not is_file:
+        errors.add(("agent", "tree"), f"behaviour-tree file `{name}` is not a regular file (looked for {path})")
     elif not is_file:
         errors.add(("agent", "tree"), f"behaviour-tree file not found: `{name}` (looked for {path})")
     return path

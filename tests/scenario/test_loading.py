@@ -214,3 +214,12 @@ def test_a_path_too_detailed_to_discretise_is_refused() -> None:
     (d,) = caught.value.diagnostics
     assert "too many or too large arcs" in d.message
     assert d.line > 4
+
+
+def test_agent_tree_naming_a_device_is_not_reported_as_missing() -> None:
+    text = "version: 1\ntrack: {path: [{straight: 1}], closed: false}\nagent: {tree: /dev/null}\n"
+    with pytest.raises(ScenarioError) as caught:
+        load_world_from_string(text, source="s.yaml")
+    (diagnostic,) = caught.value.diagnostics
+    assert (diagnostic.line, diagnostic.column) == (3, 15)
+    assert "is not a regular file" in diagnostic.message
