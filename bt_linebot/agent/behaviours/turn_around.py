@@ -2,22 +2,21 @@
 
 from __future__ import annotations
 
-import math
 from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
-from bt_linebot.agent.behaviours.rotation import RotationTracker
+from bt_linebot.agent.behaviours.base import PortInformation, Status, port
+from bt_linebot.agent.behaviours.rotate_in_place import RotateInPlace
 
 
-class TurnAround(LinebotBehaviour):
+class TurnAround(RotateInPlace):
     """Rotate in place by ``angle`` degrees (odometry) once the laps before a turn are counted.
 
     ``laps_before_turn`` comes from the challenge's goal (the tree's input mapping): the lap counts
     at which to turn, in order (``"2"``: after the second lap; ``"1;3"``: after the first and the
     third; ``""``: never; ``"0"``: right at the start). The n-th turn is due once
-    ``/mission/laps`` reaches the n-th count and ``/mission/turned`` is n - 1. The rotation is ended early by what the motor lag will still add (see
-    :mod:`~bt_linebot.agent.behaviours.rotation`). When done it counts the turn in
+    ``/mission/laps`` reaches the n-th count and ``/mission/turned`` is n - 1. The rotation itself is
+    :class:`RotateInPlace`'s. When done it counts the turn in
     ``/mission/turned`` and succeeds; it fails whenever no turn is due.
     """
 
@@ -28,8 +27,8 @@ class TurnAround(LinebotBehaviour):
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
     PORT_RANGES = {"speed": (0.0, 100.0)}
-    READS = (keys.LAPS, keys.POSE, keys.SPEED, keys.ROBOT)
-    WRITES = (keys.COMMAND, keys.TURNED)
+    READS = (keys.LAPS, *RotateInPlace.READS)
+    WRITES = (*RotateInPlace.WRITES, keys.TURNED)
 
     @classmethod
     def check_ports(cls, values: dict[str, object]) -> list[str]:
@@ -43,35 +42,14 @@ class TurnAround(LinebotBehaviour):
                 problems.append(f"port 'laps_before_turn' must list lap counts in order, got {plan}")
         return problems
 
-    def configure(self) -> None:
-        """Constants of the rotation."""
-        self._target = math.radians(self.p.angle)
-        self._tau = self.read(keys.ROBOT).motor_time_constant
-
-    def reset_state(self) -> None:
-        """No rotation in progress."""
-        self._rotation = RotationTracker()
-
-    def initialise(self) -> None:
-        """A new activation starts measuring afresh."""
-        self._rotation.reset()
-
     def step(self) -> Status:
-        """Rotate while a turn is due."""
+        """Rotate while a turn is due; count the turn once the rotation is done."""
         bb = self.bb
         turned = getattr(bb, keys.TURNED)
         plan = self.p.laps_before_turn
         if turned >= len(plan) or getattr(bb, keys.LAPS) < plan[turned]:
             return Status.FAILURE
-        heading = getattr(bb, keys.POSE)[2]
-        if not self._rotation.started:
-            self._rotation.start(heading)
-        else:
-            self._rotation.update(heading)
-        if self._rotation.reached(self._target, getattr(bb, keys.SPEED)[1], self._tau):
-            setattr(bb, keys.COMMAND, (0.0, 0.0))
+        status = super().step()
+        if status is Status.SUCCESS:
             setattr(bb, keys.TURNED, turned + 1)
-            return Status.SUCCESS
-        speed = self.p.speed if self._target >= 0 else -self.p.speed
-        setattr(bb, keys.COMMAND, (-speed, speed))
-        return Status.RUNNING
+        return status
