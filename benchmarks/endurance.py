@@ -35,6 +35,10 @@ from rich.table import Table
 
 from bt_linebot.scenario.world import GoalStep, World
 
+# The seed ranges are written the same way as for the pass-rate matrix (this folder is on sys.path
+# when a benchmark runs as a script).
+from pass_rate import parse_seeds  # noqa: E402
+
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_SCENARIOS = [REPO / "scenarios" / f"challenge{n}.yaml" for n in (1, 2, 3, 4)]
 SECONDS_PER_LAP = 45.0
@@ -139,18 +143,6 @@ def run_one(job: tuple[str, int, str | None, str, float | None, float | None]) -
         "doing": doing,
         "wall": wall,
     }
-
-
-def parse_seeds(text: str) -> list[int]:
-    """``0-9`` or ``1,2,5``."""
-    seeds: list[int] = []
-    for part in text.split(","):
-        if "-" in part:
-            low, high = part.split("-", 1)
-            seeds.extend(range(int(low), int(high) + 1))
-        else:
-            seeds.append(int(part))
-    return seeds
 
 
 def main(argv: list[str] | None = None) -> int:
