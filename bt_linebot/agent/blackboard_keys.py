@@ -67,6 +67,9 @@ DONE: Final = "/mission/done"
 # --- obstacle: the wall-follow subtree's memory -----------------------------------------------
 OBSTACLE_MET: Final = "/obstacle/met_at"
 """Odometry pose ``(x, y, heading)`` where the obstacle was met (to pick the right line after it)."""
+OBSTACLE_CURVATURE: Final = "/obstacle/curvature"
+"""Curvature (1/m, positive turning left) of the line followed just before the obstacle was met:
+the line beyond it is expected to continue on that arc."""
 OBSTACLE_CORNERS: Final = "/obstacle/corners"
 """Corners turned since the obstacle was met (int)."""
 OBSTACLE_ACTIVE: Final = "/obstacle/active"
@@ -93,6 +96,7 @@ ALL_KEYS: Final[tuple[str, ...]] = (
     TURNED,
     DONE,
     OBSTACLE_MET,
+    OBSTACLE_CURVATURE,
     OBSTACLE_CORNERS,
     OBSTACLE_ACTIVE,
     OBSTACLE_WALL_SEEN,
@@ -127,6 +131,7 @@ def initial_values(robot: object) -> dict[str, object]:
         TURNED: 0,
         DONE: False,
         OBSTACLE_MET: (0.0, 0.0, 0.0),
+        OBSTACLE_CURVATURE: 0.0,
         OBSTACLE_CORNERS: 0,
         OBSTACLE_ACTIVE: False,
         OBSTACLE_WALL_SEEN: False,

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import math
+
+import pytest
 from py_trees.common import Status
 
 from behaviours.helpers import tick
@@ -55,3 +58,52 @@ def test_interrupted_it_confirms_afresh(board, make_node):
     node.stop(Status.INVALID)
     at(board, 1.06, 10)
     assert tick(node) is Status.RUNNING
+
+
+def follow_arc(board, node, curvature: float, metres: float, step: float = 0.005) -> None:
+    """Tick ``node`` (nothing close) while the odometry runs along an arc of ``curvature``."""
+    x, y, heading = board[keys.POSE]
+    distance = board[keys.DISTANCE]
+    at(board, 0.0, 60)
+    for _ in range(round(metres / step)):
+        x += step * math.cos(heading)
+        y += step * math.sin(heading)
+        heading = math.atan2(math.sin(heading + curvature * step), math.cos(heading + curvature * step))
+        distance += step
+        board[keys.POSE] = (x, y, heading)
+        board[keys.DISTANCE] = distance
+        assert tick(node) is Status.FAILURE
+
+
+def confirm(board, node) -> None:
+    at(board, 5.00, 10)
+    tick(node)
+    at(board, 5.05, 10)
+    assert tick(node) is Status.SUCCESS
+
+
+@pytest.mark.parametrize("curvature", [2.5, -2.5, 0.0])
+def test_the_curvature_of_the_line_followed_is_remembered(board, make_node, curvature):
+    node = make_node("ApproachObstacle")
+    board[keys.POSE] = (0.0, 0.0, 3.0)  # the heading wraps at pi along the way
+    follow_arc(board, node, curvature, 0.3)
+    confirm(board, node)
+    assert board[keys.OBSTACLE_CURVATURE] == pytest.approx(curvature, abs=0.05)
+
+
+def test_only_the_last_window_counts(board, make_node):
+    node = make_node("ApproachObstacle")
+    follow_arc(board, node, 2.5, 0.3)
+    follow_arc(board, node, 0.0, 0.2)  # the curve ended 20 cm before the obstacle
+    confirm(board, node)
+    assert board[keys.OBSTACLE_CURVATURE] == pytest.approx(0.0, abs=0.05)
+
+
+def test_a_turn_on_the_spot_is_not_a_curve(board, make_node):
+    node = make_node("ApproachObstacle")
+    follow_arc(board, node, 0.0, 0.2)
+    x, y, heading = board[keys.POSE]
+    board[keys.POSE] = (x, y, heading + 1.5)  # rotated in place (a turn-around, say)
+    follow_arc(board, node, 0.0, 0.02)
+    confirm(board, node)
+    assert board[keys.OBSTACLE_CURVATURE] == 0.0  # too little history since: taken as straight

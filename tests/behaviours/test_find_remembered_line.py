@@ -83,3 +83,58 @@ def test_interrupted_it_confirms_afresh(board, make_node):
     board[keys.OBSTACLE_CORNERS] = 2
     place_bar(board, -0.20, 1.20, -math.pi / 2, 3.010)
     assert tick(node) is Status.FAILURE
+
+
+def met_on_a_left_curve(board) -> None:
+    """Met at the origin heading east on a left-hand curve of radius 0.4 (centre (0, 0.4))."""
+    board[keys.OBSTACLE_MET] = (0.0, 0.0, 0.0)
+    board[keys.OBSTACLE_CURVATURE] = 2.5
+    board[keys.OBSTACLE_CORNERS] = 2
+    board[keys.LINE] = bits("00100")
+
+
+def on_the_curve(angle: float) -> tuple[float, float]:
+    """The point of the curve ``angle`` radians round from the meeting point."""
+    return 0.4 * math.sin(angle), 0.4 - 0.4 * math.cos(angle)
+
+
+def test_beyond_an_obstacle_on_a_curve_the_line_is_looked_for_on_the_curve(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_on_a_left_curve(board)
+    x, y = on_the_curve(1.4)  # 0.56 m round, 0.33 m left of the tangent
+    place_bar(board, x, y, math.pi, 3.000)
+    tick(node)
+    place_bar(board, x, y + 0.005, math.pi, 3.005)
+    assert tick(node) is Status.SUCCESS
+
+
+def test_a_curve_may_straighten_under_the_obstacle(board, make_node):
+    # The curve ends 0.8 rad round and the line goes straight on: between the tangent and the arc.
+    node = make_node("FindRememberedLine")
+    met_on_a_left_curve(board)
+    x, y = on_the_curve(0.8)
+    x, y = x + 0.3 * math.cos(0.8), y + 0.3 * math.sin(0.8)
+    place_bar(board, x, y, math.pi, 3.000)
+    tick(node)
+    place_bar(board, x - 0.005, y, math.pi, 3.005)
+    assert tick(node) is Status.SUCCESS
+
+
+def test_on_a_curve_a_line_outside_the_fan_is_not_the_one(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_on_a_left_curve(board)
+    for i in range(3):
+        place_bar(board, 0.50, -0.20, math.pi / 2, 3.0 + 0.005 * i)  # right of the tangent
+        assert tick(node) is Status.FAILURE
+    x, y = on_the_curve(1.4)
+    for i in range(3):
+        place_bar(board, x * 0.5, y * 0.5 + 0.25, 0.0, 3.1 + 0.005 * i)  # inside the curve
+        assert tick(node) is Status.FAILURE
+
+
+def test_the_line_between_the_meeting_point_and_the_obstacle_is_not_the_one(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_heading_west(board)
+    for i in range(3):
+        place_bar(board, 0.30 - 0.15, 1.20, math.pi / 2, 3.0 + 0.005 * i)  # 15 cm ahead: short of min_ahead
+        assert tick(node) is Status.FAILURE

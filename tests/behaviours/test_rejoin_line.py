@@ -1,11 +1,25 @@
-"""RejoinLine: axle over the line found, then turn right until the centre sensor sees it."""
+"""RejoinLine: axle over the line found, then turn onto it (the way the remembered line runs) until the centre sensor sees it."""
 
 from __future__ import annotations
 
+import math
+
+import pytest
 from py_trees.common import Status
 
 from behaviours.helpers import advance, bits, spin, tick
 from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.robot.config import DEFAULT_ROBOT
+
+AHEAD = DEFAULT_ROBOT.line_sensor_ahead
+
+
+@pytest.fixture(autouse=True)
+def line_runs_south(board):
+    """The robot heads east at the origin; the remembered line runs south under its bar: a right turn of 90."""
+    board[keys.POSE] = (0.0, 0.0, 0.0)
+    board[keys.OBSTACLE_MET] = (AHEAD, 0.5, -math.pi / 2)
+    board[keys.OBSTACLE_CURVATURE] = 0.0
 
 
 def test_forward_then_right_until_the_centre_sensor(board, make_node):
@@ -68,3 +82,40 @@ def test_interrupted_it_starts_with_the_forward_stretch(board, make_node):
     node.stop(Status.INVALID)
     tick(node)
     assert board[keys.COMMAND] == (40.0, 40.0)
+
+
+def test_a_line_met_at_a_shallow_angle_is_left_to_line_following(board, make_node):
+    node = make_node("RejoinLine")
+    board[keys.OBSTACLE_ACTIVE] = True
+    board[keys.OBSTACLE_MET] = (-0.5, 0.1, math.radians(-20))  # runs 20 degrees right of the heading
+    board[keys.LINE] = bits("00110")
+    assert tick(node) is Status.SUCCESS
+    assert board[keys.OBSTACLE_ACTIVE] is False
+
+
+def test_a_line_running_to_the_left_is_turned_onto_leftward(board, make_node):
+    node = make_node("RejoinLine", forward="0")
+    board[keys.OBSTACLE_MET] = (AHEAD, -0.5, math.pi / 2)  # the line runs north
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    assert board[keys.COMMAND] == (-40.0, 40.0)  # turning left
+    spin(board, node, 3.0, 20)
+    board[keys.LINE] = bits("00100")
+    spin(board, node, 3.0, 3)
+    assert node.status is Status.SUCCESS
+
+
+def test_on_a_curve_the_turn_follows_the_bend(board, make_node):
+    # Met heading south 0.5 m north of the bar on a left-hand curve of radius 0.4: the line bends
+    # toward the east (it runs 67 degrees right of east there), so the robot (heading east) has less
+    # than 90 degrees to turn right, and gives up searching sooner than on a straight.
+    node = make_node("RejoinLine", forward="0", overshoot="10")
+    board[keys.OBSTACLE_MET] = (AHEAD - 0.1, 0.5, -math.pi / 2)
+    board[keys.OBSTACLE_CURVATURE] = 2.5
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    assert board[keys.COMMAND] == (40.0, -40.0)
+    spin(board, node, -3.0, 40)  # 69 degrees, nothing seen
+    assert node.status is Status.RUNNING
+    spin(board, node, -3.0, 10)  # 86 degrees: past 67 + 10
+    assert node.status is Status.SUCCESS

@@ -8,27 +8,92 @@ from typing import ClassVar
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 
+_STRAIGHT = 1e-3
+"""Curvature (1/m) under which the remembered line is taken as straight (radius over 1 km)."""
+
+
+def _local(point: tuple[float, float], met: tuple[float, float, float]) -> tuple[float, float]:
+    """``point`` in the frame of ``met``: (ahead along its heading, to its left)."""
+    mx, my, heading = met
+    ux, uy = math.cos(heading), math.sin(heading)
+    rx, ry = point[0] - mx, point[1] - my
+    return rx * ux + ry * uy, ux * ry - uy * rx
+
+
+def along_and_off(point: tuple[float, float], met: tuple[float, float, float], curvature: float) -> tuple[float, float]:
+    """Where ``point`` lies relative to the arc that leaves ``met`` along its heading with ``curvature``.
+
+    Args:
+        point: The (x, y) to place, odometry frame.
+        met: The pose ``(x, y, heading)`` the arc starts from, tangent to its heading.
+        curvature: The arc's curvature, 1/m, positive turning left; near 0 a straight line.
+
+    Returns:
+        ``(along, off)``: the arc length (m) from ``met`` to the point's foot on the arc (negative
+        behind ``met``; on a curve, between -pi and pi radians of it), and the point's distance (m)
+        from the arc.
+    """
+    ahead, left = _local(point, met)
+    if abs(curvature) < _STRAIGHT:
+        return ahead, abs(left)
+    radius = 1.0 / curvature  # signed: the centre is at (0, radius) in the frame of ``met``
+    size = abs(radius)
+    angle = math.atan2(ahead, size - math.copysign(1.0, radius) * left)
+    return size * angle, abs(math.hypot(ahead, left - radius) - size)
+
+
+def match_line(point: tuple[float, float], met: tuple[float, float, float], curvature: float) -> tuple[float, float, float]:
+    """How well ``point`` continues the line met at ``met``, bending by anything from 0 to ``curvature``.
+
+    Measured just before an obstacle, the curvature says how the line bent there, not how it goes
+    on under the obstacle: a curve may end there (the line straightens) or a straight may give way
+    to a curve. So the line beyond is looked for in the fan of arcs tangent to the heading at
+    ``met`` with curvatures between 0 (the tangent) and ``curvature``: a point inside the fan is on
+    one of them (off 0), one outside is as far off as the nearer edge.
+
+    Args:
+        point: The (x, y) to place, odometry frame.
+        met: The pose ``(x, y, heading)`` where the line was last followed.
+        curvature: The curvature (1/m, positive turning left) measured there.
+
+    Returns:
+        ``(along, off, heading)``: the arc length (m) along the fitting arc to the point's foot,
+        the point's distance (m) from the fan, and the fitting arc's direction (radians) at the foot:
+        the direction the line is expected to run there.
+    """
+    ahead, left = _local(point, met)
+    square = ahead * ahead + left * left
+    # The arc through the point, tangent to the heading at ``met``: curvature 2 * left / d^2.
+    through = 2.0 * left / square if square > 0.0 else 0.0
+    low, high = min(0.0, curvature), max(0.0, curvature)
+    fitted = min(max(through, low), high)
+    along, off = along_and_off(point, met, fitted)
+    return along, off, met[2] + fitted * along
+
 
 class FindRememberedLine(LinebotBehaviour):
     """Succeed when a sensor sees a line that continues the one the obstacle was met on.
 
     The paper's answer to an obstacle lying over two lines: remember the position where the
     obstacle was met and, after going round, accept a line only where it matches. Here the match is
-    geometric: the sensor bar must be within ``tolerance`` metres of the straight line through the
-    remembered pose along its heading, and ahead of that pose. Only armed after ``min_corners``
-    corners, so the line the robot just left does not count. The line must stay seen over
-    ``confirm_distance`` metres of travel: a single flipped sensor bit is not a line. Fails otherwise
-    (a condition).
+    geometric: the line is expected to continue from the remembered pose along its heading, bending
+    by up to the curvature measured just before (``/obstacle/curvature``: on a curve the line beyond
+    the obstacle is not on the tangent; see :func:`match_line`). The sensor bar must be within
+    ``tolerance`` metres of that fan of arcs and more than ``min_ahead`` metres along it past the remembered pose — past the obstacle, never
+    the line the robot came on (behind, or between the meeting point and the obstacle). Only armed
+    after ``min_corners`` corners. The line must stay seen over ``confirm_distance`` metres of
+    travel: a single flipped sensor bit is not a line. Fails otherwise (a condition).
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "tolerance": port(float, 0.10, "Largest sideways distance (m) from the remembered line."),
+        "tolerance": port(float, 0.10, "Largest distance (m) from the remembered line's continuation."),
+        "min_ahead": port(float, 0.25, "Distance (m) along the remembered line past the meeting point before a line counts."),
         "min_corners": port(int, 1, "Corners to turn before a line may be accepted."),
         "confirm_distance": port(float, 0.004, "Travel (m) over which the line must stay seen."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"tolerance": (0.0, None), "min_corners": (0, None), "confirm_distance": (0.0, None)}
-    READS = (keys.LINE, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CORNERS)
+    PORT_RANGES = {"tolerance": (0.0, None), "min_ahead": (0.0, None), "min_corners": (0, None), "confirm_distance": (0.0, None)}
+    READS = (keys.LINE, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CURVATURE, keys.OBSTACLE_CORNERS)
     WRITES = ()
 
     def configure(self) -> None:
@@ -47,14 +112,9 @@ class FindRememberedLine(LinebotBehaviour):
             self._seen_since = None
             return Status.FAILURE
         x, y, heading = getattr(bb, keys.POSE)
-        mx, my, mheading = getattr(bb, keys.OBSTACLE_MET)
-        rx = x + self._ahead * math.cos(heading) - mx
-        ry = y + self._ahead * math.sin(heading) - my
-        ux = math.cos(mheading)
-        uy = math.sin(mheading)
-        along = rx * ux + ry * uy
-        across = ux * ry - uy * rx
-        if along <= 0.0 or abs(across) > self.p.tolerance:
+        bar = (x + self._ahead * math.cos(heading), y + self._ahead * math.sin(heading))
+        along, off, _ = match_line(bar, getattr(bb, keys.OBSTACLE_MET), getattr(bb, keys.OBSTACLE_CURVATURE))
+        if along <= self.p.min_ahead or off > self.p.tolerance:
             self._seen_since = None
             return Status.FAILURE
         distance = getattr(bb, keys.DISTANCE)

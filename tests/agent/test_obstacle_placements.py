@@ -1,0 +1,100 @@
+"""An obstacle wherever it lies on the track: centred on a curve (either way round), just before or
+just after one, round or square, off the line's centre — gone round and left on the line it was met
+on, travelling on. Judged by the referee on a README-like oval (straights of 1 m, half circles of
+radius 0.4 m), one lap each, a few seeds; each run is a fraction of a second.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from bt_linebot.cli.run import make_agent
+from bt_linebot.runner import RunResult, run_episode
+from bt_linebot.scenario import load_world_from_string
+
+REPO = Path(__file__).resolve().parents[2]
+SEED_TREE = REPO / "trees" / "seed_agent.xml"
+FAST_TREE = REPO / "trees" / "fast_straights.xml"
+
+STRAIGHT = 1.0
+RADIUS = 0.4
+ARC = math.pi * RADIUS
+MIDDLE_OF_CURVE = STRAIGHT + ARC / 2
+"""Arc length of the middle of the first half circle."""
+
+OVAL = """
+version: 1
+name: {name}
+track:
+  path:
+    - straight: {straight}
+    - arc: {{radius: {radius}, angle: {angle}}}
+    - straight: {straight}
+    - arc: {{radius: {radius}, angle: {angle}}}
+  start_line: {{length: 0.30}}
+obstacles:
+  - {obstacle}
+challenge:
+  time_limit: 60
+  goal: [{{laps: 1}}, stop_at_start]
+"""
+
+SEEDS = (1, 2, 3)
+
+
+def oval(name: str, obstacle: str, turn: int = 1) -> str:
+    """The oval, counter-clockwise (``turn`` 1) or clockwise (-1), with one obstacle."""
+    return OVAL.format(name=name, straight=STRAIGHT, radius=RADIUS, angle=180 * turn, obstacle=obstacle)
+
+
+def box(at: float, offset: float = 0.0) -> str:
+    return f"box: {{at: {at:.3f}, offset: {offset}, size: [0.20, 0.20]}}"
+
+
+def run(text: str, seed: int, tree: Path = SEED_TREE) -> RunResult:
+    world = load_world_from_string(text, source="inline.yaml")
+    return run_episode(world, make_agent(world, tree), seed)
+
+
+def failures(result: RunResult) -> list[str]:
+    return [f"{c.name}: {c.actual}" for c in result.criteria if not c.passed]
+
+
+def assert_gone_round(result: RunResult) -> None:
+    # The obstacle lies on the line, so a lap without touching it means it was gone round.
+    assert failures(result) == []
+    assert result.metrics["collisions"] == 0
+    assert result.metrics["turnarounds"] == 0
+    assert result.belief["laps"] == 1
+    assert result.belief["done"] is True
+
+
+CASES = {
+    "centred on a counter-clockwise curve": oval("ccw curve", box(MIDDLE_OF_CURVE)),
+    "centred on a clockwise curve": oval("cw curve", box(MIDDLE_OF_CURVE), turn=-1),
+    "late on a counter-clockwise curve (the README's)": oval("ccw late", box(2.0)),
+    "late on a clockwise curve": oval("cw late", box(2.0), turn=-1),
+    "just before a counter-clockwise curve": oval("ccw before", box(STRAIGHT - 0.15)),
+    "just before a clockwise curve": oval("cw before", box(STRAIGHT - 0.15), turn=-1),
+    "just after a counter-clockwise curve": oval("ccw after", box(STRAIGHT + ARC + 0.15)),
+    "just after a clockwise curve": oval("cw after", box(STRAIGHT + ARC + 0.15), turn=-1),
+    "a circle on a curve": oval("circle", f"circle: {{at: {MIDDLE_OF_CURVE:.3f}, offset: 0.0, radius: 0.10}}"),
+    "5 cm inside a counter-clockwise curve": oval("ccw inside", box(MIDDLE_OF_CURVE, 0.05)),
+    "5 cm outside a counter-clockwise curve": oval("ccw outside", box(MIDDLE_OF_CURVE, -0.05)),
+    "5 cm inside a clockwise curve": oval("cw inside", box(MIDDLE_OF_CURVE, -0.05), turn=-1),
+    "5 cm off a straight": oval("straight off", box(0.6, 0.05)),
+}
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", list(CASES))
+def test_the_obstacle_is_gone_round_and_the_line_followed_on(case: str, seed: int) -> None:
+    assert_gone_round(run(CASES[case], seed))
+
+
+@pytest.mark.parametrize("case", ["centred on a counter-clockwise curve", "centred on a clockwise curve"])
+def test_the_fast_tree_goes_round_an_obstacle_on_a_curve(case: str) -> None:
+    assert_gone_round(run(CASES[case], 1, FAST_TREE))
