@@ -1,7 +1,8 @@
 """An obstacle wherever it lies on the track: centred on a curve (either way round), just before or
 just after one, round or square, off the line's centre — gone round and left on the line it was met
 on, travelling on. Judged by the referee on a README-like oval (straights of 1 m, half circles of
-radius 0.4 m), one lap each, a few seeds; each run is a fraction of a second.
+radius 0.4 m, or 0.3 m for the tight curves), one lap each, a few seeds; each run is a fraction of a
+second.
 """
 
 from __future__ import annotations
@@ -24,6 +25,9 @@ RADIUS = 0.4
 ARC = math.pi * RADIUS
 MIDDLE_OF_CURVE = STRAIGHT + ARC / 2
 """Arc length of the middle of the first half circle."""
+TIGHT_RADIUS = 0.3
+MIDDLE_OF_TIGHT_CURVE = STRAIGHT + math.pi * TIGHT_RADIUS / 2
+"""The same on an oval with half circles of radius 0.3 m."""
 
 OVAL = """
 version: 1
@@ -45,9 +49,9 @@ challenge:
 SEEDS = (1, 2, 3)
 
 
-def oval(name: str, obstacle: str, turn: int = 1) -> str:
+def oval(name: str, obstacle: str, turn: int = 1, radius: float = RADIUS) -> str:
     """The oval, counter-clockwise (``turn`` 1) or clockwise (-1), with one obstacle."""
-    return OVAL.format(name=name, straight=STRAIGHT, radius=RADIUS, angle=180 * turn, obstacle=obstacle)
+    return OVAL.format(name=name, straight=STRAIGHT, radius=radius, angle=180 * turn, obstacle=obstacle)
 
 
 def box(at: float, offset: float = 0.0) -> str:
@@ -86,6 +90,12 @@ CASES = {
     "5 cm outside a counter-clockwise curve": oval("ccw outside", box(MIDDLE_OF_CURVE, -0.05)),
     "5 cm inside a clockwise curve": oval("cw inside", box(MIDDLE_OF_CURVE, -0.05), turn=-1),
     "5 cm off a straight": oval("straight off", box(0.6, 0.05)),
+    # On a tight curve with the box on its inside, rotating off the line leaves the box's near
+    # corner at the body's left front (the left ranger at its minimum): the wall follower must
+    # turn clear of it on the spot, not steer along it nor take it for a corner to drive past.
+    "centred on a tight clockwise curve": oval("cw tight", box(MIDDLE_OF_TIGHT_CURVE), -1, TIGHT_RADIUS),
+    "5 cm inside a tight clockwise curve": oval("cw tight inside", box(MIDDLE_OF_TIGHT_CURVE, -0.05), -1, TIGHT_RADIUS),
+    "centred on a tight counter-clockwise curve": oval("ccw tight", box(MIDDLE_OF_TIGHT_CURVE), 1, TIGHT_RADIUS),
 }
 
 
@@ -98,3 +108,9 @@ def test_the_obstacle_is_gone_round_and_the_line_followed_on(case: str, seed: in
 @pytest.mark.parametrize("case", ["centred on a counter-clockwise curve", "centred on a clockwise curve"])
 def test_the_fast_tree_goes_round_an_obstacle_on_a_curve(case: str) -> None:
     assert_gone_round(run(CASES[case], 1, FAST_TREE))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", ["centred on a tight clockwise curve", "5 cm inside a tight clockwise curve"])
+def test_the_fast_tree_clears_a_box_inside_a_tight_curve(case: str, seed: int) -> None:
+    assert_gone_round(run(CASES[case], seed, FAST_TREE))

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.rotation import RotationTracker
 
 
 class FollowWall(LinebotBehaviour):
@@ -16,6 +18,14 @@ class FollowWall(LinebotBehaviour):
     straight ahead (front under ``front_min``) turns the robot right on the spot. Fails when the
     left ranger sees nothing nearer than ``lost_range`` — the wall ended, a corner — so the corner
     step takes over; RUNNING otherwise. Marks ``/obstacle/wall_seen``.
+
+    A wall nearer than ``back_off`` (the left ranger points 45 degrees left of ahead, so this may
+    be a box's corner at the body's left front, as after rotating off the line on a tight curve
+    with the box on its inside) also turns the robot right on the spot: steering right while going
+    forward would sweep the body into that corner. When such a wall is lost, it has not ended: the
+    beam swung off it while the corner is still at the left front. The robot turns right on the
+    spot ``clear_turn`` degrees more (odometry), so that the corner is beside it, and only then
+    fails for the corner step's forward stretch.
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
@@ -25,21 +35,57 @@ class FollowWall(LinebotBehaviour):
         "speed": port(float, 40.0, "Forward motor command."),
         "lost_range": port(int, 40, "Left range (cm) from which the wall counts as ended."),
         "front_min": port(int, 12, "Front range (cm) under which to turn right on the spot."),
+        "back_off": port(int, 10, "Left range (cm) under which to turn right on the spot."),
+        "clear_turn": port(float, 18.0, "Degrees to turn right on the spot after losing a wall nearer than back_off."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"min_distance": (0, None), "max_distance": (0, None), "kp": (0.0, None), "speed": (-100.0, 100.0), "lost_range": (0, None), "front_min": (0, None)}
-    READS = (keys.RANGES,)
+    PORT_RANGES = {
+        "min_distance": (0, None),
+        "max_distance": (0, None),
+        "kp": (0.0, None),
+        "speed": (-100.0, 100.0),
+        "lost_range": (0, None),
+        "front_min": (0, None),
+        "back_off": (0, None),
+        "clear_turn": (0.0, 180.0),
+    }
+    READS = (keys.RANGES, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.OBSTACLE_WALL_SEEN)
+
+    def configure(self) -> None:
+        """Constants of the clearing turn."""
+        self._clear_turn = -math.radians(self.p.clear_turn)
+        self._tau = self.read(keys.ROBOT).motor_time_constant
+
+    def reset_state(self) -> None:
+        """No wall seen yet."""
+        self._too_close = False
+        self._clearing = RotationTracker()
+
+    def initialise(self) -> None:
+        """A fresh activation remembers no too-near wall.
+
+        The wall lost right after a too-near reading is seen while this node is still RUNNING (it
+        ran on the previous tick), so nothing it needs is forgotten here; what is forgotten is a
+        too-near reading from before a pre-emption (the line found again), which must not turn
+        the robot at the next obstacle.
+        """
+        self._too_close = False
+        self._clearing.reset()
 
     def step(self) -> Status:
         """Steer along the wall, or fail when it ended."""
         bb = self.bb
         left, front, _ = getattr(bb, keys.RANGES)
-        if left >= self.p.lost_range:
-            return Status.FAILURE
-        setattr(bb, keys.OBSTACLE_WALL_SEEN, True)
         speed = self.p.speed
-        if front < self.p.front_min:
+        if left >= self.p.lost_range:
+            if not self._too_close:
+                return Status.FAILURE
+            return self._clear(bb, speed)
+        self._too_close = left < self.p.back_off
+        self._clearing.reset()
+        setattr(bb, keys.OBSTACLE_WALL_SEEN, True)
+        if front < self.p.front_min or self._too_close:
             setattr(bb, keys.COMMAND, (speed, -speed))
             return Status.RUNNING
         if left > self.p.max_distance:
@@ -50,4 +96,18 @@ class FollowWall(LinebotBehaviour):
             error = 0
         turn = self.p.kp * error
         setattr(bb, keys.COMMAND, (speed - turn, speed + turn))
+        return Status.RUNNING
+
+    def _clear(self, bb: object, speed: float) -> Status:
+        """A too-near wall was lost: turn right on the spot until its corner is beside the robot."""
+        heading = getattr(bb, keys.POSE)[2]
+        if not self._clearing.started:
+            self._clearing.start(heading)
+        else:
+            self._clearing.update(heading)
+        if self._clearing.reached(self._clear_turn, getattr(bb, keys.SPEED)[1], self._tau):
+            self._too_close = False
+            self._clearing.reset()
+            return Status.FAILURE
+        setattr(bb, keys.COMMAND, (speed, -speed))
         return Status.RUNNING
