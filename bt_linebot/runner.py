@@ -110,12 +110,16 @@ class Episode:
         agent.reset(self.world.robot)
         observation = sim.reset()
         steps = 0
+        # The pose the referee judged after one step is the pose the trace records before the next:
+        # build it once a step.
+        pose = sim.pose
         while not referee.done:
             left, right = agent.act(observation)
-            x, y, heading = sim.pose
-            append(observation.time, x, y, heading, left, right, observation.line, observation.ranges, agent.label)
+            append(observation.time, pose[0], pose[1], pose[2], left, right, observation.line, observation.ranges,
+                   agent.label)
             observation = sim.step(left, right)
-            referee.update(sim.time, sim.pose, sim.speed, sim.contacts)
+            pose = sim.pose
+            referee.update(sim.time, pose, sim.speed, sim.contacts)
             steps += 1
             if progress is not None and steps % PROGRESS_EVERY == 0:
                 progress(sim.time, time_limit)
