@@ -24,6 +24,7 @@ from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
 from bt_linebot.referee.referee import Referee
 from bt_linebot.scenario import load_world
 from bt_linebot.sim.simulation import Simulation
+from step_timing import step_figures  # this folder is on sys.path when a benchmark runs as a script
 
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_SCENARIOS = [REPO / "scenarios" / f"challenge{i}.yaml" for i in range(1, 5)]
@@ -51,18 +52,9 @@ def bench(path: Path, tree: Path, seed: int | None = None) -> dict[str, float]:
         t2 = clock()
         full.append(t2 - t0)
         tick.append(t1 - t0)
-    total = sum(full) / 1e9
-    median_us = statistics.median(full) / 1e3
     return {
-        "steps": len(full),
-        "sim_time": sim.time,
-        "steps_per_s": len(full) / total,
-        "median_us": median_us,
-        "p90_us": statistics.quantiles(full, n=10)[-1] / 1e3,
+        **step_figures(full, sim.time, world.robot.control_period, referee.passed),
         "agent_median_us": statistics.median(tick) / 1e3,
-        "rtf_median": world.robot.control_period / (median_us * 1e-6),
-        "rtf_mean": sim.time / total,
-        "passed": float(referee.passed),
     }
 
 

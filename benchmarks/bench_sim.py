@@ -28,6 +28,7 @@ from drivers import GoalDriver  # noqa: E402  (test code: steers from ground tru
 from bt_linebot.referee.referee import Referee  # noqa: E402
 from bt_linebot.scenario import load_world  # noqa: E402
 from bt_linebot.sim.simulation import Simulation  # noqa: E402
+from step_timing import step_figures  # noqa: E402  (this folder is on sys.path when run as a script)
 
 DEFAULT_SCENARIOS = [REPO / "scenarios" / f"challenge{i}.yaml" for i in range(1, 5)]
 
@@ -55,21 +56,10 @@ def bench(path: Path, seed: int | None = None) -> dict[str, float]:
         t2 = clock()
         record(t2 - t0)
         record_sim(t1 - t0)
-    total = sum(times) / 1e9
-    median_us = statistics.median(times) / 1e3
-    p90_us = statistics.quantiles(times, n=10)[-1] / 1e3
     return {
+        **step_figures(times, sim.time, world.robot.control_period, referee.passed),
         "sim_median_us": statistics.median(sim_times) / 1e3,
         "referee_median_us": statistics.median(t - u for t, u in zip(times, sim_times)) / 1e3,
-        "steps": len(times),
-        "sim_time": sim.time,
-        "steps_per_s": len(times) / total,
-        "median_us": median_us,
-        "mean_us": total / len(times) * 1e6,
-        "p90_us": p90_us,
-        "rtf_median": world.robot.control_period / (median_us * 1e-6),
-        "rtf_mean": sim.time / total,
-        "passed": float(referee.passed),
     }
 
 
