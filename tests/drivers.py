@@ -337,3 +337,37 @@ challenge:
 """
 """A figure-eight (length 1.6 + 1.2 pi) crossing itself at right angles at (0, 0), at s = 0.6 + 0.6 pi and
 s = 1.4 + 1.2 pi (0.2 m before the start line)."""
+
+
+def two_lines_yaml(goal: str = "[{laps: 1}, stop_at_start]", noise: str = "") -> str:
+    """An obstacle over two parallel lines: a clockwise stadium with one box across both straights.
+
+    Going round the box with it on the left, the robot crosses the other line first; taking it
+    would send the robot back the way it came.
+
+    Args:
+        goal: The challenge's goal, as YAML flow text.
+        noise: An optional top-level ``noise:`` line (e.g. ``"noise: off"``).
+    """
+    return f"""
+version: 1
+name: two lines
+{noise}
+track:
+  line_width: 0.02
+  start: {{x: 0.0, y: 0.0, heading: 0}}
+  closed: true
+  start_line: {{length: 0.30}}
+  path:
+    - straight: 1.4
+    - arc: {{radius: 0.15, angle: -180}}
+    - straight: 1.4
+    - arc: {{radius: 0.15, angle: -180}}
+obstacles:
+  - box: {{center: [0.7, -0.15], size: [0.20, 0.50]}}
+robot:
+  start: {{at: 0.10}}
+challenge:
+  time_limit: 60
+  goal: {goal}
+"""

@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from drivers import two_lines_yaml
 
 from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
 from bt_linebot.runner import RunResult, run_episode
@@ -159,29 +160,7 @@ def test_a_goal_that_turns_around_first():
     assert failures(result) == []
 
 
-TWO_LINES = """
-version: 1
-name: two lines
-track:
-  line_width: 0.02
-  start: {x: 0.0, y: 0.0, heading: 0}
-  closed: true
-  start_line: {length: 0.30}
-  path:
-    - straight: 1.4
-    - arc: {radius: 0.15, angle: -180}
-    - straight: 1.4
-    - arc: {radius: 0.15, angle: -180}
-obstacles:
-  - box: {center: [0.7, -0.15], size: [0.20, 0.50]}
-robot:
-  start: {at: 0.10}
-challenge:
-  time_limit: 60
-  goal:
-    - laps: 1
-    - stop_at_start
-"""
+TWO_LINES = two_lines_yaml()
 
 
 def test_an_obstacle_over_two_lines_is_left_on_the_line_it_was_met_on():

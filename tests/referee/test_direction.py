@@ -13,7 +13,7 @@ import math
 import pytest
 import shapely
 import shapely.ops
-from drivers import GoalDriver, ScriptDriver, TruthDriver, oval_world, run_truth
+from drivers import GoalDriver, ScriptDriver, TruthDriver, oval_world, run_truth, two_lines_yaml
 
 from bt_linebot.referee.progress import ProgressTracker
 from bt_linebot.runner import RunResult
@@ -26,28 +26,7 @@ EXPECTED = "travel direction changes only where the goal says turn_around"
 
 # An obstacle over two parallel lines (the path runs clockwise): going round it with the box on the
 # left, the robot crosses the other line first.
-TWO_LINES = """
-version: 1
-name: two lines
-noise: off
-track:
-  line_width: 0.02
-  start: {x: 0.0, y: 0.0, heading: 0}
-  closed: true
-  start_line: {length: 0.30}
-  path:
-    - straight: 1.4
-    - arc: {radius: 0.15, angle: -180}
-    - straight: 1.4
-    - arc: {radius: 0.15, angle: -180}
-obstacles:
-  - box: {center: [0.7, -0.15], size: [0.20, 0.50]}
-robot:
-  start: {at: 0.10}
-challenge:
-  time_limit: 60
-  goal: [{laps: 2}, stop_at_start]
-"""
+TWO_LINES = two_lines_yaml(goal="[{laps: 2}, stop_at_start]", noise="noise: off")
 
 # A clockwise oval with a box in the middle of a tight (0.2 m) arc: a driver that keeps the box on
 # its left passes it on the inside of the curve, near the arc's centre.
