@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from bt_linebot.agent.protocol import Agent
 from bt_linebot.referee.criteria import Criterion, verdict
@@ -49,6 +49,8 @@ class RunResult:
         belief: What the agent believes about its run (``agent.belief()`` at the end).
         trace: The per-step record.
         events: Every criterion's events in time order, tagged with the criterion's name.
+        faults: The referee's view of the faults: each as the scenario states it (``to_dict`` of
+            :class:`~bt_linebot.scenario.faults.Fault`) with the intervals it acted in the run.
     """
 
     scenario: str
@@ -60,6 +62,7 @@ class RunResult:
     belief: dict[str, object]
     trace: Trace
     events: list[dict[str, object]]
+    faults: list[dict[str, object]] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, object]:
         """The JSON report of SPEC section 2.
@@ -76,6 +79,7 @@ class RunResult:
             "metrics": self.metrics,
             "agent_belief": self.belief,
             "events": self.events,
+            "faults": self.faults,
             "steps": len(self.trace),
             "trace_digest": self.trace.digest(),
         }
@@ -98,6 +102,7 @@ class Episode:
         self.referee = Referee(world)
         steps = math.ceil(world.challenge.time_limit / world.robot.control_period) + 1
         self.trace = Trace(capacity=min(steps, 1 << 16))
+        self.trace.faults = world.faults
 
     def run(self, progress: ProgressCallback | None = None) -> RunResult:
         """Play the run to its end and return the result."""
@@ -140,6 +145,7 @@ class Episode:
             belief=dict(agent.belief()),
             trace=trace,
             events=referee.events(),
+            faults=[{**f.to_dict(), "active": span["active"]} for f, span in zip(trace.faults, trace.fault_spans())],
         )
 
 

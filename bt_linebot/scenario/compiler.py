@@ -21,6 +21,7 @@ from bt_linebot.pose import Pose
 from bt_linebot.robot.config import DEFAULT_ROBOT, NoiseConfig, RobotConfig
 from bt_linebot.scenario import models as m
 from bt_linebot.scenario.centerline import CenterlineIndex, Layout, TooManyChordsError, lay_out
+from bt_linebot.scenario.faults import Fault, compile_faults
 from bt_linebot.scenario.geometry import pose_at, project
 from bt_linebot.scenario.paths import UnusableNameError, resolve_name
 from bt_linebot.scenario.world import Challenge, Cross, GoalStep, Obstacle, World
@@ -303,6 +304,7 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     tree = _tree(scenario, located, dirs, errors)
     challenge = _challenge(scenario, errors)
     noise = _noise(scenario)
+    faults = _faults(scenario, robot, errors)
     errors.raise_if_any()
 
     geoms = [paint, *(o.polygon for o in obstacles)]
@@ -311,6 +313,7 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
         start_pose=start_pose, paint=paint, start_line=start_line, gaps=tuple(gaps), marks=tuple(marks),
         crosses=tuple(crosses), obstacles=tuple(obstacles), robot_start=robot_start, robot=robot, noise=noise,
         tree=tree, challenge=challenge, bounds=(float(minx), float(miny), float(maxx), float(maxy)),
+        faults=faults,
     )
 
 
@@ -537,3 +540,16 @@ def _noise(scenario: m.Scenario) -> NoiseConfig:
     if setting is False:
         return NoiseConfig.off()
     return NoiseConfig(**setting.model_dump())
+
+
+def _faults(scenario: m.Scenario, robot: RobotConfig, errors: _Errors) -> tuple[Fault, ...]:
+    """The compiled faults; a ranger stuck at a number of cm must be a reading the ranger can give."""
+    low, high = round(robot.ranger_min * 100), round(robot.ranger_max * 100)
+    for k, item in enumerate(scenario.faults):
+        if item.ranger is not None and isinstance(item.ranger.stuck, int) and not low <= item.ranger.stuck <= high:
+            errors.add(
+                ("faults", k, "ranger", "stuck"),
+                f"faults[{k}].ranger.stuck must be a reading the ranger can give, {low}..{high} cm "
+                f"(got {item.ranger.stuck}); say `min` or `max` for its ends",
+            )
+    return compile_faults(scenario.faults)

@@ -18,6 +18,8 @@ from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, create_mo
 from pydantic_core import PydanticCustomError
 
 from bt_linebot.robot.config import NoiseConfig, RobotConfig
+from bt_linebot.scenario.faults import FaultList
+from bt_linebot.scenario.strict import Strict
 
 #: Any length, width or radius above this is refused as absurd (a classroom is ~10 m).
 MAX_LENGTH = 100.0
@@ -40,12 +42,6 @@ Size = Annotated[list[Length], Field(min_length=2, max_length=2)]
 def fail(message: str) -> PydanticCustomError:
     """A validation error whose message is shown to the user as is."""
     return PydanticCustomError("scenario", message)
-
-
-class Strict(BaseModel):
-    """Base of every DSL model: unknown keys refused, strict types, finite numbers."""
-
-    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
 
 
 # --------------------------------------------------------------------------------------------- track
@@ -395,6 +391,9 @@ class Scenario(Strict):
     agent: Agent = Field(Agent())
     challenge: Challenge = Field(Challenge())
     noise: NoiseSetting | None = Field(None, description="`off`, or a mapping of noise levels")
+    faults: FaultList = Field(
+        default_factory=list, description="broken sensors and motors, each with optional `from` / `until` seconds"
+    )
 
     @field_validator("version")
     @classmethod

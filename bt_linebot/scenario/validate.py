@@ -156,7 +156,7 @@ def _message(loc: Path_, e: Any) -> tuple[str, bool]:
         key = loc[-1]
         parent = loc[:-1]
         model = model_at(parent)
-        allowed = list(model.model_fields) if model is not None else []
+        allowed = [f.alias or n for n, f in model.model_fields.items()] if model is not None else []
         text = f"unknown key `{key}` in {where(parent)}"
         hint = suggest(str(key), allowed)
         if hint:

@@ -16,6 +16,7 @@ from shapely.geometry.base import BaseGeometry
 from bt_linebot.pose import Pose
 from bt_linebot.robot.config import NoiseConfig, RobotConfig
 from bt_linebot.scenario.centerline import CenterlineIndex, Primitive
+from bt_linebot.scenario.faults import Fault
 
 
 @dataclass(frozen=True)
@@ -96,6 +97,7 @@ class World:
         index: Per-chord arrays of the centre line for :func:`bt_linebot.scenario.geometry.project`
             and :func:`~bt_linebot.scenario.geometry.pose_at` (built from ``centerline`` when omitted).
         primitives: The path's segments as written (straight / arc / turn) with their s ranges.
+        faults: Broken sensors and motors (:class:`~bt_linebot.scenario.faults.Fault`), in file order.
     """
 
     source: Path
@@ -123,6 +125,7 @@ class World:
     extra: dict[str, object] = field(default_factory=dict)
     index: CenterlineIndex | None = field(default=None, repr=False, compare=False)
     primitives: tuple[Primitive, ...] = ()
+    faults: tuple[Fault, ...] = ()
 
     def __post_init__(self) -> None:
         if self.index is None:

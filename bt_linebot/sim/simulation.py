@@ -13,6 +13,9 @@ One control step (10 ms by default) does, in order:
 4. read the sensors at the new pose: five ground elements against the painted area, three rangers
    cast against the obstacles, and the quantised cumulative encoder counts.
 
+A scenario's ``faults`` act at those same points (:mod:`bt_linebot.sim.faults`): on the commands
+after clipping, on the ground travel, and on each sensor's reading.
+
 The hot loop uses plain floats and ``math``; everything that can be computed from the world is
 computed once in the constructor.
 """
@@ -25,6 +28,7 @@ import numpy as np
 
 from bt_linebot.pose import Pose
 from bt_linebot.scenario.world import World
+from bt_linebot.sim.faults import FaultSchedule
 from bt_linebot.sim.line_sensors import LineSensors
 from bt_linebot.sim.noise import NoiseStream
 from bt_linebot.sim.observation import Observation
@@ -87,6 +91,10 @@ class Simulation:
         self.field = ObstacleField(
             world.obstacles, self._body_radius, self._body_radius + self._ranger_max, max_sub_travel
         )
+        # Broken sensors and motors (None without faults: the hooks below cost one test each).
+        self.faults: FaultSchedule | None = None
+        if world.faults:
+            self.faults = FaultSchedule(world.faults, cfg)
         self.reset()
 
     # ------------------------------------------------------------------ state
@@ -102,6 +110,8 @@ class Simulation:
         """
         self.rng = np.random.Generator(np.random.PCG64(self.seed))
         self._noise = NoiseStream(self.world.noise, self.rng)
+        if self.faults is not None:
+            self.faults.reset(self.rng)
         start = self.world.robot_start if pose is None else pose
         self._x = float(start.x)
         self._y = float(start.y)
@@ -150,11 +160,16 @@ class Simulation:
         limit = COMMAND_LIMIT
         left = limit if left > limit else (-limit if left < -limit else left)
         right = limit if right > limit else (-limit if right < -limit else right)
+        faults = self.faults
+        if faults is not None:
+            left, right = faults.commands(self.time, left, right)
         k = self._speed_per_command
         target_l = left * k * (1.0 + normals[0])
         target_r = right * k * (1.0 + normals[1])
         slip_l = 1.0 + normals[2]
         slip_r = 1.0 + normals[3]
+        if faults is not None:
+            slip_l, slip_r = faults.slip(self.time, slip_l, slip_r)
         decay = self._decay
         lag = self._lag
         sub_dt = self._sub_dt
@@ -224,6 +239,9 @@ class Simulation:
         line = self.line_sensors.read(x, y, c, s)
         if flips[0] or flips[1] or flips[2] or flips[3] or flips[4]:
             line = [bit != flip for bit, flip in zip(line, flips)]
+        faults = self.faults
+        if faults is not None:
+            line = faults.line(self.time, line)
         max_cm = self._ranger_max_cm
         if self.field.grid and self.field.flags(x, y) & NEAR_RANGER:
             ranges = self._cast_rangers(x, y, c, s, normals)
@@ -231,6 +249,9 @@ class Simulation:
             ranges = (max_cm, max_cm, max_cm)
         cpm = self._counts_per_metre
         encoders = (math.floor(self._enc_l * cpm), math.floor(self._enc_r * cpm))
+        if faults is not None:
+            ranges = faults.ranges(self.time, ranges)
+            encoders = faults.encoders(self.time, encoders)
         return Observation(self.time, tuple(line), ranges, encoders)  # type: ignore[arg-type]
 
     def _cast_rangers(self, x: float, y: float, c: float, s: float, normals: list[float]) -> tuple[int, int, int]:

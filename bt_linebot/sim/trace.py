@@ -17,6 +17,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from bt_linebot.scenario.faults import Fault
+
 FLUSH_ROWS = 1024
 """Rows buffered before they are copied into the arrays."""
 
@@ -31,6 +33,9 @@ class Trace:
 
     Attributes:
         labels: The distinct agent labels, in order of first appearance; ``label`` indexes them.
+        faults: The run's faults (the scenario's ``faults``); which act at each step is
+            :attr:`fault_active` (a fault acts from its ``start`` to its ``end`` in sim time, so the
+            rows' times say it exactly and the hot loop records nothing for it).
     """
 
     def __init__(self, capacity: int = 4096) -> None:
@@ -46,6 +51,7 @@ class Trace:
         self._line_buffer: list[Sequence[bool]] = []
         self._range_buffer: list[Sequence[int]] = []
         self._label_buffer: list[int] = []
+        self.faults: tuple[Fault, ...] = ()
 
     def append(
         self,
@@ -164,6 +170,32 @@ class Trace:
         self.flush()
         return self._label[: self._n]
 
+    @property
+    def fault_active(self) -> np.ndarray:
+        """(N, F) whether fault j of :attr:`faults` acted on the sensors the agent saw at step k."""
+        t = self.t
+        active = np.zeros((len(t), len(self.faults)), dtype=bool)
+        for j, fault in enumerate(self.faults):
+            active[:, j] = (t >= fault.start) & (t < fault.end)
+        return active
+
+    def fault_spans(self) -> list[dict[str, object]]:
+        """Each fault with the sim-time intervals in which it acted during the recorded run.
+
+        Returns:
+            One ``{"label", "active": [[t0, t1], ...]}`` per fault (``active`` empty when the run
+            ended before it began).
+        """
+        t = self.t
+        spans: list[dict[str, object]] = []
+        for fault, column in zip(self.faults, self.fault_active.T):
+            intervals = []
+            if column.any():
+                rows = np.flatnonzero(column)
+                intervals.append([float(t[rows[0]]), float(t[rows[-1]])])
+            spans.append({"label": fault.label, "active": intervals})
+        return spans
+
     def label_names(self) -> list[str]:
         """The label of every step as a string (for reports; allocates N strings)."""
         return [self.labels[i] for i in self.label.tolist()]
@@ -176,4 +208,6 @@ class Trace:
         for array in (self._floats[:n], self._line[:n], self._ranges[:n], self._label[:n]):
             h.update(np.ascontiguousarray(array).tobytes())
         h.update("\x00".join(self.labels).encode())
+        if self.faults:  # a run without faults keeps the digest it always had
+            h.update(repr([(f.label, f.start, f.end) for f in self.faults]).encode())
         return h.hexdigest()
