@@ -7,7 +7,8 @@
   slow-down still halves whatever this gives. Everything else is the seed agent's.
 
   Every control period the parallel ticks "sense and drive" and then "apply motors":
-    sense: odometry, line bits and ground history, lap check, obstacle slow-down;
+    sense: sensor health (a broken encoder, line element or ranger noticed and masked), odometry,
+           line bits and ground history, lap check, obstacle slow-down;
     drive: a reactive fallback (memory="false") tried in priority order, every period.
   The mission is a set of ports of the main tree: laps_before_turn (the lap counts after which to
   turn around, ";"-separated, empty for never), laps_total (laps before stopping on the start
@@ -21,7 +22,10 @@
                 start_line_behind="0.10">
     <Parallel name="control step" policy="success_on_one">
       <Sequence name="sense and drive" memory="false">
+        <EncoderHealth name="encoder health" dead_distance="0.02" min_counts="20"/>
         <UpdateOdometry name="odometry"/>
+        <LineSensorHealth name="line sensor health" lit_readings="3" dark_events="2"/>
+        <RangerHealth name="ranger health" stuck_turn="45" stuck_travel="0.10"/>
         <ReadSensors name="read sensors" history_size="100"/>
         <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>

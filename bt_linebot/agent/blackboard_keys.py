@@ -15,6 +15,8 @@ Writers, by key (a key with several writers says so):
   ``ApplyMotors`` writes ``OUTPUT`` which the wrapper returns.
 - ``/mission/*`` — ``LapCheck``, ``TurnAround``, ``StopOnStartLine``.
 - ``/obstacle/*`` — the wall-follow subtree's steps.
+- ``/health/faults`` — the health nodes (``EncoderHealth``, ``LineSensorHealth``, ``RangerHealth``),
+  which also rewrite ``/sensors/observation`` with the broken sensors masked.
 """
 
 from __future__ import annotations
@@ -78,6 +80,10 @@ OBSTACLE_WALL_SEEN: Final = "/obstacle/wall_seen"
 """Whether the wall follower has seen the wall since the last corner (bool): a corner met before
 any wall was seen is the paper's "blind corner", where the robot goes forward less."""
 
+# --- health: what the agent believes is broken ---------------------------------------------------
+HEALTH: Final = "/health/faults"
+"""A :class:`~bt_linebot.agent.health_belief.HealthBelief`: the sensors believed broken (mutable)."""
+
 ALL_KEYS: Final[tuple[str, ...]] = (
     OBSERVATION,
     ROBOT,
@@ -100,6 +106,7 @@ ALL_KEYS: Final[tuple[str, ...]] = (
     OBSTACLE_CORNERS,
     OBSTACLE_ACTIVE,
     OBSTACLE_WALL_SEEN,
+    HEALTH,
 )
 """Every key, so tests and the agent can check that nothing outside this list is used."""
 
@@ -113,6 +120,7 @@ def initial_values(robot: object) -> dict[str, object]:
     # Imported here: the history module is a leaf, but keeping this module import-free lets
     # anything import the key names cheaply.
     from bt_linebot.agent.ground_history import GroundHistory
+    from bt_linebot.agent.health_belief import HealthBelief
 
     return {
         ROBOT: robot,
@@ -135,6 +143,7 @@ def initial_values(robot: object) -> dict[str, object]:
         OBSTACLE_CORNERS: 0,
         OBSTACLE_ACTIVE: False,
         OBSTACLE_WALL_SEEN: False,
+        HEALTH: HealthBelief(),
     }
 
 

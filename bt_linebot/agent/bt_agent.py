@@ -156,12 +156,15 @@ class BehaviourTreeAgent:
         return self._label
 
     def belief(self) -> dict[str, object]:
-        """What the agent believes: its lap count, turn-arounds, whether it is done, its mode."""
+        """What the agent believes: its lap count, turn-arounds, whether it is done, its mode, what is broken."""
         client = self._client
+        health = getattr(client, keys.HEALTH)
         return {
             "laps": int(getattr(client, keys.LAPS)),
             "turned": int(getattr(client, keys.TURNED)),
             "done": bool(getattr(client, keys.DONE)),
             "mode": "obstacle" if getattr(client, keys.OBSTACLE_ACTIVE) else "follow_line",
             "activity": self._label,
+            "faults": health.labels(),
+            "fault_beliefs": health.to_list(),
         }

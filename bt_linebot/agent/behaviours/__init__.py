@@ -10,6 +10,9 @@ from bt_linebot.agent.behaviours.apply_motors import ApplyMotors
 from bt_linebot.agent.behaviours.base import LinebotBehaviour
 from bt_linebot.agent.behaviours.follow_line import FollowLine
 from bt_linebot.agent.behaviours.gap_crossing import GapCrossing
+from bt_linebot.agent.behaviours.health.encoder_health import EncoderHealth
+from bt_linebot.agent.behaviours.health.line_sensor_health import LineSensorHealth
+from bt_linebot.agent.behaviours.health.ranger_health import RangerHealth
 from bt_linebot.agent.behaviours.lap_check import LapCheck
 from bt_linebot.agent.behaviours.obstacle_slow_down import ObstacleSlowDown
 from bt_linebot.agent.behaviours.odometry import UpdateOdometry
@@ -45,6 +48,9 @@ REGISTRY: dict[str, type[LinebotBehaviour]] = {
         FindRememberedLine,
         RejoinLine,
         ApplyMotors,
+        EncoderHealth,
+        LineSensorHealth,
+        RangerHealth,
     )
 }
 """XML tag -> behaviour class, for every node a tree file may use."""

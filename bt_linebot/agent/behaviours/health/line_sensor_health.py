@@ -1,0 +1,234 @@
+"""Line-sensor health: an element that never changes while the others show it should have."""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+
+SENSORS = 5
+CENTRE = 2
+INNER = (1, 2, 3)
+
+ONE_LINE: frozenset[frozenset[int]] = frozenset(
+    frozenset(s) for s in ((), (0,), (1,), (2,), (3,), (4,), (1, 2), (2, 3))
+)
+"""The lit sets one 2 cm line can make under the bar: one element, or two inner neighbours.
+
+Inner neighbours are 12 mm apart, so a 2 cm line lights both when it lies between them; an outer
+element is 24 mm from its neighbour, with a 4 mm band between where neither sees a line, so one line
+never lights an outer element together with another.
+"""
+
+
+def _lit(bits: tuple[bool, ...], masked: list[bool]) -> frozenset[int]:
+    return frozenset(i for i in range(SENSORS) if bits[i] and not masked[i])
+
+
+class LineSensorHealth(LinebotBehaviour):
+    """Detect a stuck line element, mask it, and give the rest of the tree a reading it can use.
+
+    Rules, each on the raw bits (an element that changes is healthy again at once):
+
+    * **stuck at 1**: an element lit for at least ``min_lit_distance`` of travel that, for
+      ``lit_readings`` readings in a row, is the one element too many: the reading is no single
+      line's (see :data:`ONE_LINE`), and would be without it (``10100`` with the line under the
+      centre: the outer left is the odd one).
+    * **stuck at 0, inner element**: ``dark_events`` times the line passed over it unseen: the
+      elements on both sides of it lit at once (both lit for less than ``min_lit_distance``: a bar
+      passing), or the line seen next to it on one side and then,
+      within ``cross_distance`` of travel, next to it on the other.
+    * **stuck at 0, outer element**: a full bar passed (the three inner elements lit at once, which
+      no single line does, and the far outer element too) and the line went on under the middle —
+      the start line or a cross, not a sharp corner's paint, after which the line is lost — while
+      this outer element stayed dark, as it had for ``outer_dark_distance`` of travel.
+
+    A masked element reads what the others imply: lit under a bar across it (elements lit on
+    both sides; for an outer element, on the reading that ends a full bar passing, so the lap check
+    sees all five within its window), and lit while no other sees the line
+    within ``infer_distance`` of travel after its neighbour last did (the line passed from the
+    neighbour onto it; for an outer element, only when the line was moving outward: drifting out
+    to the neighbour alone, or sweeping onto it within ``cross_distance`` before it vanished, as
+    at a sharp corner; a line that vanishes where it was, in a gap, is not followed out). So line
+    following runs on four elements with the lost one's position re-weighted in, the ground history
+    records the line where it went, and the start line still lights all five for the lap check.
+
+    Runs after ``UpdateOdometry`` (it measures travel) and before ``ReadSensors``, writing the
+    repaired observation back. Always succeeds.
+    """
+
+    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+        "lit_readings": port(int, 3, "Readings in a row an element must be the odd one lit (stuck at 1)."),
+        "min_lit_distance": port(float, 0.03, "Travel (m) an element must stay lit before it can be stuck at 1."),
+        "dark_events": port(int, 2, "Times the line must pass an inner element unseen (stuck at 0)."),
+        "cross_distance": port(float, 0.02, "Travel (m) within which the line passing an element counts."),
+        "outer_dark_distance": port(float, 0.3, "Travel (m) an outer element must be dark before a bar convicts it."),
+        "infer_distance": port(float, 0.03, "Travel (m) after its neighbour that a masked element reads the line."),
+    }
+    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {
+        "lit_readings": (1, None),
+        "min_lit_distance": (0.0, None),
+        "dark_events": (1, None),
+        "cross_distance": (0.0, None),
+        "outer_dark_distance": (0.0, None),
+        "infer_distance": (0.0, None),
+    }
+    READS = (keys.OBSERVATION, keys.DISTANCE, keys.HEALTH, keys.TIME)
+    WRITES = (keys.OBSERVATION,)
+    SERVICE = True
+
+    def reset_state(self) -> None:
+        """Every element healthy, no history."""
+        self._prev: tuple[bool, ...] | None = None
+        self._changed_at = [0.0] * SENSORS
+        self._lit_evidence = [0] * SENSORS
+        self._dark_evidence = [0] * SENSORS
+        self._masked = [False] * SENSORS
+        self._both_sides = [False] * SENSORS
+        self._in_bar = [False] * SENSORS
+        self._bar_other = [False] * SENSORS
+        self._bar_self = [False] * SENSORS
+        self._bar_end = [False] * SENSORS
+        # The last non-empty reading of the healthy elements, where, and the one before it.
+        self._last: frozenset[int] = frozenset()
+        self._last_at = -math.inf
+        self._last_since = -math.inf
+        self._before: frozenset[int] = frozenset()
+        self._before_at = -math.inf
+
+    def step(self) -> Status:
+        """Update the evidence, then publish the repaired reading."""
+        bb = self.bb
+        observation = getattr(bb, keys.OBSERVATION)
+        raw = observation.line
+        d = getattr(bb, keys.DISTANCE)
+        health = getattr(bb, keys.HEALTH)
+        if self._prev is None:
+            self._prev = raw
+            self._changed_at = [d] * SENSORS
+        for i in range(SENSORS):
+            if raw[i] != self._prev[i]:
+                self._changed_at[i] = d
+                self._lit_evidence[i] = 0
+                self._dark_evidence[i] = 0
+                if self._masked[i]:
+                    self._masked[i] = False
+                    health.clear(f"line_sensor[{i}]")
+        self._prev = raw
+        self._stuck_lit(raw, d, health, observation.time)
+        self._stuck_dark(raw, d, health, observation.time)
+        line = self._repaired(raw, d)
+        if line != raw:
+            setattr(bb, keys.OBSERVATION, observation._replace(line=line))
+        return Status.SUCCESS
+
+    def _convict(self, i: int, value: int, health: object, time: float) -> None:
+        self._masked[i] = True
+        health.believe(f"line_sensor[{i}]", f"line_sensor[{i}] stuck {value}", time)  # type: ignore[attr-defined]
+
+    def _stuck_lit(self, raw: tuple[bool, ...], d: float, health: object, time: float) -> None:
+        lit = _lit(raw, self._masked)
+        odd = -1
+        if lit not in ONE_LINE:
+            candidates = [
+                i for i in lit if lit - {i} in ONE_LINE and d - self._changed_at[i] >= self.p.min_lit_distance
+            ]
+            if candidates:
+                odd = min(candidates, key=lambda i: self._changed_at[i])  # lit the longest
+        for i in range(SENSORS):
+            if i != odd:
+                self._lit_evidence[i] = 0
+        if odd >= 0:
+            self._lit_evidence[odd] += 1
+            if self._lit_evidence[odd] >= self.p.lit_readings:
+                self._convict(odd, 1, health, time)
+
+    def _stuck_dark(self, raw: tuple[bool, ...], d: float, health: object, time: float) -> None:
+        masked = self._masked
+        lit = _lit(raw, masked)
+        for i in INNER:
+            if raw[i] or masked[i]:
+                self._both_sides[i] = False
+                continue
+            # Both neighbours lit at once, freshly (a bar passing; one lit for long is itself suspect).
+            both_sides = all(
+                j in lit and d - self._changed_at[j] < self.p.min_lit_distance for j in (i - 1, i + 1)
+            )
+            crossed = False
+            if lit and self._last and d - self._last_at <= self.p.cross_distance:
+                left_then_right = max(self._last) == i - 1 and min(lit) == i + 1
+                right_then_left = min(self._last) == i + 1 and max(lit) == i - 1
+                crossed = left_then_right or right_then_left
+            arrived = both_sides and not self._both_sides[i]  # one event per bar passing
+            self._both_sides[i] = both_sides
+            if arrived or crossed:
+                self._dark_evidence[i] += 1
+                if self._dark_evidence[i] >= self.p.dark_events:
+                    self._convict(i, 0, health, time)
+        self._bar_end = [False] * SENSORS
+        bar = set(INNER) <= lit
+        for i, other in ((0, 4), (4, 0)):
+            if bar:
+                self._in_bar[i] = True
+                self._bar_other[i] = self._bar_other[i] or other in lit
+                self._bar_self[i] = self._bar_self[i] or (raw[i] and not masked[i])
+                continue
+            if not self._in_bar[i]:
+                continue
+            # A bar passed over the middle: if the far outer element saw it, this one did not, and
+            # the line goes on under the middle, it was a full bar (the start line, a cross), not
+            # a corner's paint (after which the line is lost), and this element missed it.
+            goes_on = lit in ONE_LINE and bool(lit & set(INNER))
+            if goes_on and self._bar_other[i] and not self._bar_self[i]:
+                if masked[i] or d - self._changed_at[i] >= self.p.outer_dark_distance:
+                    if not masked[i]:
+                        self._convict(i, 0, health, time)
+                    self._bar_end[i] = True
+            self._in_bar[i] = self._bar_other[i] = self._bar_self[i] = False
+        if lit and lit != self._last:
+            self._before, self._before_at = self._last, self._last_at
+            self._last_since = d
+        if lit:
+            self._last, self._last_at = lit, d
+
+    def _repaired(self, raw: tuple[bool, ...], d: float) -> tuple[bool, ...]:
+        masked = self._masked
+        # An outer element dark for long is a suspect: it may be dead and not yet convicted (that
+        # takes a full bar: the start line may be a lap away). It gets the outward inference too,
+        # so a tight curve is not lost on the way to the first bar; a healthy one lights itself.
+        suspects = [
+            i in (0, 4) and not raw[i] and d - self._changed_at[i] >= self.p.outer_dark_distance
+            for i in range(SENSORS)
+        ]
+        if True not in masked and True not in suspects:
+            return raw
+        lit = _lit(raw, masked)
+        out = [raw[i] and not masked[i] for i in range(SENSORS)]
+        recent = d - self._last_at <= self.p.infer_distance
+        for i in range(SENSORS):
+            if not (masked[i] or suspects[i]):
+                continue
+            if i in INNER:
+                bar = any(j < i for j in lit) and any(j > i for j in lit)
+                onto = not lit and recent and ((i - 1) in self._last or (i + 1) in self._last)
+            else:
+                inner = 1 if i == 0 else 3
+                bar = self._bar_end[i]  # the full bar's last reading: it went over this element too
+                # The line was moving out: the reading before the last lay farther in. Either it
+                # drifted out to the neighbour alone, or it swept out onto the neighbour within
+                # cross_distance before vanishing (a sharp corner: the bar crossing the new line).
+                last, before = self._last, self._before
+                moved = bool(before) and (
+                    sum(before) / len(before) > sum(last) / len(last)
+                    if i == 0
+                    else sum(before) / len(before) < sum(last) / len(last)
+                )
+                swept = self._last_at - self._last_since <= self.p.cross_distance
+                # ... on this element's side of the bar (a corner the other way lights the middle too).
+                near_side = max(last) <= CENTRE if i == 0 else min(last) >= CENTRE
+                onto = not lit and recent and inner in last and moved and near_side and (last == {inner} or swept)
+            out[i] = bar or onto
+        return tuple(out)

@@ -1,0 +1,111 @@
+"""Ranger health: a reading that stays put while the robot's own motion says it must change."""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
+
+FRONT = 1
+NAMES = ("left", "front", "right")
+
+
+class RangerHealth(LinebotBehaviour):
+    """Detect a stuck ranger from the robot's motion, mask it, and estimate the front from the sides.
+
+    Rules, on the raw readings (a reading that changes makes its ranger healthy again at once):
+
+    * **constant against the motion**: a reading under the maximum that has not changed by a
+      single cm while the robot turned ``stuck_turn`` degrees (odometry; a beam sweeping that far
+      over anything real reads another distance), or, for the front ranger, while it drove
+      ``stuck_travel`` metres forward (it drove toward what it sees: the distance must shrink).
+      The ranger then reads the maximum (nothing seen), so obstacle handling runs on the others.
+    * **a close reading that was never approached**: while line following, the front ranger
+      jumping from nothing straight to ``sudden_range`` cm or less (an obstacle ahead is seen coming
+      from far away) is not believed until it changes; a front ranger stuck at its minimum from the
+      start does not send the robot round an obstacle that is not there.
+    * **blind front**: the front ranger reading nothing while both side rangers see something within
+      ``blind_side`` cm (an obstacle square ahead) is believed stuck at its maximum; the front reads
+      the nearer side's distance, so the obstacle manoeuvre still starts.
+
+    Runs after ``UpdateOdometry`` and before ``ReadSensors``, writing the repaired observation back.
+    Always succeeds.
+    """
+
+    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+        "stuck_turn": port(float, 45.0, "Degrees turned with an unchanged reading that make a ranger stuck."),
+        "stuck_travel": port(float, 0.10, "Forward travel (m) with an unchanged front reading that makes it stuck."),
+        "sudden_range": port(int, 15, "Front range (cm) not believed when it appears from nothing."),
+        "blind_side": port(int, 25, "Side range (cm) both sides must see for a silent front to be blind."),
+    }
+    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    PORT_RANGES = {"stuck_turn": (1.0, 360.0), "stuck_travel": (0.0, None), "sudden_range": (0, None), "blind_side": (0, None)}
+    READS = (keys.OBSERVATION, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.HEALTH, keys.OBSTACLE_ACTIVE)
+    WRITES = (keys.OBSERVATION,)
+    SERVICE = True
+
+    def configure(self) -> None:
+        """The ranger's limits from the spec sheet."""
+        robot = self.read(keys.ROBOT)
+        self._min_cm = round(robot.ranger_min * 100)
+        self._max_cm = round(robot.ranger_max * 100)
+        self._stuck_turn = math.radians(self.p.stuck_turn)
+        self.reset_state()
+
+    def reset_state(self) -> None:
+        """Every ranger healthy, no history."""
+        self._value: list[int | None] = [None, None, None]
+        self._since_distance = [0.0, 0.0, 0.0]
+        self._turned = [0.0, 0.0, 0.0]
+        self._masked = [False, False, False]
+        self._untrusted = False
+        self._heading: float | None = None
+
+    def _word(self, cm: int) -> str:
+        return "min" if cm == self._min_cm else ("max" if cm == self._max_cm else str(cm))
+
+    def step(self) -> Status:
+        """Update the evidence, then publish the repaired ranges."""
+        bb = self.bb
+        observation = getattr(bb, keys.OBSERVATION)
+        raw = observation.ranges
+        d = getattr(bb, keys.DISTANCE)
+        heading = getattr(bb, keys.POSE)[2]
+        health = getattr(bb, keys.HEALTH)
+        turn = 0.0 if self._heading is None else abs(wrap_angle(heading - self._heading))
+        self._heading = heading
+        max_cm = self._max_cm
+        for k in range(3):
+            previous = self._value[k]
+            if raw[k] != previous:
+                if k == FRONT:
+                    following = not getattr(bb, keys.OBSTACLE_ACTIVE)
+                    self._untrusted = following and raw[k] <= self.p.sudden_range and (previous in (None, max_cm))
+                self._value[k] = raw[k]
+                self._since_distance[k] = d
+                self._turned[k] = 0.0
+                if self._masked[k]:
+                    self._masked[k] = False
+                    health.clear(f"ranger[{k}]")
+                continue
+            self._turned[k] += turn
+            if self._masked[k] or raw[k] >= max_cm:
+                continue
+            travelled = k == FRONT and d - self._since_distance[k] >= self.p.stuck_travel
+            if self._turned[k] >= self._stuck_turn or travelled:
+                self._masked[k] = True
+                health.believe(f"ranger[{k}]", f"ranger[{k}] stuck {self._word(raw[k])}", observation.time)
+        out = [max_cm if self._masked[k] else raw[k] for k in range(3)]
+        if self._untrusted and not self._masked[FRONT]:
+            out[FRONT] = max_cm
+        if out[FRONT] >= max_cm and out[0] <= self.p.blind_side and out[2] <= self.p.blind_side:
+            out[FRONT] = min(out[0], out[2])
+            if raw[FRONT] >= max_cm and not self._masked[FRONT]:
+                self._masked[FRONT] = True  # until it reads anything else
+                health.believe(f"ranger[{FRONT}]", f"ranger[{FRONT}] stuck max", observation.time)
+        ranges = (out[0], out[1], out[2])
+        if ranges != raw:
+            setattr(bb, keys.OBSERVATION, observation._replace(ranges=ranges))
+        return Status.SUCCESS

@@ -1,0 +1,45 @@
+"""What the agent believes is broken: one mutable record on the blackboard, kept by the health nodes.
+
+The health nodes (``EncoderHealth``, ``LineSensorHealth``, ``RangerHealth``) each watch their
+sensors and, when a reading contradicts the others or the robot's own motion, say so here (and mask
+the sensor). A belief is named like the referee's faults (``line_sensor[4] stuck 0``,
+``ranger[1] stuck 8``, ``encoder left dead``) so that the report can put the two side by side. A
+sensor that behaves again is believed healthy again.
+"""
+
+from __future__ import annotations
+
+
+class HealthBelief:
+    """The sensors the agent believes broken, with the sim time each belief began.
+
+    Stored once on the blackboard (``/health/faults``) and updated in place, like the ground history.
+    """
+
+    __slots__ = ("_since", "detections")
+
+    def __init__(self) -> None:
+        self._since: dict[str, tuple[str, float]] = {}
+        self.detections = 0
+
+    def believe(self, device: str, label: str, time: float) -> None:
+        """Believe *device* (e.g. ``line_sensor[4]``) broken as *label* from *time* on."""
+        if self._since.get(device, ("", 0.0))[0] != label:
+            self._since[device] = (label, time)
+            self.detections += 1
+
+    def clear(self, device: str) -> None:
+        """*device* behaves: no longer believed broken."""
+        self._since.pop(device, None)
+
+    def broken(self, device: str) -> bool:
+        """Whether *device* is believed broken."""
+        return device in self._since
+
+    def labels(self) -> list[str]:
+        """Every current belief's label, sorted."""
+        return sorted(label for label, _ in self._since.values())
+
+    def to_list(self) -> list[dict[str, object]]:
+        """The beliefs as ``{"device", "fault", "since"}`` records, by device."""
+        return [{"device": d, "fault": label, "since": t} for d, (label, t) in sorted(self._since.items())]

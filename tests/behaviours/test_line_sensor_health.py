@@ -1,0 +1,168 @@
+"""LineSensorHealth: a stuck line element is noticed from the others, masked, and its reading inferred."""
+
+from __future__ import annotations
+
+from py_trees.common import Status
+
+from behaviours.helpers import bits, observation, tick
+from bt_linebot.agent import blackboard_keys as keys
+
+
+def feed(board, node, reading: str, step: float = 0.004) -> tuple[bool, ...]:
+    """One period: advance the odometry distance, show *reading*, tick; return the bits published."""
+    board[keys.DISTANCE] = board[keys.DISTANCE] + step
+    board[keys.OBSERVATION] = observation(line=bits(reading))
+    assert tick(node) is Status.SUCCESS
+    return board[keys.OBSERVATION].line
+
+
+def beliefs(board) -> list[str]:
+    return board[keys.HEALTH].labels()
+
+
+def test_healthy_readings_pass_unchanged(board, make_node):
+    node = make_node("LineSensorHealth")
+    for reading in ("00100", "01100", "01000", "00100", "00110", "00010", "00100", "11111", "00100"):
+        assert feed(board, node, reading) == bits(reading)
+    assert beliefs(board) == []
+
+
+def test_an_outer_element_stuck_at_1_is_the_odd_one_lit(board, make_node):
+    node = make_node("LineSensorHealth", lit_readings="3")
+    for _ in range(15):
+        feed(board, node, "10100")  # the line under the centre, the outer left always lit
+    assert beliefs(board) == ["line_sensor[0] stuck 1"]
+    assert feed(board, node, "10100") == bits("00100")  # masked: following sees the centre only
+
+
+def test_the_centre_stuck_at_1_is_convicted_when_the_line_is_at_the_edge(board, make_node):
+    node = make_node("LineSensorHealth")
+    for _ in range(20):
+        feed(board, node, "00100")  # lit for 8 cm: plausible, a straight
+    assert beliefs(board) == []
+    for _ in range(3):
+        feed(board, node, "00101")  # the line under the outer right, the centre still lit
+    assert beliefs(board) == ["line_sensor[2] stuck 1"]
+
+
+def test_noise_once_is_not_a_stuck_element(board, make_node):
+    node = make_node("LineSensorHealth")
+    for reading in ("00100",) * 20 + ("10100", "00100", "10100", "00100"):
+        feed(board, node, reading)
+    assert beliefs(board) == []
+
+
+def test_a_bar_across_does_not_convict_the_element_lit_longest(board, make_node):
+    node = make_node("LineSensorHealth")
+    for reading in ("00100",) * 30 + ("11111",) * 5 + ("00100",) * 5:
+        feed(board, node, reading)
+    assert beliefs(board) == []
+
+
+def test_an_inner_element_stuck_at_0_is_crossed_unseen(board, make_node):
+    node = make_node("LineSensorHealth", dark_events="2")
+    # The line swings from under the inner left to under the inner right and back, the centre dark.
+    for reading in ("01000", "00000", "00010", "00000", "01000"):
+        feed(board, node, reading)
+    assert beliefs(board) == ["line_sensor[2] stuck 0"]
+    # Masked: with nothing seen right after the inner left, the line is under the centre.
+    feed(board, node, "01000")
+    assert feed(board, node, "00000") == bits("00100")
+
+
+def test_an_outer_element_stuck_at_0_is_convicted_by_a_bar_and_lit_for_the_lap(board, make_node):
+    node = make_node("LineSensorHealth", outer_dark_distance="0.3")
+    for _ in range(100):
+        feed(board, node, "00100")  # 40 cm with the outer right dark
+    assert feed(board, node, "11110") == bits("11110")
+    assert beliefs(board) == []  # a bar, or a sharp corner's paint: not known yet
+    # The line goes on under the centre: it was a full bar, and the outer right missed it; it
+    # reads the bar once, so the lap check sees all five within its window.
+    assert feed(board, node, "00100") == bits("00101")
+    assert beliefs(board) == ["line_sensor[4] stuck 0"]
+    assert feed(board, node, "00100") == bits("00100")
+
+
+def test_a_sharp_corner_does_not_convict_the_outer_element(board, make_node):
+    node = make_node("LineSensorHealth")
+    for reading in ("00100",) * 100 + ("00110", "00111", "01111", "01111", "00000", "00000"):
+        assert feed(board, node, reading) == bits(reading)
+    assert beliefs(board) == []
+
+
+def test_a_healthy_outer_element_lit_late_in_the_bar_is_not_convicted(board, make_node):
+    node = make_node("LineSensorHealth")
+    for reading in ("00100",) * 100 + ("01111", "11111", "00100"):  # crossing the bar at an angle
+        feed(board, node, reading)
+    assert beliefs(board) == []
+
+
+def convict_outer_left(board, node) -> None:
+    for reading in ("00100",) * 100 + ("01111", "00100"):
+        feed(board, node, reading)
+    assert beliefs(board) == ["line_sensor[0] stuck 0"]
+
+
+def test_a_masked_outer_element_sees_the_line_leaving_outward(board, make_node):
+    node = make_node("LineSensorHealth")
+    convict_outer_left(board, node)
+    for reading in ("00100", "01100", "01000"):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("10000")  # the line went on out, onto the dead element
+
+
+def test_a_masked_outer_element_sees_a_sharp_corner_sweep_out(board, make_node):
+    node = make_node("LineSensorHealth")
+    convict_outer_left(board, node)
+    for reading in ("00100",) * 10 + ("01100",):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("10000")
+
+
+def test_a_masked_outer_element_does_not_follow_a_corner_the_other_way(board, make_node):
+    node = make_node("LineSensorHealth")
+    convict_outer_left(board, node)
+    for reading in ("00100",) * 10 + ("00110", "00111", "01111"):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("00000")
+
+
+def test_a_masked_outer_element_does_not_follow_a_line_that_ends_in_a_gap(board, make_node):
+    node = make_node("LineSensorHealth")
+    convict_outer_left(board, node)
+    for reading in ("00100",) * 10 + ("01100",) * 20:
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("00000")
+
+
+def test_an_element_that_changes_is_healthy_again(board, make_node):
+    node = make_node("LineSensorHealth")
+    for _ in range(15):
+        feed(board, node, "10100")
+    assert beliefs(board) == ["line_sensor[0] stuck 1"]
+    feed(board, node, "00100")
+    assert beliefs(board) == []
+    assert feed(board, node, "10100") == bits("10100")
+
+
+def test_reset_forgets_the_beliefs_of_the_node(board, make_node):
+    node = make_node("LineSensorHealth")
+    for _ in range(15):
+        feed(board, node, "10100")
+    node.reset_state()
+    assert feed(board, node, "00100") == bits("00100")
+
+
+def test_an_outer_element_dark_for_long_is_suspect_and_follows_the_line_out(board, make_node):
+    node = make_node("LineSensorHealth", outer_dark_distance="0.3")
+    for reading in ("00100",) * 100 + ("01100", "01000"):
+        feed(board, node, reading)
+    assert beliefs(board) == []  # not convicted: no bar yet
+    assert feed(board, node, "00000") == bits("10000")  # but the tight curve is not lost
+
+
+def test_an_outer_element_lit_lately_is_not_suspect(board, make_node):
+    node = make_node("LineSensorHealth", outer_dark_distance="0.3")
+    for reading in ("10000", "11000") + ("00100",) * 10 + ("01100", "01000"):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("00000")

@@ -1,0 +1,95 @@
+"""RangerHealth: a ranger whose reading contradicts the robot's motion is noticed and masked."""
+
+from __future__ import annotations
+
+import math
+
+from py_trees.common import Status
+
+from behaviours.helpers import advance, observation, tick
+from bt_linebot.agent import blackboard_keys as keys
+
+
+def feed(board, node, ranges: tuple[int, int, int]) -> tuple[int, int, int]:
+    board[keys.OBSERVATION] = observation(ranges=ranges)
+    assert tick(node) is Status.SUCCESS
+    return board[keys.OBSERVATION].ranges
+
+
+def turn(board, degrees: float) -> None:
+    x, y, heading = board[keys.POSE]
+    board[keys.POSE] = (x, y, math.remainder(heading + math.radians(degrees), math.tau))
+
+
+def beliefs(board) -> list[str]:
+    return board[keys.HEALTH].labels()
+
+
+def test_readings_that_follow_the_motion_pass_unchanged(board, make_node):
+    node = make_node("RangerHealth")
+    for cm in range(60, 20, -1):  # an obstacle coming nearer as the robot drives on
+        advance(board, 0.01)
+        assert feed(board, node, (80, cm, 80)) == (80, cm, 80)
+    assert beliefs(board) == []
+
+
+def test_a_front_reading_that_stays_put_while_driving_toward_it_is_stuck(board, make_node):
+    node = make_node("RangerHealth", stuck_travel="0.10")
+    feed(board, node, (80, 30, 80))
+    for _ in range(9):
+        advance(board, 0.01)
+        assert feed(board, node, (80, 30, 80)) == (80, 30, 80)
+    advance(board, 0.011)
+    assert feed(board, node, (80, 30, 80)) == (80, 80, 80)  # masked: nothing seen
+    assert beliefs(board) == ["ranger[1] stuck 30"]
+
+
+def test_a_side_reading_that_stays_put_while_turning_is_stuck(board, make_node):
+    node = make_node("RangerHealth", stuck_turn="45")
+    for _ in range(10):
+        turn(board, 5.0)
+        feed(board, node, (8, 80, 80))
+    assert beliefs(board) == ["ranger[0] stuck min"]
+    assert feed(board, node, (8, 80, 80)) == (80, 80, 80)
+
+
+def test_a_side_reading_that_stays_put_while_driving_along_a_wall_is_believed(board, make_node):
+    node = make_node("RangerHealth")
+    for _ in range(50):
+        advance(board, 0.01)
+        assert feed(board, node, (21, 80, 80)) == (21, 80, 80)
+    assert beliefs(board) == []
+
+
+def test_a_close_front_reading_that_was_never_approached_is_not_believed(board, make_node):
+    node = make_node("RangerHealth", sudden_range="15")
+    assert feed(board, node, (80, 8, 80)) == (80, 80, 80)  # stuck at its minimum from the start
+    advance(board, 0.01)
+    assert feed(board, node, (80, 8, 80)) == (80, 80, 80)
+    advance(board, 0.01)
+    assert feed(board, node, (80, 9, 80)) == (80, 9, 80)  # it changes: a real reading after all
+
+
+def test_a_close_front_reading_during_the_obstacle_manoeuvre_is_believed(board, make_node):
+    node = make_node("RangerHealth")
+    board[keys.OBSTACLE_ACTIVE] = True
+    assert feed(board, node, (80, 9, 80)) == (80, 9, 80)
+
+
+def test_a_silent_front_between_two_close_sides_is_blind(board, make_node):
+    node = make_node("RangerHealth", blind_side="25")
+    assert feed(board, node, (12, 80, 14)) == (12, 12, 14)  # the nearer side stands in for it
+    assert beliefs(board) == ["ranger[1] stuck max"]
+    advance(board, 0.01)
+    feed(board, node, (12, 40, 14))
+    assert beliefs(board) == []
+
+
+def test_a_ranger_that_changes_is_healthy_again(board, make_node):
+    node = make_node("RangerHealth")
+    for _ in range(10):
+        turn(board, 5.0)
+        feed(board, node, (8, 80, 80))
+    assert beliefs(board) == ["ranger[0] stuck min"]
+    assert feed(board, node, (30, 80, 80)) == (30, 80, 80)
+    assert beliefs(board) == []
