@@ -74,7 +74,10 @@ def test_belief_is_the_agents_own_count():
     agent = BehaviourTreeAgent(SEED_TREE)
     agent.reset(DEFAULT_ROBOT)
     agent.act(seen("00100"))
-    assert agent.belief() == {"laps": 0, "turned": 0, "done": False, "mode": "follow_line", "activity": "follow line"}
+    assert agent.belief() == {
+        "laps": 0, "turned": 0, "done": False, "mode": "follow_line", "activity": "follow line", "faults": [],
+        "fault_beliefs": [],
+    }
 
 
 def test_post_tick_handlers_run_every_act():

@@ -76,7 +76,7 @@ class LineSensorHealth(LinebotBehaviour):
         "outer_dark_distance": (0.0, None),
         "infer_distance": (0.0, None),
     }
-    READS = (keys.OBSERVATION, keys.DISTANCE, keys.HEALTH, keys.TIME)
+    READS = (keys.OBSERVATION, keys.DISTANCE, keys.HEALTH)
     WRITES = (keys.OBSERVATION,)
     SERVICE = True
 
@@ -221,6 +221,9 @@ class LineSensorHealth(LinebotBehaviour):
                 # drifted out to the neighbour alone, or it swept out onto the neighbour within
                 # cross_distance before vanishing (a sharp corner: the bar crossing the new line).
                 last, before = self._last, self._before
+                if not last or lit or not recent:
+                    out[i] = bar
+                    continue
                 moved = bool(before) and (
                     sum(before) / len(before) > sum(last) / len(last)
                     if i == 0
@@ -229,6 +232,11 @@ class LineSensorHealth(LinebotBehaviour):
                 swept = self._last_at - self._last_since <= self.p.cross_distance
                 # ... on this element's side of the bar (a corner the other way lights the middle too).
                 near_side = max(last) <= CENTRE if i == 0 else min(last) >= CENTRE
-                onto = not lit and recent and inner in last and moved and near_side and (last == {inner} or swept)
+                # A sweep onto a corner looks like a line ending in a gap a reading after it moved:
+                # only a convicted element is followed out on a sweep, a suspect only on a drift.
+                # A drift: the line stepped from the neighbouring pair to the neighbour alone and
+                # stayed there over two readings or more (one reading may be a flipped bit).
+                drift = last == {inner} and before == {inner, CENTRE} and self._last_at > self._last_since
+                onto = not lit and recent and inner in last and moved and near_side and (drift or (swept and masked[i]))
             out[i] = bar or onto
         return tuple(out)
