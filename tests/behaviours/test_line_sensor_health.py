@@ -155,7 +155,7 @@ def test_reset_forgets_the_beliefs_of_the_node(board, make_node):
 
 def test_an_outer_element_dark_for_long_is_suspect_and_follows_the_line_out(board, make_node):
     node = make_node("LineSensorHealth", outer_dark_distance="0.3")
-    for reading in ("00100",) * 100 + ("01100", "01000", "01000"):
+    for reading in ("00100",) * 100 + ("01100", "01100", "01000", "01000"):
         feed(board, node, reading)
     assert beliefs(board) == []  # not convicted: no bar yet
     assert feed(board, node, "00000") == bits("10000")  # but the tight curve is not lost
@@ -181,3 +181,10 @@ def test_a_suspect_outer_element_ignores_a_single_flipped_bit_after_a_corner(boa
     for reading in ("00100",) * 100 + ("11100", "00000", "00010"):
         feed(board, node, reading)
     assert feed(board, node, "00000") == bits("00000")
+
+
+def test_a_suspect_outer_element_follows_a_drift_through_one_flipped_reading(board, make_node):
+    node = make_node("LineSensorHealth", outer_dark_distance="0.3")
+    for reading in ("00100",) * 100 + ("01100",) * 5 + ("01000",) * 5 + ("01100",):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("10000")

@@ -93,3 +93,26 @@ def test_a_ranger_that_changes_is_healthy_again(board, make_node):
     assert beliefs(board) == ["ranger[0] stuck min"]
     assert feed(board, node, (30, 80, 80)) == (30, 80, 80)
     assert beliefs(board) == []
+
+
+def test_a_masked_front_with_a_side_touching_the_obstacle_reads_the_side(board, make_node):
+    node = make_node("RangerHealth")
+    feed(board, node, (80, 8, 80))  # stuck at its minimum: not believed
+    for _ in range(11):
+        advance(board, 0.01)
+        feed(board, node, (80, 8, 80))
+    assert beliefs(board) == ["ranger[1] stuck min"]
+    assert feed(board, node, (8, 8, 80)) == (8, 8, 80)  # pushing against a box: the left sees it
+
+
+def test_a_side_touching_during_the_obstacle_manoeuvre_is_not_a_blind_front(board, make_node):
+    node = make_node("RangerHealth")
+    board[keys.OBSTACLE_ACTIVE] = True
+    assert feed(board, node, (8, 80, 80)) == (8, 80, 80)
+    assert beliefs(board) == []
+
+
+def test_a_side_stuck_at_its_minimum_is_not_an_obstacle_touching(board, make_node):
+    node = make_node("RangerHealth")
+    assert feed(board, node, (8, 80, 80)) == (8, 80, 80)
+    assert beliefs(board) == []

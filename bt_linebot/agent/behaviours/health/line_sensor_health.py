@@ -96,6 +96,10 @@ class LineSensorHealth(LinebotBehaviour):
         self._last: frozenset[int] = frozenset()
         self._last_at = -math.inf
         self._last_since = -math.inf
+        self._run_set: frozenset[int] = frozenset()
+        self._run = 0
+        self._stable: frozenset[int] = frozenset()
+        self._stable_before: frozenset[int] = frozenset()
         self._before: frozenset[int] = frozenset()
         self._before_at = -math.inf
 
@@ -193,6 +197,11 @@ class LineSensorHealth(LinebotBehaviour):
             self._last_since = d
         if lit:
             self._last, self._last_at = lit, d
+            # The stable readings: a lit set seen twice in a row or more (one may be a flipped bit).
+            self._run = self._run + 1 if lit == self._run_set else 1
+            self._run_set = lit
+            if self._run == 2 and lit != self._stable:
+                self._stable_before, self._stable = self._stable, lit
 
     def _repaired(self, raw: tuple[bool, ...], d: float) -> tuple[bool, ...]:
         masked = self._masked
@@ -234,9 +243,12 @@ class LineSensorHealth(LinebotBehaviour):
                 near_side = max(last) <= CENTRE if i == 0 else min(last) >= CENTRE
                 # A sweep onto a corner looks like a line ending in a gap a reading after it moved:
                 # only a convicted element is followed out on a sweep, a suspect only on a drift.
-                # A drift: the line stepped from the neighbouring pair to the neighbour alone and
-                # stayed there over two readings or more (one reading may be a flipped bit).
-                drift = last == {inner} and before == {inner, CENTRE} and self._last_at > self._last_since
-                onto = not lit and recent and inner in last and moved and near_side and (drift or (swept and masked[i]))
+                # A drift: the line stepped from the neighbouring pair to the neighbour alone, in
+                # stable readings (each seen twice in a row: one reading may be a flipped bit).
+                drift = self._stable == {inner} and self._stable_before == {inner, CENTRE} and bool(
+                    last & self._stable
+                )
+                sweep = masked[i] and swept and inner in last and moved and near_side
+                onto = drift or sweep
             out[i] = bar or onto
         return tuple(out)

@@ -26,9 +26,11 @@ class RangerHealth(LinebotBehaviour):
       jumping from nothing straight to ``sudden_range`` cm or less (an obstacle ahead is seen coming
       from far away) is not believed until it changes; a front ranger stuck at its minimum from the
       start does not send the robot round an obstacle that is not there.
-    * **blind front**: the front ranger reading nothing while both side rangers see something within
-      ``blind_side`` cm (an obstacle square ahead) is believed stuck at its maximum; the front reads
-      the nearer side's distance, so the obstacle manoeuvre still starts.
+    * **blind front**: the front ranger reading nothing (or masked) while both side rangers see
+      something within ``blind_side`` cm (an obstacle square ahead), or while line following one
+      side reads its minimum (an obstacle at the body's front corner, touching it), is believed
+      stuck at its maximum; the front reads the nearer side's distance, so the obstacle manoeuvre
+      still starts instead of the robot pushing against the obstacle.
 
     Runs after ``UpdateOdometry`` and before ``ReadSensors``, writing the repaired observation back.
     Always succeeds.
@@ -60,6 +62,7 @@ class RangerHealth(LinebotBehaviour):
         self._since_distance = [0.0, 0.0, 0.0]
         self._turned = [0.0, 0.0, 0.0]
         self._masked = [False, False, False]
+        self._has_changed = [False, False, False]
         self._untrusted = False
         self._heading: float | None = None
 
@@ -80,6 +83,7 @@ class RangerHealth(LinebotBehaviour):
         for k in range(3):
             previous = self._value[k]
             if raw[k] != previous:
+                self._has_changed[k] = previous is not None
                 if k == FRONT:
                     following = not getattr(bb, keys.OBSTACLE_ACTIVE)
                     self._untrusted = following and raw[k] <= self.p.sudden_range and (previous in (None, max_cm))
@@ -100,8 +104,15 @@ class RangerHealth(LinebotBehaviour):
         out = [max_cm if self._masked[k] else raw[k] for k in range(3)]
         if self._untrusted and not self._masked[FRONT]:
             out[FRONT] = max_cm
-        if out[FRONT] >= max_cm and out[0] <= self.p.blind_side and out[2] <= self.p.blind_side:
-            out[FRONT] = min(out[0], out[2])
+        side = min(out[0], out[2])
+        both = out[0] <= self.p.blind_side and out[2] <= self.p.blind_side
+        # A side ranger come down to its minimum is an obstacle at the body's front corner, touching
+        # it (one that read its minimum from the start may itself be stuck).
+        touching = not getattr(bb, keys.OBSTACLE_ACTIVE) and any(
+            out[k] <= self._min_cm and self._has_changed[k] for k in (0, 2)
+        )
+        if out[FRONT] >= max_cm and (both or touching):
+            out[FRONT] = side
             if raw[FRONT] >= max_cm and not self._masked[FRONT]:
                 self._masked[FRONT] = True  # until it reads anything else
                 health.believe(f"ranger[{FRONT}]", f"ranger[{FRONT}] stuck max", observation.time)
