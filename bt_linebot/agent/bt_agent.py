@@ -17,7 +17,7 @@ from py_trees.common import Access, Status
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour
-from bt_linebot.agent.tree_loader import load_tree, main_tree_ports
+from bt_linebot.agent.tree_loader import load_tree, load_tree_from_string, main_tree_ports
 from bt_linebot.robot.config import RobotConfig
 from bt_linebot.scenario.world import GoalStep, World
 from bt_linebot.sim.observation import Observation
@@ -79,6 +79,8 @@ class BehaviourTreeAgent:
     Args:
         tree_path: The tree file.
         input_mappings: Values for the main tree's ports, e.g. :func:`mission_inputs` of the goal.
+        text: The tree's XML when it differs from the file's (a sweep's ``--set`` values applied);
+            ``tree_path`` still names it in diagnostics and labels.
 
     Attributes:
         tree: The :class:`py_trees.trees.BehaviourTree`; add post-tick handlers to it (snapshots).
@@ -88,9 +90,14 @@ class BehaviourTreeAgent:
         TreeError: The file is invalid (located diagnostics).
     """
 
-    def __init__(self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None) -> None:
+    def __init__(
+        self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None, *, text: str | None = None
+    ) -> None:
         self.tree_path = Path(tree_path)
-        root = load_tree(self.tree_path, input_mappings)
+        if text is None:
+            root = load_tree(self.tree_path, input_mappings)
+        else:
+            root = load_tree_from_string(text, str(tree_path), input_mappings)
         self.tree = py_trees.trees.BehaviourTree(root=root)
         self._nodes: list[LinebotBehaviour] = [n for n in root.iterate() if isinstance(n, LinebotBehaviour)]
         # Candidates for the label, in tree order: the leaves that drive the robot.

@@ -23,6 +23,7 @@ from bt_linebot.errors import InputError
 # Subcommand modules, in the order ``--help`` lists them.
 SUBCOMMANDS: tuple[str, ...] = (
     "bt_linebot.cli.run",
+    "bt_linebot.cli.sweep",
     "bt_linebot.cli.check",
     "bt_linebot.cli.schema",
     "bt_linebot.cli.tree",

@@ -1,0 +1,302 @@
+"""The matrix of a sweep: which scenarios, seeds, settings and noise scales, and checking it all first.
+
+:func:`build_matrix` expands scenarios (a directory: every ``*.yaml`` below it, minus the base files
+other scenarios there extend) × trees × seeds × ``--set`` values × noise scales into
+:class:`~bt_linebot.sweep.spec.RunSpec` objects; :func:`prepare` resolves them into tasks, compiling
+every scenario and validating every tree (with its settings) once, and reports every bad input at
+once before anything runs.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+import os
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from bt_linebot.errors import Diagnostic, InputError
+from bt_linebot.scenario.world import World
+from bt_linebot.sweep.settings import (
+    Setting,
+    apply_settings,
+    check_targets,
+    checked_tree_text,
+)
+from bt_linebot.sweep.spec import RunSpec, Task, WorldModifier
+
+MAX_RUNS = 1_000_000
+"""Most runs one sweep may plan (a typo like ``--seeds 1-10000000000`` must not hang the planner)."""
+
+_NUMBER = re.compile(r"[0-9]+")
+_FLOAT = re.compile(r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+
+
+# ---------------------------------------------------------------------- options
+def parse_seeds(text: str, option: str = "--seeds") -> list[int]:
+    """``1-10``, ``1,5,9`` or a mix (``1-3,7``): the seeds in the order written.
+
+    Raises:
+        InputError: Located at ``option``: not digits, a range backwards, a seed twice, too many.
+    """
+    from bt_linebot.cli.run import seed_limit
+
+    limit = seed_limit()
+    seeds: list[int] = []
+    seen: set[int] = set()
+    for part in text.split(","):
+        part = part.strip()
+        low, dash, high = part.partition("-")
+        bounds = [low, high] if dash else [low]
+        if not all(_NUMBER.fullmatch(b) and len(b.lstrip("0")) <= len(str(limit)) for b in bounds):
+            raise InputError.single(option, 0, 0, f"expected seeds like 1-10 or 1,5,9 (digits 0-9), got {text!r}")
+        first, last = int(bounds[0]), int(bounds[-1])
+        if last >= limit:
+            raise InputError.single(option, 0, 0, f"seeds must be < {limit}, got {last}")
+        if first > last:
+            raise InputError.single(option, 0, 0, f"the range {part} runs backwards; write {last}-{first}")
+        if len(seeds) + last - first + 1 > MAX_RUNS:
+            raise InputError.single(option, 0, 0, f"more than {MAX_RUNS} seeds in {text!r}")
+        for seed in range(first, last + 1):
+            if seed in seen:
+                raise InputError.single(option, 0, 0, f"seed {seed} is given twice in {text!r}")
+            seen.add(seed)
+            seeds.append(seed)
+    return seeds
+
+
+def parse_noise_scales(text: str, option: str = "--noise-scale") -> list[float]:
+    """``1`` or ``0,1,2.5``: non-negative finite multipliers of every noise source."""
+    scales: list[float] = []
+    for part in (p.strip() for p in text.split(",")):
+        if part.startswith("-") and _FLOAT.fullmatch(part[1:]):
+            raise InputError.single(option, 0, 0, f"a noise scale must be 0 or more, got {part}")
+        if not _FLOAT.fullmatch(part) or not math.isfinite(float(part)):
+            raise InputError.single(option, 0, 0, f"expected numbers like 0.5,1,2, got {part!r} in {text!r}")
+        if float(part) in scales:
+            raise InputError.single(option, 0, 0, f"the noise scale {part} is given twice")
+        scales.append(float(part))
+    return scales
+
+
+# ---------------------------------------------------------------------- scenarios
+@dataclass
+class Discovery:
+    """The scenario files a sweep runs, and the base files a directory held that it skipped."""
+
+    files: list[str] = field(default_factory=list)
+    skipped: dict[str, list[str]] = field(default_factory=dict)
+    """Each skipped base file -> the scenarios that extend it."""
+
+
+def _extends(path: Path) -> Path | None:
+    """The file ``path`` extends (resolved), or None (also when the file cannot be read: reported later)."""
+    from bt_linebot.errors import ScenarioError
+    from bt_linebot.scenario.extends import read_file
+    from bt_linebot.scenario.paths import UnusableNameError, resolve_name
+
+    try:
+        data = read_file(path, str(path)).data
+    except ScenarioError:
+        return None
+    target = data.get("extends") if isinstance(data, dict) else None
+    if not isinstance(target, str) or not target.strip():
+        return None
+    try:
+        return resolve_name(path.parent, target)[0]
+    except UnusableNameError:
+        return None
+
+
+def discover(inputs: Sequence[str]) -> Discovery:
+    """The scenario files named by ``SCENARIO_OR_DIR...``.
+
+    A file is taken as it is. A directory contributes every ``*.yaml`` below it, sorted, except the
+    files that another scenario found in it extends: those are bases (a track without its challenge,
+    like ``scenarios/track1.yaml``), run only when named on their own.
+
+    Raises:
+        InputError: A directory holds no scenario.
+    """
+    found = Discovery()
+    problems: list[Diagnostic] = []
+    for given in inputs:
+        path = Path(given)
+        if not path.is_dir():
+            found.files.append(given)
+            continue
+        candidates = sorted(p for p in path.rglob("*.yaml") if p.is_file())
+        if not candidates:
+            problems.append(Diagnostic(given, 0, 0, "no scenario (*.yaml) in this directory"))
+            continue
+        bases: dict[Path, list[str]] = {}
+        for candidate in candidates:
+            base = _extends(candidate)
+            if base is not None:
+                bases.setdefault(base, []).append(str(candidate))
+        for candidate in candidates:
+            extended_by = bases.get(candidate.resolve())
+            if extended_by:
+                found.skipped[str(candidate)] = extended_by
+            else:
+                found.files.append(str(candidate))
+    if problems:
+        raise InputError(problems)
+    return found
+
+
+def scenario_digest(path: str | Path) -> str:
+    """SHA-256 of the scenario as merged through its ``extends`` chain (comments and layout aside)."""
+    from bt_linebot.scenario.loader import load_scenario
+
+    _, merged = load_scenario(path)
+    text = json.dumps(merged.data, sort_keys=True, default=repr, ensure_ascii=True)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def file_digest(path: str | Path) -> str:
+    """SHA-256 of a file's bytes."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+# ---------------------------------------------------------------------- the matrix
+def build_matrix(
+    scenarios: Sequence[str],
+    trees: Sequence[str | None] = (None,),
+    seeds: Sequence[int | None] = (None,),
+    settings: Sequence[Setting] = (),
+    noise_scales: Sequence[float] = (1.0,),
+    modifiers: Sequence[WorldModifier] = (),
+) -> list[RunSpec]:
+    """Every combination, scenario-major (the order the summary lists them in).
+
+    Args:
+        scenarios: Scenario files (see :func:`discover` for directories).
+        trees: Tree files; None is the scenario's own tree.
+        seeds: Seeds; None is each scenario's own.
+        settings: ``--set`` options; every combination of their values is swept.
+        noise_scales: Multipliers of every noise source.
+        modifiers: Added to every run (e.g. faults), in order.
+    """
+    combos = list(itertools.product(*[[(s.name, v) for v in s.values] for s in settings]))
+    total = len(scenarios) * len(trees) * len(seeds) * len(combos) * len(noise_scales)
+    if total > MAX_RUNS:
+        raise InputError.single("bt-linebot sweep", 0, 0, f"the matrix has {total} runs; at most {MAX_RUNS}")
+    return [
+        RunSpec(scenario=scenario, tree=tree, seed=seed, settings=combo, noise_scale=scale, modifiers=tuple(modifiers))
+        for scenario in scenarios for tree in trees for combo in combos for scale in noise_scales for seed in seeds
+    ]
+
+
+def shown_path(path: Path | str) -> str:
+    """A path as short as it can be said: relative to the current directory when below it."""
+    text = str(path)
+    if os.path.isabs(text):
+        try:
+            relative = os.path.relpath(text)
+        except ValueError:
+            return text
+        if not relative.startswith(".."):
+            return relative
+    return text
+
+
+@dataclass
+class Prepared:
+    """Tasks ready to run, and the compiled worlds they use (by scenario digest)."""
+
+    tasks: list[Task]
+    worlds: dict[str, World]
+    inputs: set[Path] = field(default_factory=set)
+    """Every input file (scenarios, their bases, trees), resolved: outputs must not overwrite them."""
+
+
+def prepare(specs: Iterable[RunSpec]) -> Prepared:
+    """Resolve specs into tasks: compile each scenario once, validate each tree and its settings once.
+
+    Raises:
+        InputError: Every problem found, in every scenario, tree and setting, at once.
+    """
+    from bt_linebot.agent.tree_loader import main_tree_ports
+    from bt_linebot.cli.run import resolve_tree
+    from bt_linebot.scenario import load_world
+
+    specs = list(specs)
+    problems: list[Diagnostic] = []
+    worlds: dict[str, tuple[World, str] | None] = {}
+    for spec in specs:
+        if spec.scenario in worlds:
+            continue
+        try:
+            world = load_world(spec.scenario)
+            worlds[spec.scenario] = (world, scenario_digest(spec.scenario))
+        except InputError as error:
+            worlds[spec.scenario] = None
+            problems.extend(error.diagnostics)
+    trees: dict[str, tuple[str, bytes] | None] = {}
+    texts: dict[tuple[str, tuple[tuple[str, str], ...]], str | None] = {}
+    tasks: list[Task] = []
+    inputs: set[Path] = {Path(s).resolve() for s in worlds}
+    for spec in specs:
+        loaded = worlds[spec.scenario]
+        if loaded is None:
+            continue
+        world, digest = loaded
+        try:
+            tree_path = str(resolve_tree(spec.tree, world))
+        except InputError as error:
+            problems.extend(d for d in error.diagnostics if d not in problems)
+            continue
+        if tree_path not in trees:
+            try:
+                main_tree_ports(tree_path)  # the file itself is valid: its own located errors
+                raw = Path(tree_path).read_bytes()
+                trees[tree_path] = (file_digest(tree_path), raw)
+                inputs.add(Path(tree_path).resolve())
+            except InputError as error:
+                trees[tree_path] = None
+                problems.extend(error.diagnostics)
+        tree = trees[tree_path]
+        if tree is None:
+            continue
+        tree_digest, raw = tree
+        text_key = (tree_path, spec.settings)
+        if text_key not in texts:
+            try:
+                if spec.settings:
+                    check_targets(tree_path, raw, _settings_of(spec))
+                texts[text_key] = (checked_tree_text(tree_path, raw, spec.settings) if spec.settings
+                                   else apply_settings(raw, ()))
+            except InputError as error:
+                texts[text_key] = None
+                problems.extend(d for d in error.diagnostics if d not in problems)
+        text = texts[text_key]
+        if text is None:
+            continue
+        seed = world.seed if spec.seed is None else spec.seed
+        tasks.append(Task(spec=spec, tree=shown_path(tree_path), seed=seed, scenario_digest=digest,
+                          tree_digest=tree_digest, tree_text=text))
+    if problems:
+        raise InputError(problems)
+    for world, _ in (w for w in worlds.values() if w is not None):
+        inputs.update(_chain(world.source))
+    return Prepared(tasks=tasks, worlds={d: w for w, d in (v for v in worlds.values() if v is not None)},
+                    inputs=inputs)
+
+
+def _settings_of(spec: RunSpec) -> list[Setting]:
+    return [Setting(*name.rsplit(".", 1), values=(value,)) for name, value in spec.settings]
+
+
+def _chain(source: Path) -> set[Path]:
+    """A scenario file and every file its ``extends`` chain reads."""
+    chain: set[Path] = set()
+    path: Path | None = Path(source)
+    while path is not None and path.resolve() not in chain:
+        chain.add(path.resolve())
+        path = _extends(path)
+    return chain
