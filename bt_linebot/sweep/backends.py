@@ -21,7 +21,7 @@ from bt_linebot.sweep.spec import RunRecord, Task
 from bt_linebot.sweep.worker import error_record, execute
 
 DASK_EXTRA = "bt-linebot[dask]"
-DIED = "the worker process running it died ({detail}), and again when the run was retried"
+DIED = "the worker process running it died, and died again when the run was retried alone"
 
 
 class Backend(Protocol):
@@ -74,7 +74,9 @@ class LocalBackend(_Closing):
     """``workers`` local processes (spawned, so nothing of the parent's state leaks into a run).
 
     At most one run per worker is in flight, so when the pool breaks (a worker was killed) the
-    runs lost are exactly those in flight; they are resubmitted to a fresh pool once.
+    runs lost are exactly those in flight. Each is retried once on a fresh pool, alone, so that a
+    run that kills its worker again is told apart from the runs that only shared the pool with it:
+    it is recorded as an error, and they complete.
     """
 
     def __init__(self, workers: int | None = None) -> None:
@@ -93,32 +95,33 @@ class LocalBackend(_Closing):
             while pending or in_flight:
                 pool = self._pool()
                 while pending and len(in_flight) < self.workers:
+                    retry = pending[0][1] > 0
+                    if retry and in_flight:
+                        break  # a retry runs alone
                     task, attempt = pending.popleft()
                     in_flight[pool.submit(execute, task)] = (task, attempt)
+                    if retry:
+                        break
                 done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
-                broken = False
+                lost: list[tuple[Task, int]] = []
                 for future in done:
                     task, attempt = in_flight.pop(future)
                     try:
                         yield future.result()
-                    except BrokenProcessPool as error:
-                        broken = True
-                        if attempt >= 1:
-                            yield error_record(task, DIED.format(detail=_death(error)))
-                        else:
-                            pending.appendleft((task, attempt + 1))
+                    except BrokenProcessPool:
+                        lost.append((task, attempt))
                     except Exception as error:  # noqa: BLE001 -- the record itself failed to come back (pickling, ...)
                         yield error_record(task, f"{type(error).__name__}: {error}")
-                if broken:
-                    # Every run still in flight was lost with the pool: retry those too.
-                    for future, (task, attempt) in list(in_flight.items()):
-                        future.cancel()
-                        if attempt >= 1:
-                            yield error_record(task, DIED.format(detail="pool broken"))
-                        else:
-                            pending.appendleft((task, attempt + 1))
+                if lost:
+                    # Every run still in flight went down with the pool.
+                    lost.extend(in_flight.values())
                     in_flight.clear()
                     self._discard()
+                    for task, attempt in reversed(lost):
+                        if attempt >= 1:
+                            yield error_record(task, DIED)
+                        else:
+                            pending.appendleft((task, attempt + 1))
         finally:
             if in_flight:  # interrupted: do not wait for runs nobody will read
                 self._discard()
@@ -127,7 +130,8 @@ class LocalBackend(_Closing):
         executor, self._executor = self._executor, None
         if executor is None:
             return
-        for process in list(getattr(executor, "_processes", {}).values()):
+        processes = getattr(executor, "_processes", None) or {}
+        for process in list(processes.values()):
             if process.is_alive():
                 process.terminate()
         executor.shutdown(wait=True, cancel_futures=True)
@@ -136,10 +140,6 @@ class LocalBackend(_Closing):
         executor, self._executor = self._executor, None
         if executor is not None:
             executor.shutdown(wait=True, cancel_futures=True)
-
-
-def _death(error: BaseException) -> str:
-    return str(error).split(".")[0] or "killed"
 
 
 class DaskBackend(_Closing):
@@ -188,7 +188,7 @@ class DaskBackend(_Closing):
                 try:
                     yield future.result()
                 except Exception as error:  # noqa: BLE001 -- KilledWorker, a lost connection, ...
-                    message = (DIED.format(detail="Dask KilledWorker") if type(error).__name__ == "KilledWorker"
+                    message = (f"{DIED} (Dask KilledWorker)" if type(error).__name__ == "KilledWorker"
                                else f"{type(error).__name__}: {error}")
                     yield error_record(task, message)
                 future.release()

@@ -52,11 +52,12 @@ def parse_seeds(text: str, option: str = "--seeds") -> list[int]:
         part = part.strip()
         low, dash, high = part.partition("-")
         bounds = [low, high] if dash else [low]
-        if not all(_NUMBER.fullmatch(b) and len(b.lstrip("0")) <= len(str(limit)) for b in bounds):
+        if not all(_NUMBER.fullmatch(b) for b in bounds):
             raise InputError.single(option, 0, 0, f"expected seeds like 1-10 or 1,5,9 (digits 0-9), got {text!r}")
+        # Lengths first: int() refuses strings of more than 4300 digits with its own error.
+        if any(len(b.lstrip("0")) > len(str(limit)) or int(b) >= limit for b in bounds):
+            raise InputError.single(option, 0, 0, f"seeds must be < {limit} (like the scenario's seed), got {part}")
         first, last = int(bounds[0]), int(bounds[-1])
-        if last >= limit:
-            raise InputError.single(option, 0, 0, f"seeds must be < {limit}, got {last}")
         if first > last:
             raise InputError.single(option, 0, 0, f"the range {part} runs backwards; write {last}-{first}")
         if len(seeds) + last - first + 1 > MAX_RUNS:
@@ -93,17 +94,24 @@ class Discovery:
     """Each skipped base file -> the scenarios that extend it."""
 
 
-def _extends(path: Path) -> Path | None:
-    """The file ``path`` extends (resolved), or None (also when the file cannot be read: reported later)."""
+def _read_top(path: Path) -> dict[str, object] | None:
+    """The file's top-level mapping, or None when it cannot be read (reported when it is compiled)."""
     from bt_linebot.errors import ScenarioError
     from bt_linebot.scenario.extends import read_file
-    from bt_linebot.scenario.paths import UnusableNameError, resolve_name
 
     try:
         data = read_file(path, str(path)).data
     except ScenarioError:
         return None
-    target = data.get("extends") if isinstance(data, dict) else None
+    return data if isinstance(data, dict) else None
+
+
+def _extends(path: Path) -> Path | None:
+    """The file ``path`` extends (resolved), or None."""
+    from bt_linebot.scenario.paths import UnusableNameError, resolve_name
+
+    data = _read_top(path)
+    target = data.get("extends") if data is not None else None
     if not isinstance(target, str) or not target.strip():
         return None
     try:
@@ -115,9 +123,10 @@ def _extends(path: Path) -> Path | None:
 def discover(inputs: Sequence[str]) -> Discovery:
     """The scenario files named by ``SCENARIO_OR_DIR...``.
 
-    A file is taken as it is. A directory contributes every ``*.yaml`` below it, sorted, except the
-    files that another scenario found in it extends: those are bases (a track without its challenge,
-    like ``scenarios/track1.yaml``), run only when named on their own.
+    A file is taken as it is. A directory contributes every ``*.yaml`` below it, sorted, except its
+    base files: a file that another scenario found there extends and that sets no ``challenge:`` of
+    its own (a track without its challenge, like ``scenarios/track1.yaml``; ``challenge1.yaml``,
+    which ``challenge2.yaml`` extends, is a challenge and is run). A base is run when named alone.
 
     Raises:
         InputError: A directory holds no scenario.
@@ -140,7 +149,8 @@ def discover(inputs: Sequence[str]) -> Discovery:
                 bases.setdefault(base, []).append(str(candidate))
         for candidate in candidates:
             extended_by = bases.get(candidate.resolve())
-            if extended_by:
+            top = _read_top(candidate)
+            if extended_by and top is not None and "challenge" not in top:
                 found.skipped[str(candidate)] = extended_by
             else:
                 found.files.append(str(candidate))
