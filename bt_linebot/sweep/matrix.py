@@ -256,6 +256,13 @@ def prepare(specs: Iterable[RunSpec]) -> Prepared:
         if loaded is None:
             continue
         world, digest = loaded
+        flip = world.noise.line_flip * spec.noise_scale
+        if flip > 1.0:
+            problem = Diagnostic("--noise-scale", 0, 0, f"{spec.noise_scale:g} makes the line-flip probability of "
+                                 f"{spec.scenario} {flip:g}, more than 1")
+            if problem not in problems:
+                problems.append(problem)
+            continue
         try:
             tree_path = str(resolve_tree(spec.tree, world))
         except InputError as error:
@@ -288,7 +295,8 @@ def prepare(specs: Iterable[RunSpec]) -> Prepared:
         if text is None:
             continue
         seed = world.seed if spec.seed is None else spec.seed
-        tasks.append(Task(spec=spec, tree=shown_path(tree_path), seed=seed, scenario_digest=digest,
+        shown_tree = spec.tree if spec.tree is not None else shown_path(tree_path)  # as given, like the scenario
+        tasks.append(Task(spec=spec, tree=shown_tree, seed=seed, scenario_digest=digest,
                           tree_digest=tree_digest, tree_text=text))
     if problems:
         raise InputError(problems)

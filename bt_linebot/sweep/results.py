@@ -103,13 +103,18 @@ class ResultsWriter:
         self._stream: IO[str] | None = None
 
     def __enter__(self) -> Self:
-        stream = self.path.open("a+", encoding="utf-8")
-        # A line cut short by a killed sweep: start on a fresh line so the next record stays whole.
-        if stream.tell() > 0:
-            stream.seek(stream.tell() - 1)
-            if stream.read(1) != "\n":
-                stream.write("\n")
-        self._stream = stream
+        stream = self.path.open("a+b")
+        # A last line cut short by a killed sweep is dropped (its run is run again), so that every
+        # line of the file stays one whole record.
+        size = stream.seek(0, os.SEEK_END)
+        if size:
+            stream.seek(max(0, size - 65536))
+            tail = stream.read()
+            if not tail.endswith(b"\n"):
+                cut = tail.rfind(b"\n")
+                stream.truncate(size - len(tail) + cut + 1 if cut >= 0 else (0 if size <= 65536 else size))
+        stream.close()
+        self._stream = self.path.open("a", encoding="utf-8")
         return self
 
     def write(self, record: RunRecord) -> None:

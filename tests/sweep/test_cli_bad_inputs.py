@@ -99,3 +99,9 @@ def test_results_refuse_a_file_that_is_not_a_results_file(tmp_path: Path, capsys
     text.write_text("hello\nworld\n", encoding="utf-8")
     assert "a line is not JSON" in refused(["sweep", str(oval), "--results", str(text)], capsys)[0]
     assert "is not a regular file" in refused(["sweep", str(oval), "--results", str(tmp_path)], capsys)[0]
+
+
+def test_a_noise_scale_that_makes_a_probability_over_1(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    oval = write_oval(tmp_path)
+    lines = refused(["sweep", str(oval), "--noise-scale", "1,600", "--results", str(tmp_path / "r.jsonl")], capsys)
+    assert lines == [f"--noise-scale:0:0: error: 600 makes the line-flip probability of {oval} 1.2, more than 1"]
