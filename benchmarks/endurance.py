@@ -3,8 +3,10 @@
 The paper's robot "was tested on a run with 40 laps with an obstacle without any failures"; a
 challenge's own goal (two or three laps) hides failures that come once in ten laps. This script
 takes each challenge (its track, obstacle, gaps, start placement and noise), replaces only its goal
-(``--goal``) and its time limit, and runs it over seeds with worker processes. The agent is made as
-``bt-linebot run`` makes it (:func:`bt_linebot.cli.run.make_agent`), so it is told the new goal.
+(``--goal``) and its time limit, and runs it over seeds on the sweep engine
+(:mod:`bt_linebot.sweep`: the goal is a :class:`~bt_linebot.sweep.WorldModifier`, so the agent is
+told the new goal as ``bt-linebot run`` would tell it). A failed run is played again in this
+process (runs are deterministic) to say when and where it failed and what the agent was doing.
 
 Prints one row per run: pass/fail, laps the referee counted (and the agent believed), the end
 reason, and for a failure when and where it happened (sim time, x, y, arc length s along the path
@@ -25,19 +27,24 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import itertools
-import multiprocessing
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from rich.console import Console
 from rich.table import Table
 
+from bt_linebot.runner import RunResult
 from bt_linebot.scenario.world import GoalStep, World
-
-# The seed ranges are written the same way as for the pass-rate matrix (this folder is on sys.path
-# when a benchmark runs as a script).
-from pass_rate import parse_seeds  # noqa: E402
+from bt_linebot.sweep import (
+    LocalBackend,
+    RunRecord,
+    RunSpec,
+    parse_seeds,
+    prepare,
+    run_specs,
+)
 
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_SCENARIOS = [REPO / "scenarios" / f"challenge{n}.yaml" for n in (1, 2, 3, 4)]
@@ -78,20 +85,37 @@ def endurance_world(
     return dataclasses.replace(world, challenge=challenge, noise=noise)
 
 
-def run_one(job: tuple[str, int, str | None, str, float | None, float | None]) -> dict[str, object]:
-    """Run one scenario with one seed and the endurance goal; return a small picklable summary."""
-    scenario, seed, tree, goal_text, time_limit, line_flip = job
+@dataclass(frozen=True)
+class EnduranceGoal:
+    """The world modifier of this benchmark: the endurance goal, its time limit, a line-flip override."""
+
+    goal_text: str
+    time_limit: float | None = None
+    line_flip: float | None = None
+
+    @property
+    def key(self) -> str:
+        return f"endurance goal={self.goal_text} time_limit={self.time_limit} line_flip={self.line_flip}"
+
+    def apply(self, world: World) -> World:
+        return endurance_world(world, parse_goal(self.goal_text), self.time_limit, self.line_flip)
+
+
+def failure_detail(scenario: str, tree: str | None, seed: int, modifier: EnduranceGoal) -> dict[str, object]:
+    """Play a run again in this process (bit for bit the sweep's) and say where it failed and why."""
     from bt_linebot.cli.run import make_agent, resolve_tree
     from bt_linebot.runner import run_episode
     from bt_linebot.scenario import load_world
+
+    world = modifier.apply(load_world(scenario))
+    result = run_episode(world, make_agent(world, resolve_tree(tree, world)), seed)
+    return describe(world, result)
+
+
+def describe(world: World, result: RunResult) -> dict[str, object]:
+    """The decisive moment of a run: when, where (arc length s, lap) and what the agent was doing."""
     from bt_linebot.scenario.geometry import project
 
-    base = load_world(scenario)
-    world = endurance_world(base, parse_goal(goal_text), time_limit, line_flip)
-    agent = make_agent(world, resolve_tree(tree, world))
-    started = time.perf_counter()
-    result = run_episode(world, agent, seed)
-    wall = time.perf_counter() - started
     metrics = result.metrics
     failed = [c for c in result.criteria if not c.passed]
     where = ""
@@ -104,7 +128,6 @@ def run_one(job: tuple[str, int, str | None, str, float | None, float | None]) -
                   if str(e["what"]).startswith("turned around")}.values())
     turns.sort(key=lambda e: e["time"])
     unplanned = turns[planned:] if len(turns) > planned else []
-    passed = result.passed and not unplanned
     if unplanned and not failed:
         event = unplanned[0]
         s, _ = project(world, event["x"], event["y"])
@@ -130,19 +153,25 @@ def run_one(job: tuple[str, int, str | None, str, float | None, float | None]) -
             if index >= 0:
                 doing = trace.labels[int(trace.label[index])]
     return {
-        "scenario": base.name,
-        "seed": seed,
-        "passed": passed,
-        "laps": metrics.get("laps"),
-        "belief_laps": result.belief.get("laps"),
-        "end_reason": str(metrics.get("end_reason", "")),
-        "sim_time": float(metrics.get("sim_time", 0.0)),  # type: ignore[arg-type]
+        "passed": result.passed and not unplanned,
         "failed": f"{failed[0].name}: {failed[0].actual}" if failed else (
             f"unplanned turn-around ({len(turns)} made, {planned} asked for)" if unplanned else ""),
         "where": where,
         "doing": doing,
-        "wall": wall,
     }
+
+
+def row(record: RunRecord, tree: str | None, modifier: EnduranceGoal) -> dict[str, object]:
+    """One table row; a failed run (or one that turned around unasked) is described in detail."""
+    metrics = record.metrics
+    detail: dict[str, object] = {"passed": record.passed, "failed": record.error or "", "where": "", "doing": ""}
+    turnarounds = int(metrics.get("turnarounds", 0) or 0)
+    planned = modifier.goal_text.count("turn_around")
+    if record.error is None and (not record.passed or turnarounds > planned):
+        detail = failure_detail(record.scenario, tree, record.seed, modifier)
+    return {"scenario": record.name, "seed": record.seed, "laps": metrics.get("laps"),
+            "belief_laps": metrics.get("agent_laps"), "end_reason": str(metrics.get("end_reason", "")),
+            "sim_time": float(metrics.get("sim_time", 0.0)), "wall": record.wall, **detail}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -166,12 +195,16 @@ def main(argv: list[str] | None = None) -> int:
     except argparse.ArgumentTypeError as error:
         parser.error(str(error))
 
-    jobs = [(str(s), seed, args.tree, args.goal, args.time_limit, args.line_flip)
-            for s in args.scenarios for seed in parse_seeds(args.seeds)]
+    modifier = EnduranceGoal(args.goal, args.time_limit, args.line_flip)
+    specs = [RunSpec(str(s), tree=args.tree, seed=seed, modifiers=(modifier,))
+             for s in args.scenarios for seed in parse_seeds(args.seeds)]
+    prepared = prepare(specs)
+    order = {task.key: i for i, task in enumerate(prepared.tasks)}
     started = time.perf_counter()
-    with multiprocessing.get_context("spawn").Pool(args.workers) as pool:
-        results = pool.map(run_one, jobs, chunksize=1)
+    with LocalBackend(args.workers) as backend:
+        records = sorted(run_specs(prepared, backend), key=lambda r: order[r.key])
     elapsed = time.perf_counter() - started
+    results = [row(record, args.tree, modifier) for record in records]
 
     flip = "" if args.line_flip is None else f", line flip {args.line_flip}"
     table = Table(title=f"endurance: goal {args.goal}, tree {args.tree or 'scenario trees'}{flip}")

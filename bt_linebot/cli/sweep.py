@@ -260,7 +260,9 @@ def sweep(args: argparse.Namespace) -> int:
     """Handle ``bt-linebot sweep``; returns the exit status."""
     the_plan = plan(args)
     for base, users in the_plan.skipped.items():
-        note(args, f"skipped {base}: a base file that {', '.join(users)} extend(s); name it to sweep it")
+        verb = "extends" if len(users) == 1 else "extend"
+        note(args, f"skipped {base}: a track without a challenge that {', '.join(users)} {verb}; "
+             "name it on its own to sweep it")
     resume(args, the_plan)
     backend = make_backend(args, the_plan)
     try:

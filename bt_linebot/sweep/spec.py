@@ -133,6 +133,8 @@ class RunRecord:
     name: str = ""
     track_length: float = 0.0
     modifiers: list[str] = field(default_factory=list)
+    setup_wall: float = 0.0
+    """Of ``wall``, the seconds spent compiling the world and building the tree (0 when reused)."""
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON object of one results line."""

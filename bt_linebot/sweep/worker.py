@@ -127,6 +127,7 @@ def execute(task: Task, world: World | None = None) -> RunRecord:
             record.name = run_world.name
             record.track_length = round(float(run_world.length), 6)
             agent = agent_for(task, run_world)
+            record.setup_wall = round(time.perf_counter() - started, 4)
             result = run_episode(run_world, agent, task.seed)
             report = json_report(result)
             record.passed = bool(result.passed)
