@@ -307,7 +307,11 @@ def prepare(specs: Iterable[RunSpec]) -> Prepared:
 
 
 def _settings_of(spec: RunSpec) -> list[Setting]:
-    return [Setting(*name.rsplit(".", 1), values=(value,)) for name, value in spec.settings]
+    settings = []
+    for name, value in spec.settings:
+        target, _, port = name.rpartition(".")
+        settings.append(Setting(target, port, (value,)))
+    return settings
 
 
 def _chain(source: Path) -> set[Path]:
