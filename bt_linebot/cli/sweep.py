@@ -40,6 +40,7 @@ from bt_linebot.sweep import (
     prepare,
     summarize,
 )
+from bt_linebot.sweep.matrix import check_trees
 from bt_linebot.sweep.report import junit_xml, leaderboard_table, summary_table
 from bt_linebot.sweep.results import (
     DEFAULT_RESULTS,
@@ -128,7 +129,8 @@ def plan(args: argparse.Namespace) -> Plan:
                         ("noise", lambda: parse_noise_scales(args.noise_scale)),
                         ("settings", lambda: parse_settings(args.settings)),
                         ("workers", lambda: parse_workers(args.workers)),
-                        ("found", lambda: discover(args.scenarios))):
+                        ("found", lambda: discover(args.scenarios)),
+                        ("trees", lambda: check_trees(args.tree or []))):
         try:
             parsed[name] = parse()
         except InputError as error:

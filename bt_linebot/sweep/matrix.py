@@ -154,9 +154,32 @@ def discover(inputs: Sequence[str]) -> Discovery:
                 found.skipped[str(candidate)] = extended_by
             else:
                 found.files.append(str(candidate))
+    seen: dict[Path, str] = {}
+    for name in found.files:
+        try:
+            resolved = Path(name).resolve()
+        except (OSError, ValueError):
+            continue  # reported when it is compiled
+        if resolved in seen and Path(name).exists():
+            problems.append(Diagnostic(name, 0, 0, f"this scenario is given twice (also as {seen[resolved]}); "
+                                       "each run would be run twice"))
+        seen.setdefault(resolved, name)
     if problems:
         raise InputError(problems)
     return found
+
+
+def check_trees(trees: Sequence[str]) -> None:
+    """Refuse a tree given twice (``--tree a.xml --tree ./a.xml``): its runs would be run twice."""
+    seen: dict[Path, str] = {}
+    for name in trees:
+        try:
+            resolved = Path(name).resolve()
+        except (OSError, ValueError):
+            continue
+        if resolved in seen and Path(name).exists():
+            raise InputError.single("--tree", 0, 0, f"{name} is given twice (also as {seen[resolved]})")
+        seen.setdefault(resolved, name)
 
 
 def scenario_digest(path: str | Path) -> str:

@@ -105,3 +105,13 @@ def test_a_noise_scale_that_makes_a_probability_over_1(tmp_path: Path, capsys: p
     oval = write_oval(tmp_path)
     lines = refused(["sweep", str(oval), "--noise-scale", "1,600", "--results", str(tmp_path / "r.jsonl")], capsys)
     assert lines == [f"--noise-scale:0:0: error: 600 makes the line-flip probability of {oval} 1.2, more than 1"]
+
+
+def test_a_scenario_or_tree_given_twice(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    oval = write_oval(tmp_path)
+    results = str(tmp_path / "r.jsonl")
+    lines = refused(["sweep", str(tmp_path), str(oval), "--results", results], capsys)
+    assert lines == [f"{oval}:0:0: error: this scenario is given twice (also as {oval}); each run would be run twice"]
+    tree = str(REPO / "trees" / "seed_agent.xml")
+    lines = refused(["sweep", str(oval), "--tree", tree, "--tree", tree, "--results", results], capsys)
+    assert lines == [f"--tree:0:0: error: {tree} is given twice (also as {tree})"]
