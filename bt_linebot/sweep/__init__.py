@@ -12,6 +12,7 @@ The engine the ``bt-linebot sweep`` command, the benchmarks and tuning use::
 * :class:`RunSpec` — one run; ``modifiers`` takes any :class:`WorldModifier` (e.g. faults).
 * :func:`prepare` — validate and resolve specs (every bad input at once); :func:`run_specs` runs them.
 * :func:`summarize` — groups, pass rates with Wilson intervals, lap statistics, leaderboard.
+* :func:`replay` — a run again in this process, with its trace (records carry only its digest).
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ from bt_linebot.sweep.matrix import (
 from bt_linebot.sweep.settings import Setting, parse_settings
 from bt_linebot.sweep.spec import NoiseScale, RunRecord, RunSpec, Task, WorldModifier
 from bt_linebot.sweep.summary import Summary, summarize, wilson_interval
+from bt_linebot.sweep.worker import replay
 
 
 def run_specs(specs: Iterable[RunSpec] | Prepared, backend: Backend | None = None) -> Iterator[RunRecord]:
@@ -55,6 +57,6 @@ def run_specs(specs: Iterable[RunSpec] | Prepared, backend: Backend | None = Non
 __all__ = [
     "Backend", "DaskBackend", "InProcessBackend", "LocalBackend", "NoiseScale", "Prepared", "RunRecord",
     "RunSpec", "Setting", "Summary", "Task", "WorldModifier", "build_matrix", "default_workers", "discover",
-    "parse_noise_scales", "parse_seeds", "parse_settings", "prepare", "run_specs", "summarize",
+    "parse_noise_scales", "parse_seeds", "parse_settings", "prepare", "replay", "run_specs", "summarize",
     "wilson_interval",
 ]

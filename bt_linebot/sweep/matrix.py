@@ -27,7 +27,7 @@ from bt_linebot.sweep.settings import (
     check_targets,
     checked_tree_text,
 )
-from bt_linebot.sweep.spec import RunSpec, Task, WorldModifier
+from bt_linebot.sweep.spec import RunRecord, RunSpec, Task, WorldModifier
 
 MAX_RUNS = 1_000_000
 """Most runs one sweep may plan (a typo like ``--seeds 1-10000000000`` must not hang the planner)."""
@@ -246,6 +246,11 @@ class Prepared:
     worlds: dict[str, World]
     inputs: set[Path] = field(default_factory=set)
     """Every input file (scenarios, their bases, trees), resolved: outputs must not overwrite them."""
+
+    def task_for(self, record: RunRecord) -> Task | None:
+        """The task a record came from (to replay it, see :func:`bt_linebot.sweep.worker.replay`)."""
+        key = record.key
+        return next((task for task in self.tasks if task.key == key), None)
 
 
 def prepare(specs: Iterable[RunSpec]) -> Prepared:

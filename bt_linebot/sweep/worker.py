@@ -145,6 +145,20 @@ def execute(task: Task, world: World | None = None) -> RunRecord:
         return record
 
 
+def replay(task: Task, world: World | None = None) -> tuple[World, Any]:
+    """Play a task's run again in this process and return its world and full ``RunResult`` (trace too).
+
+    Runs are deterministic, so this is the sweep's run bit for bit (compare ``result.trace.digest()``
+    with the record's ``trace_digest``): the way to get a trace, for a replay page or a picture, of a
+    run that a worker only summarised. Raises what the run raises.
+    """
+    from bt_linebot.runner import run_episode
+
+    with _LOCK:
+        run_world = world_for(task, world)
+        return run_world, run_episode(run_world, agent_for(task, run_world), task.seed)
+
+
 def error_record(task: Task, message: str) -> RunRecord:
     """The record of a run that could not be run at all (its worker died, the scheduler lost it)."""
     spec = task.spec

@@ -81,3 +81,27 @@ def test_noise_scale_multiplies_every_noise_source(oval: Path) -> None:
     assert not NoiseScale(0).apply(world).noise.enabled
     quiet, loud = run_specs([RunSpec(str(oval), seed=1, noise_scale=0), RunSpec(str(oval), seed=1, noise_scale=3)])
     assert quiet.trace_digest != loud.trace_digest and quiet.noise_scale == 0.0
+
+
+def test_replay_gives_the_recorded_run_with_its_trace(oval: Path) -> None:
+    from bt_linebot.sweep import prepare, replay
+
+    prepared = prepare([RunSpec(str(oval), seed=2, settings=(("FollowLine.kp", "17"),))])
+    (record,) = run_specs(prepared)
+    task = prepared.task_for(record)
+    assert task is not None
+    world, result = replay(task)
+    assert result.trace.digest() == record.trace_digest and world.name == record.name
+
+
+def test_dask_missing_is_a_located_error_naming_the_extra(monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys
+
+    from bt_linebot.errors import InputError
+    from bt_linebot.sweep import DaskBackend
+
+    monkeypatch.setitem(sys.modules, "distributed", None)  # import distributed -> ImportError
+    with pytest.raises(InputError) as caught:
+        DaskBackend("local")
+    assert caught.value.diagnostics[0].format() == (
+        "--dask:0:0: error: Dask is not installed: pip install 'bt-linebot[dask]'")
