@@ -54,15 +54,19 @@ REPORT_WIDTH = 160
 
 _DIGITS = re.compile(r"[0-9]+")
 
+MAX_WORKERS = 256
+"""Most local worker processes (more would only compete for the same cores)."""
+
 
 def register(subparsers: Any) -> None:
     """Add the ``sweep`` subcommand."""
     parser: argparse.ArgumentParser = subparsers.add_parser(
         "sweep",
         help="run many challenges x trees x seeds x settings in parallel and summarise them",
-        description="Run every combination of scenarios (a directory: every *.yaml below it, except base "
-        "files the others extend), trees, seeds, --set port values and noise scales, on local worker "
-        "processes or a Dask cluster. One JSON line per run goes to the results file as runs finish. "
+        description="Run every combination of scenarios (a directory: every *.yaml below it, except the "
+        "tracks without a challenge that others there extend), trees, seeds, --set port values and noise "
+        "scales, on local worker processes or a Dask cluster. One JSON line per run goes to the results "
+        "file as runs finish. "
         "Exit status: 0 every run passed, 1 some run failed, 2 invalid input.",
     )
     parser.add_argument("scenarios", metavar="SCENARIO_OR_DIR", nargs="+", help="challenge files or directories")
@@ -114,10 +118,13 @@ def parse_workers(text: str | None) -> int | None:
     """``--workers N``: a whole number, 1 or more."""
     if text is None:
         return None
-    if _DIGITS.fullmatch(text) is None or len(text) > 6:
+    if _DIGITS.fullmatch(text) is None:
         raise InputError.single("--workers", 0, 0, f"expected a whole number of workers (1 or more), got {text!r}")
     if int(text) < 1:
         raise InputError.single("--workers", 0, 0, f"must be 1 or more, got {text}")
+    if len(text) > 6 or int(text) > MAX_WORKERS:
+        raise InputError.single("--workers", 0, 0, f"at most {MAX_WORKERS} worker processes, got {text} "
+                                f"(runs are CPU-bound: this machine has {default_workers()} cores)")
     return int(text)
 
 
