@@ -13,6 +13,7 @@ from bt_linebot.agent.behaviours.gap_crossing import GapCrossing
 from bt_linebot.agent.behaviours.lap_check import LapCheck
 from bt_linebot.agent.behaviours.obstacle_slow_down import ObstacleSlowDown
 from bt_linebot.agent.behaviours.odometry import UpdateOdometry
+from bt_linebot.agent.behaviours.policy import Policy
 from bt_linebot.agent.behaviours.read_sensors import ReadSensors
 from bt_linebot.agent.behaviours.rotate_in_place import RotateInPlace
 from bt_linebot.agent.behaviours.speed_up_on_straights import SpeedUpOnStraights
@@ -45,6 +46,7 @@ REGISTRY: dict[str, type[LinebotBehaviour]] = {
         FindRememberedLine,
         RejoinLine,
         ApplyMotors,
+        Policy,
     )
 }
 """XML tag -> behaviour class, for every node a tree file may use."""
