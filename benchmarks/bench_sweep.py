@@ -5,9 +5,10 @@ processes, results appended to a JSONL file), first with ``--workers 1``, then w
 side by side in one process, and reports:
 
 * the wall time of each and their ratio (workers 2 / workers 1; 0.5 is a perfect 2x);
-* the per-run overhead share with 1 worker: everything that is not an episode (spawning the
-  worker, compiling each scenario, building each tree, shipping the run and its record, writing
-  the results line) as a share of the sweep's wall time, and per run.
+* the per-run overhead share with 1 worker: everything that is not an episode (planning the
+  matrix, spawning the worker, compiling each scenario, building each tree, shipping the run and
+  its record, writing the results line) as a share of the sweep's wall time, and per run, with
+  its parts.
 
 Measurements on a machine other people use are disturbed: report them as measured.
 
@@ -32,18 +33,23 @@ REPO = Path(__file__).resolve().parent.parent
 DEFAULT_SCENARIOS = [REPO / "scenarios" / f"challenge{n}.yaml" for n in (1, 2, 3, 4)]
 
 
-def sweep_once(scenarios: list[str], seeds: list[int], workers: int, results: Path) -> tuple[float, float, int]:
-    """One sweep; returns (wall seconds, summed episode seconds in the workers, runs that passed)."""
+def sweep_once(scenarios: list[str], seeds: list[int], workers: int, results: Path) -> dict[str, float]:
+    """One sweep; returns its wall time and where it went (seconds)."""
     started = time.perf_counter()
     prepared = prepare(build_matrix(scenarios, seeds=seeds))
-    episodes = 0.0
-    passed = 0
+    planned = time.perf_counter()
+    figures = {"episodes": 0.0, "setup": 0.0, "passed": 0, "first": 0.0}
     with LocalBackend(workers) as backend, ResultsWriter(results) as writer:
         for record in run_specs(prepared, backend):
             writer.write(record)
-            episodes += record.wall - record.setup_wall
-            passed += record.passed
-    return time.perf_counter() - started, episodes, passed
+            if not figures["first"]:  # the first record: worker start-up is what came before its run
+                figures["first"] = time.perf_counter() - planned - record.wall
+            figures["episodes"] += record.wall - record.setup_wall
+            figures["setup"] += record.setup_wall
+            figures["passed"] += record.passed
+    figures["wall"] = time.perf_counter() - started
+    figures["plan"] = planned - started
+    return figures
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -61,18 +67,20 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as scratch:
         for repeat in range(args.repeat):
             for workers in (1, 2):
-                wall, episodes, passed = sweep_once(scenarios, seeds, workers, Path(scratch) / f"{repeat}-{workers}.jsonl")
-                walls[workers].append(wall)
+                f = sweep_once(scenarios, seeds, workers, Path(scratch) / f"{repeat}-{workers}.jsonl")
+                walls[workers].append(f["wall"])
                 if workers == 1:
-                    shares.append((wall - episodes) / wall)
-                print(f"workers {workers}: {wall:.1f} s wall, {passed}/{runs} passed", file=sys.stderr)
+                    shares.append((f["wall"] - f["episodes"]) / f["wall"])
+                print(f"workers {workers}: {f['wall']:.1f} s wall, {f['passed']:.0f}/{runs} passed; planning "
+                      f"{f['plan']:.1f} s, worker start {f['first']:.1f} s, compile + tree build in workers "
+                      f"{f['setup']:.1f} s, episodes {f['episodes']:.1f} s (summed over workers)", file=sys.stderr)
     one, two = statistics.median(walls[1]), statistics.median(walls[2])
     share = statistics.median(shares)
     print(f"matrix: {len(scenarios)} scenarios x {len(seeds)} seeds = {runs} runs (medians of {args.repeat})")
     print(f"--workers 1: {one:.1f} s wall")
     print(f"--workers 2: {two:.1f} s wall  ({two / one:.2f}x the wall time of --workers 1)")
     print(f"per-run overhead with 1 worker: {share:.1%} of the wall time ({share * one / runs * 1000:.0f} ms a run: "
-          "worker start, compile, tree build, shipping, results line)")
+          "planning, worker start, compile, tree build, shipping, results line)")
     return 0
 
 

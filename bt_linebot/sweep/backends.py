@@ -79,11 +79,15 @@ def _ignore_interrupts() -> None:
 class LocalBackend(_Closing):
     """``workers`` local processes (spawned, so nothing of the parent's state leaks into a run).
 
-    At most one run per worker is in flight, so when the pool breaks (a worker was killed) the
-    runs lost are exactly those in flight. Each is retried once on a fresh pool, alone, so that a
-    run that kills its worker again is told apart from the runs that only shared the pool with it:
-    it is recorded as an error, and they complete.
+    Each worker has one run going and one queued (so it never waits for the parent between runs).
+    When the pool breaks (a worker was killed) every run in flight is lost with it. Those runs are
+    played again one at a time on fresh pools, which tells the run that kills its worker from the
+    runs that only shared the pool with it: a run that takes its worker down while alone is
+    retried once, and recorded as an error if it does so again; the others complete.
     """
+
+    QUEUED_PER_WORKER = 2
+    """Runs submitted per worker at a time: the one it runs and the next."""
 
     def __init__(self, workers: int | None = None) -> None:
         self.workers = workers or default_workers()
@@ -96,39 +100,47 @@ class LocalBackend(_Closing):
         return self._executor
 
     def run(self, tasks: Sequence[Task], worlds: dict[str, World]) -> Iterator[RunRecord]:
-        pending: deque[tuple[Task, int]] = deque((task, 0) for task in tasks)
-        in_flight: dict[Future[RunRecord], tuple[Task, int]] = {}
+        # Each entry: the task, how many times it took its worker down while running alone, and
+        # whether it must run alone (it was in flight when a pool broke).
+        pending: deque[tuple[Task, int, bool]] = deque((task, 0, False) for task in tasks)
+        in_flight: dict[Future[RunRecord], tuple[Task, int, bool]] = {}
         try:
             while pending or in_flight:
                 pool = self._pool()
-                while pending and len(in_flight) < self.workers:
-                    retry = pending[0][1] > 0
-                    if retry and in_flight:
-                        break  # a retry runs alone
-                    task, attempt = pending.popleft()
-                    in_flight[pool.submit(execute, task)] = (task, attempt)
-                    if retry:
+                while pending and len(in_flight) < self.workers * self.QUEUED_PER_WORKER:
+                    alone = pending[0][2]
+                    if alone and in_flight:
+                        break
+                    entry = pending.popleft()
+                    in_flight[pool.submit(execute, entry[0])] = entry
+                    if alone:
                         break
                 done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
-                lost: list[tuple[Task, int]] = []
+                broken = False
                 for future in done:
-                    task, attempt = in_flight.pop(future)
+                    entry = in_flight.pop(future)
                     try:
                         yield future.result()
                     except BrokenProcessPool:
-                        lost.append((task, attempt))
+                        broken = True
+                        in_flight[future] = entry  # lost with the others, handled below
                     except Exception as error:  # noqa: BLE001 -- the record itself failed to come back (pickling, ...)
-                        yield error_record(task, f"{type(error).__name__}: {error}")
-                if lost:
-                    # Every run still in flight went down with the pool.
-                    lost.extend(in_flight.values())
+                        yield error_record(entry[0], f"{type(error).__name__}: {error}")
+                if broken:
+                    lost = list(in_flight.values())
                     in_flight.clear()
                     self._discard()
-                    for task, attempt in reversed(lost):
-                        if attempt >= 1:
+                    if len(lost) == 1 and lost[0][2]:
+                        # It ran alone: it took its worker down. Once is retried; twice is an error.
+                        task, deaths, _ = lost[0]
+                        if deaths >= 1:
                             yield error_record(task, DIED)
                         else:
-                            pending.appendleft((task, attempt + 1))
+                            pending.appendleft((task, deaths + 1, True))
+                    else:
+                        # Which of them did it is unknown: each runs again, alone, uncharged.
+                        for task, deaths, _ in reversed(lost):
+                            pending.appendleft((task, deaths, True))
         finally:
             if in_flight:  # interrupted: do not wait for runs nobody will read
                 self._discard()
