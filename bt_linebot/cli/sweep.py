@@ -184,7 +184,11 @@ def resume(args: argparse.Namespace, the_plan: Plan) -> None:
         if record.key in wanted:
             latest[record.key] = record
     done = {key for key, record in latest.items() if record.error is None}
+    tasks = {task.key: task for task in the_plan.prepared.tasks}
     the_plan.previous = [record for key, record in latest.items() if key in done]
+    for record in the_plan.previous:
+        # The same run by content: report it under the names this sweep gives its files.
+        record.scenario, record.tree = tasks[record.key].spec.scenario, tasks[record.key].tree
     before = len(the_plan.prepared.tasks)
     the_plan.prepared.tasks = [task for task in the_plan.prepared.tasks if task.key not in done]
     note(args, f"resuming: {before - len(the_plan.prepared.tasks)} of {before} runs already in {path}")
