@@ -40,6 +40,7 @@ from bt_linebot.sweep import (
     prepare,
     summarize,
 )
+from bt_linebot.sweep.faults import parse_fault_options
 from bt_linebot.sweep.matrix import check_trees
 from bt_linebot.sweep.report import junit_xml, leaderboard_table, summary_table
 from bt_linebot.sweep.results import (
@@ -81,6 +82,9 @@ def register(subparsers: Any) -> None:
                         "repeat for a grid")
     matrix.add_argument("--noise-scale", metavar="K1,K2,...", default="1",
                         help="multiply every noise source by each K (default 1; 0 is noise off)")
+    matrix.add_argument("--fault", metavar="YAML", action="append", default=[], dest="faults",
+                        help="add this fault to every run, written as a scenario's faults: item, e.g. "
+                        "'line_sensor: {index: 4, stuck: 0}'; repeat for several at once")
     execution = parser.add_argument_group("execution")
     execution.add_argument("--workers", metavar="N", default=None,
                            help=f"local worker processes (default: the cores, {default_workers()} here); "
@@ -134,6 +138,7 @@ def plan(args: argparse.Namespace) -> Plan:
     parsed: dict[str, Any] = {}
     for name, parse in (("seeds", lambda: parse_seeds(args.seeds) if args.seeds is not None else [None]),
                         ("noise", lambda: parse_noise_scales(args.noise_scale)),
+                        ("faults", lambda: parse_fault_options(args.faults)),
                         ("settings", lambda: parse_settings(args.settings)),
                         ("workers", lambda: parse_workers(args.workers)),
                         ("found", lambda: discover(args.scenarios)),
@@ -148,7 +153,7 @@ def plan(args: argparse.Namespace) -> Plan:
     if problems:
         raise InputError(problems)
     specs = build_matrix(parsed["found"].files, trees=args.tree or [None], seeds=parsed["seeds"],
-                         settings=parsed["settings"], noise_scales=parsed["noise"])
+                         settings=parsed["settings"], noise_scales=parsed["noise"], modifiers=parsed["faults"])
     prepared = prepare(specs)
     result = Plan(prepared=prepared, skipped=parsed["found"].skipped, workers=parsed["workers"],
                   order={task.key: index for index, task in enumerate(prepared.tasks)})
