@@ -14,7 +14,7 @@ appended to ``--results`` (JSON lines) at once, so an interrupted matrix still h
 Usage::
 
     nice -n 10 python benchmarks/faults.py [--tree FILE] [--seeds 1-10] [--workers 2]
-        [--only 'line_sensor'] [--results out/faults.jsonl] [--table-only]
+        [--only 'line_sensor'] [--results out/faults.jsonl] [--resume] [--table-only]
 """
 
 from __future__ import annotations
@@ -125,6 +125,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     parser.add_argument("--results", type=Path, default=REPO / "out" / "faults.jsonl", help="JSON lines, appended")
     parser.add_argument("--table-only", action="store_true", help="print the table of --results, run nothing")
+    parser.add_argument("--resume", action="store_true", help="skip the runs already in --results; table them too")
     args = parser.parse_args(argv)
 
     console = Console(width=200)
@@ -142,6 +143,11 @@ def main(argv: list[str] | None = None) -> int:
     ]
     args.results.parent.mkdir(parents=True, exist_ok=True)
     results = []
+    if args.resume and args.results.exists():
+        results = [json.loads(line) for line in args.results.read_text().splitlines() if line.strip()]
+        done = {(r["fault"], r["challenge"], r["seed"]) for r in results}
+        results = [r for r in results if (r["fault"], r["challenge"], r["seed"]) in {j[:3] for j in jobs}]
+        jobs = [j for j in jobs if j[:3] not in done]
     started = time.perf_counter()
     with multiprocessing.get_context("spawn").Pool(args.workers) as pool, args.results.open("a") as sink:
         for r in pool.imap_unordered(run_one, jobs, chunksize=1):

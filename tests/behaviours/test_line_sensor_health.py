@@ -188,3 +188,11 @@ def test_a_suspect_outer_element_follows_a_drift_through_one_flipped_reading(boa
     for reading in ("00100",) * 100 + ("01100",) * 5 + ("01000",) * 5 + ("01100",):
         feed(board, node, reading)
     assert feed(board, node, "00000") == bits("10000")
+
+
+def test_an_outer_element_follows_a_sharp_corner_whose_paint_reached_its_side(board, make_node):
+    node = make_node("LineSensorHealth")
+    convict_outer_left(board, node)
+    for reading in ("00100",) * 10 + ("01100", "01110", "01110", "01110"):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("10000")

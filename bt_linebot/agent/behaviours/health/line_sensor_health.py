@@ -51,7 +51,9 @@ class LineSensorHealth(LinebotBehaviour):
     within ``infer_distance`` of travel after its neighbour last did (the line passed from the
     neighbour onto it; for an outer element, only when the line was moving outward: drifting out
     to the neighbour alone, or sweeping onto it within ``cross_distance`` before it vanished, as
-    at a sharp corner; a line that vanishes where it was, in a gap, is not followed out). So line
+    at a sharp corner, or when the paint last seen was wider than a line, reached this side and not
+    the far outer element (a sharp corner turning this way); a line that vanishes where it was,
+    in a gap, is not followed out). So line
     following runs on four elements with the lost one's position re-weighted in, the ground history
     records the line where it went, and the start line still lights all five for the lap check.
 
@@ -249,6 +251,10 @@ class LineSensorHealth(LinebotBehaviour):
                     last & self._stable
                 )
                 sweep = masked[i] and swept and inner in last and moved and near_side
-                onto = drift or sweep
+                # Paint wider than a line (three or more lit) that reached this side and not the far
+                # outer element: a sharp corner turning this way (one the other way lights the far one).
+                far = 4 if i == 0 else 0
+                wide = len(last) >= 3 and inner in last and far not in last and not masked[far]
+                onto = drift or sweep or wide
             out[i] = bar or onto
         return tuple(out)
