@@ -30,8 +30,8 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from pass_rate import parse_seeds
+from bt_linebot.sweep import parse_seeds
+
 
 REPO = Path(__file__).resolve().parent.parent
 CHALLENGES = {n: REPO / "scenarios" / f"challenge{n}.yaml" for n in (1, 2, 3, 4)}
