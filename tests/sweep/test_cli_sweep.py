@@ -97,11 +97,13 @@ def test_several_trees_are_ranked(oval: Path, tmp_path: Path, capsys: pytest.Cap
     assert [g["tree"] for g in summary["groups"]] == [e["tree"] for e in board]
 
 
-def test_the_progress_bar_shows_runs_and_eta_on_stderr_unless_quiet(oval: Path, tmp_path: Path) -> None:
+def test_the_progress_bar_shows_runs_and_eta_on_stderr_unless_quiet(
+    oval: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     env = {**os.environ, "FORCE_COLOR": "1", "TTY_COMPATIBLE": "1", "COLUMNS": "120"}
     command = [sys.executable, "-m", "bt_linebot", "sweep", str(oval), "--workers", "1",
                "--results", str(tmp_path / "r.jsonl")]
     shown = subprocess.run(command, capture_output=True, text=True, env=env, check=True)
     assert "ETA" in shown.stderr and "1/1" in shown.stderr
-    hidden = subprocess.run([*command, "--quiet"], capture_output=True, text=True, env=env, check=True)
-    assert "ETA" not in hidden.stderr and hidden.stderr == ""
+    assert main(["sweep", str(oval), "--workers", "1", "--results", str(tmp_path / "r.jsonl"), "--quiet"]) == 0
+    assert capsys.readouterr().err == ""
