@@ -196,3 +196,10 @@ def test_an_outer_element_follows_a_sharp_corner_whose_paint_reached_its_side(bo
     for reading in ("00100",) * 10 + ("01100", "01110", "01110", "01110"):
         feed(board, node, reading)
     assert feed(board, node, "00000") == bits("10000")
+
+
+def test_a_sharp_corner_then_a_flipped_bit_does_not_convict_the_far_outer_element(board, make_node):
+    node = make_node("LineSensorHealth")
+    for reading in ("00100",) * 100 + ("11100", "11110", "00010", "00000"):
+        assert feed(board, node, reading) == bits(reading)
+    assert beliefs(board) == []

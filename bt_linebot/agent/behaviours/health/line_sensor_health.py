@@ -187,7 +187,7 @@ class LineSensorHealth(LinebotBehaviour):
             # A bar passed over the middle: if the far outer element saw it, this one did not, and
             # the line goes on under the middle, it was a full bar (the start line, a cross), not
             # a corner's paint (after which the line is lost), and this element missed it.
-            goes_on = lit in ONE_LINE and bool(lit & set(INNER))
+            goes_on = lit in ONE_LINE and CENTRE in lit  # the line under the middle, not a flipped bit
             if goes_on and self._bar_other[i] and not self._bar_self[i]:
                 if masked[i] or d - self._changed_at[i] >= self.p.outer_dark_distance:
                     if not masked[i]:
@@ -250,7 +250,7 @@ class LineSensorHealth(LinebotBehaviour):
                 drift = self._stable == {inner} and self._stable_before == {inner, CENTRE} and bool(
                     last & self._stable
                 )
-                sweep = masked[i] and swept and inner in last and moved and near_side
+                sweep = masked[i] and swept and inner in last and moved and near_side and len(before) <= 2
                 # Paint wider than a line (three or more lit) that reached this side and not the far
                 # outer element: a sharp corner turning this way (one the other way lights the far one).
                 far = 4 if i == 0 else 0
