@@ -48,9 +48,18 @@ def test_a_side_reading_that_stays_put_while_turning_is_stuck(board, make_node):
     node = make_node("RangerHealth", stuck_turn="45")
     for _ in range(10):
         turn(board, 5.0)
-        feed(board, node, (8, 80, 80))
-    assert beliefs(board) == ["ranger[0] stuck min"]
-    assert feed(board, node, (8, 80, 80)) == (80, 80, 80)
+        feed(board, node, (30, 80, 80))
+    assert beliefs(board) == ["ranger[0] stuck 30"]
+    assert feed(board, node, (30, 80, 80)) == (80, 80, 80)
+
+
+def test_a_side_reading_at_its_minimum_while_turning_beside_a_wall_is_believed(board, make_node):
+    node = make_node("RangerHealth", stuck_turn="45")
+    board[keys.OBSTACLE_ACTIVE] = True
+    for _ in range(20):
+        turn(board, -5.0)  # turning right on the spot, the wall nearer than the ranger can tell
+        assert feed(board, node, (8, 80, 80)) == (8, 80, 80)
+    assert beliefs(board) == []
 
 
 def test_a_side_reading_that_stays_put_while_driving_along_a_wall_is_believed(board, make_node):
@@ -89,8 +98,8 @@ def test_a_ranger_that_changes_is_healthy_again(board, make_node):
     node = make_node("RangerHealth")
     for _ in range(10):
         turn(board, 5.0)
-        feed(board, node, (8, 80, 80))
-    assert beliefs(board) == ["ranger[0] stuck min"]
+        feed(board, node, (20, 80, 80))
+    assert beliefs(board) == ["ranger[0] stuck 20"]
     assert feed(board, node, (30, 80, 80)) == (30, 80, 80)
     assert beliefs(board) == []
 

@@ -17,9 +17,10 @@ class RangerHealth(LinebotBehaviour):
 
     Rules, on the raw readings (a reading that changes makes its ranger healthy again at once):
 
-    * **constant against the motion**: a reading under the maximum that has not changed by a
-      single cm while the robot turned ``stuck_turn`` degrees (odometry; a beam sweeping that far
-      over anything real reads another distance), or, for the front ranger, while it drove
+    * **constant against the motion**: a reading above the minimum and under the maximum that has
+      not changed by a single cm while the robot turned ``stuck_turn`` degrees (odometry; a beam
+      sweeping that far over anything real reads another distance; at the minimum the reading
+      saturates, so it proves nothing), or, for the front ranger, while it drove
       ``stuck_travel`` metres forward (it drove toward what it sees: the distance must shrink).
       The ranger then reads the maximum (nothing seen), so obstacle handling runs on the others.
     * **a close reading that was never approached**: while line following, the front ranger
@@ -27,8 +28,9 @@ class RangerHealth(LinebotBehaviour):
       from far away) is not believed until it changes; a front ranger stuck at its minimum from the
       start does not send the robot round an obstacle that is not there.
     * **blind front**: the front ranger reading nothing (or masked) while both side rangers see
-      something within ``blind_side`` cm (an obstacle square ahead), or while line following one
-      side reads its minimum (an obstacle at the body's front corner, touching it), is believed
+      something within ``blind_side`` cm (an obstacle square ahead), or — when the front is
+      already believed stuck — while line following one side reads its minimum (an obstacle at the
+      body's front corner, touching it), is believed
       stuck at its maximum; the front reads the nearer side's distance, so the obstacle manoeuvre
       still starts instead of the robot pushing against the obstacle.
 
@@ -98,7 +100,10 @@ class RangerHealth(LinebotBehaviour):
             if self._masked[k] or raw[k] >= max_cm:
                 continue
             travelled = k == FRONT and d - self._since_distance[k] >= self.p.stuck_travel
-            if self._turned[k] >= self._stuck_turn or travelled:
+            # A reading at the minimum saturates (anything nearer reads the same), so turning beside
+            # a wall that close does not contradict it: only a reading in range can be stuck by turning.
+            turned = self._turned[k] >= self._stuck_turn and raw[k] > self._min_cm
+            if turned or travelled:
                 self._masked[k] = True
                 health.believe(f"ranger[{k}]", f"ranger[{k}] stuck {self._word(raw[k])}", observation.time)
         out = [max_cm if self._masked[k] else raw[k] for k in range(3)]
@@ -108,7 +113,9 @@ class RangerHealth(LinebotBehaviour):
         both = out[0] <= self.p.blind_side and out[2] <= self.p.blind_side
         # A side ranger come down to its minimum is an obstacle at the body's front corner, touching
         # it (one that read its minimum from the start may itself be stuck).
-        touching = not getattr(bb, keys.OBSTACLE_ACTIVE) and any(
+        # Only for a front believed broken: a healthy front that reads nothing while a side is that
+        # near is beside an obstacle already gone round (the end of the manoeuvre), not facing one.
+        touching = self._masked[FRONT] and not getattr(bb, keys.OBSTACLE_ACTIVE) and any(
             out[k] <= self._min_cm and self._has_changed[k] for k in (0, 2)
         )
         if out[FRONT] >= max_cm and (both or touching):
