@@ -78,7 +78,7 @@ class LineSensorHealth(LinebotBehaviour):
         "outer_dark_distance": (0.0, None),
         "infer_distance": (0.0, None),
     }
-    READS = (keys.OBSERVATION, keys.DISTANCE, keys.HEALTH)
+    READS = (keys.OBSERVATION, keys.DISTANCE, keys.HEALTH, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.OBSERVATION,)
     SERVICE = True
 
@@ -126,7 +126,9 @@ class LineSensorHealth(LinebotBehaviour):
         self._prev = raw
         self._stuck_lit(raw, d, health, observation.time)
         self._stuck_dark(raw, d, health, observation.time)
-        line = self._repaired(raw, d)
+        # Suspects are inferred only while following the line: going round an obstacle the robot
+        # meets lines at any angle, and a healthy outer element's silence there says nothing.
+        line = self._repaired(raw, d, suspect=not getattr(bb, keys.OBSTACLE_ACTIVE))
         if line != raw:
             setattr(bb, keys.OBSERVATION, observation._replace(line=line))
         return Status.SUCCESS
@@ -205,13 +207,13 @@ class LineSensorHealth(LinebotBehaviour):
             if self._run == 2 and lit != self._stable:
                 self._stable_before, self._stable = self._stable, lit
 
-    def _repaired(self, raw: tuple[bool, ...], d: float) -> tuple[bool, ...]:
+    def _repaired(self, raw: tuple[bool, ...], d: float, suspect: bool = True) -> tuple[bool, ...]:
         masked = self._masked
         # An outer element dark for long is a suspect: it may be dead and not yet convicted (that
         # takes a full bar: the start line may be a lap away). It gets the outward inference too,
         # so a tight curve is not lost on the way to the first bar; a healthy one lights itself.
         suspects = [
-            i in (0, 4) and not raw[i] and d - self._changed_at[i] >= self.p.outer_dark_distance
+            suspect and i in (0, 4) and not raw[i] and d - self._changed_at[i] >= self.p.outer_dark_distance
             for i in range(SENSORS)
         ]
         if True not in masked and True not in suspects:
