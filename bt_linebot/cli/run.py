@@ -1,5 +1,5 @@
 """``bt-linebot run SCENARIO [--tree FILE] [--seed N] [--json FILE|-] [--junit FILE] [--quiet]
-[--plot FILE] [--gif FILE] [--snapshots DIR [--snapshots-max N]]``.
+[--plot FILE] [--gif FILE] [--snapshots DIR [--snapshots-max N]] [--html FILE]``.
 
 Runs one challenge headless and prints the referee's verdict: a table with one row per criterion
 (expected, actual, PASS/FAIL) and a line of metrics. ``--json`` writes the report of SPEC section 2
@@ -66,6 +66,8 @@ def register(subparsers: Any) -> None:
                           help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, index")
     pictures.add_argument("--snapshots-max", metavar="N", type=int, default=200,
                           help="keep at most N snapshots (default 200); later changes are counted, not kept")
+    pictures.add_argument("--html", metavar="FILE", default=None,
+                          help="a self-contained HTML replay: track, robot and tree on one timeline (.html)")
     parser.set_defaults(handler=run)
 
 
@@ -132,6 +134,10 @@ def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
         raise InputError.single("--snapshots-max", 0, 0, f"must be 1 or more, got {args.snapshots_max}")
     if snapshots is not None:
         outputs["snapshots"] = check_snapshot_dir(snapshots)
+    if getattr(args, "html", None) is not None:
+        from bt_linebot.render.replay import check_replay_target
+
+        outputs["html"] = check_replay_target(args.html)
     return outputs
 
 
@@ -215,6 +221,15 @@ def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, out
         rows = recorder.write(snap_dir)
         dropped = f"; {recorder.dropped} later changes not kept (--snapshots-max)" if recorder.dropped else ""
         note(args, f"wrote {len(rows)} snapshots to {snap_dir}{dropped}")
+
+
+def attach_replay(agent: Agent, path: Path | None) -> Any:
+    """Start recording for the ``--html`` replay (None, and nothing recorded or imported, without it)."""
+    if path is None:
+        return None
+    from bt_linebot.render.replay import Replay
+
+    return Replay(agent, path)
 
 
 def resolve_tree(cli_tree: str | None, world: World) -> Path:
@@ -339,7 +354,10 @@ def run(args: argparse.Namespace) -> int:
     agent = make_agent(world, tree_path)
     recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
     make_snapshot_dir(outputs.get("snapshots"))  # every input is valid: only now is anything created
+    replay = attach_replay(agent, outputs.get("html"))
     result, wall = execute(world, agent, seed, args.quiet)
     report(result, args, outputs, wall)
     draw_pictures(world, result, args, outputs, recorder)
+    if replay is not None:
+        note(args, replay.write(world, result))
     return 0 if result.passed else 1

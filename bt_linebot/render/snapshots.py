@@ -36,8 +36,8 @@ from bt_linebot.render.tree import STATUS_STYLE, STATUS_WORDS, TreeGraph, preord
 DEFAULT_MAX_SNAPSHOTS = 200
 
 # One byte per node: index into this tuple.
-_CODES: tuple[Status, ...] = (Status.INVALID, Status.SUCCESS, Status.FAILURE, Status.RUNNING)
-_CODE_OF: dict[Status, int] = {status: code for code, status in enumerate(_CODES)}
+STATUS_CODES: tuple[Status, ...] = (Status.INVALID, Status.SUCCESS, Status.FAILURE, Status.RUNNING)
+CODE_OF: dict[Status, int] = {status: code for code, status in enumerate(STATUS_CODES)}
 
 
 @dataclass(frozen=True)
@@ -57,7 +57,7 @@ class Snapshot:
     statuses: bytes
 
 
-class _TickedVisitor(py_trees.visitors.VisitorBase):
+class TickedVisitor(py_trees.visitors.VisitorBase):
     """Collects the nodes ticked during one tick, with the status each returned.
 
     py_trees calls ``run`` for each node right after ticking it; the status is read then, because a
@@ -104,7 +104,7 @@ class SnapshotRecorder:
         self.nodes = [info.node for info in infos]
         self.short_names = [info.short_name for info in infos]
         self._index: dict[uuid.UUID, int] = {node.id: i for i, node in enumerate(self.nodes)}
-        self._visitor = _TickedVisitor()
+        self._visitor = TickedVisitor()
         self._last_tip: py_trees.behaviour.Behaviour | None | bool = False  # False: nothing seen yet
         self.snapshots: list[Snapshot] = []
         self.dropped = 0
@@ -135,7 +135,7 @@ class SnapshotRecorder:
         packed = bytearray(len(self.nodes))
         index = self._index
         for node, status in ticked:
-            packed[index[node.id]] = _CODE_OF[status]
+            packed[index[node.id]] = CODE_OF[status]
         statuses = bytes(packed)
         if len(self.snapshots) >= self.max_snapshots:
             self.dropped += 1
@@ -147,7 +147,7 @@ class SnapshotRecorder:
 
     def status_map(self, snapshot: Snapshot) -> dict[uuid.UUID, Status]:
         """The snapshot's statuses keyed by node id (only visited nodes)."""
-        return {self.nodes[i].id: _CODES[code] for i, code in enumerate(snapshot.statuses) if code}
+        return {self.nodes[i].id: STATUS_CODES[code] for i, code in enumerate(snapshot.statuses) if code}
 
     def active_branch(self, snapshot: Snapshot) -> list[py_trees.behaviour.Behaviour]:
         """The nodes from the root down to the snapshot's tip (empty if nothing was running)."""
