@@ -79,8 +79,9 @@ def assert_active_node_is_trace_label(state: dict[str, Any], run: RecordedRun, t
     assert state["statuses"] == [STATUS_WORDS[STATUS_CODES[code]] for code in recorded]
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def bypass_page(browser: Any, bypass_run: RecordedRun) -> Any:
+    """One page of the bypass run, shared by the tests that only seek and look (each seeks first)."""
     page, problems = open_replay(browser, bypass_run.html)
     wait_until_drawn(page)
     yield page

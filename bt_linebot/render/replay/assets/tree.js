@@ -24,9 +24,17 @@ function setupTree() {
     treeEdges.push({ group, paths: Array.from(group.querySelectorAll("path, polygon")),
       from: Number(group.dataset.from), to: Number(group.dataset.to) });
   }
-  // Fit the picture to its panel (Graphviz gives a size in points).
+  // Fit the picture to its panel (Graphviz gives a size in points); the button toggles its own size.
+  const box = document.getElementById("tree");
+  box.style.setProperty("--tree-width", treeSvg.getAttribute("width"));
+  box.style.setProperty("--tree-height", treeSvg.getAttribute("height"));
   treeSvg.removeAttribute("width"); treeSvg.removeAttribute("height");
   treeSvg.setAttribute("preserveAspectRatio", "xMidYMid meet");
+  const zoom = document.getElementById("tree-zoom");
+  zoom.addEventListener("click", () => {
+    const actual = box.classList.toggle("actual-size");
+    zoom.textContent = actual ? "fit to panel" : "actual size";
+  });
 }
 
 function drawTree(tick) {
