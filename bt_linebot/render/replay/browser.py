@@ -32,7 +32,7 @@ CHROMIUM_ARGS: tuple[str, ...] = (
     "--no-first-run",
 )
 INSTALL_HINT = "install Debian's browser with `apt-get install chromium` (or set BT_LINEBOT_CHROMIUM=/path/to/chromium)"
-VIEWPORT = {"width": 1500, "height": 1100}
+VIEWPORT: Any = {"width": 1500, "height": 1100}
 
 
 def find_chromium() -> str | None:

@@ -23,10 +23,10 @@ import shapely
 
 from bt_linebot.render.palette import label_colour
 from bt_linebot.render.ports import describe_ports
-from bt_linebot.render.tree import STATUS_STYLE, STATUS_WORDS, kind_words, preorder
 from bt_linebot.render.replay.recorder import BELIEF_FIELDS
 from bt_linebot.render.replay.tree_svg import tree_svg
 from bt_linebot.render.snapshots import STATUS_CODES
+from bt_linebot.render.tree import STATUS_STYLE, STATUS_WORDS, kind_words, preorder
 from bt_linebot.scenario.world import World
 
 FORMAT_VERSION = 1
@@ -130,9 +130,9 @@ def active_leaves(labels: Sequence[str], label: np.ndarray, nodes: Sequence[py_t
     on that tick is taken (else the one that succeeded, else the first). ``-1``: no node has that name.
     """
     by_name: dict[str, list[int]] = {}
-    for i, node in enumerate(nodes):
-        if not node.children:
-            by_name.setdefault(node.name.rsplit(".", 1)[-1], []).append(i)
+    for i, behaviour in enumerate(nodes):
+        if not behaviour.children:
+            by_name.setdefault(behaviour.name.rsplit(".", 1)[-1], []).append(i)
     runs: list[list[int]] = []
     change_at = [tick for tick, _ in changes]
     position = 0
@@ -207,7 +207,7 @@ def event_kind(event: Mapping[str, Any]) -> str:
         return "lap"
     if what.startswith("turned around"):
         return "turn"
-    if what.startswith("stopped") or what.startswith("at rest"):
+    if what.startswith(("stopped", "at rest")):
         return "stop"
     return "other"
 
@@ -230,7 +230,7 @@ def events_data(result: Any, times: np.ndarray) -> list[dict[str, Any]]:
     for i, event in enumerate(events):
         time = float(event["time"])
         # The referee judges the pose after a step: that pose is the next row's.
-        tick = int(min(np.searchsorted(times, time - 1e-9), last)) if len(times) else 0
+        tick = min(int(np.searchsorted(times, time - 1e-9)), last) if len(times) else 0
         out.append({
             "time": time,
             "tick": tick,

@@ -111,7 +111,7 @@ def test_the_page_is_self_contained_and_its_data_is_the_payload(bypass_run: Reco
     html = bypass_run.html.read_text(encoding="utf-8")
     assert not re.search(r"""(src|href)\s*=\s*["']?(https?:|//)""", html)
     assert "default-src 'none'" in html
-    block = re.search(r'<script id="replay-data" type="application/json">(.*?)</script>', html, re.S)
+    block = re.search(r'<script id="replay-data" type="application/json">(.*?)</script>', html, re.DOTALL)
     assert block is not None
     data = json.loads(block.group(1))
     expected = dict(bypass_run.payload)
