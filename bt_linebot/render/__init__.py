@@ -11,6 +11,8 @@ Modules (import the one you need; matplotlib is loaded only by the plotting ones
 - :mod:`bt_linebot.render.run_plot`: the robot's path coloured by behaviour, events, verdict.
 - :mod:`bt_linebot.render.animation`: the run as a GIF (or MP4 through ffmpeg), by blitting.
 - :mod:`bt_linebot.render.gif`: the streaming GIF writer the animation uses.
+- :mod:`bt_linebot.render.replay`: the run as one self-contained HTML page (``run --html``): track,
+  robot and the tree's statuses on one timeline; recorded during the run only when asked for.
 - :mod:`bt_linebot.render.figure`, :mod:`~bt_linebot.render.palette`, :mod:`~bt_linebot.render.output`:
   headless figures, behaviour colours, and checks of output paths before any work is done.
 """
