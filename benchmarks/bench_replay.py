@@ -4,7 +4,8 @@ Prints, as medians of ``--repeat`` runs:
 
 - what recording costs in the control loop: the same 60 s run with and without the
   :class:`~bt_linebot.render.replay.recorder.ReplayRecorder` (runs interleaved, so a machine's
-  changing load hits both alike), in microseconds per tick;
+  changing load hits both alike), in microseconds of the process's CPU time per tick (CPU time,
+  not wall time: on a shared machine the wall time of a run varies by tens of percent);
 - the time to write the page after the run, and its size;
 - with ``--long``: the same for a real 600 s run (the size limits are 3 MB for 60 s, 15 MB for 600 s).
 
@@ -36,12 +37,12 @@ def cut_world(seconds: float) -> World:
 
 
 def timed_run(world: World, record: bool) -> tuple[float, RunResult, ReplayRecorder | None]:
-    """Wall seconds of one run (with or without the recorder), its result and recorder."""
+    """CPU seconds of one run (with or without the recorder), its result and recorder."""
     agent = BehaviourTreeAgent(TREE, mission_inputs(world.challenge.goal))
     recorder = ReplayRecorder(agent.tree) if record else None
-    started = time.perf_counter()
+    started = time.process_time()
     result = run_episode(world, agent, 1)
-    return time.perf_counter() - started, result, recorder
+    return time.process_time() - started, result, recorder
 
 
 def measure(seconds: float, repeat: int, out: Path) -> None:
@@ -58,7 +59,7 @@ def measure(seconds: float, repeat: int, out: Path) -> None:
     steps = len(result.trace)
     extra = (statistics.median(recorded) - statistics.median(plain)) / steps * 1e6
     print(f"{seconds:5g} s run ({steps} ticks, {len(recorder.changes)} status changes): "
-          f"run {statistics.median(plain):.2f} s without recording, {statistics.median(recorded):.2f} s with "
+          f"run {statistics.median(plain):.2f} s CPU without recording, {statistics.median(recorded):.2f} s with "
           f"({extra:+.1f} us per tick); page written in {statistics.median(writes):.2f} s, "
           f"{statistics.median(sizes) / 1e6:.2f} MB")
 

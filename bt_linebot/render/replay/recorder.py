@@ -32,19 +32,18 @@ BELIEF_FIELDS: tuple[str, ...] = (
 """The columns of :attr:`ReplayRecorder.beliefs`, one row per tick (NaN when the agent has no such key)."""
 
 
+_NUMBER_KEYS = (keys.DISTANCE, keys.LAPS, keys.TURNED, keys.DONE, keys.OBSTACLE_ACTIVE, keys.OBSTACLE_CORNERS,
+                keys.SPEED_SCALE)
+_NAN3 = (math.nan, math.nan, math.nan)
+
+
 def _belief_row(storage: dict[str, object]) -> tuple[float, ...]:
     """One tick's values of :data:`BELIEF_FIELDS`, read from the blackboard's storage."""
     pose = storage.get(keys.POSE)
-    x, y, heading = pose if isinstance(pose, (tuple, list)) and len(pose) == 3 else (math.nan,) * 3
-
-    def number(key: str) -> float:
-        value = storage.get(key)
-        return float(value) if isinstance(value, (int, float)) else math.nan
-
-    return (
-        float(x), float(y), float(heading), number(keys.DISTANCE), number(keys.LAPS), number(keys.TURNED),
-        number(keys.DONE), number(keys.OBSTACLE_ACTIVE), number(keys.OBSTACLE_CORNERS), number(keys.SPEED_SCALE),
-    )
+    if not (isinstance(pose, (tuple, list)) and len(pose) == 3):
+        pose = _NAN3
+    values = [storage.get(key) for key in _NUMBER_KEYS]
+    return (*pose, *[v if isinstance(v, (int, float)) else math.nan for v in values])  # type: ignore[misc]
 
 
 class ReplayRecorder:
