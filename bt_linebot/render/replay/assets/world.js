@@ -187,7 +187,7 @@ function drawWorld(tick) {
     g.setTransform(1, 0, 0, 1, 0, 0); g.clearRect(0, 0, trailLayer.width, trailLayer.height);
     g.setTransform(view.dpr, 0, 0, view.dpr, 0, 0); trailUntil = 0;
   }
-  if (tick > trailUntil) { strokeTrail(g, trailUntil, tick, 2.5); trailUntil = tick; }
+  if (tick > trailUntil) { strokeTrail(g, trailUntil, tick, 3); trailUntil = tick; }
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.drawImage(trackLayer, 0, 0); ctx.drawImage(faintLayer, 0, 0); ctx.drawImage(trailLayer, 0, 0);
   ctx.setTransform(view.dpr, 0, 0, view.dpr, 0, 0);
