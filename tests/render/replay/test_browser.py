@@ -178,16 +178,20 @@ def test_play_pause_speed_steps_keyboard_and_scrubbing(bypass_page: Any, bypass_
     page.click("#step-back")
     page.click("#step-back")
     assert state_of(page)["tick"] == 99
+    page.click("#play")  # then space pauses, once (the focused button is not clicked again)
+    assert state_of(page)["playing"] is True
+    page.keyboard.press(" ")
+    assert state_of(page)["playing"] is False
+    page.click("#step-back")
     page.select_option("#speed", "8")
     assert state_of(page)["speed"] == 8
-    page.locator("#timebar").focus()
-    page.keyboard.press(" ")
+    page.keyboard.press(" ")  # straight after choosing a speed
     assert state_of(page)["playing"] is True
     page.wait_for_timeout(600)
     page.keyboard.press(" ")
     state = state_of(page)
     assert state["playing"] is False
-    assert state["tick"] > 99 + 100, "8x for 0.6 s should have played more than a sim second"
+    assert state["tick"] > 120 + 100, "8x for 0.6 s should have played more than a sim second"
     assert_robot_drawn_at_trace(page, bypass_run, state["tick"])
     box = page.locator("#timebar").bounding_box()
     page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] - 4)

@@ -77,7 +77,11 @@ function setupControls() {
   playButton.addEventListener("click", () => (state.playing ? pause() : play()));
   document.getElementById("step-back").addEventListener("click", () => { pause(); seek(state.tick - 1); });
   document.getElementById("step-forward").addEventListener("click", () => { pause(); seek(state.tick + 1); });
-  speedSelect.addEventListener("change", () => { state.speed = Number(speedSelect.value); });
+  speedSelect.addEventListener("change", () => { state.speed = Number(speedSelect.value); timebar.focus(); });
+  // After a click the keys belong to the replay again (space on a focused button would click it too).
+  for (const button of document.querySelectorAll(".controls button")) {
+    button.addEventListener("click", () => timebar.focus({ preventScroll: true }));
+  }
   const input = document.getElementById("goto");
   document.getElementById("goto-form").addEventListener("submit", (event) => {
     event.preventDefault();
