@@ -109,7 +109,10 @@ class BehaviourTreeAgent:
             robot: The robot's nominal constants (its spec sheet).
         """
         keys.seed_blackboard(robot)
-        self.tree.interrupt()
+        # Stop every node (statuses INVALID, composites forget their current child): the tree's
+        # own interrupt() only ends a tick_tock loop, so a run cut short mid-bypass would leave the
+        # memory sequence to resume there in the next run.
+        self.tree.root.stop(Status.INVALID)
         if not self._ready:
             self.tree.setup()
             self._ready = True
