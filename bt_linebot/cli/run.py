@@ -141,15 +141,14 @@ def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
     return outputs
 
 
-def check_snapshot_dir(path: str) -> Path:
-    """Check, without creating anything, that ``--snapshots DIR`` can be used as a directory.
+def check_snapshot_dir(path: str, option: str = "--snapshots") -> Path:
+    """Check, without creating anything, that ``--snapshots DIR`` (or *option*) can be used as a directory.
 
     It must be an existing writable directory, or not exist and have a nearest existing ancestor
     that is a writable directory (``mkdir -p`` will then succeed).
     """
     from bt_linebot.render.output import output_error
 
-    option = "--snapshots"
     if not path.strip():
         raise output_error(repr(path), f"{option}: the directory name is empty")
     if "\0" in path:  # only from Python callers: a command line cannot carry a NUL byte
