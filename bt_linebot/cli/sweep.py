@@ -1,6 +1,6 @@
 """``bt-linebot sweep SCENARIO_OR_DIR... [--tree FILE]... [--seeds SPEC] [--set TARGET.PORT=V1,V2,...]...
 [--noise-scale K1,K2,...] [--workers N] [--dask ADDRESS|local] [--results FILE.jsonl] [--resume]
-[--json FILE|-] [--junit FILE] [--quiet]``.
+[--json FILE|-] [--junit FILE] [--html DIR [--html-all]] [--quiet]``.
 
 Runs the matrix scenarios × trees × seeds × settings × noise scales on local worker processes or a
 Dask cluster (engine: :mod:`bt_linebot.sweep`), appends one JSON line per run to the results file
@@ -95,6 +95,9 @@ def register(subparsers: Any) -> None:
                          help="skip the runs already in the results file (errors are run again)")
     outputs.add_argument("--json", metavar="FILE|-", default=None, help="write the summary as JSON (- for stdout)")
     outputs.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report, one case per run")
+    outputs.add_argument("--html", metavar="DIR", default=None,
+                         help="DIR/index.html: the summary table linking to HTML replays of the failing runs")
+    outputs.add_argument("--html-all", action="store_true", help="with --html: replays of every run, passing too")
     outputs.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
     parser.set_defaults(handler=sweep)
 
@@ -169,6 +172,12 @@ def check_outputs(args: argparse.Namespace, prepared: Prepared) -> dict[str, Pat
             outputs[name] = path
     if args.junit == "-":
         raise InputError.single("--junit", 0, 0, "give a file name (only --json may write to stdout)")
+    if args.html_all and args.html is None:
+        raise InputError.single("--html-all", 0, 0, "needs --html DIR (where the replays go)")
+    if args.html is not None:
+        from bt_linebot.cli.run import check_snapshot_dir
+
+        outputs["html"] = check_snapshot_dir(args.html, option="--html")
     return outputs
 
 
@@ -276,6 +285,7 @@ def sweep(args: argparse.Namespace) -> int:
         verb = "extends" if len(users) == 1 else "extend"
         note(args, f"skipped {base}: a track without a challenge that {', '.join(users)} {verb}; "
              "name it on its own to sweep it")
+    tasks = list(the_plan.prepared.tasks)  # the replays may need the runs --resume skips
     resume(args, the_plan)
     backend = make_backend(args, the_plan)
     try:
@@ -283,4 +293,10 @@ def sweep(args: argparse.Namespace) -> int:
     finally:
         backend.close()
     summary = report(args, the_plan, records)
+    if the_plan.outputs.get("html") is not None:
+        from bt_linebot.render.replay.sweep_pages import write_sweep_pages
+
+        index = write_sweep_pages(the_plan.outputs["html"], summary, tasks, the_plan.prepared.worlds,  # type: ignore[arg-type]
+                                  all_runs=args.html_all, progress=lambda text: note(args, text))
+        note(args, f"wrote {index}")
     return 0 if summary.all_passed else 1

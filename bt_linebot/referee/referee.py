@@ -44,6 +44,14 @@ FORWARD = 1
 BACKWARD = -1
 DIRECTION_NAMES = {FORWARD: "forward", BACKWARD: "backward"}
 
+END_REASON_CRITERION: dict[str, str] = {
+    "no progress": "progress",
+    "left the track": "stay_on_track",
+    "time limit": "time_limit",
+    "reversed": "direction",
+}
+"""The end reasons (``metrics["end_reason"]``) that are failures, and the criterion each one fails."""
+
 
 @dataclass(frozen=True)
 class RefereeConfig:

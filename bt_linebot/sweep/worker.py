@@ -15,19 +15,12 @@ from collections import OrderedDict
 from typing import Any
 
 from bt_linebot.errors import InputError
+from bt_linebot.referee.referee import END_REASON_CRITERION
 from bt_linebot.scenario.world import World
 from bt_linebot.sweep.spec import NoiseScale, RunRecord, Task
 
 CACHE_SIZE = 32
 """Worlds (and agents) a worker keeps; a sweep rarely has more distinct ones than this."""
-
-END_REASON_CRITERION = {
-    "no progress": "progress",
-    "left the track": "stay_on_track",
-    "time limit": "time_limit",
-    "reversed": "direction",
-}
-"""The referee's end reasons that are failures, and the criterion each one fails."""
 
 # The agent's blackboard is py_trees' global one: one run at a time per process, even when a Dask
 # worker runs several threads.

@@ -21,6 +21,7 @@ import numpy as np
 import py_trees
 import shapely
 
+from bt_linebot.referee.referee import END_REASON_CRITERION
 from bt_linebot.render.palette import label_colour
 from bt_linebot.render.ports import describe_ports
 from bt_linebot.render.replay.recorder import BELIEF_FIELDS
@@ -30,14 +31,6 @@ from bt_linebot.render.tree import STATUS_STYLE, STATUS_WORDS, kind_words, preor
 from bt_linebot.scenario.world import World
 
 FORMAT_VERSION = 1
-
-# Which criterion a run-ending reason belongs to (the referee's end_reason texts).
-END_CRITERION: dict[str, str] = {
-    "no progress": "progress",
-    "left the track": "stay_on_track",
-    "time limit": "time_limit",
-    "reversed": "direction",
-}
 
 # Coordinates are rounded to a tenth of a millimetre: far below a pixel, and short in JSON.
 _DECIMALS = 4
@@ -219,7 +212,7 @@ def events_data(result: Any, times: np.ndarray) -> list[dict[str, Any]]:
     the run (the last event of the criterion named by the referee's end reason).
     """
     failed = {c.name for c in result.criteria if not c.passed}
-    ending_criterion = END_CRITERION.get(str(result.metrics.get("end_reason", "")))
+    ending_criterion = END_REASON_CRITERION.get(str(result.metrics.get("end_reason", "")))
     events = list(result.events)
     ending_index = None
     for i, event in enumerate(events):
