@@ -17,7 +17,8 @@ from py_trees.common import Access, Status
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour
-from bt_linebot.agent.tree_loader import load_tree, main_tree_ports
+from bt_linebot.agent.node_registry import NodeRegistry
+from bt_linebot.agent.tree_file import TreeFile
 from bt_linebot.robot.config import RobotConfig
 from bt_linebot.scenario.world import GoalStep, World
 from bt_linebot.sim.observation import Observation
@@ -64,33 +65,41 @@ def challenge_inputs(world: World) -> dict[str, str]:
     return inputs
 
 
-def declared_inputs(tree_path: str | Path) -> frozenset[str]:
-    """The ports the tree file's main ``<BehaviorTree>`` declares (the inputs it accepts).
+def declared_inputs(tree_path: str | Path | TreeFile) -> frozenset[str]:
+    """The ports the tree file's main tree declares (the inputs it accepts).
 
     Raises:
         TreeError: The file is invalid.
     """
-    return main_tree_ports(tree_path)
+    tree = tree_path if isinstance(tree_path, TreeFile) else TreeFile.read(tree_path)
+    return frozenset(tree.ports)
 
 
 class BehaviourTreeAgent:
     """Drives the robot with a py_trees behaviour tree loaded from BehaviorTree.CPP v4 XML.
 
     Args:
-        tree_path: The tree file.
+        tree_path: The tree file, or a :class:`~bt_linebot.agent.tree_file.TreeFile` already read.
         input_mappings: Values for the main tree's ports, e.g. :func:`mission_inputs` of the goal.
+        registry: The behaviour nodes the tree may use when ``tree_path`` is a file name (default:
+            the built-in ones; :func:`~bt_linebot.agent.node_registry.load_registry` adds yours).
 
     Attributes:
         tree: The :class:`py_trees.trees.BehaviourTree`; add post-tick handlers to it (snapshots).
         tree_path: The file the tree came from.
+        tree_file: The checked file (its nodes, with their BT.CPP ``_uid``).
 
     Raises:
         TreeError: The file is invalid (located diagnostics).
     """
 
-    def __init__(self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None) -> None:
-        self.tree_path = Path(tree_path)
-        root = load_tree(self.tree_path, input_mappings)
+    def __init__(
+        self, tree_path: str | Path | TreeFile, input_mappings: Mapping[str, object] | None = None,
+        registry: NodeRegistry | None = None,
+    ) -> None:
+        self.tree_file = tree_path if isinstance(tree_path, TreeFile) else TreeFile.read(tree_path, registry)
+        self.tree_path = Path(self.tree_file.source)
+        root = self.tree_file.build(input_mappings)
         self.tree = py_trees.trees.BehaviourTree(root=root)
         self._nodes: list[LinebotBehaviour] = [n for n in root.iterate() if isinstance(n, LinebotBehaviour)]
         # Candidates for the label, in tree order: the leaves that drive the robot.

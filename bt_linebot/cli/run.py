@@ -20,7 +20,7 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import bt_linebot
 from bt_linebot.agent.protocol import Agent
@@ -29,6 +29,9 @@ from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import World, load_world
+
+if TYPE_CHECKING:
+    from bt_linebot.agent.node_registry import NodeRegistry
 
 DEFAULT_TREE = Path(bt_linebot.__file__).resolve().parent.parent / "trees" / "seed_agent.xml"
 """The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
@@ -237,7 +240,7 @@ def resolve_tree(cli_tree: str | None, world: World) -> Path:
     return DEFAULT_TREE
 
 
-def make_agent(world: World, tree_path: Path) -> Agent:
+def make_agent(world: World, tree_path: Path, registry: NodeRegistry | None = None) -> Agent:
     """The agent that drives the run: the behaviour tree in ``tree_path``.
 
     What the challenge publishes — its goal (laps before turning around, laps before stopping) and
@@ -245,11 +248,12 @@ def make_agent(world: World, tree_path: Path) -> Agent:
     the paper's programmer knew it; nothing else about the world is. A tree receives only the inputs
     its main ``<BehaviorTree>`` declares. An invalid tree raises a located ``TreeError``.
     """
-    from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs, declared_inputs
+    from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
+    from bt_linebot.agent.tree_file import TreeFile
 
-    accepted = declared_inputs(tree_path)
-    inputs = {k: v for k, v in challenge_inputs(world).items() if k in accepted}
-    return BehaviourTreeAgent(tree_path, inputs)
+    tree = TreeFile.read(tree_path, registry)
+    inputs = {k: v for k, v in challenge_inputs(world).items() if k in tree.ports}
+    return BehaviourTreeAgent(tree, inputs)
 
 
 def progress_reporter(quiet: bool) -> tuple[Callable[[float, float], None] | None, Callable[[], None]]:

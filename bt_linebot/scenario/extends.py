@@ -13,7 +13,8 @@ from typing import Any
 
 from bt_linebot.errors import ScenarioError
 from bt_linebot.scenario.paths import UnusableNameError, resolve_name
-from bt_linebot.scenario.yamlio import MAX_BYTES, Loc, Located, Path_, decode, parse
+from bt_linebot.scenario.yamlio import Loc, Located, Path_, decode, parse
+from bt_linebot.textio import read_bounded
 
 #: How many files an ``extends`` chain may span.
 MAX_CHAIN = 16
@@ -21,18 +22,8 @@ MAX_CHAIN = 16
 
 def read_file(path: Path, display: str) -> Located:
     """Read and parse one YAML file (no ``extends`` processing)."""
-    try:
-        # Bounded: `check /dev/zero` must not read forever (decode refuses anything this long).
-        with path.open("rb") as stream:
-            raw = stream.read(MAX_BYTES + 1)
-    except IsADirectoryError:
-        raise ScenarioError.single(display, 0, 0, "is a directory, not a scenario file") from None
-    except FileNotFoundError:
-        raise ScenarioError.single(display, 0, 0, "no such file") from None
-    except OSError as error:
-        raise ScenarioError.single(display, 0, 0, f"cannot read: {error.strerror or error}") from None
-    except ValueError:  # only from Python callers: a command line cannot carry a NUL byte
-        raise ScenarioError.single(display.replace("\0", "\\0"), 0, 0, "the file name contains a NUL byte") from None
+    # Bounded: `check /dev/zero` must not read forever (decode refuses anything this long).
+    raw = read_bounded(path, display, ScenarioError, what="a scenario file")
     return parse(decode(raw, display), display)
 
 

@@ -7,7 +7,6 @@ message for someone editing a YAML file (``did you mean``, units, what was given
 
 from __future__ import annotations
 
-import difflib
 import typing
 from typing import Any
 
@@ -16,6 +15,7 @@ from pydantic import BaseModel, ValidationError
 from bt_linebot.errors import Diagnostic, ScenarioError
 from bt_linebot.scenario.models import GOAL_WORDS, MAX_COORD, MAX_LENGTH, Scenario
 from bt_linebot.scenario.yamlio import Located, Path_
+from bt_linebot.textio import closest
 
 _EXPECTED = {
     "float_type": "a number",
@@ -91,8 +91,7 @@ def model_at(path: Path_) -> type[BaseModel] | None:
 
 def suggest(word: str, choices: list[str] | tuple[str, ...]) -> str | None:
     """The closest of *choices* to *word*, if any is close enough to be a typo."""
-    found = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.6)
-    return found[0] if found else None
+    return closest(word, choices)
 
 
 def validate(located: Located) -> Scenario:

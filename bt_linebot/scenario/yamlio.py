@@ -27,14 +27,16 @@ import re
 import yaml
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
+from bt_linebot import textio
 from bt_linebot.errors import Diagnostic, ScenarioError
+from bt_linebot.textio import position as _position
 
 #: Most nodes a scenario may expand to (a big scenario has a few thousand).
 MAX_NODES = 100_000
 #: Deepest nesting of mappings and sequences.
 MAX_DEPTH = 64
-#: Largest scenario file we read, in bytes.
-MAX_BYTES = 5_000_000
+#: Largest scenario file we read, in bytes (the limit of every file a user writes).
+MAX_BYTES = textio.MAX_BYTES
 
 Path_ = tuple[str | int, ...]
 
@@ -108,26 +110,9 @@ _Loader.add_implicit_resolver(
 )
 
 
-def _position(text: str, index: int) -> tuple[int, int]:
-    """Return the 1-based (line, column) of character *index* in *text*."""
-    line = text.count("\n", 0, index) + 1
-    column = index - (text.rfind("\n", 0, index) + 1) + 1
-    return line, column
-
-
 def decode(raw: bytes, source: str) -> str:
     """Decode a scenario file's bytes as UTF-8, with a located error for binary garbage."""
-    if len(raw) > MAX_BYTES:
-        raise ScenarioError.single(source, 1, 1, f"file is too large (more than {MAX_BYTES} bytes)")
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as error:
-        prefix = raw[: error.start].decode("utf-8", errors="replace")
-        line, column = _position(prefix, len(prefix))
-        raise ScenarioError.single(
-            source, line, column, f"not a text file: byte 0x{raw[error.start]:02x} is not valid UTF-8"
-        ) from None
-    return text
+    return textio.decode(raw, source, ScenarioError)
 
 
 def parse(text: str, source: str) -> Located:

@@ -100,10 +100,23 @@ def test_the_shipped_trees_load(name):
 
 
 # ------------------------------------------------------------------ located errors
-def test_malformed_xml_is_located():
+def test_an_unclosed_element_is_reported_where_it_was_opened_and_where_its_parent_closed():
     text = '<root BTCPP_format="4">\n  <BehaviorTree ID="Main">\n    <FollowLine name="x">\n  </BehaviorTree>\n</root>\n'
     (message,) = errors(text)
-    assert message.startswith("t.xml:4:5: error: malformed XML: mismatched tag")
+    assert message == (
+        't.xml:3:5: error: <FollowLine name="x"> is never closed: the </BehaviorTree> at 4:3 closes '
+        "<BehaviorTree> (opened at 2:3) first; write <FollowLine .../> or add </FollowLine>"
+    )
+
+
+def test_an_element_open_at_the_end_of_the_file_is_reported_where_it_was_opened():
+    (message,) = errors('<root BTCPP_format="4">\n  <BehaviorTree ID="Main">\n    <FollowLine name="x"/>\n')
+    assert message == 't.xml:2:3: error: <BehaviorTree ID="Main"> is never closed: the file ends at 4:1 before its </BehaviorTree>'
+
+
+def test_a_closing_tag_that_matches_nothing_open_is_malformed_xml():
+    (message,) = errors('<root BTCPP_format="4">\n  <BehaviorTree ID="Main">\n  </Sequence>\n</root>\n')
+    assert message == "t.xml:3:5: error: malformed XML: mismatched tag"
 
 
 def test_an_unknown_tag_suggests_the_right_one():
@@ -164,14 +177,16 @@ def test_a_wrong_root(text, expected):
     assert message.startswith(expected)
 
 
-def test_reactive_fallback_is_explained():
-    (message,) = errors(tree('<ReactiveFallback name="f"><FollowLine name="x"/></ReactiveFallback>'))
-    assert message == 't.xml:3:5: error: ReactiveFallback is not a py_trees tag: use <Fallback memory="false">'
+def test_reactive_fallback_is_the_fallback_without_memory():
+    root = load_tree_from_string(tree('<ReactiveFallback name="f"><FollowLine name="x"/></ReactiveFallback>'))
+    assert isinstance(root, py_trees.composites.Selector) and root.memory is False
 
 
-def test_the_wall_clock_timeout_is_refused():
-    (message,) = errors(tree('<Timeout name="t" duration="1"><FollowLine name="x"/></Timeout>'))
-    assert "Timeout measures wall-clock time" in message
+def test_the_timeout_takes_bt_cpp_milliseconds_not_py_trees_seconds():
+    assert errors(tree('<Timeout name="t" duration="1"><FollowLine name="x"/></Timeout>')) == [
+        "t.xml:3:5: error: <Timeout> has no attribute 'duration' (it takes: msec)",
+        "t.xml:3:5: error: <Timeout> needs the attribute 'msec'",
+    ]
 
 
 def test_an_undefined_key_is_not_a_silent_default():
@@ -230,12 +245,10 @@ def test_groot_node_models_are_ignored():
     assert isinstance(load_tree_from_string(text), FollowLine)
 
 
-def test_whatever_py_trees_still_raises_becomes_a_located_error(monkeypatch):
-    import bt_linebot.agent.tree_loader as loader
+def test_whatever_a_node_raises_while_it_is_built_becomes_a_located_error(monkeypatch):
+    def broken(self: object, name: str) -> None:
+        raise ValueError("no room")
 
-    def broken(*args: object, **kwargs: object) -> None:
-        raise ValueError("Duplicate node name found: x")
-
-    monkeypatch.setattr(loader, "parse_behaviour_tree_xml", broken)
+    monkeypatch.setattr(FollowLine, "__init__", broken)
     (message,) = errors(tree('<FollowLine name="f"/>'))
-    assert message == "t.xml:1:1: error: py_trees could not build the tree: Duplicate node name found: x"
+    assert message == "t.xml:3:5: error: <FollowLine> could not be built: ValueError: no room"

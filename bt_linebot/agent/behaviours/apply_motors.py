@@ -17,10 +17,9 @@ class ApplyMotors(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "max_command": port(float, 100.0, "Largest motor command magnitude (the robot's: 100)."),
+        "max_command": port(float, 100.0, "Largest motor command magnitude (the robot's: 100).",
+                            low=0.0, high=100.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"max_command": (0.0, 100.0)}
     READS = (keys.COMMAND,)
     WRITES = (keys.OUTPUT,)
     SERVICE = True

@@ -11,7 +11,9 @@ client with exactly that access.
 from __future__ import annotations
 
 import math
+import typing
 from collections.abc import Iterator
+from dataclasses import dataclass
 from types import SimpleNamespace
 from typing import Any, ClassVar
 
@@ -19,14 +21,59 @@ import py_trees
 from py_trees.common import Access, Status
 from py_trees.ports import BehaviourWithPorts, PortInformation
 
-from bt_linebot.agent import blackboard_keys as keys
 
-__all__ = ["LinebotBehaviour", "PortInformation", "Status", "clip", "wrap_angle", "port"]
+__all__ = ["LinebotBehaviour", "Port", "PortInformation", "Status", "clip", "wrap_angle", "port"]
 
 
-def port(data_type: type, default: Any, description: str) -> PortInformation:
-    """An optional input port with a default (every parameter of this project has one)."""
-    return PortInformation(data_type=data_type, required=False, description=description, default_value=default)
+@dataclass(frozen=True)
+class Port(PortInformation):
+    """A py_trees input port with the inclusive range of values the robot can use.
+
+    Attributes:
+        low: Least value (None: unbounded), for a number or each item of a list of numbers.
+        high: Largest value (None: unbounded).
+    """
+
+    low: float | None = None
+    high: float | None = None
+
+    def problems(self, name: str, value: Any) -> list[str]:
+        """What is wrong with ``value`` for this port (its range), one message each."""
+        items = value if isinstance(value, (list, tuple)) else [value]
+        found: list[str] = []
+        for item in items:
+            if isinstance(item, bool) or not isinstance(item, (int, float)):
+                continue
+            if self.low is not None and item < self.low:
+                found.append(f"port '{name}' must be at least {self.low}, got {item}")
+            if self.high is not None and item > self.high:
+                found.append(f"port '{name}' must be at most {self.high}, got {item}")
+        return found
+
+
+def port(
+    data_type: Any, default: Any, description: str, *, low: float | None = None, high: float | None = None
+) -> Port:
+    """An optional input port with a default (every parameter of this project has one) and its range.
+
+    Args:
+        data_type: ``float``, ``int``, ``bool``, ``str`` or ``list[float]`` / ``list[int]``.
+        default: Its value when the XML does not set it.
+        description: One sentence (the palette, the docs and ``bt-linebot tree`` show it).
+        low: Least usable value of a number (or of each item of a list of numbers).
+        high: Largest usable value.
+    """
+    return Port(data_type=data_type, required=False, description=description, default_value=default,
+                low=low, high=high)
+
+
+def is_numeric(data_type: Any) -> bool:
+    """Whether a port holds a number or a list of numbers (which must then declare a range)."""
+    if data_type in (int, float):
+        return True
+    if typing.get_origin(data_type) is list:
+        return any(arg in (int, float) for arg in typing.get_args(data_type))
+    return False
 
 
 def clip(value: float, low: float = -100.0, high: float = 100.0) -> float:
@@ -55,31 +102,30 @@ class LinebotBehaviour(BehaviourWithPorts):
         **kwargs: Passed on to :class:`py_trees.ports.BehaviourWithPorts`.
     """
 
+    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    """Parameters are inputs; what a node produces goes to the blackboard keys in ``WRITES``."""
     READS: ClassVar[tuple[str, ...]] = ()
     WRITES: ClassVar[tuple[str, ...]] = ()
     SERVICE: ClassVar[bool] = False
-    PORT_RANGES: ClassVar[dict[str, tuple[float | None, float | None]]] = {}
-    """Inclusive ``(low, high)`` bounds of numeric ports (None: unbounded), checked by the tree loader."""
+    NODE_TYPE: ClassVar[str] = "Action"
+    """The node's kind in BehaviorTree.CPP's palette: ``Action`` or ``Condition``."""
 
     @classmethod
     def check_ports(cls, values: dict[str, Any]) -> list[str]:
-        """Problems with converted constant port values (the loader reports them, located).
+        """Problems with converted port values (the loader reports them, located): each port's range.
+
+        Override to add checks between ports (call ``super()``).
 
         Args:
-            values: Port name -> value, for the ports the XML sets to constants.
+            values: Port name -> value, for the ports the XML sets.
 
         Returns:
             One message per problem (empty when all is well).
         """
-        problems = []
-        for name, (low, high) in cls.PORT_RANGES.items():
-            if name not in values:
-                continue
-            value = values[name]
-            if low is not None and value < low:
-                problems.append(f"port '{name}' must be at least {low}, got {value}")
-            if high is not None and value > high:
-                problems.append(f"port '{name}' must be at most {high}, got {value}")
+        problems: list[str] = []
+        for name, info in cls.input_ports().items():
+            if name in values and isinstance(info, Port):
+                problems.extend(info.problems(name, values[name]))
         return problems
 
     def __init__(self, name: str, **kwargs: Any) -> None:
@@ -154,10 +200,6 @@ class LinebotBehaviour(BehaviourWithPorts):
     def write(self, key: str, value: Any) -> None:
         """Write a declared key."""
         setattr(self.bb, key, value)
-
-    def command(self, left: float, right: float) -> None:
-        """Ask for motor commands this period (``/motors/command``; ``ApplyMotors`` clips them)."""
-        setattr(self.bb, keys.COMMAND, (left, right))
 
     def reset_state(self) -> None:
         """Forget everything remembered from a previous run (override; the agent calls it on reset)."""

@@ -21,12 +21,12 @@ class FollowLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "kp": port(float, 19.0, "Proportional gain (the paper: 19)."),
-        "base_speed": port(float, 60.0, "Motor command at zero error (the paper: 60)."),
-        "weights": port(list[float], [-3.0, -1.0, 0.0, 1.0, 3.0], "Sensor weights, leftmost first."),
+        "kp": port(float, 19.0, "Proportional gain (the paper: 19).", low=0.0, high=200.0),
+        "base_speed": port(float, 60.0, "Motor command at zero error (the paper: 60).",
+                           low=-100.0, high=100.0),
+        "weights": port(list[float], [-3.0, -1.0, 0.0, 1.0, 3.0], "Sensor weights, leftmost first.",
+                        low=-100.0, high=100.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"kp": (0.0, None), "base_speed": (-100.0, 100.0)}
     READS = (keys.LINE, keys.SPEED_SCALE)
     WRITES = (keys.COMMAND,)
 

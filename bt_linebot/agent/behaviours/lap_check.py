@@ -28,15 +28,18 @@ class LapCheck(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "window": port(float, 0.05, "Travel (m) within which all sensors must have seen the line."),
-        "start_tolerance": port(float, 0.125, "Distance (m) from the start line's position that counts."),
-        "start_line_behind": port(float, 0.10, "How far (m) behind the starting position the start line is."),
-        "min_lap_distance": port(float, 1.0, "Travel (m) needed between two laps."),
-        "snap_heading": port(float, 20.0, "Snap the heading on a lap when within this many degrees."),
-        "after_obstacle": port(float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts."),
+        "window": port(float, 0.05, "Travel (m) within which all sensors must have seen the line.",
+                       low=0.0, high=1.0),
+        "start_tolerance": port(float, 0.125, "Distance (m) from the start line's position that counts.",
+                                low=0.0, high=1.0),
+        "start_line_behind": port(float, 0.10, "How far (m) behind the starting position the start line is.",
+                                  low=-5.0, high=5.0),
+        "min_lap_distance": port(float, 1.0, "Travel (m) needed between two laps.", low=0.0, high=1000.0),
+        "snap_heading": port(float, 20.0, "Snap the heading on a lap when within this many degrees.",
+                             low=0.0, high=180.0),
+        "after_obstacle": port(float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts.",
+                               low=0.0, high=5.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"window": (0.0, None), "start_tolerance": (0.0, None), "min_lap_distance": (0.0, None), "snap_heading": (0.0, 180.0), "after_obstacle": (0.0, None)}
     READS = (keys.GROUND_HISTORY, keys.DISTANCE, keys.ROBOT, keys.TURNED, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.LAPS, keys.LAP_DISTANCE, keys.POSE)
     SERVICE = True

@@ -18,11 +18,9 @@ class ObstacleSlowDown(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "slow_range": port(int, 40, "Front range (cm) under which to slow down."),
-        "factor": port(float, 0.5, "Speed multiplier while slowed (the paper: half)."),
+        "slow_range": port(int, 40, "Front range (cm) under which to slow down.", low=0, high=500),
+        "factor": port(float, 0.5, "Speed multiplier while slowed (the paper: half).", low=0.0, high=2.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"slow_range": (0, None), "factor": (0.0, None)}
     READS = (keys.RANGES,)
     WRITES = (keys.SPEED_SCALE,)
     SERVICE = True

@@ -19,7 +19,6 @@ class UpdateOdometry(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
     READS = (keys.OBSERVATION, keys.ROBOT)
     WRITES = (keys.POSE, keys.DISTANCE, keys.SPEED)
     SERVICE = True

@@ -17,10 +17,9 @@ class ReadSensors(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "history_size": port(int, 100, "Readings kept in the ground history (the paper: 100)."),
+        "history_size": port(int, 100, "Readings kept in the ground history (the paper: 100).",
+                             low=1, high=10_000),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"history_size": (1, None)}
     READS = (keys.OBSERVATION, keys.POSE, keys.DISTANCE)
     WRITES = (keys.TIME, keys.LINE, keys.RANGES, keys.GROUND_HISTORY)
     SERVICE = True

@@ -18,11 +18,10 @@ class RotateInPlace(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "angle": port(float, -90.0, "Rotation in degrees, counter-clockwise positive (-90: right)."),
-        "speed": port(float, 50.0, "Motor command magnitude while rotating."),
+        "angle": port(float, -90.0, "Rotation in degrees, counter-clockwise positive (-90: right).",
+                      low=-720.0, high=720.0),
+        "speed": port(float, 50.0, "Motor command magnitude while rotating.", low=0.0, high=100.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"speed": (0.0, 100.0)}
     READS = (keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND,)
 

@@ -17,12 +17,11 @@ class SpeedUpOnStraights(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "straight_scale": port(float, 1.5, "Speed multiplier on straights."),
-        "curve_scale": port(float, 0.9, "Speed multiplier in curves."),
-        "straight_distance": port(float, 0.30, "Travel (m) without an outer detection that makes a straight."),
+        "straight_scale": port(float, 1.5, "Speed multiplier on straights.", low=0.0, high=3.0),
+        "curve_scale": port(float, 0.9, "Speed multiplier in curves.", low=0.0, high=3.0),
+        "straight_distance": port(float, 0.30, "Travel (m) without an outer detection that makes a straight.",
+                                  low=0.0, high=10.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"straight_scale": (0.0, None), "curve_scale": (0.0, None), "straight_distance": (0.0, None)}
     READS = (keys.GROUND_HISTORY, keys.DISTANCE)
     WRITES = (keys.SPEED_SCALE,)
     SERVICE = True

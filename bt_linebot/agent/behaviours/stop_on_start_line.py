@@ -19,13 +19,14 @@ class StopOnStartLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "laps_total": port(int, -1, "Laps after which to stop on the start line (-1: never)."),
-        "stop_offset": port(float, 0.08, "Travel (m) after the lap's detection before stopping."),
-        "rest_speed": port(float, 0.005, "Speed (m/s) below which the robot is at rest."),
-        "min_command": port(float, 30.0, "Least forward motor command while driving on to the line."),
+        "laps_total": port(int, -1, "Laps after which to stop on the start line (-1: never).",
+                           low=-1, high=1000),
+        "stop_offset": port(float, 0.08, "Travel (m) after the lap's detection before stopping.",
+                            low=0.0, high=2.0),
+        "rest_speed": port(float, 0.005, "Speed (m/s) below which the robot is at rest.", low=0.0, high=1.0),
+        "min_command": port(float, 30.0, "Least forward motor command while driving on to the line.",
+                            low=0.0, high=100.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"laps_total": (-1, None), "stop_offset": (0.0, None), "rest_speed": (0.0, None), "min_command": (0.0, 100.0)}
     READS = (keys.LAPS, keys.LAP_DISTANCE, keys.DISTANCE, keys.SPEED, keys.ROBOT, keys.COMMAND)
     WRITES = (keys.COMMAND, keys.DONE)
 

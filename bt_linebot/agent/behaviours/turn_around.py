@@ -21,24 +21,21 @@ class TurnAround(RotateInPlace):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "laps_before_turn": port(list[int], [], "Lap counts after which to turn around, in order (empty: never)."),
-        "angle": port(float, 180.0, "Rotation in degrees, counter-clockwise positive."),
-        "speed": port(float, 60.0, "Motor command magnitude while rotating."),
+        "laps_before_turn": port(list[int], [], "Lap counts after which to turn around, in order (empty: never).",
+                                 low=0, high=1000),
+        "angle": port(float, 180.0, "Rotation in degrees, counter-clockwise positive.", low=-720.0, high=720.0),
+        "speed": port(float, 60.0, "Motor command magnitude while rotating.", low=0.0, high=100.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"speed": (0.0, 100.0)}
     READS = (keys.LAPS, *RotateInPlace.READS)
     WRITES = (*RotateInPlace.WRITES, keys.TURNED)
 
     @classmethod
     def check_ports(cls, values: dict[str, object]) -> list[str]:
-        """Also: the lap counts never decrease and are not negative."""
+        """Also: the lap counts never decrease."""
         problems = super().check_ports(values)
         plan = values.get("laps_before_turn")
-        if isinstance(plan, list):
-            if any(n < 0 for n in plan):
-                problems.append(f"port 'laps_before_turn' needs lap counts of 0 or more, got {plan}")
-            elif plan != sorted(plan):
+        if isinstance(plan, list) and not problems:
+            if plan != sorted(plan):
                 problems.append(f"port 'laps_before_turn' must list lap counts in order, got {plan}")
         return problems
 

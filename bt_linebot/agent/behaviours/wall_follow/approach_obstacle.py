@@ -35,13 +35,13 @@ class ApproachObstacle(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "close_range": port(int, 11, "Front range (cm) at which the obstacle is close."),
-        "confirm_time": port(float, 0.03, "Time (s) the obstacle must stay close."),
-        "curvature_window": port(float, 0.12, "Travel (m) before the meeting point over which the line's curvature is measured."),
-        "max_curvature": port(float, 8.0, "Largest curvature (1/m) believed: a tighter bend is a wiggle."),
+        "close_range": port(int, 11, "Front range (cm) at which the obstacle is close.", low=0, high=500),
+        "confirm_time": port(float, 0.03, "Time (s) the obstacle must stay close.", low=0.0, high=10.0),
+        "curvature_window": port(float, 0.12, "Travel (m) before the meeting point over which the line's curvature is measured.",
+                                 low=0.02, high=1.0),
+        "max_curvature": port(float, 8.0, "Largest curvature (1/m) believed: a tighter bend is a wiggle.",
+                              low=0.0, high=100.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"close_range": (0, None), "confirm_time": (0.0, None), "curvature_window": (0.02, 1.0), "max_curvature": (0.0, None)}
     READS = (keys.RANGES, keys.TIME, keys.POSE, keys.DISTANCE)
     WRITES = (
         keys.COMMAND,

@@ -86,13 +86,14 @@ class FindRememberedLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "tolerance": port(float, 0.10, "Largest distance (m) from the remembered line's continuation."),
-        "min_ahead": port(float, 0.25, "Distance (m) along the remembered line past the meeting point before a line counts."),
-        "min_corners": port(int, 1, "Corners to turn before a line may be accepted."),
-        "confirm_distance": port(float, 0.004, "Travel (m) over which the line must stay seen."),
+        "tolerance": port(float, 0.10, "Largest distance (m) from the remembered line's continuation.",
+                          low=0.0, high=1.0),
+        "min_ahead": port(float, 0.25, "Distance (m) along the remembered line past the meeting point before a line counts.",
+                          low=0.0, high=5.0),
+        "min_corners": port(int, 1, "Corners to turn before a line may be accepted.", low=0, high=8),
+        "confirm_distance": port(float, 0.004, "Travel (m) over which the line must stay seen.",
+                                 low=0.0, high=0.5),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"tolerance": (0.0, None), "min_ahead": (0.0, None), "min_corners": (0, None), "confirm_distance": (0.0, None)}
     READS = (keys.LINE, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CURVATURE, keys.OBSTACLE_CORNERS)
     WRITES = ()
 

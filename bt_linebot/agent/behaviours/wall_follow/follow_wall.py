@@ -29,25 +29,16 @@ class FollowWall(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "min_distance": port(int, 17, "Near edge of the band (cm, left ranger)."),
-        "max_distance": port(int, 25, "Far edge of the band (cm, left ranger)."),
-        "kp": port(float, 3.0, "Motor command difference per cm outside the band."),
-        "speed": port(float, 40.0, "Forward motor command."),
-        "lost_range": port(int, 40, "Left range (cm) from which the wall counts as ended."),
-        "front_min": port(int, 12, "Front range (cm) under which to turn right on the spot."),
-        "back_off": port(int, 10, "Left range (cm) under which to turn right on the spot."),
-        "clear_turn": port(float, 18.0, "Degrees to turn right on the spot after losing a wall nearer than back_off."),
-    }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {
-        "min_distance": (0, None),
-        "max_distance": (0, None),
-        "kp": (0.0, None),
-        "speed": (-100.0, 100.0),
-        "lost_range": (0, None),
-        "front_min": (0, None),
-        "back_off": (0, None),
-        "clear_turn": (0.0, 180.0),
+        "min_distance": port(int, 17, "Near edge of the band (cm, left ranger).", low=0, high=500),
+        "max_distance": port(int, 25, "Far edge of the band (cm, left ranger).", low=0, high=500),
+        "kp": port(float, 3.0, "Motor command difference per cm outside the band.", low=0.0, high=100.0),
+        "speed": port(float, 40.0, "Forward motor command.", low=-100.0, high=100.0),
+        "lost_range": port(int, 40, "Left range (cm) from which the wall counts as ended.", low=0, high=500),
+        "front_min": port(int, 12, "Front range (cm) under which to turn right on the spot.",
+                          low=0, high=500),
+        "back_off": port(int, 10, "Left range (cm) under which to turn right on the spot.", low=0, high=500),
+        "clear_turn": port(float, 18.0, "Degrees to turn right on the spot after losing a wall nearer than back_off.",
+                           low=0.0, high=180.0),
     }
     READS = (keys.RANGES, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.OBSTACLE_WALL_SEEN)

@@ -29,23 +29,18 @@ class RejoinLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "forward": port(float, 0.08, "Travel (m) before turning: the sensor bar's distance ahead of the axle."),
-        "speed": port(float, 40.0, "Motor command, forward and while rotating."),
-        "aligned_turn": port(float, 50.0, "Expected turn (degrees) under which line following takes over at once."),
-        "min_turn": port(float, 20.0, "Degrees to turn before the centre sensor counts (at most half the expected turn)."),
-        "overshoot": port(float, 90.0, "Degrees past the expected turn to go on looking for the line."),
-        "max_turn": port(float, 200.0, "Degrees to turn at most."),
-        "confirm_turn": port(float, 2.0, "Degrees over which the centre sensor must keep seeing the line."),
-    }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {
-        "forward": (0.0, None),
-        "speed": (0.0, 100.0),
-        "aligned_turn": (0.0, 180.0),
-        "min_turn": (0.0, 360.0),
-        "overshoot": (0.0, 360.0),
-        "max_turn": (0.0, 720.0),
-        "confirm_turn": (0.0, 90.0),
+        "forward": port(float, 0.08, "Travel (m) before turning: the sensor bar's distance ahead of the axle.",
+                        low=0.0, high=2.0),
+        "speed": port(float, 40.0, "Motor command, forward and while rotating.", low=0.0, high=100.0),
+        "aligned_turn": port(float, 50.0, "Expected turn (degrees) under which line following takes over at once.",
+                             low=0.0, high=180.0),
+        "min_turn": port(float, 20.0, "Degrees to turn before the centre sensor counts (at most half the expected turn).",
+                         low=0.0, high=360.0),
+        "overshoot": port(float, 90.0, "Degrees past the expected turn to go on looking for the line.",
+                          low=0.0, high=360.0),
+        "max_turn": port(float, 200.0, "Degrees to turn at most.", low=0.0, high=720.0),
+        "confirm_turn": port(float, 2.0, "Degrees over which the centre sensor must keep seeing the line.",
+                             low=0.0, high=90.0),
     }
     READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CURVATURE)
     WRITES = (keys.COMMAND, keys.OBSTACLE_ACTIVE)

@@ -1,0 +1,61 @@
+"""Build py_trees behaviours from checked node descriptions (:class:`~bt_linebot.agent.tree_rules.NodeSpec`).
+
+Names follow py_trees' XML parser: a node's name is prefixed with the names its named ancestors
+and subtree instances were given, joined with ``.`` (``wall follow.go round the obstacle``), so
+that names are unique; an unnamed node is called by its tag, as BehaviorTree.CPP does. A
+``SubTree`` is not a py_trees node: its body's root takes its place. A behaviour's ports are set up
+the way py_trees' parser sets up constants (``setup_ports`` with a constant key per port), so
+``get_input`` works in user nodes as in py_trees.
+"""
+
+from __future__ import annotations
+
+from py_trees.behaviour import Behaviour
+from py_trees.ports import CONST_PREFIX, DOT_REPLACEMENT
+
+from bt_linebot.agent.tree_rules import NodeSpec
+from bt_linebot.agent.xml_reader import Document
+from bt_linebot.errors import TreeError
+
+
+def _joined(prefix: str, name: str) -> str:
+    return f"{prefix}.{name}" if prefix else name
+
+
+def build_node(spec: NodeSpec, texts: dict[int, dict[str, str]], document: Document, prefix: str = "") -> Behaviour:
+    """The py_trees behaviour for ``spec`` and everything below it.
+
+    Args:
+        spec: The node.
+        texts: Per node (``id(spec)``), what mission inputs give: port texts of a behaviour, converted
+            attribute values of a control or decorator.
+        document: The parsed file, for located messages.
+        prefix: The names of the named ancestors, joined with ``.``.
+
+    Raises:
+        TreeError: A node's constructor raised (located at the node).
+    """
+    own = spec.name or spec.tag
+    name = _joined(prefix, own)
+    try:
+        if spec.tag == "SubTree":
+            return build_node(spec.children[0], texts, document, _joined(prefix, spec.name or spec.subtree_id or ""))
+        inner = _joined(prefix, spec.name) if spec.name else prefix
+        children = [build_node(child, texts, document, inner) for child in spec.children]
+        given = texts.get(id(spec), {})
+        if spec.kind is not None:
+            return spec.kind.make(name, {**spec.values, **given}, children)
+        assert spec.cls is not None
+        node = spec.cls(name=name)
+        remaps = {}
+        for port, ref in spec.refs.items():
+            text = given.get(port, ref.text)
+            if text is not None:
+                remaps[port] = CONST_PREFIX + text.replace(".", DOT_REPLACEMENT)
+        node.setup_ports(port_remappings=remaps)
+        return node
+    except TreeError:
+        raise
+    except Exception as error:  # noqa: BLE001 - a node's own code: whatever it raises is located at it
+        raise TreeError.single(document.source, *document.where(spec.element), f"<{spec.tag}> could not be built: {type(error).__name__}: "
+                               f"{error}") from None
