@@ -97,7 +97,8 @@ class NodeSpec:
         return out
 
 
-def _ports_model(models: list[ET.Element], tree_id: str) -> dict[str, MainPort]:
+def subtree_model_ports(models: list[ET.Element], tree_id: str) -> dict[str, MainPort]:
+    """The ports the ``<TreeNodesModel>`` declares for the subtree ``tree_id`` (with their defaults)."""
     ports: dict[str, MainPort] = {}
     for model in models:
         for sub in model.findall("SubTree"):
@@ -173,7 +174,7 @@ class Rules:
             return
         self.main_id = main_id
         main = self.trees[main_id]
-        self.main_ports = _ports_model(self.models, main_id)
+        self.main_ports = subtree_model_ports(self.models, main_id)
         for attribute, value in main.attrib.items():  # the older spelling: ports as attributes
             if attribute not in ("ID", *vocab.METADATA):
                 self.main_ports.setdefault(attribute, MainPort(attribute, value))
@@ -392,7 +393,7 @@ class Rules:
             self.error(element, f"<SubTree ID=\"{subtree_id}\"> includes itself ({' -> '.join((*stack, subtree_id))})")
             return None
         body = self.trees[subtree_id]
-        model = _ports_model(self.models, subtree_id)
+        model = subtree_model_ports(self.models, subtree_id)
         declared = {k for k in body.attrib if k != "ID" and k not in vocab.METADATA} | set(model) | _keys_used(body)
         inner: dict[str, Ref] = {}
         autoremap = element.attrib.get("_autoremap", "false").lower()

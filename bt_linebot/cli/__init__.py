@@ -26,6 +26,7 @@ SUBCOMMANDS: tuple[str, ...] = (
     "bt_linebot.cli.check",
     "bt_linebot.cli.schema",
     "bt_linebot.cli.tree",
+    "bt_linebot.cli.models",
     "bt_linebot.cli.plot",
 )
 

@@ -24,6 +24,9 @@ from typing import TYPE_CHECKING, Any
 
 import bt_linebot
 from bt_linebot.agent.protocol import Agent
+from bt_linebot.cli.agent_options import (
+    add_btlog_option, add_nodes_option, attach_btlog, check_btlog, node_registry, write_btlog,
+)
 from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_table
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_text
@@ -60,6 +63,8 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--json", metavar="FILE|-", default=None, help="write the JSON report here (- for stdout)")
     parser.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report here")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
+    add_nodes_option(parser)
+    add_btlog_option(parser)
     pictures = parser.add_argument_group("pictures (drawn after the run from its trace)")
     pictures.add_argument("--plot", metavar="FILE", default=None,
                           help="the track with the robot's path coloured by behaviour (.png, .svg or .pdf)")
@@ -114,6 +119,7 @@ def check_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
     if args.junit is not None:
         outputs["junit"] = check_output_file(args.junit, option="--junit")
     outputs.update(check_picture_outputs(args))
+    outputs["btlog"] = check_btlog(getattr(args, "btlog", None))
     return outputs
 
 
@@ -340,10 +346,14 @@ def run(args: argparse.Namespace) -> int:
     outputs = check_outputs(args)
     world = load_world(args.scenario)
     tree_path = resolve_tree(args.tree, world)
-    agent = make_agent(world, tree_path)
+    agent = make_agent(world, tree_path, node_registry(args))
+    btlog = attach_btlog(agent, outputs.get("btlog"))
     recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
     make_snapshot_dir(outputs.get("snapshots"))  # every input is valid: only now is anything created
     result, wall = execute(world, agent, seed, args.quiet)
     report(result, args, outputs, wall)
+    written = write_btlog(btlog, outputs.get("btlog"))
+    if written:
+        note(args, written)
     draw_pictures(world, result, args, outputs, recorder)
     return 0 if result.passed else 1

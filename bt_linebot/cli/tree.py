@@ -1,7 +1,9 @@
-"""``bt-linebot tree TREE [--format unicode|ascii|dot|svg|png] [-o FILE]``: draw a behaviour tree.
+"""``bt-linebot tree TREE [--format unicode|ascii|dot|svg|png|btcpp] [-o FILE] [--nodes F]``: draw a tree.
 
 Text, DOT and SVG go to stdout unless ``-o`` is given; PNG is binary and needs ``-o``. Without
 ``--format``, the format is taken from the ending of ``-o`` (``tree.svg``), else ``unicode``.
+``btcpp`` (``-o tree.xml``) writes the tree in canonical BehaviorTree.CPP form with its node palette
+embedded, for Groot2.
 """
 
 from __future__ import annotations
@@ -11,12 +13,18 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from bt_linebot.cli.agent_options import add_nodes_option, node_registry
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_bytes
 from bt_linebot.render.tree import FORMATS, check_format, render_tree
 
 # File endings that name a format, for ``-o`` without ``--format``.
-_SUFFIX_FORMATS: dict[str, str] = {".txt": "unicode", ".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png"}
+_SUFFIX_FORMATS: dict[str, str] = {
+    ".txt": "unicode", ".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png", ".xml": "btcpp",
+}
+
+BTCPP = "btcpp"
+"""The format that is not a picture: the tree as BehaviorTree.CPP XML with its palette."""
 
 
 def register(subparsers: Any) -> None:
@@ -32,16 +40,18 @@ def register(subparsers: Any) -> None:
         dest="format",
         default=None,
         metavar="FORMAT",
-        help=f"one of {', '.join(FORMATS)} (default: from the -o file ending, else unicode)",
+        help=f"one of {', '.join((*FORMATS, BTCPP))} (default: from the -o file ending, else unicode); "
+        "btcpp: canonical BehaviorTree.CPP XML with the node palette, for Groot2",
     )
     parser.add_argument("-o", "--output", dest="output", default=None, metavar="FILE", help="write here, not stdout")
+    add_nodes_option(parser)
     parser.set_defaults(handler=run)
 
 
 def resolve_format(fmt: str | None, output: str | None) -> str:
     """Pick the format: ``--format`` if given, else from the ``-o`` file's ending, else unicode."""
     if fmt is not None:
-        return check_format(fmt)
+        return BTCPP if fmt == BTCPP else check_format(fmt)
     if output is not None:
         suffix = Path(output).suffix.lower()
         if suffix not in _SUFFIX_FORMATS:
@@ -50,7 +60,7 @@ def resolve_format(fmt: str | None, output: str | None) -> str:
                 0,
                 0,
                 f"-o: cannot tell the format from {suffix or 'a name without an ending'}; "
-                f"give --format ({', '.join(FORMATS)}) or end the name in {', '.join(_SUFFIX_FORMATS)}",
+                f"give --format ({', '.join((*FORMATS, BTCPP))}) or end the name in {', '.join(_SUFFIX_FORMATS)}",
             )
         return _SUFFIX_FORMATS[suffix]
     return "unicode"
@@ -63,10 +73,15 @@ def run(args: argparse.Namespace) -> int:
     fmt = resolve_format(args.format, args.output)
     if target is None and fmt == "png":
         raise InputError.single("--format", 0, 0, "png is a binary format: give -o FILE to write it")
-    from bt_linebot.agent.tree_loader import load_tree  # the agent layer; imported when needed
+    from bt_linebot.agent.tree_file import TreeFile  # the agent layer; imported when needed
 
-    root = load_tree(args.tree)
-    data = render_tree(root, fmt)
+    tree = TreeFile.read(args.tree, node_registry(args))
+    if fmt == BTCPP:
+        from bt_linebot.agent.btcpp_export import canonical_xml
+
+        data = canonical_xml(tree).encode("utf-8")
+    else:
+        data = render_tree(tree.build(), fmt)
     if target is None:
         sys.stdout.write(data.decode("utf-8"))
         sys.stdout.flush()
