@@ -177,7 +177,11 @@ def instance_xml(tree: TreeFile, registry: NodeRegistry | None = None) -> str:
             ET.SubElement(parent, "SubTree", attrs)
             return
         attrs = {"name": spec.name or _canonical_tag(spec), "_uid": str(spec.uid)}
-        attrs.update({k: v for k, v in _canonical_attributes(spec).items() if k not in ("name", "_description")})
+        ports = {k: v for k, v in _canonical_attributes(spec).items() if k not in ("name", "_description")}
+        if spec.kind is not None and spec.kind.btcpp:  # BT.CPP lists a built-in's every port, defaults too
+            ports = {name: ports.get(name, vocab.format_value(spec.values[name])) for name in sorted(spec.kind.attrs)
+                     if name not in ("memory", "policy") and name in spec.values}
+        attrs.update(ports)
         node = ET.SubElement(parent, _canonical_tag(spec), attrs)
         for child in spec.children:
             element(child, node)

@@ -23,8 +23,9 @@ class _SimClock:
         self._client = owner.attach_blackboard_client(name=f"{owner.name}/clock")
         self._client.register_key(key=keys.TIME, access=Access.READ)
 
-    def now(self) -> float:
-        return float(getattr(self._client, keys.TIME))
+    def now_us(self) -> int:
+        """The sim time in whole microseconds (so 2.03 - 2.0 is 30 ms, not 29.999...)."""
+        return round(float(getattr(self._client, keys.TIME)) * 1e6)
 
 
 class SimTimeout(py_trees.decorators.Decorator):
@@ -40,15 +41,15 @@ class SimTimeout(py_trees.decorators.Decorator):
         super().__init__(name=name, child=child)
         self.msec = msec
         self._clock = _SimClock(self)
-        self._deadline = 0.0
+        self._deadline = 0
 
     def initialise(self) -> None:
         """Start the clock."""
-        self._deadline = self._clock.now() + self.msec / 1000.0
+        self._deadline = self._clock.now_us() + self.msec * 1000
 
     def update(self) -> Status:
         """The child's status, or FAILURE (child halted) once the time is up."""
-        if self.decorated.status is Status.RUNNING and self._clock.now() >= self._deadline:
+        if self.decorated.status is Status.RUNNING and self._clock.now_us() >= self._deadline:
             self.decorated.stop(Status.INVALID)
             return Status.FAILURE
         return self.decorated.status
@@ -67,14 +68,14 @@ class SimDelay(py_trees.decorators.Decorator):
         super().__init__(name=name, child=child)
         self.delay_msec = delay_msec
         self._clock = _SimClock(self)
-        self._start = 0.0
+        self._start = 0
 
     def tick(self) -> typing.Iterator[py_trees.behaviour.Behaviour]:
         """Wait (RUNNING, child untouched), then behave as the child."""
         if self.status is not Status.RUNNING:
-            self._start = self._clock.now()
+            self._start = self._clock.now_us()
             self.initialise()
-        if self._clock.now() - self._start < self.delay_msec / 1000.0:
+        if self._clock.now_us() - self._start < self.delay_msec * 1000:
             self.status = Status.RUNNING
             yield self
             return

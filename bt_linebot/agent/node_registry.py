@@ -19,6 +19,7 @@ import importlib.util
 import inspect
 import sys
 import traceback
+import zlib
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -220,11 +221,16 @@ def import_nodes(spec: str) -> ModuleType:
         if not path.is_file():
             raise NodeFileError.single(spec, 0, 0, "--nodes: no such node file" if not path.exists()
                                        else "--nodes: not a regular file")
-        name = f"bt_linebot_user_nodes.{path.stem}_{abs(hash(str(path.resolve()))):x}"
+        name = f"bt_linebot_user_nodes.{path.stem}_{zlib.crc32(str(path.resolve()).encode()):x}"
+        stamp = path.stat().st_mtime_ns
+        known = sys.modules.get(name)
+        if known is not None and getattr(known, "__bt_linebot_mtime__", None) == stamp:
+            return known  # imported already, unchanged: the same classes (py_trees registers each once)
         loader_spec = importlib.util.spec_from_file_location(name, path)
         if loader_spec is None or loader_spec.loader is None:
             raise NodeFileError.single(spec, 0, 0, "--nodes: cannot import this file")
         module = importlib.util.module_from_spec(loader_spec)
+        module.__bt_linebot_mtime__ = stamp  # type: ignore[attr-defined]
         sys.modules[name] = module
         try:
             loader_spec.loader.exec_module(module)

@@ -1,8 +1,10 @@
-"""``bt-linebot check SCENARIO... [--json]``: validate and compile challenge files without running them.
+"""``bt-linebot check SCENARIO... [--json] [--tree TREE]... [--nodes F]...``: validate without running.
 
 Each file is read, validated and compiled exactly as ``bt-linebot run`` would. Problems are printed
 as ``FILE:LINE:COL: error: MESSAGE`` on stderr; a summary of every file goes to stdout, as a table or,
 with ``--json``, as a JSON list. The exit status is 0 when every file is valid and 2 otherwise.
+``--tree`` checks behaviour-tree files too (against the built-in nodes and those ``--nodes`` loads;
+a node file that breaks the rules is reported in that file).
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from rich.table import Table
 from rich.text import Text
 
 from bt_linebot.cli import EXIT_INVALID_INPUT
+from bt_linebot.cli.agent_options import add_nodes_option, node_registry
 from bt_linebot.errors import InputError
 from bt_linebot.scenario import load_world
 from bt_linebot.scenario.world import World
@@ -32,6 +35,9 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("scenarios", metavar="SCENARIO", nargs="+", help="scenario YAML file(s)")
     parser.add_argument("--json", action="store_true", help="print the summaries as a JSON list on stdout")
+    parser.add_argument("--tree", dest="trees", metavar="TREE", action="append", default=[],
+                        help="also check this behaviour-tree file (repeatable)")
+    add_nodes_option(parser)
     parser.set_defaults(handler=run)
 
 
@@ -69,8 +75,25 @@ def summary(file: str, world: World | None, error: InputError | None) -> dict[st
     return record
 
 
+def check_trees(args: argparse.Namespace) -> bool:
+    """Check the ``--tree`` files (and the ``--nodes`` files); print their problems; True when all are valid."""
+    registry = node_registry(args) if args.nodes or args.trees else None
+    valid = True
+    for path in args.trees:
+        from bt_linebot.agent.tree_file import TreeFile
+
+        try:
+            TreeFile.read(path, registry)
+        except InputError as problem:
+            valid = False
+            for diagnostic in problem.diagnostics:
+                print(diagnostic.format(), file=sys.stderr)
+    return valid
+
+
 def run(args: argparse.Namespace) -> int:
     """Handle ``bt-linebot check``; returns the exit status."""
+    trees_valid = check_trees(args)
     records: list[dict[str, Any]] = []
     for file in args.scenarios:
         try:
@@ -85,7 +108,7 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(records, indent=2))
     else:
         _table(records)
-    return 0 if all(r["valid"] for r in records) else EXIT_INVALID_INPUT
+    return 0 if trees_valid and all(r["valid"] for r in records) else EXIT_INVALID_INPUT
 
 
 def _bounds(bounds: list[float]) -> str:

@@ -9,7 +9,7 @@ import pytest
 from behaviours.helpers import Board
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour
-from bt_linebot.agent.tree_loader import load_tree_from_string
+from bt_linebot.agent.testing import make_node as build_node
 from bt_linebot.robot.config import DEFAULT_ROBOT, RobotConfig
 
 
@@ -29,16 +29,6 @@ def make_node(board: Board) -> Callable[..., LinebotBehaviour]:
     """
 
     def build(tag: str, robot: RobotConfig = DEFAULT_ROBOT, **ports: str) -> LinebotBehaviour:
-        if robot is not DEFAULT_ROBOT:
-            board[keys.ROBOT] = robot
-        attributes = " ".join(f'{name}="{value}"' for name, value in ports.items())
-        xml = (
-            '<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T">'
-            f'<{tag} name="node under test" {attributes}/></BehaviorTree></root>'
-        )
-        node = load_tree_from_string(xml, source="<test>")
-        assert isinstance(node, LinebotBehaviour)
-        node.setup()
-        return node
+        return build_node(tag, robot=robot, **ports)
 
     return build

@@ -110,6 +110,12 @@ class LinebotBehaviour(BehaviourWithPorts):
     NODE_TYPE: ClassVar[str] = "Action"
     """The node's kind in BehaviorTree.CPP's palette: ``Action`` or ``Condition``."""
 
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        # Nodes are registered in this project's NodeRegistry (explicitly), not py_trees' global one,
+        # which would warn each time a node file is imported again (a test per node, a sweep's workers).
+        kwargs.setdefault("register", False)
+        super().__init_subclass__(**kwargs)
+
     @classmethod
     def check_ports(cls, values: dict[str, Any]) -> list[str]:
         """Problems with converted port values (the loader reports them, located): each port's range.
