@@ -25,7 +25,7 @@ from bt_linebot.agent import vocabulary as vocab
 from bt_linebot.agent.node_registry import NodeRegistry
 from bt_linebot.agent.port_values import KEY, btcpp_type
 from bt_linebot.agent.tree_file import TreeFile
-from bt_linebot.agent.tree_rules import MainPort, NodeSpec, subtree_model_ports
+from bt_linebot.agent.tree_spec import MainPort, NodeSpec, subtree_model_ports
 
 _INDENT = "    "  # BT.CPP's (tinyxml2) indentation
 _EMPTY_TAG = re.compile(r"(<[^<>]*?) />")
@@ -125,7 +125,7 @@ def _canonical_attributes(spec: NodeSpec) -> dict[str, str]:
     if "_description" in spec.element.attrib:
         attrs["_description"] = spec.element.attrib["_description"]
     if spec.kind is not None:
-        tag, texts = vocab.attribute_texts(spec.kind, spec.values)
+        _, texts = vocab.attribute_texts(spec.kind, spec.values)
         texts.update({a: r.raw for a, r in spec.refs.items() if KEY.match(r.raw) and a in texts})
         attrs.update(texts)
     else:

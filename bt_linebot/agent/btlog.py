@@ -26,7 +26,7 @@ from py_trees.common import Access, Status
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.btcpp_export import instance_xml
 from bt_linebot.agent.tree_file import TreeFile
-from bt_linebot.agent.tree_rules import NodeSpec
+from bt_linebot.agent.tree_spec import NodeSpec
 
 MAGIC = b"BTCPP4-FileLogger2"
 PROTOCOL = 1

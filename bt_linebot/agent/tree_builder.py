@@ -13,7 +13,7 @@ from __future__ import annotations
 from py_trees.behaviour import Behaviour
 from py_trees.ports import CONST_PREFIX, DOT_REPLACEMENT
 
-from bt_linebot.agent.tree_rules import NodeSpec
+from bt_linebot.agent.tree_spec import NodeSpec
 from bt_linebot.agent.xml_reader import Document
 from bt_linebot.errors import TreeError
 

@@ -17,7 +17,8 @@ from py_trees.behaviour import Behaviour
 
 from bt_linebot.agent.node_registry import NodeRegistry, builtin_registry
 from bt_linebot.agent.tree_builder import build_node
-from bt_linebot.agent.tree_rules import MainPort, NodeSpec, Rules
+from bt_linebot.agent.tree_rules import Rules
+from bt_linebot.agent.tree_spec import MainPort, NodeSpec, Ref
 from bt_linebot.agent.xml_reader import Document, parse, read_tree_file
 from bt_linebot.errors import Diagnostic, TreeError
 from bt_linebot.textio import did_you_mean
@@ -100,11 +101,11 @@ class TreeFile:
                     continue
                 given.setdefault(id(spec), {})[attribute] = text
                 if spec.cls is not None:
-                    value = rules.convert(spec, attribute, type(ref)(ref.raw, text, ref.input),
+                    value = rules.convert(spec, attribute, Ref(ref.raw, text, ref.input),
                                           spec.cls.input_ports()[attribute].data_type)
                 else:
                     assert spec.kind is not None
-                    value = rules._attribute(spec.element, spec.kind.attrs[attribute], attribute, text)
+                    value = rules.attribute(spec.element, spec.kind.attrs[attribute], attribute, text)
                     given[id(spec)][attribute] = value
                 if value is not None:
                     values[attribute] = value

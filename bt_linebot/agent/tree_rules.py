@@ -18,12 +18,12 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from typing import Any
 
 from bt_linebot.agent import vocabulary as vocab
 from bt_linebot.agent.node_registry import NodeRegistry
 from bt_linebot.agent.port_values import KEY, convert, type_name
+from bt_linebot.agent.tree_spec import MainPort, NodeSpec, Ref, keys_used, subtree_model_ports
 from bt_linebot.agent.xml_reader import MAX_DEPTH, Document
 from bt_linebot.errors import Diagnostic
 from bt_linebot.textio import did_you_mean
@@ -32,82 +32,6 @@ MAX_NODES = 2_000
 """Most nodes a tree may have once subtrees are expanded (each use of a subtree copies it)."""
 
 ROOT_ATTRIBUTES = ("BTCPP_format", "main_tree_to_execute")
-
-
-@dataclass(frozen=True)
-class Ref:
-    """A value as a node gets it: constant text, or text from a main-tree port (a mission input).
-
-    Attributes:
-        raw: As written on the node (``{laps_total}`` or ``3``).
-        text: The value (None: a main-tree port without a default).
-        input: The main-tree port it comes from, if any.
-    """
-
-    raw: str
-    text: str | None
-    input: str | None = None
-
-
-@dataclass
-class MainPort:
-    """A port of the main tree: its name, default text and description (from its model)."""
-
-    name: str
-    default: str | None
-    description: str = ""
-    type_name: str | None = None
-
-
-@dataclass
-class NodeSpec:
-    """One node of the expanded tree, checked.
-
-    Attributes:
-        element: Its XML element (for positions and messages).
-        tag: Canonical tag (a behaviour's tag, a control's BT.CPP tag, or ``SubTree``).
-        name: The ``name`` attribute (None when absent).
-        cls: The behaviour class of a leaf node.
-        kind: The control, decorator or built-in leaf.
-        refs: Attribute (canonical name) -> value, for ports and kind attributes.
-        values: The converted values (defaults included for kinds).
-        children: Child nodes (a SubTree's child is its body's root).
-        subtree_id: The ``ID`` of a SubTree node.
-        uid: BT.CPP's ``_uid`` (1 for the root, in pre-order), set by the tree file.
-        path: BT.CPP's ``_fullpath`` of a SubTree node (instance names joined with ``/``), idem.
-    """
-
-    element: ET.Element
-    tag: str
-    name: str | None
-    cls: type | None = None
-    kind: vocab.Kind | None = None
-    refs: dict[str, Ref] = field(default_factory=dict)
-    values: dict[str, Any] = field(default_factory=dict)
-    children: list[NodeSpec] = field(default_factory=list)
-    subtree_id: str | None = None
-    uid: int = 0
-    path: str = ""
-
-    def walk(self) -> list[NodeSpec]:
-        """This node and all below it, in pre-order (BehaviorTree.CPP's ``_uid`` order)."""
-        out = [self]
-        for child in self.children:
-            out.extend(child.walk())
-        return out
-
-
-def subtree_model_ports(models: list[ET.Element], tree_id: str) -> dict[str, MainPort]:
-    """The ports the ``<TreeNodesModel>`` declares for the subtree ``tree_id`` (with their defaults)."""
-    ports: dict[str, MainPort] = {}
-    for model in models:
-        for sub in model.findall("SubTree"):
-            if sub.attrib.get("ID") == tree_id:
-                for port in sub:
-                    if port.tag.endswith("_port") and port.attrib.get("name"):
-                        ports[port.attrib["name"]] = MainPort(port.attrib["name"], port.attrib.get("default"),
-                                                              (port.text or "").strip(), port.attrib.get("type"))
-    return ports
 
 
 class Rules:
@@ -317,7 +241,7 @@ class Rules:
                 if ref is None and KEY.match(raw) or ref is not None:
                     self.error(element, f"{attribute}={raw} refers to a key nothing defines")
                 continue
-            value = self._attribute(element, kind.attrs[canonical], attribute, ref.text)
+            value = self.attribute(element, kind.attrs[canonical], attribute, ref.text)
             if value is not None:
                 spec.values[canonical] = value
                 spec.refs[canonical] = ref
@@ -342,7 +266,8 @@ class Rules:
                 spec.children.append(child_spec)
         return spec
 
-    def _attribute(self, element: ET.Element, attr: vocab.Attr, written: str, text: str) -> Any:
+    def attribute(self, element: ET.Element, attr: vocab.Attr, written: str, text: str) -> Any:
+        """The converted value of a control's or decorator's attribute (None, reported, when it cannot be)."""
         if attr.data_type is bool:
             if text.lower() not in ("true", "false"):
                 self.error(element, f"{written}=\"{text}\" must be \"true\" or \"false\"")
@@ -394,7 +319,7 @@ class Rules:
             return None
         body = self.trees[subtree_id]
         model = subtree_model_ports(self.models, subtree_id)
-        declared = {k for k in body.attrib if k != "ID" and k not in vocab.METADATA} | set(model) | _keys_used(body)
+        declared = {k for k in body.attrib if k != "ID" and k not in vocab.METADATA} | set(model) | keys_used(body)
         inner: dict[str, Ref] = {}
         autoremap = element.attrib.get("_autoremap", "false").lower()
         if autoremap not in ("true", "false"):
@@ -425,14 +350,3 @@ class Rules:
         if body_spec is not None:
             spec.children.append(body_spec)
         return spec
-
-
-def _keys_used(element: ET.Element) -> set[str]:
-    """Names of every ``{key}`` referenced by attributes below ``element`` (its subtree's ports)."""
-    used: set[str] = set()
-    for node in element.iter():
-        for value in node.attrib.values():
-            match = KEY.match(value)
-            if match:
-                used.add(match.group(1))
-    return used
