@@ -43,7 +43,8 @@ class TreeFile:
         self._rules = Rules(document, self.registry)
         self._rules.check()
         if self._rules.diagnostics:
-            raise TreeError(self._rules.diagnostics)
+            # A subtree used twice is checked twice: say each problem once, in file order of discovery.
+            raise TreeError(list(dict.fromkeys(self._rules.diagnostics)))
         assert self._rules.main_id is not None and self._rules.root is not None
         self.main_id: str = self._rules.main_id
         self.ports: dict[str, MainPort] = self._rules.main_ports

@@ -252,11 +252,15 @@ def make_agent(world: World, tree_path: Path, registry: NodeRegistry | None = No
     What the challenge publishes — its goal (laps before turning around, laps before stopping) and
     where the robot is placed relative to the start line — is passed to the tree's main ports, as
     the paper's programmer knew it; nothing else about the world is. A tree receives only the inputs
-    its main ``<BehaviorTree>`` declares. An invalid tree raises a located ``TreeError``.
+    its main tree declares. An invalid tree raises a located ``TreeError``.
     """
     from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
     from bt_linebot.agent.tree_file import TreeFile
 
+    if registry is None:
+        from bt_linebot.agent.node_registry import load_registry
+
+        registry = load_registry()  # the built-in nodes and those of installed packages (entry points)
     tree = TreeFile.read(tree_path, registry)
     inputs = {k: v for k, v in challenge_inputs(world).items() if k in tree.ports}
     return BehaviourTreeAgent(tree, inputs)
@@ -346,7 +350,8 @@ def run(args: argparse.Namespace) -> int:
     outputs = check_outputs(args)
     world = load_world(args.scenario)
     tree_path = resolve_tree(args.tree, world)
-    agent = make_agent(world, tree_path, node_registry(args))
+    # Called with two arguments unless --nodes is given: callers and tests replace make_agent(world, tree).
+    agent = make_agent(world, tree_path, node_registry(args)) if args.nodes else make_agent(world, tree_path)
     btlog = attach_btlog(agent, outputs.get("btlog"))
     recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
     make_snapshot_dir(outputs.get("snapshots"))  # every input is valid: only now is anything created

@@ -202,3 +202,20 @@ def test_every_numeric_port_of_every_node_has_a_range():
                  if is_numeric(info.data_type) and not (isinstance(info, Port) and info.low is not None
                                                         and info.high is not None)]
     assert unbounded == []
+
+
+def test_a_problem_in_a_subtree_used_twice_is_reported_once():
+    extra = '<BehaviorTree ID="Sub"><FollowLine name="f" kp="fast"/></BehaviorTree>\n'
+    assert errors(tree('<Sequence name="s"><SubTree ID="Sub" name="a"/><SubTree ID="Sub" name="b"/></Sequence>',
+                       extra)) == ["t.xml:6:24: error: port 'kp' of <FollowLine> expects a number, got 'fast'"]
+
+
+def test_a_run_reads_and_parses_the_tree_file_once(monkeypatch):
+    import bt_linebot.agent.tree_file as tree_file
+    from bt_linebot.cli.run import make_agent
+
+    calls = []
+    real = tree_file.parse
+    monkeypatch.setattr(tree_file, "parse", lambda *a: calls.append(a) or real(*a))
+    make_agent(load_world(SCENARIOS / "challenge3.yaml"), TREES / "seed_agent.xml")
+    assert len(calls) == 1
