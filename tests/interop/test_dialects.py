@@ -207,7 +207,7 @@ def test_every_numeric_port_of_every_node_has_a_range():
 def test_a_problem_in_a_subtree_used_twice_is_reported_once():
     extra = '<BehaviorTree ID="Sub"><FollowLine name="f" kp="fast"/></BehaviorTree>\n'
     assert errors(tree('<Sequence name="s"><SubTree ID="Sub" name="a"/><SubTree ID="Sub" name="b"/></Sequence>',
-                       extra)) == ["t.xml:6:24: error: port 'kp' of <FollowLine> expects a number, got 'fast'"]
+                       extra)) == ["t.xml:5:24: error: port 'kp' of <FollowLine> expects a number, got 'fast'"]
 
 
 def test_a_run_reads_and_parses_the_tree_file_once(monkeypatch):
