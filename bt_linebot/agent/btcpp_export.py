@@ -1,9 +1,10 @@
 """Trees and node palettes in BehaviorTree.CPP's own XML, as Groot2 opens them.
 
 * :func:`models_xml`: a ``<TreeNodesModel>`` of every registered behaviour (``Action`` /
-  ``Condition``, each port with its C++ type, default and description), of the py_trees
-  decorators BehaviorTree.CPP lacks, and of the subtrees of the given trees (their ports) — the
-  palette Groot2's "Import Models" reads.
+  ``Condition``, each port with its C++ type, default and description), of every control and
+  decorator a tree may use (``Control`` / ``Decorator``: BT.CPP's built-in ones this project
+  supports, and the py_trees decorators BT.CPP lacks), and of the subtrees of the given trees
+  (their ports) — the palette Groot2's "Import Models" reads.
 * :func:`canonical_xml`: a tree in canonical BT.CPP form: BT.CPP's tags and attributes (synonyms
   translated: ``Sequence memory="false"`` is written ``ReactiveSequence``), the main tree's ports
   in its ``<SubTree>`` model, and the palette embedded.
@@ -55,12 +56,15 @@ def _node_models(parent: ET.Element, registry: NodeRegistry) -> None:
         for name, info in cls.input_ports().items():
             default = vocab.format_value(info.default_value) if info.has_default else None
             _port(model, name, btcpp_type(info.data_type), default, info.description)
+    # The controls and decorators a tree may use, BT.CPP's built-in ones included (as its FileLogger2
+    # writes them): the palette shows what this project supports, and only that.
     for tag, kind in sorted(vocab.KINDS.items()):
-        if not kind.btcpp:
-            model = ET.SubElement(parent, kind.category, {"ID": tag})
-            for attr in kind.attrs.values():
-                default = None if attr.default is None else vocab.format_value(attr.default)
-                _port(model, attr.name, btcpp_type(attr.data_type), default, attr.description)
+        model = ET.SubElement(parent, kind.category, {"ID": tag})
+        for attr in kind.attrs.values():
+            if attr.name in ("memory", "policy"):  # py_trees spellings, not BT.CPP ports
+                continue
+            default = None if attr.default is None else vocab.format_value(attr.default)
+            _port(model, attr.name, btcpp_type(attr.data_type), default, attr.description)
 
 
 def _subtree_ports(tree: TreeFile) -> dict[str, dict[str, MainPort]]:
