@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from py_trees.behaviour import Behaviour
 from py_trees.ports import CONST_PREFIX, DOT_REPLACEMENT
+from py_trees.ports_utils import NOOP_LOGGER
 
 from bt_linebot.agent.tree_spec import NodeSpec
 from bt_linebot.agent.xml_reader import Document
@@ -52,7 +53,7 @@ def build_node(spec: NodeSpec, texts: dict[int, dict[str, str]], document: Docum
             text = given.get(port, ref.text)
             if text is not None:
                 remaps[port] = CONST_PREFIX + text.replace(".", DOT_REPLACEMENT)
-        node.setup_ports(port_remappings=remaps)
+        node.setup_ports(port_remappings=remaps, logger=NOOP_LOGGER)  # py_trees' debug lines cost 1/5 of a build
         return node
     except TreeError:
         raise

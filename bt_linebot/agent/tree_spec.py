@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from bt_linebot.agent import vocabulary as vocab
+from bt_linebot.agent.behaviours.base import LinebotBehaviour
 from bt_linebot.agent.port_values import KEY
 
 
@@ -61,7 +62,7 @@ class NodeSpec:
     element: ET.Element
     tag: str
     name: str | None
-    cls: type | None = None
+    cls: type[LinebotBehaviour] | None = None
     kind: vocab.Kind | None = None
     refs: dict[str, Ref] = field(default_factory=dict)
     values: dict[str, Any] = field(default_factory=dict)
