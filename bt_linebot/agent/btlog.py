@@ -59,7 +59,8 @@ class BtLog:
 
     tree_file: TreeFile
     root: py_trees.behaviour.Behaviour
-    transitions: list[tuple[int, int, int]] = field(default_factory=list)
+    # The records as they go to the file (9 bytes each): a long run stays a few MB.
+    records: bytearray = field(default_factory=bytearray)
 
     def __post_init__(self) -> None:
         built = _by_spec(self.tree_file.root, self.root)
@@ -79,12 +80,16 @@ class BtLog:
             code = STATUS_CODES.get(node.status, 0)
             if code != self._last[index]:
                 self._last[index] = code
-                self.transitions.append((now, uid, code))
+                self.records += record(now, uid, code)
+
+    @property
+    def transitions(self) -> list[tuple[int, int, int]]:
+        """(time stamp in microseconds, ``_uid``, status) of every transition so far."""
+        return _records(bytes(self.records))
 
     def to_bytes(self) -> bytes:
         """The whole ``.btlog``."""
-        body = b"".join(record(t, uid, status) for t, uid, status in self.transitions)
-        return header(instance_xml(self.tree_file)) + body
+        return header(instance_xml(self.tree_file)) + bytes(self.records)
 
 
 def _by_spec(spec: NodeSpec, node: py_trees.behaviour.Behaviour) -> dict[int, py_trees.behaviour.Behaviour]:
@@ -113,10 +118,14 @@ def parse(data: bytes) -> tuple[str, int, list[tuple[int, int, int]]]:
     offset += length
     (first,) = struct.unpack_from("<q", data, offset)
     offset += 8
-    rest = data[offset:]
+    return xml, first, _records(data[offset:])
+
+
+def _records(rest: bytes) -> list[tuple[int, int, int]]:
     if len(rest) % 9:
         raise ValueError("the transitions are not 9-byte records")
-    transitions = [
-        (int.from_bytes(rest[i:i + 6], "little"), *struct.unpack_from("<HB", rest, i + 6)) for i in range(0, len(rest), 9)
-    ]
-    return xml, first, transitions  # type: ignore[return-value]
+    out = []
+    for i in range(0, len(rest), 9):
+        uid, status = struct.unpack_from("<HB", rest, i + 6)
+        out.append((int.from_bytes(rest[i:i + 6], "little"), uid, status))
+    return out

@@ -72,4 +72,4 @@ def write_btlog(log: BtLog | None, target: Path | None) -> str | None:
     from bt_linebot.render.output import write_bytes
 
     write_bytes(target, log.to_bytes())
-    return f"wrote {target} ({len(log.transitions)} transitions)"
+    return f"wrote {target} ({len(log.records) // 9} transitions)"
