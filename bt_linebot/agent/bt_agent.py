@@ -83,6 +83,8 @@ class BehaviourTreeAgent:
         input_mappings: Values for the main tree's ports, e.g. :func:`mission_inputs` of the goal.
         registry: The behaviour nodes the tree may use when ``tree_path`` is a file name (default:
             the built-in ones; :func:`~bt_linebot.agent.node_registry.load_registry` adds yours).
+        text: The tree's XML when it differs from the file's (a sweep's ``--set`` values applied);
+            ``tree_path`` still names it in diagnostics and labels.
 
     Attributes:
         tree: The :class:`py_trees.trees.BehaviourTree`; add post-tick handlers to it (snapshots).
@@ -95,9 +97,14 @@ class BehaviourTreeAgent:
 
     def __init__(
         self, tree_path: str | Path | TreeFile, input_mappings: Mapping[str, object] | None = None,
-        registry: NodeRegistry | None = None,
+        registry: NodeRegistry | None = None, *, text: str | None = None,
     ) -> None:
-        self.tree_file = tree_path if isinstance(tree_path, TreeFile) else TreeFile.read(tree_path, registry)
+        if isinstance(tree_path, TreeFile):
+            self.tree_file = tree_path
+        elif text is not None:
+            self.tree_file = TreeFile.from_string(text, str(tree_path), registry)
+        else:
+            self.tree_file = TreeFile.read(tree_path, registry)
         self.tree_path = Path(self.tree_file.source)
         root = self.tree_file.build(input_mappings)
         self.tree = py_trees.trees.BehaviourTree(root=root)

@@ -51,13 +51,15 @@ def load_tree_from_string(
     return TreeFile.from_string(text, source, registry).build(input_mappings)
 
 
-def validate_tree_text(text: str, source: str, input_mappings: Mapping[str, object] | None = None) -> str:
+def validate_tree_text(
+    text: str, source: str, input_mappings: Mapping[str, object] | None = None, registry: NodeRegistry | None = None
+) -> str:
     """Check tree XML without building it; return the ID of the main tree.
 
     Raises:
         TreeError: Every problem found, located.
     """
-    tree = TreeFile.from_string(text, source)
+    tree = TreeFile.from_string(text, source, registry)
     tree._input_texts(input_mappings)
     return tree.main_id
 
