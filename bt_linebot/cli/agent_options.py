@@ -1,5 +1,7 @@
 """Options several subcommands share about the agent: ``--nodes`` (your own behaviours) and ``--btlog``.
 
+``--nodes`` is on ``run``, ``sweep``, ``tree``, ``check`` and ``models``.
+
 ``--nodes FILE.py|MODULE`` (repeatable) loads behaviour nodes from a Python file or an importable
 module, besides the built-in ones and those installed packages register under the entry-point
 group ``bt_linebot.nodes``; a rule a node breaks is a located error in its file (exit status 2).

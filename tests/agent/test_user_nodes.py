@@ -170,3 +170,20 @@ def test_packages_register_nodes_under_the_entry_point_group(outside, monkeypatc
     monkeypatch.syspath_prepend(str(site))
     registry = load_registry()
     assert "GentleStart" in registry and registry.origins["GentleStart"].startswith("entry point gentle")
+
+
+def test_sweep_loads_the_user_nodes_in_its_workers(outside, capsys):
+    status = main(["sweep", str(SCENARIOS / "challenge1.yaml"), "--tree", str(outside / "gentle_seed_agent.xml"),
+                   "--nodes", str(outside / "gentle_start.py"), "--seeds", "1", "--workers", "1",
+                   "--results", str(outside / "results.jsonl"), "--quiet"])
+    assert status == 0, capsys.readouterr()
+    import json
+
+    (record,) = [json.loads(line) for line in (outside / "results.jsonl").read_text().splitlines()]
+    assert record["passed"] is True and record["error"] is None
+
+
+def test_sweep_passes_a_challenge_s_mission_to_trees_that_declare_it_in_their_model(tmp_path, capsys):
+    status = main(["sweep", str(SCENARIOS / "challenge3.yaml"), "--seeds", "1", "--workers", "1",
+                   "--results", str(tmp_path / "results.jsonl"), "--quiet"])
+    assert status == 0, capsys.readouterr()
