@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from bt_linebot.cli.agent_options import add_nodes_option
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.sweep import (
@@ -81,6 +82,7 @@ def register(subparsers: Any) -> None:
                         "repeat for a grid")
     matrix.add_argument("--noise-scale", metavar="K1,K2,...", default="1",
                         help="multiply every noise source by each K (default 1; 0 is noise off)")
+    add_nodes_option(matrix)
     execution = parser.add_argument_group("execution")
     execution.add_argument("--workers", metavar="N", default=None,
                            help=f"local worker processes (default: the cores, {default_workers()} here); "
@@ -152,7 +154,7 @@ def plan(args: argparse.Namespace) -> Plan:
         raise InputError(problems)
     specs = build_matrix(parsed["found"].files, trees=args.tree or [None], seeds=parsed["seeds"],
                          settings=parsed["settings"], noise_scales=parsed["noise"])
-    prepared = prepare(specs)
+    prepared = prepare(specs, args.nodes)
     result = Plan(prepared=prepared, skipped=parsed["found"].skipped, workers=parsed["workers"],
                   order={task.key: index for index, task in enumerate(prepared.tasks)})
     result.outputs = check_outputs(args, prepared)
