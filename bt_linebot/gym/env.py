@@ -58,12 +58,13 @@ def noise_for(world: World, noise: object) -> NoiseConfig:
     if noise is False or noise == "off":
         return NoiseConfig.off()
     if isinstance(noise, NoiseConfig):
-        return noise
+        return _probability_checked(noise, noise)
     if isinstance(noise, (int, float)):
         scale = float(noise)
         if not np.isfinite(scale) or scale < 0:
             raise ValueError(f"noise: a scale must be a finite number >= 0, got {noise!r}")
-        return NoiseConfig(**{f.name: getattr(world.noise, f.name) * scale for f in fields(NoiseConfig)})
+        scaled = NoiseConfig(**{f.name: getattr(world.noise, f.name) * scale for f in fields(NoiseConfig)})
+        return _probability_checked(scaled, noise)
     if isinstance(noise, Mapping):
         known = {f.name for f in fields(NoiseConfig)}
         unknown = sorted(set(noise) - known)
@@ -73,8 +74,15 @@ def noise_for(world: World, noise: object) -> NoiseConfig:
         bad = [name for name, value in values.items() if not np.isfinite(value) or value < 0]
         if bad:
             raise ValueError(f"noise: {bad[0]} must be a finite number >= 0, got {noise[bad[0]]!r}")
-        return replace(world.noise, **values)
+        return _probability_checked(replace(world.noise, **values), noise)
     raise ValueError(f"noise: expected None, True, False, 'off', a scale, or a mapping of levels; got {noise!r}")
+
+
+def _probability_checked(levels: NoiseConfig, given: object) -> NoiseConfig:
+    """*levels*, unless its line-flip probability exceeds 1 (as a scenario's may not; ``sweep`` refuses it too)."""
+    if levels.line_flip > 1.0:
+        raise ValueError(f"noise: {given!r} makes the line-flip probability {levels.line_flip:g}, more than 1")
+    return levels
 
 
 class LineFollowerEnv(gymnasium.Env[ObsType, ActType]):
@@ -112,7 +120,7 @@ class LineFollowerEnv(gymnasium.Env[ObsType, ActType]):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         self.world = replace(world, noise=noise_for(world, noise))
-        self.weights = reward if isinstance(reward, RewardWeights) else RewardWeights(**dict(reward or {}))
+        self.weights = RewardWeights.of(reward)
         self.render_mode = render_mode
         self._first_seed = int(self.world.seed if seed is None else seed)
         robot = self.world.robot

@@ -7,7 +7,9 @@ goal asks for, without hitting obstacles or leaving the line, and completing the
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
 
 from bt_linebot.referee.referee import Referee
 
@@ -32,6 +34,28 @@ class RewardWeights:
     off_line: float = 1.0
     goal_step: float = 20.0
     failure: float = 20.0
+
+    def __post_init__(self) -> None:
+        for item in fields(self):
+            value = getattr(self, item.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise ValueError(f"reward: {item.name} must be a finite number, got {value!r}")
+
+    @classmethod
+    def of(cls, weights: RewardWeights | Mapping[str, float] | None) -> RewardWeights:
+        """The weights given as a :class:`RewardWeights`, a mapping of some of its fields, or None (the defaults).
+
+        Raises:
+            ValueError: An unknown weight, or one that is not a finite number.
+        """
+        if isinstance(weights, cls):
+            return weights
+        given = dict(weights or {})
+        known = [item.name for item in fields(cls)]
+        unknown = sorted(set(given) - set(known))
+        if unknown:
+            raise ValueError(f"reward: unknown weight {unknown[0]!r}; expected one of: {', '.join(known)}")
+        return cls(**given)
 
 
 class RewardMeter:

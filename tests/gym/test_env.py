@@ -139,6 +139,17 @@ def test_reward_weights_are_parameters():
     assert env.weights == RewardWeights(progress=1.0, goal_step=0.0, off_line=0.0)
 
 
+@pytest.mark.parametrize(
+    ("reward", "message"),
+    [({"progres": 1.0}, "unknown weight 'progres'; expected one of: progress,"),
+     ({"progress": "fast"}, "progress must be a finite number, got 'fast'"),
+     ({"collision": float("nan")}, "collision must be a finite number")],
+)
+def test_bad_reward_weights_are_refused_when_the_env_is_made(reward, message):
+    with pytest.raises(ValueError, match=message):
+        gymnasium.make(ENV_ID, scenario=CHALLENGE1, reward=reward)
+
+
 def test_a_final_failure_terminates_with_a_penalty():
     env = LineFollowerEnv(one_lap())
     rewards, _, terminated, truncated, info = play(env, lambda obs: np.array([100.0, 20.0]), seed=1)
@@ -192,7 +203,9 @@ def test_an_invalid_scenario_is_the_located_scenario_error(tmp_path):
 
 @pytest.mark.parametrize(
     ("noise", "message"),
-    [(-1.0, "a scale must be a finite number >= 0"), ({"slipp": 0.1}, "unknown source 'slipp'"), ("loud", "expected None")],
+    [(-1.0, "a scale must be a finite number >= 0"), ({"slipp": 0.1}, "unknown source 'slipp'"), ("loud", "expected None"),
+     (600, "600 makes the line-flip probability 1.2, more than 1"),
+     ({"line_flip": 5}, "makes the line-flip probability 5, more than 1")],
 )
 def test_bad_noise_is_refused(noise, message):
     with pytest.raises(ValueError, match=message):
