@@ -41,8 +41,12 @@ def refused(argv: list[str], capsys: pytest.CaptureFixture[str]) -> list[str]:
     (["--tree", "nosuch.xml"], "nosuch.xml", "--tree: file not found"),
     (["--junit", "-"], "--junit", "give a file name"),
 ])
-def test_bad_option(tmp_path: Path, capsys: pytest.CaptureFixture[str], options: list[str], where: str,
-                    message: str) -> None:
+def test_bad_option(tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch,
+                    options: list[str], where: str, message: str) -> None:
+    from bt_linebot.sweep import DaskBackend
+
+    # An unreachable scheduler is told by the connect timeout: 1 s here, not the CLI's 10 s.
+    monkeypatch.setitem(DaskBackend.__init__.__kwdefaults__, "timeout", 1.0)  # type: ignore[index]
     oval = write_oval(tmp_path)
     results = tmp_path / "r.jsonl"
     lines = refused(["sweep", str(oval), "--results", str(results), "--quiet", *options], capsys)

@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
-import subprocess
-import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -98,12 +95,14 @@ def test_several_trees_are_ranked(oval: Path, tmp_path: Path, capsys: pytest.Cap
 
 
 def test_the_progress_bar_shows_runs_and_eta_on_stderr_unless_quiet(
-    oval: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    oval: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    env = {**os.environ, "FORCE_COLOR": "1", "TTY_COMPATIBLE": "1", "COLUMNS": "120"}
-    command = [sys.executable, "-m", "bt_linebot", "sweep", str(oval), "--workers", "1",
-               "--results", str(tmp_path / "r.jsonl")]
-    shown = subprocess.run(command, capture_output=True, text=True, env=env, check=True)
-    assert "ETA" in shown.stderr and "1/1" in shown.stderr
+    # rich takes the captured stderr for a terminal (the bar is drawn) with these, read when the
+    # sweep makes its console: no need for a second Python process.
+    for name, value in {"FORCE_COLOR": "1", "TTY_COMPATIBLE": "1", "COLUMNS": "120"}.items():
+        monkeypatch.setenv(name, value)
+    assert main(["sweep", str(oval), "--workers", "1", "--results", str(tmp_path / "r.jsonl")]) == 0
+    shown = capsys.readouterr()
+    assert "ETA" in shown.err and "1/1" in shown.err
     assert main(["sweep", str(oval), "--workers", "1", "--results", str(tmp_path / "r.jsonl"), "--quiet"]) == 0
     assert capsys.readouterr().err == ""
