@@ -17,6 +17,10 @@ from .conftest import write_oval
 from .helpers import Explode, KillWorker
 
 
+SHORT = 2.0
+"""A time limit (s) that ends a run a quarter of the way round the oval."""
+
+
 def _digests(results: Path) -> dict[tuple[object, ...], str]:
     lines = [json.loads(line) for line in results.read_text(encoding="utf-8").splitlines()]
     assert all(line["error"] is None for line in lines), [line["error"] for line in lines]
@@ -27,12 +31,14 @@ def _digests(results: Path) -> dict[tuple[object, ...], str]:
 def test_the_same_matrix_gives_the_same_traces_with_1_or_2_workers_and_on_dask(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    oval = write_oval(tmp_path)
+    # Two seconds of each run (they end on the time limit, exit 1) tell the backends apart as well
+    # as a whole lap, at a quarter of the cost.
+    oval = write_oval(tmp_path, time_limit=SHORT)
     matrix = [str(oval), "--seeds", "1-2", "--set", "FollowLine.kp=17,19", "--quiet"]
     digests = []
     for backend in (["--workers", "1"], ["--workers", "2"], ["--dask", "local", "--workers", "2"]):
         results = tmp_path / f"{backend[-1]}-{backend[0]}.jsonl"
-        assert main(["sweep", *matrix, *backend, "--results", str(results)]) == 0
+        assert main(["sweep", *matrix, *backend, "--results", str(results)]) == 1
         digests.append(_digests(results))
     assert len(digests[0]) == 4 and len(set(digests[0].values())) == 4  # seeds and kp both matter
     assert digests[0] == digests[1] == digests[2]
@@ -52,7 +58,7 @@ def test_a_reused_agent_runs_like_a_fresh_one(oval: Path) -> None:
 
 
 def test_raising_runs_and_dead_workers_become_error_records_and_the_sweep_goes_on(tmp_path: Path) -> None:
-    oval = str(write_oval(tmp_path))
+    oval = str(write_oval(tmp_path, time_limit=SHORT))
     specs = [
         RunSpec(oval, seed=1),
         RunSpec(oval, seed=2, modifiers=(Explode(),)),
@@ -63,10 +69,11 @@ def test_raising_runs_and_dead_workers_become_error_records_and_the_sweep_goes_o
     with LocalBackend(workers=2) as backend:
         records = {r.seed: r for r in run_specs(specs, backend)}
     assert sorted(records) == [1, 2, 3, 4, 5]
-    assert records[1].passed and records[5].passed and records[1].error is None
+    judged = {seed for seed, r in records.items() if r.error is None and r.cause == "time_limit" and r.trace_digest}
+    assert judged == {1, 4, 5}  # run to the end and judged by the referee (a short time limit ends them)
     assert records[2].error is not None and records[2].error.startswith("RuntimeError: boom in the worker")
     assert records[3].error == "the worker process running it died, and died again when the run was retried alone"
-    assert records[4].error is None and records[4].passed  # died once, retried, passed
+    # Seed 4 died once, was retried, and ran to the end.
     assert (tmp_path / "killed-once").exists()
     assert not records[2].passed and not records[3].passed
 
