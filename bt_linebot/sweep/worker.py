@@ -112,13 +112,7 @@ def execute(task: Task, world: World | None = None) -> RunRecord:
     """
     with _LOCK:
         started = time.perf_counter()
-        spec = task.spec
-        record = RunRecord(
-            scenario=spec.scenario, scenario_digest=task.scenario_digest, tree=task.tree,
-            tree_digest=task.tree_digest, seed=task.seed, settings=dict(spec.settings),
-            noise_scale=spec.noise_scale, passed=False, failed=[], cause=None, metrics={},
-            trace_digest=None, wall=0.0, error=None, modifiers=[m.key for m in spec.modifiers],
-        )
+        record = error_record(task, None)  # filled in below, or its error set
         try:
             from bt_linebot.referee.report import json_report
             from bt_linebot.runner import run_episode
@@ -159,8 +153,11 @@ def replay(task: Task, world: World | None = None) -> tuple[World, Any]:
         return run_world, run_episode(run_world, agent_for(task, run_world), task.seed)
 
 
-def error_record(task: Task, message: str) -> RunRecord:
-    """The record of a run that could not be run at all (its worker died, the scheduler lost it)."""
+def error_record(task: Task, message: str | None) -> RunRecord:
+    """The record of a run that could not be run at all (its worker died, the scheduler lost it).
+
+    With ``message`` None: the blank record of a run about to be run.
+    """
     spec = task.spec
     return RunRecord(
         scenario=spec.scenario, scenario_digest=task.scenario_digest, tree=task.tree,

@@ -16,7 +16,6 @@ from bt_linebot.sweep import InProcessBackend, LocalBackend, RunSpec, run_specs
 from .conftest import write_oval
 from .helpers import Explode, KillWorker
 
-
 SHORT = 2.0
 """A time limit (s) that ends a run a quarter of the way round the oval."""
 
