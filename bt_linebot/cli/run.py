@@ -20,15 +20,21 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import bt_linebot
 from bt_linebot.agent.protocol import Agent
+from bt_linebot.cli.agent_options import (
+    add_btlog_option, add_nodes_option, attach_btlog, check_btlog, node_registry, write_btlog,
+)
 from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_table
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import World, load_world
+
+if TYPE_CHECKING:
+    from bt_linebot.agent.node_registry import NodeRegistry
 
 DEFAULT_TREE = Path(bt_linebot.__file__).resolve().parent.parent / "trees" / "seed_agent.xml"
 """The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
@@ -57,6 +63,8 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--json", metavar="FILE|-", default=None, help="write the JSON report here (- for stdout)")
     parser.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report here")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
+    add_nodes_option(parser)
+    add_btlog_option(parser)
     pictures = parser.add_argument_group("pictures (drawn after the run from its trace)")
     pictures.add_argument("--plot", metavar="FILE", default=None,
                           help="the track with the robot's path coloured by behaviour (.png, .svg or .pdf)")
@@ -111,6 +119,7 @@ def check_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
     if args.junit is not None:
         outputs["junit"] = check_output_file(args.junit, option="--junit")
     outputs.update(check_picture_outputs(args))
+    outputs["btlog"] = check_btlog(getattr(args, "btlog", None))
     return outputs
 
 
@@ -237,19 +246,24 @@ def resolve_tree(cli_tree: str | None, world: World) -> Path:
     return DEFAULT_TREE
 
 
-def make_agent(world: World, tree_path: Path) -> Agent:
+def make_agent(world: World, tree_path: Path, registry: NodeRegistry | None = None) -> Agent:
     """The agent that drives the run: the behaviour tree in ``tree_path``.
 
     What the challenge publishes — its goal (laps before turning around, laps before stopping) and
     where the robot is placed relative to the start line — is passed to the tree's main ports, as
     the paper's programmer knew it; nothing else about the world is. A tree receives only the inputs
-    its main ``<BehaviorTree>`` declares. An invalid tree raises a located ``TreeError``.
+    its main tree declares. An invalid tree raises a located ``TreeError``.
     """
-    from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs, declared_inputs
+    from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
+    from bt_linebot.agent.tree_file import TreeFile
 
-    accepted = declared_inputs(tree_path)
-    inputs = {k: v for k, v in challenge_inputs(world).items() if k in accepted}
-    return BehaviourTreeAgent(tree_path, inputs)
+    if registry is None:
+        from bt_linebot.agent.node_registry import load_registry
+
+        registry = load_registry()  # the built-in nodes and those of installed packages (entry points)
+    tree = TreeFile.read(tree_path, registry)
+    inputs = {k: v for k, v in challenge_inputs(world).items() if k in tree.ports}
+    return BehaviourTreeAgent(tree, inputs)
 
 
 def progress_reporter(quiet: bool) -> tuple[Callable[[float, float], None] | None, Callable[[], None]]:
@@ -336,10 +350,15 @@ def run(args: argparse.Namespace) -> int:
     outputs = check_outputs(args)
     world = load_world(args.scenario)
     tree_path = resolve_tree(args.tree, world)
-    agent = make_agent(world, tree_path)
+    # Called with two arguments unless --nodes is given: callers and tests replace make_agent(world, tree).
+    agent = make_agent(world, tree_path, node_registry(args)) if args.nodes else make_agent(world, tree_path)
+    btlog = attach_btlog(agent, outputs.get("btlog"))
     recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
     make_snapshot_dir(outputs.get("snapshots"))  # every input is valid: only now is anything created
     result, wall = execute(world, agent, seed, args.quiet)
     report(result, args, outputs, wall)
+    written = write_btlog(btlog, outputs.get("btlog"))
+    if written:
+        note(args, written)
     draw_pictures(world, result, args, outputs, recorder)
     return 0 if result.passed else 1
