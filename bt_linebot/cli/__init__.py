@@ -27,6 +27,7 @@ SUBCOMMANDS: tuple[str, ...] = (
     "bt_linebot.cli.schema",
     "bt_linebot.cli.tree",
     "bt_linebot.cli.plot",
+    "bt_linebot.cli.generate",
 )
 
 EXIT_INVALID_INPUT = 2
