@@ -28,6 +28,7 @@ SUBCOMMANDS: tuple[str, ...] = (
     "bt_linebot.cli.tree",
     "bt_linebot.cli.plot",
     "bt_linebot.cli.generate",
+    "bt_linebot.cli.shrink",
 )
 
 EXIT_INVALID_INPUT = 2

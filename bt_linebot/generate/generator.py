@@ -110,8 +110,17 @@ def _fit_length(outline: Outline, target: float) -> list[Piece] | None:
 def _attempt_track(rng: np.random.Generator, seed: int, index: int, want: dict[str, bool],
                    length: tuple[float, float]) -> GeneratedTrack | None:
     shape = str(rng.choice(eligible_shapes(want)))
-    target = float(rng.uniform(*length))
-    outline = draw_outline(rng, shape, want, scale=1.0)
+    # A track with more on it needs longer sides to hold it all.
+    load = sum(want[name] for name in ("s_bend", "gap", "mark", "obstacle", "obstacle_on_curve"))
+    outline = draw_outline(rng, shape, want, scale=float(rng.uniform(0.9, 1.0 + 0.1 * load)))
+    if not outline.solve():
+        return None
+    # Stretch the shape to a length drawn from the range, but not so far that it loses its proportions.
+    natural = outline.pieces()[-1].s1
+    lo, hi = max(length[0], 0.85 * natural), min(length[1], 1.25 * natural)
+    if lo > hi:
+        return None
+    target = float(rng.uniform(lo, hi))
     pieces = _fit_length(outline, target)
     if pieces is None or not valid_straights(outline, START_CLEARANCE):
         return None
@@ -170,7 +179,7 @@ def _on_diagonal(pieces: list[Piece], s: float, zone: float) -> bool:
 
 
 def _count(rng: np.random.Generator, wanted: bool, total: float) -> int:
-    extra = rng.random() < (0.45 if total > 6.0 else 0.2)
+    extra = rng.random() < (0.4 if total > 7.0 else 0.1)
     return (1 + int(extra)) if wanted else 0
 
 

@@ -74,8 +74,8 @@ def place_gaps(rng: np.random.Generator, pieces: list[Piece], zones: Zones, coun
         length = float(rng.uniform(0.15, 0.30))
         for _try in range(20):
             at = _pick(rng, _straights(pieces, GAP_FROM_CORNER, length))
-            if at is not None and zones.free(at - 0.35, at + length + 0.35):
-                zones.take(at - 0.35, at + length + 0.35)
+            if at is not None and zones.free(at - 0.3, at + length + 0.3):
+                zones.take(at - 0.3, at + length + 0.3)
                 placed.append(Placed("gap", round(at, 4), (round(length, 4),), "straight"))
                 break
         else:
@@ -88,8 +88,8 @@ def place_marks(rng: np.random.Generator, pieces: list[Piece], zones: Zones, cou
     for _ in range(count):
         for _try in range(20):
             at = _pick(rng, _straights(pieces, 0.20, 0.0))
-            if at is not None and zones.free(at - 0.3, at + 0.3):
-                zones.take(at - 0.3, at + 0.3)
+            if at is not None and zones.free(at - 0.25, at + 0.25):
+                zones.take(at - 0.25, at + 0.25)
                 placed.append(Placed("mark", round(at, 4), (0.30,), "straight"))
                 break
         else:
@@ -116,11 +116,11 @@ def place_obstacles(rng: np.random.Generator, pieces: list[Piece], samples: Samp
                 label = "straight"
             else:
                 at, label = _on_curve(rng, pieces)
-            if at is None or not zones.free(at - 0.7, at + 0.7):
+            if at is None or not zones.free(at - 0.6, at + 0.6):
                 continue
             if not clear_of_other_passes(samples, at, samples.point(at), DETOUR_ROOM, DETOUR_LOCAL):
                 continue
-            zones.take(at - 0.7, at + 0.7)
+            zones.take(at - 0.6, at + 0.6)
             placed.append(Placed(kind, round(at, 4), size, label))
             break
         else:

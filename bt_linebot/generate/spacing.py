@@ -16,7 +16,7 @@ from bt_linebot.scenario.centerline import lay_out
 #: keeps 0.30 m between everything that does not cross).
 MIN_SEPARATION = 0.30
 #: Sampling step along the path for the checks (metres).
-STEP = 0.02
+STEP = 0.025
 
 
 class Samples:
@@ -49,28 +49,21 @@ class Samples:
 def crossings(samples: Samples) -> list[tuple[float, float, np.ndarray]]:
     """Where the sampled path crosses itself: ``(s_a, s_b, point)`` per crossing, s_a < s_b."""
     p = samples.xy
-    q = np.roll(p, -1, axis=0)
-    found: list[tuple[float, float, np.ndarray]] = []
+    r = np.roll(p, -1, axis=0) - p
     n = len(p)
-    for i in range(n):
-        a, b = p[i], q[i]
-        # Only chords far along the path can cross this one on purpose.
-        j = np.nonzero((samples.along[i] > 0.2) & (np.arange(n) > i))[0]
-        if len(j) == 0:
-            continue
-        c, d = p[j], q[j]
-        r = b - a
-        s_ = d - c
-        denom = r[0] * s_[:, 1] - r[1] * s_[:, 0]
-        ok = np.abs(denom) > 1e-12
-        t = np.where(ok, ((c[:, 0] - a[0]) * s_[:, 1] - (c[:, 1] - a[1]) * s_[:, 0]) / np.where(ok, denom, 1), -1)
-        u = np.where(ok, ((c[:, 0] - a[0]) * r[1] - (c[:, 1] - a[1]) * r[0]) / np.where(ok, denom, 1), -1)
-        hit = ok & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
-        for k in np.nonzero(hit)[0]:
-            jj = j[k]
-            point = a + t[k] * r
-            found.append((float(samples.s[i] + t[k] * STEP), float(samples.s[jj] + u[k] * STEP), point))
-    return found
+    # Only chords far apart along the path can cross on purpose; each pair once.
+    step = samples.length / n
+    i, j = np.nonzero(np.triu((samples.along > 0.2) & (samples.distance < 2.5 * step), k=1))
+    a, c, ri, rj = p[i], p[j], r[i], r[j]
+    denom = ri[:, 0] * rj[:, 1] - ri[:, 1] * rj[:, 0]
+    ok = np.abs(denom) > 1e-12
+    safe = np.where(ok, denom, 1.0)
+    ca = c - a
+    t = (ca[:, 0] * rj[:, 1] - ca[:, 1] * rj[:, 0]) / safe
+    u = (ca[:, 0] * ri[:, 1] - ca[:, 1] * ri[:, 0]) / safe
+    hit = np.nonzero(ok & (t >= 0) & (t < 1) & (u >= 0) & (u < 1))[0]
+    return [(float(samples.s[i[k]] + t[k] * step), float(samples.s[j[k]] + u[k] * step), a[k] + t[k] * ri[k])
+            for k in hit]
 
 
 def crossing_zone(angle: float) -> float:

@@ -1,0 +1,140 @@
+"""Trees on unseen tracks: 200 generated challenges (fixed seed) x every tree in trees/ x 2 seeds.
+
+    nice -n 10 python benchmarks/unseen.py [--tracks 200] [--track-seed 2026] [--seeds 1,2] [--workers 2]
+
+Prints the pass rate of each tree overall and on the tracks with each feature (tight curve, 90-degree
+turn, gap, obstacle, obstacle near a curve, crossing, turn-around), and the median lap time over the
+ideal lap (track length at 0.633 m/s). Runs go through the sweep engine (bt_linebot.sweep, local
+worker processes) when it is installed, else through a multiprocessing pool of the same size.
+Pass rates are deterministic; wall times measured on a shared machine are not.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from collections import defaultdict
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+from rich.table import Table
+
+REPO = Path(__file__).resolve().parent.parent
+IDEAL_SPEED = 0.633
+#: Feature columns: (generator feature, heading).
+COLUMNS = (("tight_curve", "tight curve"), ("turn90", "90° turn"), ("gap", "gap"), ("obstacle", "obstacle"),
+           ("obstacle_on_curve", "obst. near curve"), ("crossing", "crossing"), ("turn_around", "turn-around"))
+#: obstacle_on_curve is opt-in for `generate`; the benchmark asks for it on a quarter of the tracks.
+FEATURES = "obstacle_on_curve=0.25"
+
+
+def _run_one(job: tuple[str, str, str, int]) -> dict[str, Any]:
+    """One run in a worker: (scenario file, tree file, track name, seed) -> a small record."""
+    from bt_linebot.cli.run import make_agent
+    from bt_linebot.runner import run_episode
+    from bt_linebot.scenario import load_world
+
+    scenario, tree, name, seed = job
+    world = load_world(scenario)
+    result = run_episode(world, make_agent(world, Path(tree)), seed)
+    from bt_linebot.shrink.cause import cause_of
+
+    failed = [c.name for c in result.criteria if not c.passed]
+    return {"name": name, "tree": tree, "seed": seed, "passed": result.passed, "failed": failed,
+            "cause": cause_of(result),
+            "lap_times": list(result.metrics.get("lap_times") or []), "length": world.length}
+
+
+def _through_sweep(files: list[Path], trees: list[Path], seeds: list[int], workers: int) -> list[dict[str, Any]]:
+    from bt_linebot import sweep
+
+    specs = sweep.build_matrix([str(f) for f in files], [str(t) for t in trees], seeds)
+    out = []
+    with sweep.LocalBackend(workers=workers) as backend:
+        for r in sweep.run_specs(specs, backend):
+            out.append({"name": Path(r.scenario).stem, "tree": r.tree, "seed": r.seed, "passed": r.passed,
+                        "failed": r.failed, "cause": r.cause, "lap_times": list(r.metrics.get("lap_times") or []),
+                        "length": r.track_length, "error": r.error})
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--tracks", type=int, default=200)
+    parser.add_argument("--track-seed", type=int, default=2026)
+    parser.add_argument("--seeds", default="1,2")
+    parser.add_argument("--workers", type=int, default=2)
+    args = parser.parse_args()
+    from bt_linebot.generate import generate_track, parse_features
+
+    seeds = [int(s) for s in args.seeds.split(",")]
+    trees = sorted((REPO / "trees").glob("*.xml"))
+    chances = parse_features(FEATURES)
+    started = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="unseen-") as tmp:
+        tracks = [generate_track(args.track_seed, i, chances) for i in range(args.tracks)]
+        files = []
+        for track in tracks:
+            path = Path(tmp) / f"{track.name}.yaml"
+            path.write_text(track.text, encoding="utf-8")
+            files.append(path)
+        generated = time.perf_counter() - started
+        try:
+            import bt_linebot.sweep  # noqa: F401
+
+            engine = "sweep engine (LocalBackend)"
+            records = _through_sweep(files, trees, seeds, args.workers)
+        except ImportError:
+            engine = "multiprocessing pool"
+            jobs = [(str(f), str(t), f.stem, s) for f in files for t in trees for s in seeds]
+            with get_context("spawn").Pool(args.workers) as pool:
+                records = list(pool.imap_unordered(_run_one, jobs, chunksize=2))
+    wall = time.perf_counter() - started
+    features = {t.name: t.features for t in tracks}
+    _table(records, features, trees)
+    print(f"{len(tracks)} tracks (generate --seed {args.track_seed}, features {FEATURES}) x {len(trees)} trees x "
+          f"seeds {args.seeds} = {len(records)} runs via the {engine}, {args.workers} workers; "
+          f"generation {generated:.0f} s, total wall {wall:.0f} s (measured under load)")
+    counts = {name: sum(f[name] for f in features.values()) for name, _ in COLUMNS}
+    print("tracks with each feature: " + ", ".join(f"{h} {counts[n]}" for n, h in COLUMNS))
+    return 0
+
+
+def _rate(rows: list[dict[str, Any]]) -> str:
+    if not rows:
+        return "-"
+    return f"{100.0 * sum(r['passed'] for r in rows) / len(rows):.0f}% ({len(rows)})"
+
+
+def _table(records: list[dict[str, Any]], features: dict[str, dict[str, bool]], trees: list[Path]) -> None:
+    by_tree: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    for r in records:
+        by_tree[Path(r["tree"]).name].append(r)
+    table = Table(title="unseen tracks: pass rate (runs) and median lap time / ideal")
+    table.add_column("tree")
+    table.add_column("all", justify="right")
+    for _, heading in COLUMNS:
+        table.add_column(heading, justify="right")
+    table.add_column("lap / ideal", justify="right")
+    table.add_column("top cause", justify="left")
+    for tree in trees:
+        rows = by_tree[tree.name]
+        cells = [_rate(rows)] + [_rate([r for r in rows if features[r["name"]][n]]) for n, _ in COLUMNS]
+        ratios = [statistics.median(r["lap_times"]) / (r["length"] / IDEAL_SPEED) for r in rows if r["lap_times"]]
+        causes: dict[str, int] = defaultdict(int)
+        for r in rows:
+            if not r["passed"] and r.get("cause"):
+                causes[r["cause"]] += 1
+        top = max(causes.items(), key=lambda kv: kv[1]) if causes else ("-", 0)
+        table.add_row(tree.name, *cells, f"{statistics.median(ratios):.2f}" if ratios else "-",
+                      f"{top[0]} ({top[1]})" if causes else "-")
+    Console(width=200).print(table)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
