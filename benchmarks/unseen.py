@@ -69,6 +69,8 @@ def main() -> int:
     parser.add_argument("--track-seed", type=int, default=2026)
     parser.add_argument("--seeds", default="1,2")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--budget", type=float, default=None, metavar="SECONDS",
+                        help="stop after this much wall time and report the tracks whose runs all finished")
     args = parser.parse_args()
     from bt_linebot.generate import generate_track, parse_features
 
@@ -92,11 +94,23 @@ def main() -> int:
         except ImportError:
             engine = "multiprocessing pool"
             jobs = [(str(f), str(t), f.stem, s) for f in files for t in trees for s in seeds]
+            records = []
             with get_context("spawn").Pool(args.workers) as pool:
-                records = list(pool.imap_unordered(_run_one, jobs, chunksize=2))
+                # Track-major and in order: when the budget runs out, the finished tracks are a prefix.
+                for record in pool.imap(_run_one, jobs):
+                    records.append(record)
+                    if args.budget is not None and time.perf_counter() - started > args.budget:
+                        break
+                pool.terminate()
+    per_track = len(trees) * len(seeds)
+    done = len(records) // per_track
+    records = records[: done * per_track]
+    tracks = tracks[:done]
     wall = time.perf_counter() - started
     features = {t.name: t.features for t in tracks}
     _table(records, features, trees)
+    if done < args.tracks:
+        print(f"budget of {args.budget:g} s reached: {done} of {args.tracks} tracks completed (all their runs)")
     print(f"{len(tracks)} tracks (generate --seed {args.track_seed}, features {FEATURES}) x {len(trees)} trees x "
           f"seeds {args.seeds} = {len(records)} runs via the {engine}, {args.workers} workers; "
           f"generation {generated:.0f} s, total wall {wall:.0f} s (measured under load)")

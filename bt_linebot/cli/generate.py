@@ -61,7 +61,7 @@ def parse_count(text: str) -> int:
 
 def parse_length(text: str | None) -> tuple[float, float]:
     """``--length A-B`` (metres) as ``(A, B)``, within the generator's bounds."""
-    from bt_linebot.generate.generator import DEFAULT_LENGTH, LENGTH_BOUNDS
+    from bt_linebot.generate.generator import DEFAULT_LENGTH, LENGTH_BOUNDS, SHORTEST_LOOP
 
     if text is None:
         return DEFAULT_LENGTH
@@ -77,6 +77,11 @@ def parse_length(text: str | None) -> tuple[float, float]:
         raise InputError.single("--length", 0, 0, f"lengths must be finite, got {text!r}")
     if lo > hi:
         raise InputError.single("--length", 0, 0, f"the range is reversed: {lo:g} > {hi:g} (write {hi:g}-{lo:g})")
+    if hi < SHORTEST_LOOP:
+        raise InputError.single(
+            "--length", 0, 0, f"{lo:g}-{hi:g} m is too short: the range must reach at least {SHORTEST_LOOP:g} m "
+            "(a competition loop with room for its curves, gaps and obstacles)",
+        )
     if lo < lo_bound or hi > hi_bound:
         raise InputError.single(
             "--length", 0, 0, f"must lie within {lo_bound:g}-{hi_bound:g} m (competition tracks), got {lo:g}-{hi:g}"

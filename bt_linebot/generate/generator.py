@@ -26,9 +26,15 @@ from bt_linebot.generate.writer import goal_text, scenario_text
 #: The default range of track lengths (metres): Micro-Rato and RoboCup-junior sizes.
 DEFAULT_LENGTH = (3.0, 12.0)
 #: The widest range ``--length`` accepts.
-LENGTH_BOUNDS = (2.5, 20.0)
-#: Outlines tried before giving up on a track (a sign the options ask for the impossible).
-MAX_ATTEMPTS = 600
+LENGTH_BOUNDS = (3.0, 20.0)
+#: A range must reach this long (metres): below it the shapes have no room for their arcs and features.
+SHORTEST_LOOP = 5.0
+#: How near the range a track's length must come (metres): a millimetre, the contract's own tolerance.
+LENGTH_TOLERANCE = 0.001
+#: Outlines tried for one draw of the features.
+MAX_ATTEMPTS = 200
+#: How many times the features left to chance are drawn again when a draw does not fit.
+REDRAWS = 4
 #: Clear straight before and after the start line (metres): the start line and the robot's start.
 START_CLEARANCE = 0.35
 #: Speed (m/s) the time limit allows for, well below the seed tree's 0.38 m/s, plus time per obstacle.
@@ -76,15 +82,22 @@ def generate_track(seed: int, index: int, chances: dict[str, float],
     """
     rng = track_rng(seed, index)
     want = {f.name: bool(rng.random() < chances[f.name]) for f in FEATURES}
-    for _attempt in range(MAX_ATTEMPTS):
-        track = _attempt_track(rng, seed, index, want, length)
-        if track is not None:
-            return track
+    for _round in range(REDRAWS + 1):
+        for _attempt in range(MAX_ATTEMPTS):
+            track = _attempt_track(rng, seed, index, want, length)
+            if track is not None:
+                return track
+        # This draw does not fit the length range (a figure-eight in 3 m, say): draw again the features
+        # left to chance, each less likely every time (the last draw leaves them all out); those switched
+        # on or off stay as they are.
+        fade = 1.0 - (_round + 1) / REDRAWS
+        want = {f.name: bool(rng.random() < chances[f.name] * fade) if 0.0 < chances[f.name] < 1.0 else want[f.name]
+                for f in FEATURES}
     drawn = ", ".join(name for name, yes in want.items() if yes) or "no features"
     raise InputError.single(
         "--length", 0, 0,
-        f"track {index} of seed {seed} ({drawn}) did not fit {length[0]:g}-{length[1]:g} m in {MAX_ATTEMPTS} "
-        "tries; widen --length or ask for fewer features",
+        f"track {index} of seed {seed} ({drawn}) did not fit {length[0]:g}-{length[1]:g} m in "
+        f"{MAX_ATTEMPTS * (REDRAWS + 1)} tries; widen --length or ask for fewer features",
     )
 
 
@@ -93,14 +106,15 @@ def _fit_length(outline: Outline, target: float) -> list[Piece] | None:
     if not outline.solve():
         return None
     pieces = outline.pieces()
-    for _ in range(6):
+    for _ in range(10):
         total = pieces[-1].s1
-        if abs(total - target) < 0.01:
+        if abs(total - target) < LENGTH_TOLERANCE / 2:
             break
-        straight = sum(p.size for p in pieces if p.kind == "straight")
-        if straight <= 0.0:
-            return None
-        outline.scale_sides(max(0.3, (straight + target - total) / straight))
+        if any(p.kind == "straight" and p.size < 0.0 for p in pieces):
+            return None  # sides shorter than their arcs need
+        # Stretching the drawn sides by c stretches the solved ones too: the legs grow by about c.
+        sides = sum(leg.length or 0.0 for leg in outline.legs if not leg.joint)
+        outline.scale_sides(min(1.6, max(0.5, 1.0 + (target - total) / sides)))
         if not outline.solve():
             return None
         pieces = outline.pieces()
@@ -112,20 +126,27 @@ def _attempt_track(rng: np.random.Generator, seed: int, index: int, want: dict[s
     shape = str(rng.choice(eligible_shapes(want)))
     # A track with more on it needs longer sides to hold it all.
     load = sum(want[name] for name in ("s_bend", "gap", "mark", "obstacle", "obstacle_on_curve"))
-    outline = draw_outline(rng, shape, want, scale=float(rng.uniform(0.9, 1.0 + 0.1 * load)))
-    if not outline.solve():
-        return None
-    # Stretch the shape to a length drawn from the range, but not so far that it loses its proportions.
-    natural = outline.pieces()[-1].s1
-    lo, hi = max(length[0], 0.85 * natural), min(length[1], 1.25 * natural)
-    if lo > hi:
+    scale = float(rng.uniform(0.9, 1.0 + 0.1 * load))
+    aim = float(rng.uniform(*length))
+    for _ in range(3):
+        outline = draw_outline(rng, shape, want, scale=scale)
+        if not outline.solve():
+            return None
+        # Stretch the shape to a length drawn from the range, not so far that it loses its proportions;
+        # a shape far from the range is drawn again at a size that suits it.
+        natural = outline.pieces()[-1].s1
+        lo, hi = max(length[0], 0.85 * natural), min(length[1], 1.25 * natural)
+        if lo <= hi:
+            break
+        scale *= aim / natural
+    else:
         return None
     target = float(rng.uniform(lo, hi))
     pieces = _fit_length(outline, target)
     if pieces is None or not valid_straights(outline, START_CLEARANCE):
         return None
     total = pieces[-1].s1
-    if not length[0] - 1e-9 <= total <= length[1] + 1e-9:
+    if not length[0] - LENGTH_TOLERANCE <= total <= length[1] + LENGTH_TOLERANCE:
         return None
     samples = Samples(pieces)
     if math.hypot(samples.end.x, samples.end.y) > 1e-6:

@@ -28,7 +28,7 @@ def _round(value: float) -> float:
 def _pieces(world: World, a: float, b: float) -> list[dict[str, Any]]:
     """The path segments between unwrapped arc lengths *a* and *b* (closed paths wrap once)."""
     length = world.length
-    laps = (0.0, length) if world.closed else (0.0,)
+    laps = (-length, 0.0, length) if world.closed else (0.0,)
     path: list[dict[str, Any]] = []
     for offset in laps:
         for p in world.primitives:
@@ -90,7 +90,8 @@ def cut(data: dict[str, Any], world: World, a: float, b: float) -> tuple[dict[st
     line = shapely.LineString([(p.x, p.y) for p in (pose_at(world, (a + k * new_length / 50) % length)
                                                      for k in range(51))])
     obstacles = []
-    for i, (item, compiled) in enumerate(zip(new.get("obstacles") or [], world.obstacles, strict=False)):
+    for i, item in enumerate(new.get("obstacles") or []):
+        compiled = world.obstacles[i] if i < len(world.obstacles) else None
         shape = next(iter(item))
         spec = item[shape]
         if isinstance(spec, dict) and spec.get("at") is not None:
@@ -98,7 +99,7 @@ def cut(data: dict[str, Any], world: World, a: float, b: float) -> tuple[dict[st
             if at is not None and 0.25 <= at <= new_length:
                 obstacles.append({shape: {**spec, "at": _round(at)}})
                 continue
-        elif compiled.polygon.distance(line) <= 0.6:
+        elif compiled is None or compiled.polygon.distance(line) <= 0.6:
             obstacles.append(item)
             continue
         removed.append(f"obstacle {i + 1} ({shape}, outside the cut)")
