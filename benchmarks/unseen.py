@@ -50,7 +50,8 @@ def _run_one(job: tuple[str, str, str, int]) -> dict[str, Any]:
             "lap_times": list(result.metrics.get("lap_times") or []), "length": world.length}
 
 
-def _through_sweep(files: list[Path], trees: list[Path], seeds: list[int], workers: int) -> list[dict[str, Any]]:
+def _through_sweep(files: list[Path], trees: list[Path], seeds: list[int], workers: int,
+                   deadline: float | None) -> list[dict[str, Any]]:
     from bt_linebot import sweep
 
     specs = sweep.build_matrix([str(f) for f in files], [str(t) for t in trees], seeds)
@@ -60,6 +61,8 @@ def _through_sweep(files: list[Path], trees: list[Path], seeds: list[int], worke
             out.append({"name": Path(r.scenario).stem, "tree": r.tree, "seed": r.seed, "passed": r.passed,
                         "failed": r.failed, "cause": r.cause, "lap_times": list(r.metrics.get("lap_times") or []),
                         "length": r.track_length, "error": r.error})
+            if deadline is not None and time.perf_counter() > deadline:
+                break
     return out
 
 
@@ -86,26 +89,30 @@ def main() -> int:
             path.write_text(track.text, encoding="utf-8")
             files.append(path)
         generated = time.perf_counter() - started
+        deadline = started + args.budget if args.budget is not None else None
         try:
             import bt_linebot.sweep  # noqa: F401
 
             engine = "sweep engine (LocalBackend)"
-            records = _through_sweep(files, trees, seeds, args.workers)
+            records = _through_sweep(files, trees, seeds, args.workers, deadline)
         except ImportError:
             engine = "multiprocessing pool"
             jobs = [(str(f), str(t), f.stem, s) for f in files for t in trees for s in seeds]
             records = []
             with get_context("spawn").Pool(args.workers) as pool:
-                # Track-major and in order: when the budget runs out, the finished tracks are a prefix.
                 for record in pool.imap(_run_one, jobs):
                     records.append(record)
-                    if args.budget is not None and time.perf_counter() - started > args.budget:
+                    if deadline is not None and time.perf_counter() > deadline:
                         break
                 pool.terminate()
+    # With a budget, report only the tracks whose runs all finished.
     per_track = len(trees) * len(seeds)
-    done = len(records) // per_track
-    records = records[: done * per_track]
-    tracks = tracks[:done]
+    runs: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    for record in records:
+        runs[record["name"]].append(record)
+    tracks = [t for t in tracks if len(runs[t.name]) == per_track]
+    records = [r for t in tracks for r in runs[t.name]]
+    done = len(tracks)
     wall = time.perf_counter() - started
     features = {t.name: t.features for t in tracks}
     _table(records, features, trees)
