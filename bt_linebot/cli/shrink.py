@@ -9,7 +9,10 @@ written), 2 invalid input.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import re
 import sys
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +34,8 @@ def register(subparsers: Any) -> None:
                         help="behaviour-tree XML (default: the scenario's agent.tree, else trees/seed_agent.xml)")
     parser.add_argument("-o", "--output", metavar="FILE", required=True, help="the smaller scenario to write (.yaml)")
     parser.add_argument("--force", action="store_true", help="replace the output file if it exists")
+    parser.add_argument("--workers", metavar="N", default="2",
+                        help="sweep worker processes for the candidates (default 2; 1 runs them in this process)")
     parser.add_argument("--quiet", action="store_true", help="no progress notes on stderr")
     parser.set_defaults(handler=run)
 
@@ -44,6 +49,7 @@ def run(args: argparse.Namespace) -> int:
 
     seed = parse_seed(args.seed)
     assert seed is not None
+    _workers(args.workers)
     out = check_output_file(args.output, (".yaml", ".yml"), option="-o")
     if out.exists() and not args.force:
         raise output_error(out, "-o: the file exists; give --force to replace it")
@@ -58,19 +64,30 @@ def run(args: argparse.Namespace) -> int:
         if not args.quiet:
             print(f"shrink: {message}", file=sys.stderr)
 
-    judge = Judge(tree, seed, Path(args.scenario).resolve().parent)
-    shrinker = Shrinker(data, judge, note)
-    if shrinker.cause is None:
-        print(f"{args.scenario}: passes with seed {seed} and tree {tree}: there is no failure to shrink; "
-              "nothing written", file=sys.stderr)
-        return 1
-    note(f"{args.scenario} fails `{shrinker.cause}` ({shrinker.original.result.metrics['end_reason']} at "
-         f"{shrinker.original.end_time:.2f} s) with seed {seed}; shrinking")
-    shrunk = shrinker.run()
+    workers = _workers(args.workers)
+    with contextlib.ExitStack() as stack:
+        backend = workdir = None
+        if workers > 1:
+            from bt_linebot import sweep
+
+            backend = stack.enter_context(sweep.LocalBackend(workers=workers))
+            workdir = Path(stack.enter_context(tempfile.TemporaryDirectory(prefix="bt-linebot-shrink-")))
+        judge = Judge(tree, seed, Path(args.scenario).resolve().parent, backend=backend, workdir=workdir)
+        shrinker = Shrinker(data, judge, note)
+        if shrinker.cause is None:
+            print(f"{args.scenario}: passes with seed {seed} and tree {tree}: there is no failure to shrink; "
+                  "nothing written", file=sys.stderr)
+            return 1
+        note(f"{args.scenario} fails `{shrinker.cause}` ({shrinker.original.end_reason} at "
+             f"{shrinker.original.end_time:.2f} s) with seed {seed}; shrinking")
+        shrunk = shrinker.run()
     shrunk.runs = judge.runs
     write_text(out, shrunk_text(shrunk, source=args.scenario, seed=seed, tree=tree, out=out))
     note(f"wrote {out}: {len(shrunk.removed)} simplification(s), still fails `{shrunk.cause}` ({judge.runs} runs)")
     return 0
 
 
-__all__ = ["InputError", "register", "run"]
+def _workers(text: str) -> int:
+    if not re.fullmatch(r"[0-9]+", text.strip()) or not 1 <= int(text) <= 64:
+        raise InputError.single("--workers", 0, 0, f"expected a number of worker processes 1-64, got {text!r}")
+    return int(text)

@@ -44,6 +44,7 @@ def test_the_s_bend_case_fails_reversed() -> None:
 
 
 def test_shrinking_the_s_bend_case_keeps_the_failure(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Candidates run on two sweep workers (the default); the result fails the same way on its own."""
     out = tmp_path / "small.yaml"
     assert main(["shrink", str(S_BEND), "--seed", "1", "-o", str(out)]) == 0
     text = out.read_text()
@@ -66,7 +67,7 @@ def test_a_passing_scenario_is_not_shrunk(tmp_path: Path, capsys: pytest.Capture
     scenario = tmp_path / "easy.yaml"
     scenario.write_text(PASSING)
     out = tmp_path / "small.yaml"
-    assert main(["shrink", str(scenario), "--seed", "1", "-o", str(out)]) == 1
+    assert main(["shrink", str(scenario), "--seed", "1", "--workers", "1", "-o", str(out)]) == 1
     assert "passes with seed 1" in capsys.readouterr().err
     assert not out.exists()
 
@@ -81,6 +82,7 @@ def test_bad_input_exits_2_before_any_run(tmp_path: Path, capsys: pytest.Capture
     assert "no such file" in capsys.readouterr().err
     assert main(["shrink", str(S_BEND), "--seed", "-4", "-o", str(tmp_path / "x.yaml")]) == 2
     assert main(["shrink", str(S_BEND), "--seed", "1", "-o", str(tmp_path / "x.txt")]) == 2
+    assert main(["shrink", str(S_BEND), "--seed", "1", "--workers", "0", "-o", str(tmp_path / "x.yaml")]) == 2
     assert main(["shrink", str(S_BEND), "--seed", "1", "--tree", str(tmp_path / "no.xml"),
                  "-o", str(tmp_path / "x.yaml")]) == 2
     assert not (tmp_path / "x.yaml").exists()
