@@ -61,7 +61,11 @@ def parse_count(text: str) -> int:
 
 def parse_length(text: str | None) -> tuple[float, float]:
     """``--length A-B`` (metres) as ``(A, B)``, within the generator's bounds."""
-    from bt_linebot.generate.generator import DEFAULT_LENGTH, LENGTH_BOUNDS, SHORTEST_LOOP
+    from bt_linebot.generate.generator import (
+        DEFAULT_LENGTH,
+        LENGTH_BOUNDS,
+        SHORTEST_LOOP,
+    )
 
     if text is None:
         return DEFAULT_LENGTH

@@ -18,7 +18,13 @@ import numpy as np
 from bt_linebot.errors import InputError, ScenarioError
 from bt_linebot.generate.features import FEATURES
 from bt_linebot.generate.outline import TIGHT_RADIUS, Outline, Piece, valid_straights
-from bt_linebot.generate.placement import Placed, Zones, place_gaps, place_marks, place_obstacles
+from bt_linebot.generate.placement import (
+    Placed,
+    Zones,
+    place_gaps,
+    place_marks,
+    place_obstacles,
+)
 from bt_linebot.generate.shapes import draw_outline, eligible_shapes
 from bt_linebot.generate.spacing import Samples, crossing_zone, crossings, well_spaced
 from bt_linebot.generate.writer import goal_text, scenario_text

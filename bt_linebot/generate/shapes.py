@@ -11,7 +11,16 @@ import math
 
 import numpy as np
 
-from bt_linebot.generate.outline import MAX_RADIUS, MAX_STRAIGHT, MIN_RADIUS, MIN_STRAIGHT, TIGHT_RADIUS, Corner, Leg, Outline
+from bt_linebot.generate.outline import (
+    MAX_RADIUS,
+    MAX_STRAIGHT,
+    MIN_RADIUS,
+    MIN_STRAIGHT,
+    TIGHT_RADIUS,
+    Corner,
+    Leg,
+    Outline,
+)
 
 #: Crossing angles of a figure-eight (degrees between the two diagonals).
 CROSSING_ANGLES = (55.0, 120.0)

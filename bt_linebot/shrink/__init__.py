@@ -45,15 +45,15 @@ def shrunk_text(shrunk: Shrunk, *, source: str, seed: int, tree: Path, out: Path
     else:
         data["agent"] = {**(data.get("agent") or {}),
                          "tree": os.path.relpath(Path(tree).resolve(), out.resolve().parent)}
-    ordered = {k: data[k] for k in ("version", "name", "description", "seed") if k in data}
+    ordered: dict[str, Any] = {k: data[k] for k in ("version", "name", "description", "seed") if k in data}
     ordered.update({k: v for k, v in data.items() if k not in ordered})
     before, after = shrunk.original, shrunk.final
     header = [
         f"Shrunk by `bt-linebot shrink {source} --seed {seed} --tree {tree}`.",
-        f"The original fails `{shrunk.cause}` ({before.end_reason} at {before.end_time:.2f} s "
+        (f"The original fails `{shrunk.cause}` ({before.end_reason} at {before.end_time:.2f} s "
         f"on a {before.length:.2f} m track); this one fails `{shrunk.cause}` too "
         f"({after.end_reason} at {after.end_time:.2f} s on {after.length:.2f} m), "
-        f"found in {shrunk.runs} runs.",
+        f"found in {shrunk.runs} runs."),
         "Removed:" if shrunk.removed else "Nothing could be removed: every part is needed for the failure.",
         *(f"  - {what}" for what in shrunk.removed),
     ]

@@ -1,22 +1,10 @@
-"""The run-ending criterion of a judged run: what ``shrink`` keeps failing and sweeps report as ``cause``."""
+"""The run-ending criterion of a judged run: what ``shrink`` keeps failing.
+
+The same definition as a sweep's ``cause`` (SPEC section 2b), so it is the sweep engine's own.
+"""
 
 from __future__ import annotations
 
-from typing import Any
+from bt_linebot.sweep.worker import END_REASON_CRITERION, cause_of
 
-#: The referee's end reasons that are failures, and the criterion each one fails.
-END_REASON_CRITERION = {
-    "no progress": "progress",
-    "left the track": "stay_on_track",
-    "time limit": "time_limit",
-    "reversed": "direction",
-}
-
-
-def cause_of(result: Any) -> str | None:
-    """The criterion that ended the run, else the first failed one, else None (a passed run)."""
-    failed = [c.name for c in result.criteria if not c.passed]
-    ending = END_REASON_CRITERION.get(str(result.metrics.get("end_reason", "")))
-    if ending in failed:
-        return ending
-    return failed[0] if failed else None
+__all__ = ["END_REASON_CRITERION", "cause_of"]

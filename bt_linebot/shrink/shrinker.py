@@ -126,7 +126,7 @@ class Judge:
         from bt_linebot import sweep
 
         valid: dict[str, int] = {}
-        specs = []
+        specs: list[Any] = []
         for i, data in enumerate(candidates):
             if self._world(data) is None:
                 continue

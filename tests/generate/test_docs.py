@@ -15,7 +15,7 @@ DOC = (REPO / "docs" / "generate.md").read_text(encoding="utf-8")
 
 
 def documented(command: str) -> list[list[str]]:
-    blocks = re.findall(r"```bash\n(.*?)\n```", DOC, flags=re.S)
+    blocks = re.findall(r"```bash\n(.*?)\n```", DOC, flags=re.DOTALL)
     lines = [re.sub(r"\s+#.*$", "", line).strip() for block in blocks for line in block.splitlines()]
     return [shlex.split(line)[1:] for line in lines if line.startswith(f"bt-linebot {command}")]
 

@@ -6,7 +6,13 @@ import numpy as np
 import pytest
 
 from bt_linebot.generate.outline import Piece
-from bt_linebot.generate.spacing import MIN_SEPARATION, Samples, crossing_zone, crossings, well_spaced
+from bt_linebot.generate.spacing import (
+    MIN_SEPARATION,
+    Samples,
+    crossing_zone,
+    crossings,
+    well_spaced,
+)
 
 
 def _stadium(radius: float, side: float = 1.0) -> list[Piece]:
@@ -29,7 +35,7 @@ def test_a_figure_eight_crosses_once_and_is_spaced_outside_its_zone() -> None:
     samples = Samples(pieces)
     found = crossings(samples)
     assert len(found) == 1
-    s_a, s_b, point = found[0]
+    s_a, _s_b, point = found[0]
     assert s_a == pytest.approx(0.5 + 0.15 * np.pi / 4 + 0.5, abs=0.03)
     assert not well_spaced(samples, None)  # the crossing itself is two parts at distance 0
     assert well_spaced(samples, (point, crossing_zone(90.0)))
