@@ -7,10 +7,10 @@ the features ``--features`` switches.
 
 from bt_linebot.generate.features import DEFAULTS, FEATURES, NAMES, parse_features
 from bt_linebot.generate.generator import (
-           DEFAULT_LENGTH,
-           GeneratedTrack,
-           generate_track,
-           track_name,
+    DEFAULT_LENGTH,
+    GeneratedTrack,
+    generate_track,
+    track_name,
 )
 
 __all__ = ["DEFAULTS", "DEFAULT_LENGTH", "FEATURES", "NAMES", "GeneratedTrack", "generate_track", "parse_features",
