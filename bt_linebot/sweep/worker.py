@@ -67,30 +67,28 @@ def world_for(task: Task, base: World | None = None) -> World:
 def agent_for(task: Task, world: World) -> Any:
     """A behaviour-tree agent for the task's tree text and the world's published challenge; cached."""
     from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
+    from bt_linebot.agent.tree_file import TreeFile
 
-    ports = _main_ports(task)
-    inputs = {k: v for k, v in challenge_inputs(world).items() if k in ports}
-    key = (task.tree_digest, task.spec.settings, tuple(sorted(inputs.items())))
+    registry = _registry(task.nodes)
+    tree = TreeFile.from_string(task.tree_text, task.tree, registry)  # a Dask worker elsewhere has only the text
+    inputs = {k: v for k, v in challenge_inputs(world).items() if k in tree.ports}
+    key = (task.tree_digest, task.spec.settings, task.nodes, tuple(sorted(inputs.items())))
     if key in _AGENTS:
         _AGENTS.move_to_end(key)
         return _AGENTS[key]
-    return _remember(_AGENTS, key, BehaviourTreeAgent(task.tree, inputs, text=task.tree_text))
+    return _remember(_AGENTS, key, BehaviourTreeAgent(tree, inputs))
 
 
-def _main_ports(task: Task) -> frozenset[str]:
-    """The ports of the main ``<BehaviorTree>`` of the task's tree text (the inputs it accepts).
+_REGISTRIES: dict[tuple[str, ...], Any] = {}
 
-    Read from the text, not the file: a Dask worker on another machine has only the text.
-    """
-    import xml.etree.ElementTree as ET
 
-    root = ET.fromstring(task.tree_text)
-    trees = root.findall("BehaviorTree")
-    main = root.attrib.get("main_tree_to_execute") or (trees[0].attrib.get("ID") if trees else None)
-    for tree in trees:
-        if tree.attrib.get("ID") == main:
-            return frozenset(k for k in tree.attrib if k != "ID")
-    return frozenset()
+def _registry(nodes: tuple[str, ...]) -> Any:
+    """The node registry for ``--nodes`` (built in, entry points, the files), loaded once per worker."""
+    if nodes not in _REGISTRIES:
+        from bt_linebot.agent.node_registry import load_registry
+
+        _REGISTRIES[nodes] = load_registry(nodes)
+    return _REGISTRIES[nodes]
 
 
 def cause_of(result: Any) -> str | None:
