@@ -1,0 +1,61 @@
+"""The trace digests of the shipped challenges, pinned: refactors must not change a single run.
+
+A digest is a SHA-256 of every recorded step (pose, sensors, commands, label), so equal digests
+mean bit-identical runs. The runs go through ``bt_linebot.cli.run.make_agent``, as ``bt-linebot run``
+builds its agent (the tree gets the challenge inputs its main tree declares).
+
+A change to the agent, the simulator or the referee that is *meant* to change runs updates these pins
+in a commit that says so (regenerate with ``python tests/test_trace_digests.py``).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+from bt_linebot.cli.run import make_agent
+from bt_linebot.runner import run_episode
+from bt_linebot.scenario import load_world
+
+REPO = Path(__file__).resolve().parent.parent
+
+# (tree, challenge, seed, passed, steps, digest)
+PINS = [
+    ("seed_agent", 1, 1, True, 5239, "462bf08cbdcbf156d9ecbae40a5fede3da08e9c00eed92549d0eaf1b74bb77c8"),
+    ("seed_agent", 1, 2, True, 5233, "2cd4af380a271f625db0e3361bc218f5f998eb2b4cc6e92c6c21877ec14647b3"),
+    ("seed_agent", 1, 3, True, 5233, "7c9fe319c0de5131a64e733bbb1a7cf7afe0179aa1612148d463ed0f6c7af604"),
+    ("seed_agent", 2, 1, True, 6845, "6f58d1d184e1290f9ab75262bfc46b1b674339f9539c36bb8e9e6102504e5bff"),
+    ("seed_agent", 2, 2, True, 6855, "0fc160922681c06b01a0b9f9c44d81e86c03d00d1dcf993c7da632a7c73019f1"),
+    ("seed_agent", 2, 3, True, 6881, "b48aaff62f02611f32023550b52f39b9492d5171ab4921313dcaa87b202d6e51"),
+    ("seed_agent", 3, 1, True, 4325, "a12ce05d2e389315707bd596461c22bd08956d6a612a725acccd1ff65399bb2a"),
+    ("seed_agent", 3, 2, True, 4327, "44831b92d9b6790f8212c7ba0752b271b9f282964accf38a481bbcc12cef20e6"),
+    ("seed_agent", 3, 3, True, 4322, "f2a2e92cc608e80ca951e908a12d447c21c367a38bfaa5b10c1e2db03f1d63dc"),
+    ("seed_agent", 4, 1, True, 4325, "6c5de11caad63e3f8ef39b9e0dac73226589ff3beea3396b185e196822aa66be"),
+    ("seed_agent", 4, 2, True, 4323, "3b3bae5336c6a103cfbc1064ac3e6c5168ba59e9021d3be82911dd4282055e30"),
+    ("seed_agent", 4, 3, True, 4322, "821d7b7d052625a357f6a91d4040b63b8ff58405ddf1ace94aa1849f583cd3cf"),
+    ("fast_straights", 1, 1, True, 4085, "511bb589469350fb7bfb7062aac9ae714729a32e6aa32187c29e8da4191ee7fb"),
+    ("fast_straights", 2, 1, True, 5850, "d517e95ff83234c3889ca230ac546d3de897856f459f2f7c661c0181e27089dc"),
+    ("fast_straights", 3, 1, True, 4065, "ca22c4c110c6701494ee388938a0f56419ed57b12cf40f3d1a2a169bf14c5010"),
+    ("fast_straights", 4, 1, True, 4065, "2516ba8e9b2500382c2bd0b6256d9477dc3328b6c85dd70057a43b992f8ab889"),
+]
+
+
+def run(tree: str, challenge: int, seed: int) -> tuple[bool, int, str]:
+    world = load_world(REPO / "scenarios" / f"challenge{challenge}.yaml")
+    result = run_episode(world, make_agent(world, REPO / "trees" / f"{tree}.xml"), seed)
+    return result.passed, len(result.trace), result.trace.digest()
+
+
+@pytest.mark.parametrize(("tree", "challenge", "seed", "passed", "steps", "digest"), PINS,
+                         ids=[f"{p[0]}-challenge{p[1]}-seed{p[2]}" for p in PINS])
+def test_the_run_is_the_pinned_one(tree: str, challenge: int, seed: int, passed: bool, steps: int,
+                                   digest: str) -> None:
+    assert run(tree, challenge, seed) == (passed, steps, digest)
+
+
+if __name__ == "__main__":  # print fresh pins, to paste above after a deliberate change
+    for tree, challenge, seed, *_ in PINS:
+        passed, steps, digest = run(tree, challenge, seed)
+        print(f'    ("{tree}", {challenge}, {seed}, {passed}, {steps}, "{digest}"),', file=sys.stdout)
