@@ -12,13 +12,12 @@ and that is the first thing a student debugging a tree needs to see.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from typing import TYPE_CHECKING, cast
+from typing import cast
 
 from rich.table import Table
 from rich.text import Text
 
-if TYPE_CHECKING:  # the runner imports the referee; only types flow back
-    from bt_linebot.runner import RunResult
+from bt_linebot.runner import RunResult
 
 
 DISAGREE_STYLE = "bold yellow"

@@ -10,7 +10,7 @@ import pytest
 from drivers import GoalDriver, oval_world, run_truth
 from rich.console import Console
 
-from bt_linebot.referee.report import (
+from bt_linebot.report import (
     DISAGREE_STYLE,
     agent_laps,
     json_report,
@@ -101,3 +101,9 @@ def test_junit_properties_carry_both_counts() -> None:
     root = ET.fromstring(junit_xml(run_believing(3)))
     properties = {p.get("name"): p.get("value") for p in root.iter("property")}
     assert properties["laps"] == "2" and properties["agent_laps"] == "3"
+
+
+def test_the_old_import_path_still_works() -> None:
+    from bt_linebot.referee import report as old
+
+    assert old.json_report is json_report and old.verdict_table is verdict_table

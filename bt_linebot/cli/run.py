@@ -24,7 +24,7 @@ from typing import Any
 
 import bt_linebot
 from bt_linebot.agent.protocol import Agent
-from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_table
+from bt_linebot.report import json_report, junit_xml, metrics_line, verdict_table
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
