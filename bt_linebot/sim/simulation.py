@@ -28,7 +28,8 @@ from bt_linebot.scenario.world import World
 from bt_linebot.sim.line_sensors import LineSensors
 from bt_linebot.sim.noise import NoiseStream
 from bt_linebot.sim.observation import Observation
-from bt_linebot.sim.obstacles import NEAR_BODY, NEAR_RANGER, Contact, ObstacleField
+from bt_linebot.sim.obstacles import NEAR_BODY, Contact, ObstacleField
+from bt_linebot.sim.rangers import Rangers
 
 COMMAND_LIMIT = 100.0
 """Motor commands are clipped to -COMMAND_LIMIT..COMMAND_LIMIT."""
@@ -75,18 +76,13 @@ class Simulation:
         self._body_radius = float(cfg.body_radius)
 
         self.line_sensors = LineSensors(world.paint, cfg.line_sensor_ahead, cfg.line_sensor_offsets)
-        self._ranger_min_cm = round(cfg.ranger_min * 100)
-        self._ranger_max_cm = round(cfg.ranger_max * 100)
-        self._ranger_max = float(cfg.ranger_max)
-        self._ranger_dirs = tuple((math.cos(math.radians(a)), math.sin(math.radians(a))) for a in cfg.ranger_angles)
-        if len(self._ranger_dirs) != 3:
-            raise ValueError("the robot has three rangers")
         # Farthest a sub-step can move the body (5-sigma noise), for the contact grid's margin.
         noise = world.noise
         max_sub_travel = 1.2 * cfg.speed_at_100 * sub_dt * (1.0 + 5.0 * noise.motor) * (1.0 + 5.0 * noise.slip)
         self.field = ObstacleField(
-            world.obstacles, self._body_radius, self._body_radius + self._ranger_max, max_sub_travel
+            world.obstacles, self._body_radius, self._body_radius + float(cfg.ranger_max), max_sub_travel
         )
+        self.rangers = Rangers(cfg, self.field)
         self.reset()
 
     # ------------------------------------------------------------------ state
@@ -224,32 +220,7 @@ class Simulation:
         line = self.line_sensors.read(x, y, c, s)
         if flips[0] or flips[1] or flips[2] or flips[3] or flips[4]:
             line = [bit != flip for bit, flip in zip(line, flips)]
-        max_cm = self._ranger_max_cm
-        if self.field.grid and self.field.flags(x, y) & NEAR_RANGER:
-            ranges = self._cast_rangers(x, y, c, s, normals)
-        else:
-            ranges = (max_cm, max_cm, max_cm)
+        ranges = self.rangers.read(x, y, c, s, normals)
         cpm = self._counts_per_metre
         encoders = (math.floor(self._enc_l * cpm), math.floor(self._enc_r * cpm))
         return Observation(self.time, tuple(line), ranges, encoders)  # type: ignore[arg-type]
-
-    def _cast_rangers(self, x: float, y: float, c: float, s: float, normals: list[float]) -> tuple[int, int, int]:
-        """The three ranger readings in whole cm: distance from the body edge to the first obstacle."""
-        r = self._body_radius
-        reach = self._ranger_max
-        min_cm = self._ranger_min_cm
-        max_cm = self._ranger_max_cm
-        cast = self.field.cast
-        out = []
-        for k, (ca, sa) in enumerate(self._ranger_dirs):
-            dx = c * ca - s * sa
-            dy = s * ca + c * sa
-            x0 = x + r * dx
-            y0 = y + r * dy
-            alpha = cast(x0, y0, x0 + reach * dx, y0 + reach * dy)
-            if alpha >= 1.0:
-                out.append(max_cm)
-                continue
-            cm = round((alpha * reach + normals[4 + k]) * 100.0)
-            out.append(min_cm if cm < min_cm else (max_cm if cm > max_cm else cm))
-        return out[0], out[1], out[2]
