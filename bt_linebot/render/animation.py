@@ -31,7 +31,7 @@ from bt_linebot.render.gif import MAX_COLOURS, StreamingGifWriter
 from bt_linebot.render.output import check_output_file, output_error
 from bt_linebot.render.palette import COLOURS, label_colours
 from bt_linebot.render.run_plot import TraceLike
-from bt_linebot.render.track import STYLE, draw_track, figure_for, setup_axes
+from bt_linebot.render.track import draw_track, figure_for, setup_axes
 from bt_linebot.scenario.world import World
 
 ANIMATION_SUFFIXES: tuple[str, ...] = (".gif", ".mp4")

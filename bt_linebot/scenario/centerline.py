@@ -5,8 +5,8 @@ Arcs are discretised so that every chord stays within :data:`ARC_TOLERANCE` of t
 so the total length of an arc is exactly ``radius * angle`` and straight pieces are exact; between two
 vertices, s maps linearly onto the chord.
 
-:class:`CenterlineIndex` holds the per-chord numpy arrays that :func:`bt_linebot.scenario.geometry.project`
-and :func:`~bt_linebot.scenario.geometry.pose_at` use, computed once at compile time.
+:class:`~bt_linebot.scenario.centerline_index.CenterlineIndex` (re-exported here) holds the per-chord
+arrays and answers ``pose_at`` / ``project`` on them.
 """
 
 from __future__ import annotations
@@ -17,6 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from bt_linebot.pose import Pose
+from bt_linebot.scenario.centerline_index import CenterlineIndex
+
+__all__ = ["ARC_TOLERANCE", "MAX_CHORDS", "CenterlineIndex", "Layout", "Primitive", "TooManyChordsError", "arc_pieces",
+           "lay_out"]
 
 #: Largest distance between a chord and the true arc (metres).
 ARC_TOLERANCE = 0.0005
@@ -139,78 +143,3 @@ def lay_out(start: Pose, segments: list[tuple[str, float, float]]) -> Layout:
         primitives=tuple(prims),
         end=Pose(x, y, h),
     )
-
-
-@dataclass(frozen=True, eq=False)
-class CenterlineIndex:
-    """Per-chord arrays of the centre line, for fast projection and interpolation.
-
-    Attributes:
-        a: ``(M, 2)`` chord start points.
-        d: ``(M, 2)`` chord vectors (end - start).
-        inv_len2: ``(M,)`` 1 / squared chord length.
-        s0: ``(M,)`` arc length at each chord's start (sorted).
-        s1: ``(M,)`` arc length at each chord's end.
-        ds: ``(M,)`` arc length spanned by each chord.
-        h0: ``(M,)`` heading at each chord's start (radians; true tangent on arcs).
-        dh: ``(M,)`` heading change along each chord.
-        length: Total path length.
-        closed: Whether s wraps around at ``length``.
-        rows: The same per chord as plain Python tuples ``(ax, ay, dx, dy, inv_len2, s0, ds)``: a
-            windowed projection touches only a few dozen chords, and plain floats beat numpy's
-            per-call overhead there by an order of magnitude.
-        headings: ``(h0, dh)`` per chord as plain Python tuples (for ``pose_at``).
-        s0_list: ``s0`` as a list, for :mod:`bisect`.
-        s1_list: ``s1`` as a list, for :mod:`bisect`.
-    """
-
-    a: np.ndarray
-    d: np.ndarray
-    inv_len2: np.ndarray
-    s0: np.ndarray
-    s1: np.ndarray
-    ds: np.ndarray
-    h0: np.ndarray
-    dh: np.ndarray
-    length: float
-    closed: bool
-    rows: tuple[tuple[float, float, float, float, float, float, float], ...] = ()
-    headings: tuple[tuple[float, float], ...] = ()
-    s0_list: tuple[float, ...] = ()
-    s1_list: tuple[float, ...] = ()
-
-    @classmethod
-    def build(
-        cls,
-        points: np.ndarray,
-        s: np.ndarray,
-        closed: bool,
-        heading0: np.ndarray | None = None,
-        heading1: np.ndarray | None = None,
-    ) -> CenterlineIndex:
-        """Build the arrays from a polyline and its vertex arc lengths.
-
-        Headings default to each chord's direction (right for polylines made only of straights).
-        """
-        pts = np.asarray(points, dtype=float)
-        a = pts[:-1].copy()
-        d = pts[1:] - pts[:-1]
-        len2 = np.einsum("ij,ij->i", d, d)
-        inv = np.where(len2 > 0, 1.0 / np.where(len2 > 0, len2, 1.0), 0.0)
-        direction = np.arctan2(d[:, 1], d[:, 0])
-        h0 = direction if heading0 is None else np.asarray(heading0, dtype=float)
-        h1 = direction if heading1 is None else np.asarray(heading1, dtype=float)
-        ss = np.asarray(s, dtype=float)
-        for arr in (a, d, inv, ss, h0, h1):
-            arr.setflags(write=False)
-        dh = h1 - h0
-        dh.setflags(write=False)
-        ds = ss[1:] - ss[:-1]
-        ds.setflags(write=False)
-        columns = np.column_stack([a, d, inv, ss[:-1], ds]).tolist()
-        return cls(
-            a=a, d=d, inv_len2=inv, s0=ss[:-1], s1=ss[1:], ds=ds, h0=h0, dh=dh, length=float(ss[-1]), closed=closed,
-            rows=tuple(tuple(r) for r in columns),
-            headings=tuple(tuple(r) for r in np.column_stack([h0, dh]).tolist()),
-            s0_list=tuple(ss[:-1].tolist()), s1_list=tuple(ss[1:].tolist()),
-        )

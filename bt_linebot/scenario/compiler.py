@@ -11,9 +11,8 @@ import math
 from pathlib import Path
 from typing import NoReturn
 
-import numpy as np
 import shapely
-from shapely.geometry import LineString, Point
+from shapely.geometry import Point
 from shapely.geometry import Polygon as ShapelyPolygon
 
 from bt_linebot.errors import Diagnostic, ScenarioError
@@ -21,7 +20,8 @@ from bt_linebot.pose import Pose
 from bt_linebot.robot.config import DEFAULT_ROBOT, NoiseConfig, RobotConfig
 from bt_linebot.scenario import models as m
 from bt_linebot.scenario.centerline import CenterlineIndex, Layout, TooManyChordsError, lay_out
-from bt_linebot.scenario.geometry import pose_at, project
+from bt_linebot.scenario.crosses import MAX_SELF_MEETINGS, PathOverlapsItselfError, self_crosses
+from bt_linebot.scenario.paint import bar, buffer_piece, painted_pieces
 from bt_linebot.scenario.paths import UnusableNameError, resolve_name
 from bt_linebot.scenario.world import Challenge, Cross, GoalStep, Obstacle, World
 from bt_linebot.scenario.yamlio import Located, Path_
@@ -34,15 +34,6 @@ CLOSE_ANGLE = 1.0
 WORLD_MARGIN = 2.0
 #: The robot must start at most this far from the centre line (metres).
 START_TOLERANCE = 0.15
-#: Mitre joins longer than this many half-widths are bevelled (only corners sharper than ~170 deg).
-MITRE_LIMIT = 12.0
-#: Most places where the centre line may meet itself: a track crosses itself at a few places; more
-#: means it runs along itself (a loop laid over another), which cannot be painted or followed.
-MAX_SELF_MEETINGS = 5000
-#: Chords queried at once when looking for places where the path meets itself: the first block,
-#: and the largest (each block doubles).
-_FIRST_BLOCK = 16
-_LAST_BLOCK = 4096
 
 
 class _Errors:
@@ -73,168 +64,6 @@ def _deg(angle: float) -> float:
     return math.radians(angle)
 
 
-def bar(x: float, y: float, direction: float, length: float, width: float) -> ShapelyPolygon:
-    """A rectangle centred on ``(x, y)``: *length* along *direction* (radians), *width* across."""
-    ux, uy = math.cos(direction) * length / 2, math.sin(direction) * length / 2
-    nx, ny = -math.sin(direction) * width / 2, math.cos(direction) * width / 2
-    return ShapelyPolygon(
-        [(x - ux - nx, y - uy - ny), (x + ux - nx, y + uy - ny), (x + ux + nx, y + uy + ny), (x - ux + nx, y - uy + ny)]
-    )
-
-
-def _point_at(layout: Layout, s: float) -> tuple[float, float]:
-    pts, ss = layout.points, layout.s
-    i = int(np.clip(np.searchsorted(ss, s, side="right") - 1, 0, len(ss) - 2))
-    span = ss[i + 1] - ss[i]
-    t = 0.0 if span <= 0 else min(max((s - ss[i]) / span, 0.0), 1.0)
-    p = pts[i] + t * (pts[i + 1] - pts[i])
-    return float(p[0]), float(p[1])
-
-
-def substring(layout: Layout, a: float, b: float) -> list[tuple[float, float]]:
-    """Centre-line coordinates from s = a to s = b (a < b, no wrapping)."""
-    inner = (layout.s > a) & (layout.s < b)
-    coords = [_point_at(layout, a)]
-    coords.extend((float(x), float(y)) for x, y in layout.points[inner])
-    coords.append(_point_at(layout, b))
-    return coords
-
-
-def _painted_pieces(layout: Layout, closed: bool, gaps: list[tuple[float, float]]) -> list[list[tuple[float, float]]]:
-    """Centre-line pieces that carry paint: the path with the gap intervals removed."""
-    length = float(layout.s[-1])
-    if not gaps:
-        return [[(float(x), float(y)) for x, y in layout.points]]
-    intervals: list[tuple[float, float]] = []
-    cursor = 0.0
-    for at, size in sorted(gaps):
-        if at > cursor:
-            intervals.append((cursor, at))
-        cursor = max(cursor, at + size)
-    if cursor < length:
-        intervals.append((cursor, length))
-    pieces: list[list[tuple[float, float]]] = []
-    wrap = closed and len(intervals) >= 2 and intervals[0][0] == 0.0 and intervals[-1][1] == length
-    if wrap:
-        # The paint runs on through s = 0: one piece, so the join there is a real join, not two caps.
-        last, first = intervals.pop(), intervals.pop(0)
-        pieces.append(substring(layout, last[0], length) + substring(layout, 0.0, first[1])[1:])
-    pieces.extend(substring(layout, a, b) for a, b in intervals if b - a > 1e-9)
-    return pieces
-
-
-def _buffer(coords: list[tuple[float, float]], width: float) -> shapely.Geometry:
-    # A corner that almost reverses the path (`turn: -179.9`) makes GEOS divide by ~0 while it works
-    # out the mitre it then bevels (MITRE_LIMIT); the polygon is valid, but numpy's ufunc wrapper would
-    # print a RuntimeWarning among the located diagnostics. The result is checked instead.
-    with np.errstate(divide="ignore", invalid="ignore"):
-        paint = LineString(coords).buffer(width / 2, cap_style="flat", join_style="mitre", mitre_limit=MITRE_LIMIT)
-    if not paint.is_valid:  # pragma: no cover - GEOS's buffer returns valid polygons
-        raise AssertionError(f"the painted line is not a valid polygon: {shapely.is_valid_reason(paint)}")
-    return paint
-
-
-class PathOverlapsItselfError(ValueError):
-    """The centre line meets itself at more than :data:`MAX_SELF_MEETINGS` places: it runs along itself.
-
-    ``args[0]`` is the first chord found to meet too many others.
-    """
-
-
-def _meeting_pairs(index: CenterlineIndex, chords: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Pairs ``(i, j)``, ``j > i + 1``, of chords that meet (closing chords of a ring excluded).
-
-    Queried in blocks that start small and double, so that a path laid over itself (every chord
-    meeting hundreds of others) is refused after a small block instead of materialising millions of
-    pairs, while an ordinary path needs only a handful of queries.
-
-    Raises:
-        PathOverlapsItselfError: More than :data:`MAX_SELF_MEETINGS` pairs.
-    """
-    m_chords = len(chords)
-    tree = shapely.STRtree(chords)
-    found_i: list[np.ndarray] = []
-    found_j: list[np.ndarray] = []
-    total, lo, block = 0, 0, _FIRST_BLOCK
-    while lo < m_chords:
-        i, j = tree.query(chords[lo : lo + block], predicate="intersects")
-        i = i + lo
-        keep = j - i > 1
-        if index.closed:
-            keep &= ~((i == 0) & (j == m_chords - 1))
-        i, j = i[keep], j[keep]
-        total += len(i)
-        if total > MAX_SELF_MEETINGS:
-            raise PathOverlapsItselfError(int(i[0]))
-        found_i.append(i)
-        found_j.append(j)
-        lo, block = lo + block, min(2 * block, _LAST_BLOCK)
-    return np.concatenate(found_i), np.concatenate(found_j)
-
-
-def self_crosses(index: CenterlineIndex, width: float) -> list[Cross]:
-    """Where the centre line crosses itself, one :class:`Cross` per place, with every pass's s.
-
-    Raises:
-        PathOverlapsItselfError: The path runs along itself rather than crossing itself.
-    """
-    m_chords = len(index.s0)
-    if m_chords < 3:
-        return []
-    ends = index.a + index.d
-    chords = shapely.linestrings(np.stack([index.a, ends], axis=1))
-    i, j = _meeting_pairs(index, chords)
-    if len(i) == 0:
-        return []
-    points = shapely.centroid(shapely.intersection(chords[i], chords[j]))
-    xy = shapely.get_coordinates(points)
-    hits: list[tuple[float, float, float, float]] = []
-    for (x, y), a, b in zip(xy, i, j, strict=True):
-        sa = _s_on(index, int(a), x, y)
-        sb = _s_on(index, int(b), x, y)
-        if not index.closed and min(sa, sb) < 1e-9 and max(sa, sb) > index.length - 1e-9:
-            continue  # an open path ending where it began only touches itself
-        hits.append((x, y, sa, sb))
-    crosses: list[Cross] = []
-    used = [False] * len(hits)
-    hx = np.array([h[0] for h in hits])
-    hy = np.array([h[1] for h in hits])
-    for k, (x, y, _, _) in enumerate(hits):
-        if used[k]:
-            continue
-        # numpy picks the few candidates near this hit; the exact test is the scalar one.
-        near = np.flatnonzero(np.abs(hx - x) + np.abs(hy - y) <= 2 * width)
-        members = [int(n) for n in near if not used[n] and math.hypot(hits[n][0] - x, hits[n][1] - y) <= width]
-        group = [hits[n] for n in members]
-        for n in members:
-            used[n] = True
-        passes = _distinct(sorted(s for h in group for s in h[2:]), 2 * width, index)
-        if len(passes) >= 2:
-            gx = float(np.mean([h[0] for h in group]))
-            gy = float(np.mean([h[1] for h in group]))
-            crosses.append(Cross(x=gx, y=gy, s=tuple(passes), kind="self"))
-    return crosses
-
-
-def _s_on(index: CenterlineIndex, chord: int, x: float, y: float) -> float:
-    ax, ay = index.a[chord]
-    dx, dy = index.d[chord]
-    t = min(max(((x - ax) * dx + (y - ay) * dy) * index.inv_len2[chord], 0.0), 1.0)
-    return float(index.s0[chord] + t * index.ds[chord])
-
-
-def _distinct(values: list[float], tolerance: float, index: CenterlineIndex) -> list[float]:
-    """Merge s values closer than *tolerance* (across s = 0 too on a closed path)."""
-    out: list[float] = []
-    for v in values:
-        if out and v - out[-1] <= tolerance:
-            continue
-        out.append(v)
-    if index.closed and len(out) >= 2 and out[0] + index.length - out[-1] <= tolerance:
-        out.pop()
-    return out
-
-
 def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path], source: Path) -> World:
     """Build the :class:`World` of a validated scenario, or raise every located geometry error."""
     errors = _Errors(located)
@@ -261,21 +90,7 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     index = CenterlineIndex.build(layout.points, layout.s, track.closed, layout.heading0, layout.heading1)
     layout.points.setflags(write=False)  # the World is immutable, its arrays too
 
-    # A provisional World gives pose_at/project to the rest of the compiler.
-    def make(**kw: object) -> World:
-        base: dict[str, object] = dict(
-            source=source, name=scenario.name or _default_name(source), description=scenario.description,
-            seed=scenario.seed, line_width=width, centerline=layout.points, cumulative_s=layout.s, length=length,
-            closed=track.closed, start_pose=start, paint=shapely.Polygon(), start_line=shapely.Polygon(),
-            gaps=(), marks=(), crosses=(), obstacles=(), robot_start=start, robot=DEFAULT_ROBOT,
-            noise=NoiseConfig(), tree=None, challenge=Challenge(300.0, ()), bounds=(0.0, 0.0, 0.0, 0.0),
-            index=index, primitives=layout.primitives,
-        )
-        base.update(kw)
-        return World(**base)  # type: ignore[arg-type]
-
-    draft = make()
-    start_pose = pose_at(draft, 0.0)
+    start_pose = index.pose_at(0.0)
     # Before any buffering: a path laid over itself makes GEOS's buffer crawl, so refuse it first.
     try:
         path_crosses = self_crosses(index, width)
@@ -290,16 +105,16 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     start_line = shapely.Polygon()
     if track.start_line is not None:
         start_line = bar(start_pose.x, start_pose.y, start_pose.heading + math.pi / 2, track.start_line.length, width)
-    marks, mark_crosses = _marks(draft, track, length, start_line, errors)
+    marks, mark_crosses = _marks(index, track, length, start_line, errors)
 
-    pieces = [_buffer(c, width) for c in _painted_pieces(layout, track.closed, gaps)]
+    pieces = [buffer_piece(c, width) for c in painted_pieces(layout, track.closed, gaps)]
     paint = shapely.unary_union([*pieces, start_line, *marks])
     shapely.prepare(paint)
     crosses = sorted(path_crosses + mark_crosses, key=lambda c: c.s[0])
 
-    obstacles = _obstacles(draft, scenario, length, paint, errors)
+    obstacles = _obstacles(index, scenario, length, paint, errors)
     robot = _robot_config(scenario)
-    robot_start = _robot_start(draft, scenario, length, robot, obstacles, errors)
+    robot_start = _robot_start(index, scenario, length, robot, obstacles, errors)
     tree = _tree(scenario, located, dirs, errors)
     challenge = _challenge(scenario, errors)
     noise = _noise(scenario)
@@ -307,7 +122,10 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
 
     geoms = [paint, *(o.polygon for o in obstacles)]
     minx, miny, maxx, maxy = shapely.total_bounds(geoms)
-    return make(
+    return World(
+        source=source, name=scenario.name or _default_name(source), description=scenario.description,
+        seed=scenario.seed, line_width=width, centerline=layout.points, cumulative_s=layout.s, length=length,
+        closed=track.closed, index=index, primitives=layout.primitives,
         start_pose=start_pose, paint=paint, start_line=start_line, gaps=tuple(gaps), marks=tuple(marks),
         crosses=tuple(crosses), obstacles=tuple(obstacles), robot_start=robot_start, robot=robot, noise=noise,
         tree=tree, challenge=challenge, bounds=(float(minx), float(miny), float(maxx), float(maxy)),
@@ -369,7 +187,7 @@ def _check_gaps(track: m.Track, length: float, errors: _Errors) -> list[tuple[fl
 
 
 def _marks(
-    draft: World, track: m.Track, length: float, start_line: shapely.Geometry, errors: _Errors
+    index: CenterlineIndex, track: m.Track, length: float, start_line: shapely.Geometry, errors: _Errors
 ) -> tuple[list[ShapelyPolygon], list[Cross]]:
     marks: list[ShapelyPolygon] = []
     crosses: list[Cross] = []
@@ -378,7 +196,7 @@ def _marks(
         if mark.at > length + 1e-9:
             errors.add(("track", "marks", k, "at"), f"mark at s = {mark.at:g} is off the path (length {length:.3f} m)")
             continue
-        pose = pose_at(draft, mark.at)
+        pose = index.pose_at(mark.at)
         poly = bar(pose.x, pose.y, pose.heading + _deg(mark.angle), mark.length, track.line_width)
         clash = next((j for j, other in placed if poly.intersects(other)), None)
         if clash is not None:
@@ -395,20 +213,20 @@ def _marks(
     return marks, crosses
 
 
-def _placed_centre(draft: World, shape: m.Box | m.Circle, length: float) -> tuple[float, float, float] | None:
+def _placed_centre(index: CenterlineIndex, shape: m.Box | m.Circle, length: float) -> tuple[float, float, float] | None:
     """Centre and base direction (radians) of a box or circle, or None when off the path."""
     if shape.center is not None:
         return shape.center[0], shape.center[1], 0.0
     assert shape.at is not None
     if shape.at > length + 1e-9:
         return None
-    pose = pose_at(draft, shape.at)
+    pose = index.pose_at(shape.at)
     offset = shape.offset or 0.0
     return pose.x - offset * math.sin(pose.heading), pose.y + offset * math.cos(pose.heading), pose.heading
 
 
 def _obstacles(
-    draft: World, scenario: m.Scenario, length: float, paint: shapely.Geometry, errors: _Errors
+    index: CenterlineIndex, scenario: m.Scenario, length: float, paint: shapely.Geometry, errors: _Errors
 ) -> list[Obstacle]:
     out: list[Obstacle] = []
     minx, miny, maxx, maxy = paint.bounds
@@ -428,7 +246,7 @@ def _obstacles(
         else:
             shape = item.box if item.box is not None else item.circle
             assert shape is not None
-            centre = _placed_centre(draft, shape, length)
+            centre = _placed_centre(index, shape, length)
             if centre is None:
                 errors.add((*path, "at"), f"obstacle at s = {shape.at:g} is off the path (length {length:.3f} m)")
                 continue
@@ -461,7 +279,7 @@ def _robot_config(scenario: m.Scenario) -> RobotConfig:
 
 
 def _robot_start(
-    draft: World, scenario: m.Scenario, length: float, robot: RobotConfig, obstacles: list[Obstacle], errors: _Errors
+    index: CenterlineIndex, scenario: m.Scenario, length: float, robot: RobotConfig, obstacles: list[Obstacle], errors: _Errors
 ) -> Pose:
     located = errors.located
     start = scenario.robot.start
@@ -472,12 +290,12 @@ def _robot_start(
             if where not in located.values:
                 message += "; that is the default start (`robot: {start: {at: 0.10}}`): give `robot.start`"
             errors.add((*where, "at"), message)
-            return draft.start_pose
-        pose = pose_at(draft, start.at)
+            return index.pose_at(0.0)
+        pose = index.pose_at(start.at)
     else:
         assert start.x is not None and start.y is not None and start.heading is not None
         pose = Pose(start.x, start.y, _deg(start.heading))
-        _, distance = project(draft, pose.x, pose.y)
+        _, distance = index.project(pose.x, pose.y)
         if distance > START_TOLERANCE:
             errors.add(
                 where,
