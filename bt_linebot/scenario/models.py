@@ -231,7 +231,6 @@ class RobotStart(Strict):
         return self
 
 
-_POSITIVE_INTS = {"encoder_counts", "physics_substeps"}
 _NON_NEGATIVE = {"motor_time_constant", "line_sensor_ahead"}
 #: Tighter bounds where the general ones would let one line of YAML stall a run: the number of
 #: steps, the sub-steps per step and the obstacle grid around each obstacle grow with these.

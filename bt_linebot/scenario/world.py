@@ -92,7 +92,6 @@ class World:
         tree: The behaviour-tree file named by the scenario (resolved path), or None.
         challenge: Time limit and goal.
         bounds: ``(minx, miny, maxx, maxy)`` of paint and obstacles.
-        extra: Free-form extras (unused by the compiler).
         index: Per-chord arrays of the centre line for :func:`bt_linebot.scenario.geometry.project`
             and :func:`~bt_linebot.scenario.geometry.pose_at` (built from ``centerline`` when omitted).
         primitives: The path's segments as written (straight / arc / turn) with their s ranges.
@@ -120,7 +119,6 @@ class World:
     tree: Path | None
     challenge: Challenge
     bounds: tuple[float, float, float, float]
-    extra: dict[str, object] = field(default_factory=dict)
     index: CenterlineIndex | None = field(default=None, repr=False, compare=False)
     primitives: tuple[Primitive, ...] = ()
 

@@ -8,7 +8,6 @@ rotation is therefore ended that much early; otherwise every 90 degree turn woul
 
 from __future__ import annotations
 
-import math
 
 from bt_linebot.agent.behaviours.base import wrap_angle
 
@@ -57,8 +56,3 @@ class RotationTracker:
         if target >= 0:
             return self.turned + max(coast, 0.0) >= target
         return self.turned + min(coast, 0.0) <= target
-
-
-def degrees(angle: float) -> float:
-    """Radians to degrees (for messages)."""
-    return math.degrees(angle)
