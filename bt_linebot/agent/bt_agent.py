@@ -9,14 +9,16 @@ observation and the robot's nominal constants.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
+from functools import partial
+from typing import Any
 from pathlib import Path
 
 import py_trees
-from py_trees.common import Access, Status
+from py_trees.common import Access
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour
+from bt_linebot.agent.behaviours.base import LabelBoard, LinebotBehaviour, direct_access
 from bt_linebot.agent.tree_loader import load_tree, main_tree_ports
 from bt_linebot.robot.config import RobotConfig
 from bt_linebot.scenario.world import GoalStep, World
@@ -94,13 +96,27 @@ class BehaviourTreeAgent:
         self.tree = py_trees.trees.BehaviourTree(root=root)
         self._nodes: list[LinebotBehaviour] = [n for n in root.iterate() if isinstance(n, LinebotBehaviour)]
         # Candidates for the label, in tree order: the leaves that drive the robot.
-        self._actors = [n for n in self._nodes if not n.SERVICE]
-        self._short = {id(n): n.name.rsplit(".", 1)[-1] for n in self._nodes}
+        self._labels = LabelBoard([n for n in self._nodes if not n.SERVICE])
         self._client = py_trees.blackboard.Client(name="BehaviourTreeAgent")
         for key in keys.ALL_KEYS:
             self._client.register_key(key=key, access=Access.WRITE)
         self._label = IDLE_LABEL
         self._ready = False
+        self._checked: bool | None = None
+        self._read: Callable[[str], Any] = partial(getattr, self._client)
+        self._write: Callable[[str, Any], None] = partial(setattr, self._client)
+
+    def _prepare_blackboard(self, checked: bool) -> None:
+        """Every node's blackboard path, and the agent's own: checked (py_trees client) or direct."""
+        for node in self._nodes:
+            node.prepare_blackboard(checked)
+        if checked:
+            self._read = partial(getattr, self._client)
+            self._write = partial(setattr, self._client)
+        else:
+            names = {key: key for key in keys.ALL_KEYS}
+            self._read, self._write = direct_access(names, names)
+        self._checked = checked
 
     def reset(self, robot: RobotConfig) -> None:
         """Seed the blackboard for a new run, read every node's ports and clear their memories.
@@ -116,15 +132,22 @@ class BehaviourTreeAgent:
         for node in self._nodes:
             node.load_ports()  # again: the robot's constants may differ from the last run's
             node.reset_state()
+        self._prepare_blackboard(self._watched())
         self._label = IDLE_LABEL
+
+    def _watched(self) -> bool:
+        """Whether anything tracks blackboard access or node visits (activity stream, snapshot visitor)."""
+        return bool(self.tree.visitors) or py_trees.blackboard.Blackboard.activity_stream is not None
 
     def act(self, observation: Observation) -> tuple[float, float]:
         """Tick the tree once on ``observation`` and return its (left, right) motor commands."""
         if not self._ready:
             raise RuntimeError("BehaviourTreeAgent.reset(robot) must be called before act()")
-        client = self._client
-        setattr(client, keys.OBSERVATION, observation)
         tree = self.tree
+        watched = bool(tree.visitors) or py_trees.blackboard.Blackboard.activity_stream is not None
+        if watched is not self._checked:
+            self._prepare_blackboard(watched)
+        self._write(keys.OBSERVATION, observation)
         if tree.visitors:
             tree.tick()
         else:
@@ -138,16 +161,10 @@ class BehaviourTreeAgent:
             tree.count += 1
         # The label: the driving leaf still running, else one that finished this tick (a turn that
         # just completed, the final stop); bookkeeping nodes never count.
-        for node in self._actors:
-            if node.status is Status.RUNNING:
-                self._label = self._short[id(node)]
-                break
-        else:
-            for node in self._actors:
-                if node.status is Status.SUCCESS:
-                    self._label = self._short[id(node)]
-                    break
-        left, right = getattr(client, keys.OUTPUT)
+        label = self._labels.label()
+        if label is not None:
+            self._label = label
+        left, right = self._read(keys.OUTPUT)
         return float(left), float(right)
 
     @property
@@ -157,11 +174,11 @@ class BehaviourTreeAgent:
 
     def belief(self) -> dict[str, object]:
         """What the agent believes: its lap count, turn-arounds, whether it is done, its mode."""
-        client = self._client
+        read = self._read
         return {
-            "laps": int(getattr(client, keys.LAPS)),
-            "turned": int(getattr(client, keys.TURNED)),
-            "done": bool(getattr(client, keys.DONE)),
-            "mode": "obstacle" if getattr(client, keys.OBSTACLE_ACTIVE) else "follow_line",
+            "laps": int(read(keys.LAPS)),
+            "turned": int(read(keys.TURNED)),
+            "done": bool(read(keys.DONE)),
+            "mode": "obstacle" if read(keys.OBSTACLE_ACTIVE) else "follow_line",
             "activity": self._label,
         }

@@ -43,7 +43,6 @@ from bt_linebot.referee.judges import (
 )
 from bt_linebot.referee.laps import LapCounter
 from bt_linebot.referee.progress import ProgressTracker
-from bt_linebot.scenario.geometry import pose_at
 from bt_linebot.scenario.world import World
 from bt_linebot.sim.obstacles import Contact
 
@@ -83,7 +82,8 @@ class Referee:
         self._s = self._tracker.s
         self.u = step.u = self._tracker.s
         # A robot placed facing against the path travels backward from the start.
-        tangent = pose_at(world, self.u).heading
+        assert world.index is not None  # World.__post_init__ always builds it
+        tangent = world.index.pose_at(self.u).heading
         self.direction = FORWARD if math.cos(start.heading - tangent) >= 0.0 else BACKWARD
         step.v = self.direction * self.u
         self._extreme = step.v

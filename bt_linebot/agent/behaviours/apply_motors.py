@@ -27,8 +27,7 @@ class ApplyMotors(LinebotBehaviour):
 
     def step(self) -> Status:
         """Publish the clipped command."""
-        bb = self.bb
-        left, right = getattr(bb, keys.COMMAND)
+        left, right = self.read(keys.COMMAND)
         limit = self.p.max_command
-        setattr(bb, keys.OUTPUT, (clip(left, -limit, limit), clip(right, -limit, limit)))
+        self.write(keys.OUTPUT, (clip(left, -limit, limit), clip(right, -limit, limit)))
         return Status.RUNNING

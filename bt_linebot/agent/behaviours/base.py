@@ -6,12 +6,21 @@ parser). They are constants of the tree, so :class:`LinebotBehaviour` reads them
 microseconds per port. The blackboard keys a behaviour reads and writes are declared on the class
 (``READS`` / ``WRITES``, names from :mod:`bt_linebot.agent.blackboard_keys`) and registered on one
 client with exactly that access.
+
+Blackboard access has two paths with one spelling, ``self.read(key)`` / ``self.write(key, value)``
+(see :meth:`LinebotBehaviour.prepare_blackboard`): the *checked* path goes through the py_trees
+``Client`` (permission checks, remappings, the activity stream), about a microsecond a call; the
+*direct* path, prepared once from that client's registrations, reads and writes py_trees' storage
+for the declared keys only (an undeclared key raises ``KeyError``), a tenth of that. The agent uses
+the direct path in the hot loop, and the checked one whenever an activity stream or a visitor
+(snapshots) is watching, so py_trees' blackboard tracking sees every access.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from functools import partial
 from types import SimpleNamespace
 from typing import Any, ClassVar
 
@@ -19,7 +28,6 @@ import py_trees
 from py_trees.common import Access, Status
 from py_trees.ports import BehaviourWithPorts, PortInformation
 
-from bt_linebot.agent import blackboard_keys as keys
 
 __all__ = ["LinebotBehaviour", "PortInformation", "Status", "clip", "wrap_angle", "port"]
 
@@ -58,6 +66,10 @@ class LinebotBehaviour(BehaviourWithPorts):
     READS: ClassVar[tuple[str, ...]] = ()
     WRITES: ClassVar[tuple[str, ...]] = ()
     SERVICE: ClassVar[bool] = False
+    label_board: LabelBoard | None = None
+    """Where this node reports its status changes (set by the agent on its driving leaves)."""
+    label_bit = 0
+    """This node's bit on its label board."""
     PORT_RANGES: ClassVar[dict[str, tuple[float | None, float | None]]] = {}
     """Inclusive ``(low, high)`` bounds of numeric ports (None: unbounded), checked by the tree loader."""
 
@@ -90,16 +102,54 @@ class LinebotBehaviour(BehaviourWithPorts):
                 self.bb.register_key(key=key, access=Access.READ)
         for key in self.WRITES:
             self.bb.register_key(key=key, access=Access.WRITE)
+        self.read: Callable[[str], Any] = partial(getattr, self.bb)
+        """Read a declared key (the checked path until :meth:`prepare_blackboard` says otherwise)."""
+        self.write: Callable[[str, Any], None] = partial(setattr, self.bb)
+        """Write a declared key."""
         self.p = SimpleNamespace()
         self._ports_loaded = False
         self.reset_state()
+
+    def prepare_blackboard(self, checked: bool) -> None:
+        """Bind :attr:`read` / :attr:`write` to the checked client path or to the direct one.
+
+        The direct path is built from the client's own registrations (so it honours remappings and
+        py_trees' access rules, checked here once): reads for every key the client may read or write,
+        writes for the keys it may write. Any other key raises ``KeyError``.
+
+        Args:
+            checked: Go through the py_trees client on every access (activity stream, snapshots).
+
+        Raises:
+            AttributeError: A key of ``READS`` / ``WRITES`` is not registered with that access.
+        """
+        client = self.bb
+        if checked:
+            self.read = partial(getattr, client)
+            self.write = partial(setattr, client)
+            return
+        writable_keys = client.write | client.exclusive
+        for key in self.READS:
+            if key not in client.read and key not in writable_keys:
+                raise AttributeError(f"'{self.name}' reads '{key}' but its client may not")
+        for key in self.WRITES:
+            if key not in writable_keys:
+                raise AttributeError(f"'{self.name}' writes '{key}' but its client may not")
+        remap = client.remappings
+        readable = {key: remap[key] for key in (*client.read, *writable_keys)}
+        writable = {key: remap[key] for key in writable_keys}
+        self.read, self.write = direct_access(readable, writable)
 
     def initialise(self) -> None:
         """Entered (again) from a non-running status: subclasses reset their per-activation state."""
 
     def setup(self, **kwargs: Any) -> None:
-        """Read the ports once (py_trees calls this from ``BehaviourTree.setup``)."""
+        """Read the ports once and prepare the blackboard path (py_trees calls this from ``BehaviourTree.setup``).
+
+        The direct path unless an activity stream is on (the agent switches later as needed).
+        """
         self.load_ports()
+        self.prepare_blackboard(checked=py_trees.blackboard.Blackboard.activity_stream is not None)
 
     def load_ports(self) -> None:
         """Read every input port into ``self.p`` and let the subclass derive its constants."""
@@ -119,19 +169,24 @@ class LinebotBehaviour(BehaviourWithPorts):
         on every tick and stop even with logging off; over some twenty nodes at 100 Hz that was a
         third of the agent's time.
         """
-        if self.status is not Status.RUNNING:
+        was_running = self.status is Status.RUNNING
+        if not was_running:
             self.initialise()
         new_status = self.update()
         if new_status.__class__ is not Status:
             new_status = Status.INVALID
         if new_status is not Status.RUNNING:
             self.stop(new_status)
+        elif not was_running and self.label_board is not None:
+            self.label_board.note(self, new_status)
         self.status = new_status
         yield self
 
     def stop(self, new_status: Status) -> None:
         """py_trees' ``Behaviour.stop`` (terminate, set the status, renew the iterator) without logging."""
         self.terminate(new_status)
+        if self.label_board is not None and new_status is not self.status:
+            self.label_board.note(self, new_status)
         self.status = new_status
         self.iterator = self.tick()
 
@@ -145,19 +200,68 @@ class LinebotBehaviour(BehaviourWithPorts):
         """One tick of the behaviour (override)."""
         raise NotImplementedError
 
-    # Blackboard helpers: getattr/setattr on the client with an absolute key is the cheapest
-    # permission-checked access py_trees offers.
-    def read(self, key: str) -> Any:
-        """Read a declared key."""
-        return getattr(self.bb, key)
-
-    def write(self, key: str, value: Any) -> None:
-        """Write a declared key."""
-        setattr(self.bb, key, value)
-
-    def command(self, left: float, right: float) -> None:
-        """Ask for motor commands this period (``/motors/command``; ``ApplyMotors`` clips them)."""
-        setattr(self.bb, keys.COMMAND, (left, right))
-
     def reset_state(self) -> None:
         """Forget everything remembered from a previous run (override; the agent calls it on reset)."""
+
+
+def direct_access(
+    readable: dict[str, str], writable: dict[str, str]
+) -> tuple[Callable[[str], Any], Callable[[str, Any], None]]:
+    """A reader and a writer straight on py_trees' blackboard storage, for the given keys only.
+
+    Args:
+        readable: Key -> storage name (after remapping) of the keys that may be read.
+        writable: The same for the keys that may be written.
+    """
+    storage = py_trees.blackboard.Blackboard.storage
+
+    def read(key: str) -> Any:
+        return storage[readable[key]]
+
+    def write(key: str, value: Any) -> None:
+        storage[writable[key]] = value
+
+    return read, write
+
+
+class LabelBoard:
+    """The driving leaves' statuses as they change, so the agent's label is found without a tree walk.
+
+    The label is the first driving leaf in tree order that is RUNNING, else the first that is
+    SUCCESS (a turn that just completed, the final stop). Statuses only change in a node's own
+    ``tick`` and ``stop`` (a parent halting a child calls its ``stop``), which report each change
+    here; the board keeps one bit per leaf (bit k: the k-th leaf in tree order) in two masks, so
+    the first running leaf is the lowest set bit.
+
+    Args:
+        nodes: The driving leaves, in tree order.
+    """
+
+    def __init__(self, nodes: list[LinebotBehaviour]) -> None:
+        self._names = [node.name.rsplit(".", 1)[-1] for node in nodes]
+        self._running = 0
+        self._succeeded = 0
+        for k, node in enumerate(nodes):
+            node.label_bit = 1 << k
+            node.label_board = self
+            self.note(node, node.status)
+
+    def note(self, node: LinebotBehaviour, status: Status) -> None:
+        """*node*'s status is now *status*."""
+        bit = node.label_bit
+        if status is Status.RUNNING:
+            self._running |= bit
+            self._succeeded &= ~bit
+        elif status is Status.SUCCESS:
+            self._succeeded |= bit
+            self._running &= ~bit
+        else:
+            self._running &= ~bit
+            self._succeeded &= ~bit
+
+    def label(self) -> str | None:
+        """The label now: the first running leaf, else the first succeeded one; None if neither."""
+        mask = self._running or self._succeeded
+        if not mask:
+            return None
+        return self._names[(mask & -mask).bit_length() - 1]

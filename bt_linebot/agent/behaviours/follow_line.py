@@ -47,8 +47,7 @@ class FollowLine(LinebotBehaviour):
 
     def step(self) -> Status:
         """Steer toward the line, or fail when it is not seen."""
-        bb = self.bb
-        line = getattr(bb, keys.LINE)
+        line = self.read(keys.LINE)
         total = 0.0
         seen = 0
         for bit, weight in zip(line, self._weights):
@@ -58,8 +57,8 @@ class FollowLine(LinebotBehaviour):
         if not seen:
             return Status.FAILURE
         error = total / seen
-        scale = getattr(bb, keys.SPEED_SCALE)
+        scale = self.read(keys.SPEED_SCALE)
         base = self.p.base_speed
         turn = self.p.kp * error
-        setattr(bb, keys.COMMAND, (scale * (base + turn), scale * (base - turn)))
+        self.write(keys.COMMAND, (scale * (base + turn), scale * (base - turn)))
         return Status.RUNNING

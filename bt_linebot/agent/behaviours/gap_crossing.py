@@ -42,7 +42,7 @@ class GapCrossing(LinebotBehaviour):
 
     def _line_direction(self, x: float, y: float, heading: float) -> float:
         """Direction of travel over the last ``lookback`` metres, or the heading if unknown."""
-        back = getattr(self.bb, keys.GROUND_HISTORY).position_back(self.p.lookback)
+        back = self.read(keys.GROUND_HISTORY).position_back(self.p.lookback)
         if back is None:
             return heading
         dx = x - back[0]
@@ -53,15 +53,14 @@ class GapCrossing(LinebotBehaviour):
 
     def step(self) -> Status:
         """Hold the remembered heading, or fail when the line is back."""
-        bb = self.bb
-        if True in getattr(bb, keys.LINE):
+        if True in self.read(keys.LINE):
             return Status.FAILURE
-        x, y, heading = getattr(bb, keys.POSE)
+        x, y, heading = self.read(keys.POSE)
         if self._target is None:
             self._target = self._line_direction(x, y, heading)
         error = wrap_angle(self._target - heading)
         turn = self.p.kp_heading * error
-        base = self.p.base_speed * getattr(bb, keys.SPEED_SCALE)
+        base = self.p.base_speed * self.read(keys.SPEED_SCALE)
         # error > 0: the target is counter-clockwise, so the right wheel speeds up.
-        setattr(bb, keys.COMMAND, (base - turn, base + turn))
+        self.write(keys.COMMAND, (base - turn, base + turn))
         return Status.RUNNING

@@ -53,27 +53,26 @@ class LapCheck(LinebotBehaviour):
 
     def step(self) -> Status:
         """Count a lap when the start line passes under the sensors."""
-        bb = self.bb
-        distance = getattr(bb, keys.DISTANCE)
-        if getattr(bb, keys.OBSTACLE_ACTIVE):
+        distance = self.read(keys.DISTANCE)
+        if self.read(keys.OBSTACLE_ACTIVE):
             self._blocked_until = distance + self.p.after_obstacle
             return Status.SUCCESS
         if distance < self._blocked_until:
             return Status.SUCCESS
-        if distance - getattr(bb, keys.LAP_DISTANCE) < self.p.min_lap_distance:
+        if distance - self.read(keys.LAP_DISTANCE) < self.p.min_lap_distance:
             return Status.SUCCESS
-        history = getattr(bb, keys.GROUND_HISTORY)
+        history = self.read(keys.GROUND_HISTORY)
         if not history.all_seen_within(distance, self.p.window):
             return Status.SUCCESS
-        x, y, heading = getattr(bb, keys.POSE)
+        x, y, heading = self.read(keys.POSE)
         bar_x = x + self._ahead * math.cos(heading)
         bar_y = y + self._ahead * math.sin(heading)
         if math.hypot(bar_x - self._start[0], bar_y - self._start[1]) > self.p.start_tolerance:
             return Status.SUCCESS  # a cross somewhere else on the track
-        setattr(bb, keys.LAPS, getattr(bb, keys.LAPS) + 1)
-        setattr(bb, keys.LAP_DISTANCE, distance)
+        self.write(keys.LAPS, self.read(keys.LAPS) + 1)
+        self.write(keys.LAP_DISTANCE, distance)
         # Re-anchor: the sensor bar is on the start line now.
-        nominal = 0.0 if getattr(bb, keys.TURNED) % 2 == 0 else math.pi
+        nominal = 0.0 if self.read(keys.TURNED) % 2 == 0 else math.pi
         if abs(wrap_angle(heading - nominal)) <= self._snap:
             heading_new = nominal
         else:
@@ -84,5 +83,5 @@ class LapCheck(LinebotBehaviour):
             heading_new,
         )
         history.reanchor((x, y, heading), new)
-        setattr(bb, keys.POSE, new)
+        self.write(keys.POSE, new)
         return Status.SUCCESS

@@ -29,7 +29,6 @@ class ObstacleSlowDown(LinebotBehaviour):
 
     def step(self) -> Status:
         """Write the speed scale for this period."""
-        bb = self.bb
-        front = getattr(bb, keys.RANGES)[1]
-        setattr(bb, keys.SPEED_SCALE, self.p.factor if front < self.p.slow_range else 1.0)
+        front = self.read(keys.RANGES)[1]
+        self.write(keys.SPEED_SCALE, self.p.factor if front < self.p.slow_range else 1.0)
         return Status.SUCCESS

@@ -38,8 +38,7 @@ class UpdateOdometry(LinebotBehaviour):
 
     def step(self) -> Status:
         """Advance the pose by this period's wheel travel."""
-        bb = self.bb
-        observation = getattr(bb, keys.OBSERVATION)
+        observation = self.read(keys.OBSERVATION)
         left, right = observation.encoders
         last = self._last
         self._last = (left, right)
@@ -51,7 +50,7 @@ class UpdateOdometry(LinebotBehaviour):
         dr = (right - last[1]) * self._per_count
         ds = 0.5 * (dl + dr)
         dtheta = (dr - dl) / self._wheel_base
-        x, y, heading = getattr(bb, keys.POSE)
+        x, y, heading = self.read(keys.POSE)
         mid = heading + 0.5 * dtheta
         heading += dtheta
         # Keep the heading in (-pi, pi] without a trig call on every period.
@@ -59,10 +58,10 @@ class UpdateOdometry(LinebotBehaviour):
             heading -= 2.0 * math.pi
         elif heading <= -math.pi:
             heading += 2.0 * math.pi
-        setattr(bb, keys.POSE, (x + ds * math.cos(mid), y + ds * math.sin(mid), heading))
-        setattr(bb, keys.DISTANCE, getattr(bb, keys.DISTANCE) + abs(ds))
+        self.write(keys.POSE, (x + ds * math.cos(mid), y + ds * math.sin(mid), heading))
+        self.write(keys.DISTANCE, self.read(keys.DISTANCE) + abs(ds))
         dt = now - self._last_time
         self._last_time = now
         if dt > 0:
-            setattr(bb, keys.SPEED, (ds / dt, dtheta / dt))
+            self.write(keys.SPEED, (ds / dt, dtheta / dt))
         return Status.SUCCESS

@@ -40,12 +40,11 @@ class ReadSensors(LinebotBehaviour):
 
     def step(self) -> Status:
         """Copy the observation's fields and record the line bits."""
-        bb = self.bb
-        observation = getattr(bb, keys.OBSERVATION)
+        observation = self.read(keys.OBSERVATION)
         line = observation.line
-        setattr(bb, keys.TIME, observation.time)
-        setattr(bb, keys.LINE, line)
-        setattr(bb, keys.RANGES, observation.ranges)
-        x, y, _ = getattr(bb, keys.POSE)
-        self._history.push(line, x, y, getattr(bb, keys.DISTANCE))
+        self.write(keys.TIME, observation.time)
+        self.write(keys.LINE, line)
+        self.write(keys.RANGES, observation.ranges)
+        x, y, _ = self.read(keys.POSE)
+        self._history.push(line, x, y, self.read(keys.DISTANCE))
         return Status.SUCCESS

@@ -41,15 +41,14 @@ class RotateInPlace(LinebotBehaviour):
 
     def step(self) -> Status:
         """Rotate until the angle is reached."""
-        bb = self.bb
-        heading = getattr(bb, keys.POSE)[2]
+        heading = self.read(keys.POSE)[2]
         if not self._rotation.started:
             self._rotation.start(heading)
         else:
             self._rotation.update(heading)
-        if self._rotation.reached(self._target, getattr(bb, keys.SPEED)[1], self._tau):
-            setattr(bb, keys.COMMAND, (0.0, 0.0))
+        if self._rotation.reached(self._target, self.read(keys.SPEED)[1], self._tau):
+            self.write(keys.COMMAND, (0.0, 0.0))
             return Status.SUCCESS
         speed = self.p.speed if self._target >= 0 else -self.p.speed
-        setattr(bb, keys.COMMAND, (-speed, speed))
+        self.write(keys.COMMAND, (-speed, speed))
         return Status.RUNNING

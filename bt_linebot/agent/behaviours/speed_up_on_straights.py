@@ -29,9 +29,8 @@ class SpeedUpOnStraights(LinebotBehaviour):
 
     def step(self) -> Status:
         """Scale the speed for this period."""
-        bb = self.bb
-        seen = getattr(bb, keys.GROUND_HISTORY).last_seen
-        quiet = getattr(bb, keys.DISTANCE) - max(seen[0], seen[4])
+        seen = self.read(keys.GROUND_HISTORY).last_seen
+        quiet = self.read(keys.DISTANCE) - max(seen[0], seen[4])
         factor = self.p.straight_scale if quiet >= self.p.straight_distance else self.p.curve_scale
-        setattr(bb, keys.SPEED_SCALE, getattr(bb, keys.SPEED_SCALE) * factor)
+        self.write(keys.SPEED_SCALE, self.read(keys.SPEED_SCALE) * factor)
         return Status.SUCCESS

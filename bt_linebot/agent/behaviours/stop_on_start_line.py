@@ -40,22 +40,21 @@ class StopOnStartLine(LinebotBehaviour):
 
     def step(self) -> Status:
         """Drive on to the line, then stop."""
-        bb = self.bb
         total = self.p.laps_total
-        if total < 0 or getattr(bb, keys.LAPS) < total:
+        if total < 0 or self.read(keys.LAPS) < total:
             return Status.FAILURE
-        v = getattr(bb, keys.SPEED)[0]
+        v = self.read(keys.SPEED)[0]
         if not self._braking:
-            travelled = getattr(bb, keys.DISTANCE) - getattr(bb, keys.LAP_DISTANCE)
+            travelled = self.read(keys.DISTANCE) - self.read(keys.LAP_DISTANCE)
             if travelled + max(v, 0.0) * self._tau < self.p.stop_offset:
                 # Keep going straight: the bar is on the start line, there is nothing to steer by.
-                left, right = getattr(bb, keys.COMMAND)
+                left, right = self.read(keys.COMMAND)
                 mean = max(0.5 * (left + right), self.p.min_command)
-                setattr(bb, keys.COMMAND, (mean, mean))
+                self.write(keys.COMMAND, (mean, mean))
                 return Status.RUNNING
             self._braking = True
-        setattr(bb, keys.COMMAND, (0.0, 0.0))
+        self.write(keys.COMMAND, (0.0, 0.0))
         if abs(v) < self.p.rest_speed:
-            setattr(bb, keys.DONE, True)
+            self.write(keys.DONE, True)
             return Status.SUCCESS
         return Status.RUNNING

@@ -53,12 +53,11 @@ class TightCurveRecovery(LinebotBehaviour):
 
     def step(self) -> Status:
         """Turn toward the side the line was last seen on, or fail."""
-        bb = self.bb
-        if True in getattr(bb, keys.LINE):
+        if True in self.read(keys.LINE):
             self._side = 0
             return Status.FAILURE
         if not self._side:
-            history = getattr(bb, keys.GROUND_HISTORY)
+            history = self.read(keys.GROUND_HISTORY)
             left, right = history.outer_weights(self.p.recent_distance, self.p.ignore_isolated, True)
             heavy = max(left, right)
             if heavy < self.p.min_weight or heavy < self.p.dominance * min(left, right):
@@ -67,5 +66,5 @@ class TightCurveRecovery(LinebotBehaviour):
         error = self._side * self.p.outer_weight * self.p.gain
         turn = self.p.kp * error
         base = self.p.base_speed
-        setattr(bb, keys.COMMAND, (base + turn, base - turn))
+        self.write(keys.COMMAND, (base + turn, base - turn))
         return Status.RUNNING

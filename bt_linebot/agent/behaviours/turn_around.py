@@ -44,12 +44,11 @@ class TurnAround(RotateInPlace):
 
     def step(self) -> Status:
         """Rotate while a turn is due; count the turn once the rotation is done."""
-        bb = self.bb
-        turned = getattr(bb, keys.TURNED)
+        turned = self.read(keys.TURNED)
         plan = self.p.laps_before_turn
-        if turned >= len(plan) or getattr(bb, keys.LAPS) < plan[turned]:
+        if turned >= len(plan) or self.read(keys.LAPS) < plan[turned]:
             return Status.FAILURE
         status = super().step()
         if status is Status.SUCCESS:
-            setattr(bb, keys.TURNED, turned + 1)
+            self.write(keys.TURNED, turned + 1)
         return status

@@ -98,24 +98,23 @@ class ApproachObstacle(LinebotBehaviour):
 
     def step(self) -> Status:
         """Confirm the obstacle or let line following carry on."""
-        bb = self.bb
-        pose = getattr(bb, keys.POSE)
+        pose = self.read(keys.POSE)
         if self._close_since is None:
-            self._sample(getattr(bb, keys.DISTANCE), pose[2])
-        if getattr(bb, keys.RANGES)[1] > self.p.close_range:
+            self._sample(self.read(keys.DISTANCE), pose[2])
+        if self.read(keys.RANGES)[1] > self.p.close_range:
             self._close_since = None
             return Status.FAILURE
-        now = getattr(bb, keys.TIME)
+        now = self.read(keys.TIME)
         if self._close_since is None:
             self._close_since = now
-        setattr(bb, keys.COMMAND, (0.0, 0.0))
+        self.write(keys.COMMAND, (0.0, 0.0))
         if now - self._close_since + 1e-9 < self.p.confirm_time:
             return Status.RUNNING
-        setattr(bb, keys.OBSTACLE_MET, pose)
-        setattr(bb, keys.OBSTACLE_CURVATURE, self.curvature())
-        setattr(bb, keys.OBSTACLE_ACTIVE, True)
-        setattr(bb, keys.OBSTACLE_CORNERS, 0)
-        setattr(bb, keys.OBSTACLE_WALL_SEEN, False)
+        self.write(keys.OBSTACLE_MET, pose)
+        self.write(keys.OBSTACLE_CURVATURE, self.curvature())
+        self.write(keys.OBSTACLE_ACTIVE, True)
+        self.write(keys.OBSTACLE_CORNERS, 0)
+        self.write(keys.OBSTACLE_WALL_SEEN, False)
         # Going round the obstacle breaks the history; the next approach measures afresh.
         self._history.clear()
         return Status.SUCCESS

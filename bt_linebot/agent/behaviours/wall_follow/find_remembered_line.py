@@ -106,18 +106,17 @@ class FindRememberedLine(LinebotBehaviour):
 
     def step(self) -> Status:
         """Check the line under the sensors against the remembered one."""
-        bb = self.bb
-        if getattr(bb, keys.OBSTACLE_CORNERS) < self.p.min_corners or True not in getattr(bb, keys.LINE):
+        if self.read(keys.OBSTACLE_CORNERS) < self.p.min_corners or True not in self.read(keys.LINE):
             # Kept across ticks (not in initialise: a failing condition is re-initialised every tick).
             self._seen_since = None
             return Status.FAILURE
-        x, y, heading = getattr(bb, keys.POSE)
+        x, y, heading = self.read(keys.POSE)
         bar = (x + self._ahead * math.cos(heading), y + self._ahead * math.sin(heading))
-        along, off, _ = match_line(bar, getattr(bb, keys.OBSTACLE_MET), getattr(bb, keys.OBSTACLE_CURVATURE))
+        along, off, _ = match_line(bar, self.read(keys.OBSTACLE_MET), self.read(keys.OBSTACLE_CURVATURE))
         if along <= self.p.min_ahead or off > self.p.tolerance:
             self._seen_since = None
             return Status.FAILURE
-        distance = getattr(bb, keys.DISTANCE)
+        distance = self.read(keys.DISTANCE)
         if self._seen_since is None:
             self._seen_since = distance
         if distance - self._seen_since >= self.p.confirm_distance:

@@ -75,18 +75,17 @@ class FollowWall(LinebotBehaviour):
 
     def step(self) -> Status:
         """Steer along the wall, or fail when it ended."""
-        bb = self.bb
-        left, front, _ = getattr(bb, keys.RANGES)
+        left, front, _ = self.read(keys.RANGES)
         speed = self.p.speed
         if left >= self.p.lost_range:
             if not self._too_close:
                 return Status.FAILURE
-            return self._clear(bb, speed)
+            return self._clear(speed)
         self._too_close = left < self.p.back_off
         self._clearing.reset()
-        setattr(bb, keys.OBSTACLE_WALL_SEEN, True)
+        self.write(keys.OBSTACLE_WALL_SEEN, True)
         if front < self.p.front_min or self._too_close:
-            setattr(bb, keys.COMMAND, (speed, -speed))
+            self.write(keys.COMMAND, (speed, -speed))
             return Status.RUNNING
         if left > self.p.max_distance:
             error = left - self.p.max_distance
@@ -95,19 +94,19 @@ class FollowWall(LinebotBehaviour):
         else:
             error = 0
         turn = self.p.kp * error
-        setattr(bb, keys.COMMAND, (speed - turn, speed + turn))
+        self.write(keys.COMMAND, (speed - turn, speed + turn))
         return Status.RUNNING
 
-    def _clear(self, bb: object, speed: float) -> Status:
+    def _clear(self, speed: float) -> Status:
         """A too-near wall was lost: turn right on the spot until its corner is beside the robot."""
-        heading = getattr(bb, keys.POSE)[2]
+        heading = self.read(keys.POSE)[2]
         if not self._clearing.started:
             self._clearing.start(heading)
         else:
             self._clearing.update(heading)
-        if self._clearing.reached(self._clear_turn, getattr(bb, keys.SPEED)[1], self._tau):
+        if self._clearing.reached(self._clear_turn, self.read(keys.SPEED)[1], self._tau):
             self._too_close = False
             self._clearing.reset()
             return Status.FAILURE
-        setattr(bb, keys.COMMAND, (speed, -speed))
+        self.write(keys.COMMAND, (speed, -speed))
         return Status.RUNNING

@@ -80,24 +80,22 @@ class RejoinLine(LinebotBehaviour):
 
     def expected_turn(self) -> float:
         """The signed turn (radians, CCW positive) from the heading onto the remembered line where the bar is."""
-        bb = self.bb
-        x, y, heading = getattr(bb, keys.POSE)
-        met = getattr(bb, keys.OBSTACLE_MET)
-        curvature = getattr(bb, keys.OBSTACLE_CURVATURE)
+        x, y, heading = self.read(keys.POSE)
+        met = self.read(keys.OBSTACLE_MET)
+        curvature = self.read(keys.OBSTACLE_CURVATURE)
         bar = (x + self._ahead * math.cos(heading), y + self._ahead * math.sin(heading))
         _, _, direction = match_line(bar, met, curvature)
         return wrap_angle(direction - heading)
 
     def _done(self) -> Status:
-        setattr(self.bb, keys.COMMAND, (0.0, 0.0))
-        setattr(self.bb, keys.OBSTACLE_ACTIVE, False)
+        self.write(keys.COMMAND, (0.0, 0.0))
+        self.write(keys.OBSTACLE_ACTIVE, False)
         return Status.SUCCESS
 
     def step(self) -> Status:
         """Forward, then turn onto the line."""
-        bb = self.bb
         speed = self.p.speed
-        distance = getattr(bb, keys.DISTANCE)
+        distance = self.read(keys.DISTANCE)
         if self._goal is None:
             turn = self.expected_turn()
             if abs(turn) < self._aligned:
@@ -107,16 +105,16 @@ class RejoinLine(LinebotBehaviour):
             self._most = min(self._max_turn, abs(turn) + self._overshoot)
             self._goal = distance + self.p.forward
         if not self._turning:
-            v = getattr(bb, keys.SPEED)[0]
+            v = self.read(keys.SPEED)[0]
             if distance + max(v, 0.0) * self._tau < self._goal:
-                setattr(bb, keys.COMMAND, (speed, speed))
+                self.write(keys.COMMAND, (speed, speed))
                 return Status.RUNNING
             self._turning = True
-            self._rotation.start(getattr(bb, keys.POSE)[2])
+            self._rotation.start(self.read(keys.POSE)[2])
         else:
-            self._rotation.update(getattr(bb, keys.POSE)[2])
+            self._rotation.update(self.read(keys.POSE)[2])
         turned = self._sign * self._rotation.turned
-        if turned >= self._least and getattr(bb, keys.LINE)[2]:
+        if turned >= self._least and self.read(keys.LINE)[2]:
             if self._seen_at is None:
                 self._seen_at = turned
         else:
@@ -124,5 +122,5 @@ class RejoinLine(LinebotBehaviour):
         found = self._seen_at is not None and turned - self._seen_at >= self._confirm
         if found or turned >= self._most:
             return self._done()
-        setattr(bb, keys.COMMAND, (-self._sign * speed, self._sign * speed))
+        self.write(keys.COMMAND, (-self._sign * speed, self._sign * speed))
         return Status.RUNNING

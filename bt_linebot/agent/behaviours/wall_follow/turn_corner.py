@@ -54,26 +54,25 @@ class TurnCorner(LinebotBehaviour):
 
     def step(self) -> Status:
         """Go forward, then turn left."""
-        bb = self.bb
-        distance = getattr(bb, keys.DISTANCE)
+        distance = self.read(keys.DISTANCE)
         speed = self.p.speed
         if self._goal is None:
-            self._start_forward(distance, blind=not getattr(bb, keys.OBSTACLE_WALL_SEEN))
+            self._start_forward(distance, blind=not self.read(keys.OBSTACLE_WALL_SEEN))
         if not self._turning:
-            v = getattr(bb, keys.SPEED)[0]
+            v = self.read(keys.SPEED)[0]
             if distance + max(v, 0.0) * self._tau < self._goal:
-                setattr(bb, keys.COMMAND, (speed, speed))
+                self.write(keys.COMMAND, (speed, speed))
                 return Status.RUNNING
             self._turning = True
-            self._rotation.start(getattr(bb, keys.POSE)[2])
-            setattr(bb, keys.OBSTACLE_CORNERS, getattr(bb, keys.OBSTACLE_CORNERS) + 1)
-            setattr(bb, keys.OBSTACLE_WALL_SEEN, False)
+            self._rotation.start(self.read(keys.POSE)[2])
+            self.write(keys.OBSTACLE_CORNERS, self.read(keys.OBSTACLE_CORNERS) + 1)
+            self.write(keys.OBSTACLE_WALL_SEEN, False)
         else:
-            self._rotation.update(getattr(bb, keys.POSE)[2])
-        if self._rotation.reached(self._max_turn, getattr(bb, keys.SPEED)[1], self._tau):
+            self._rotation.update(self.read(keys.POSE)[2])
+        if self._rotation.reached(self._max_turn, self.read(keys.SPEED)[1], self._tau):
             # A whole turn and still no wall: the corner was blind, go on a little and turn again.
             self._start_forward(distance, blind=True)
-            setattr(bb, keys.COMMAND, (speed, speed))
+            self.write(keys.COMMAND, (speed, speed))
             return Status.RUNNING
-        setattr(bb, keys.COMMAND, (-speed, speed))
+        self.write(keys.COMMAND, (-speed, speed))
         return Status.RUNNING
