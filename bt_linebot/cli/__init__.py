@@ -1,7 +1,9 @@
 """The ``bt-linebot`` command: one module per subcommand, dispatched from here.
 
 Each subcommand module exposes ``register(subparsers)``, which adds its parser and sets
-``handler=`` to a function ``(args) -> int`` returning the exit status. Bad input anywhere is raised
+``handler=`` to a function ``(args) -> int`` returning the exit status. Only the module of the
+subcommand being run is imported (the others are listed in ``--help`` from :data:`SUBCOMMANDS`
+alone), so ``bt-linebot --help`` or ``schema`` does not pay for numpy, shapely or py_trees. Bad input anywhere is raised
 as :class:`bt_linebot.errors.InputError` and printed here as located diagnostics, with exit status 2.
 """
 
@@ -20,14 +22,15 @@ from typing import Any, NoReturn
 from bt_linebot import __version__
 from bt_linebot.errors import InputError
 
-# Subcommand modules, in the order ``--help`` lists them.
-SUBCOMMANDS: tuple[str, ...] = (
-    "bt_linebot.cli.run",
-    "bt_linebot.cli.check",
-    "bt_linebot.cli.schema",
-    "bt_linebot.cli.tree",
-    "bt_linebot.cli.plot",
-)
+# Subcommands, in the order ``--help`` lists them: name -> (module, one-line help). Adding one is
+# one line here plus its module with ``register(subparsers)`` (whose ``add_parser`` uses the same name).
+SUBCOMMANDS: dict[str, tuple[str, str]] = {
+    "run": ("bt_linebot.cli.run", "run one challenge headless and print the referee's verdict"),
+    "check": ("bt_linebot.cli.check", "validate and compile challenge files without running them"),
+    "schema": ("bt_linebot.cli.schema", "print the JSON Schema of scenario files (for editors)"),
+    "tree": ("bt_linebot.cli.tree", "draw a behaviour tree (text, DOT, SVG or PNG), with each node's ports"),
+    "plot": ("bt_linebot.cli.plot", "draw a scenario's compiled track, obstacles and start pose, to scale"),
+}
 
 EXIT_INVALID_INPUT = 2
 
@@ -76,16 +79,35 @@ class Parser(argparse.ArgumentParser):
         self.exit(EXIT_INVALID_INPUT, f"{where}:0:0: error: {message}\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """Build the top-level parser with every subcommand registered."""
+def chosen_subcommand(argv: Sequence[str]) -> str | None:
+    """The subcommand *argv* runs: its first word not starting with ``-`` (top-level options take no value)."""
+    for word in argv:
+        if word == "--":
+            continue
+        if not word.startswith("-"):
+            return word
+    return None
+
+
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """Build the top-level parser: the subcommand *argv* names in full, the others by name and help.
+
+    Args:
+        argv: The arguments to be parsed; None registers every subcommand in full (for tools that
+            want the whole parser, e.g. documentation tests).
+    """
     parser = Parser(
         prog="bt-linebot",
         description="Behaviour-tree line-following robots: validate challenges, run and judge them, draw them.",
     )
     parser.add_argument("--version", action="version", version=f"bt-linebot {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for module_name in SUBCOMMANDS:
-        importlib.import_module(module_name).register(subparsers)
+    chosen = None if argv is None else chosen_subcommand(argv)
+    for name, (module_name, help_text) in SUBCOMMANDS.items():
+        if argv is None or name == chosen:
+            importlib.import_module(module_name).register(subparsers)
+        else:
+            subparsers.add_parser(name, help=help_text)
     return parser
 
 
@@ -97,8 +119,9 @@ def report(error: InputError) -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``bt-linebot`` console script."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    words = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser(words)
+    args = parser.parse_args(words)
     try:
         status = int(args.handler(args))
         sys.stdout.flush()  # a full disk or a closed pipe shows up here, not as a traceback at exit

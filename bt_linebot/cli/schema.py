@@ -3,16 +3,27 @@
 Generated from the same pydantic models that validate scenario files, so an editor using it (e.g.
 yaml-language-server: ``# yaml-language-server: $schema=scenario.schema.json``) completes and
 underlines what ``bt-linebot check`` accepts and rejects.
+
+The schema is generated once, when the models change, into ``bt_linebot/scenario/scenario.schema.json``
+(shipped with the package; a test checks it equals what the models generate now), so this command
+prints a file instead of importing pydantic and building every model at each start.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
+from importlib import resources
 from typing import Any
 
 from bt_linebot.render.output import check_output_file, write_text
-from bt_linebot.scenario.models import json_schema
+
+SCHEMA_FILE = "scenario.schema.json"
+"""The generated schema, in the ``bt_linebot.scenario`` package."""
+
+
+def schema_text() -> str:
+    """The JSON Schema as printed: ``json.dumps(models.json_schema(), indent=2)`` and a newline."""
+    return resources.files("bt_linebot.scenario").joinpath(SCHEMA_FILE).read_text(encoding="utf-8")
 
 
 def register(subparsers: Any) -> None:
@@ -28,7 +39,7 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Handle ``bt-linebot schema``; returns the exit status."""
-    text = json.dumps(json_schema(), indent=2) + "\n"
+    text = schema_text()
     if args.output is None:
         print(text, end="")
         return 0

@@ -22,9 +22,9 @@ import uuid
 from collections.abc import Collection, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import Any
 
 import py_trees
-import pygraphviz
 from py_trees.common import Status
 
 from bt_linebot.errors import InputError
@@ -267,7 +267,7 @@ class TreeGraph:
             self._base_style.append((str(dot_node.get("fillcolor") or "gray"), str(dot_node.get("fontcolor") or "black")))
             self._ports.append([view.label() for view in describe_ports(info.node)] if show_ports else [])
             dot_node.set("fontsize", "10")
-        self._laid_out: pygraphviz.AGraph | None = None
+        self._laid_out: Any = None  # a pygraphviz.AGraph, imported when first drawn
 
     def _attributes(
         self, statuses: Mapping[uuid.UUID, Status] | None, active: Collection[uuid.UUID], title: str | None
@@ -339,6 +339,8 @@ class TreeGraph:
     ) -> bytes:
         """Draw the tree as ``"svg"`` or ``"png"``, laying it out on the first call only."""
         if self._laid_out is None:
+            import pygraphviz  # bundles Graphviz: only for DOT layout, SVG and PNG
+
             self._laid_out = pygraphviz.AGraph(string=self.dot(statuses, active, title))
             with _without_fontconfig_warnings():
                 self._laid_out.layout(prog="dot")

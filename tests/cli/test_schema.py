@@ -18,6 +18,17 @@ def schema(capsys: pytest.CaptureFixture[str]) -> dict[str, Any]:
     return json.loads(capsys.readouterr().out)
 
 
+def test_the_shipped_schema_file_is_what_the_models_generate_now(capsys: pytest.CaptureFixture[str]) -> None:
+    """``schema`` prints a file generated ahead of time; regenerate it when the models change:
+    ``python -c "import json; from bt_linebot.scenario.models import json_schema;
+    open('bt_linebot/scenario/scenario.schema.json', 'w').write(json.dumps(json_schema(), indent=2) + '\\n')"``
+    """
+    from bt_linebot.scenario.models import json_schema
+
+    assert main(["schema"]) == 0
+    assert capsys.readouterr().out == json.dumps(json_schema(), indent=2) + "\n"
+
+
 def test_schema_is_the_models_schema(capsys: pytest.CaptureFixture[str]) -> None:
     printed = schema(capsys)
     expected = Scenario.model_json_schema()
