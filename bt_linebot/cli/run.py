@@ -30,8 +30,23 @@ from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import World, load_world
 
-DEFAULT_TREE = Path(bt_linebot.__file__).resolve().parent.parent / "trees" / "seed_agent.xml"
+DEFAULT_TREE_NAME = "seed_agent.xml"
 """The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
+_PACKAGE = Path(bt_linebot.__file__).resolve().parent
+DEFAULT_TREE_PLACES = (_PACKAGE.parent / "trees", _PACKAGE / "trees")
+"""Where it is looked for: the repository's ``trees/`` (a source checkout, where users edit it), then
+the copy an installed package ships (``bt_linebot/trees/``, put there by the build)."""
+
+
+def default_tree() -> Path:
+    """The default tree file: the first of :data:`DEFAULT_TREE_PLACES` that has it (else the first place)."""
+    for place in DEFAULT_TREE_PLACES:
+        if (place / DEFAULT_TREE_NAME).is_file():
+            return place / DEFAULT_TREE_NAME
+    return DEFAULT_TREE_PLACES[0] / DEFAULT_TREE_NAME
+
+
+DEFAULT_TREE = default_tree()
 
 REPORT_WIDTH = 120
 """Width of the verdict table when the output is not a terminal."""

@@ -1,0 +1,61 @@
+"""A real install: the wheel carries the trees and the schema, and an installed bt-linebot runs a
+challenge from another directory with its default tree."""
+
+from __future__ import annotations
+
+import json
+import os
+import site
+import subprocess
+import sys
+import venv
+import zipfile
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("wheel")
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", str(REPO), "--no-deps", "-q", "-w", str(out)],
+        check=True, capture_output=True, text=True,
+    )
+    (built,) = out.glob("bt_linebot-*.whl")
+    return built
+
+
+def test_the_wheel_ships_the_trees_and_the_schema(wheel: Path) -> None:
+    names = set(zipfile.ZipFile(wheel).namelist())
+    for tree in sorted((REPO / "trees").glob("*.xml")):
+        assert f"bt_linebot/trees/{tree.name}" in names
+    assert "bt_linebot/scenario/scenario.schema.json" in names
+    assert not any(name.startswith("trees/") for name in names)  # inside the package, not beside it
+
+
+def test_an_installed_bt_linebot_finds_its_default_tree(wheel: Path, tmp_path: Path) -> None:
+    env_dir = tmp_path / "venv"
+    venv.create(env_dir, with_pip=True)
+    python = env_dir / "bin" / "python"
+    subprocess.run([str(python), "-m", "pip", "install", "-q", "--no-deps", "--no-index", str(wheel)],
+                   check=True, capture_output=True, text=True)
+    # The dependencies come from this test's environment (PYTHONPATH is not scanned for .pth files, so
+    # this checkout's editable install is not seen): bt_linebot itself is the installed wheel.
+    deps = os.pathsep.join(site.getsitepackages())
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    scenario = REPO / "scenarios" / "challenge1.yaml"
+    result = subprocess.run(
+        [str(env_dir / "bin" / "bt-linebot"), "run", str(scenario), "--json", "-", "--quiet"],
+        cwd=elsewhere, env={**os.environ, "PYTHONPATH": deps}, capture_output=True, text=True,
+    )
+    assert result.returncode == 0, result.stderr
+    where = subprocess.run(
+        [str(python), "-c", "import bt_linebot.cli.run as r; print(r.DEFAULT_TREE)"],
+        cwd=elsewhere, env={**os.environ, "PYTHONPATH": deps}, capture_output=True, text=True, check=True,
+    ).stdout.strip()
+    assert Path(where).is_relative_to(env_dir), where
+    assert json.loads(result.stdout)["passed"] is True
