@@ -66,3 +66,15 @@ def test_interrupted_it_takes_the_direction_afresh(board, make_node):
     assert tick(node) is Status.RUNNING
     left, right = board[keys.COMMAND]
     assert left == pytest.approx(right, abs=1e-6)  # the new direction, already held
+
+
+def test_the_remembered_direction_is_the_lines_not_the_current_heading(board, make_node):
+    """The robot's nose wobbled off the line's direction just as the line stopped: steer back to it."""
+    node = make_node("GapCrossing")
+    drive_along(board, heading=0.3)
+    x, y, _ = board[keys.POSE]
+    board[keys.POSE] = (x, y, 0.1)  # heading 0.2 rad clockwise of the line's direction
+    board[keys.LINE] = bits("00000")
+    assert tick(node) is Status.RUNNING
+    left, right = board[keys.COMMAND]
+    assert right - left == pytest.approx(2 * 60.0 * 0.2)

@@ -104,3 +104,25 @@ def test_nothing_counts_round_an_obstacle_and_just_after(board, make_node):
     cross_bar(board, x=-0.10 - AHEAD, y=0.0, heading=0.0, travelled=6.7)
     tick(node)
     assert board[keys.LAPS] == 1
+
+
+def test_the_ground_history_moves_with_the_re_anchored_pose(board, make_node):
+    """Positions recorded before the lap are carried into the new frame (the same rigid motion)."""
+    node = make_node("LapCheck")
+    history = board[keys.GROUND_HISTORY]
+    x, y, heading = -0.10 - AHEAD + 0.03, 0.02, 0.05
+    # 10 cm of travel along the old heading, then the bar.
+    for i in range(20):
+        back = 0.10 - 0.005 * i
+        history.push(bits("00100"), x - back * math.cos(heading), y - back * math.sin(heading), 6.38 + 0.005 * i)
+    cross_bar(board, x=x, y=y, heading=heading, travelled=6.5)
+    before = history.position_back(0.10)
+    assert before is not None
+    assert tick(node) is Status.SUCCESS
+    new_x, new_y, new_heading = board[keys.POSE]
+    assert new_heading == 0.0
+    turn = new_heading - heading
+    rx, ry = before[0] - x, before[1] - y
+    expected = (new_x + rx * math.cos(turn) - ry * math.sin(turn), new_y + rx * math.sin(turn) + ry * math.cos(turn))
+    assert history.position_back(0.10) == pytest.approx(expected, abs=1e-9)
+    assert expected != pytest.approx(before, abs=1e-3)  # the frame did move
