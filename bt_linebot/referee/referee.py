@@ -91,6 +91,8 @@ class Referee:
         self._extreme_xy = (step.x, step.y)
         self.reversals = 0
         self.distance = 0.0
+        self._on_line = cfg.on_line_distance
+        self._reversal_distance = cfg.reversal_distance
 
         self._goal = GoalJudge(world, cfg, self.direction)
         self._direction = DirectionJudge(self.direction)
@@ -103,6 +105,8 @@ class Referee:
         self._judges: tuple[Judge, ...] = (
             self._progress, self._laps, self._track, self._collisions, self._goal, self._time,
         )
+        self._updates = tuple(judge.update for judge in self._judges)
+        self._measure = self._track.measure
         if not self.goal:
             self._finish(GOAL_COMPLETE)
 
@@ -189,8 +193,8 @@ class Referee:
         step.dist = dist
         step.speed = speed
         step.contacts = contacts
-        self._track.measure(step)
-        step.around = around = dist > self.config.on_line_distance and self._near_obstacle(x, y)
+        self._measure(step)
+        step.around = around = dist > self._on_line and self._near_obstacle(x, y)
 
         v = self.direction * u
         step.reversed = False
@@ -201,14 +205,14 @@ class Referee:
                 self._extreme = v
                 self._extreme_t = time
                 self._extreme_xy = (x, y)
-            elif self._extreme - v > self.config.reversal_distance:
+            elif self._extreme - v > self._reversal_distance:
                 if not self._reverse(time):
                     return
                 v = self.direction * u
         step.v = v
 
-        for judge in self._judges:
-            reason = judge.update(step)
+        for update in self._updates:
+            reason = update(step)
             if reason is not None:
                 self._finish(reason)
                 if reason != GOAL_COMPLETE:
