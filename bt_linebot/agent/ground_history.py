@@ -90,7 +90,7 @@ class GroundHistory:
 
     def clear(self) -> None:
         """Forget every reading."""
-        self.__init__(self.size)  # type: ignore[misc]
+        self.__init__(self.size)  # type: ignore[misc]  # re-running __init__ is the one definition of empty
 
     def push(self, bits: tuple[bool, ...], x: float, y: float, distance: float) -> None:
         """Record one reading.

@@ -109,7 +109,7 @@ def _table(records: list[dict[str, Any]]) -> None:
         ("file", "left"), ("name", "left"), ("valid", "center"), ("length (m)", "right"), ("crosses", "right"),
         ("gaps", "right"), ("marks", "right"), ("obstacles", "right"), ("bounds (m)", "left"),
     ):
-        table.add_column(column, justify=justify)  # type: ignore[arg-type]
+        table.add_column(column, justify=justify)  # type: ignore[arg-type]  # rich wants a Literal; these are its names
     for r in records:
         if r["valid"]:
             table.add_row(

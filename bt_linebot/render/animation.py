@@ -197,7 +197,7 @@ class _Scene:
         colours = [SENSOR_LIT, SENSOR_DARK, RAY_SEEN, RAY_CLEAR, BODY, "#000000", "#ffffff"]
         rgb = [tuple(int(round(v * 255)) for v in _rgba(c)[:3]) for c in colours]
         rgb += [tuple(int(round(v * 255)) for v in row[:3]) for row in self.colour_table]
-        return rgb  # type: ignore[return-value]
+        return rgb  # type: ignore[return-value]  # matplotlib's stubs type the RGBA buffer loosely
 
 
 def _rgba(colour: str, alpha: float = 1.0) -> np.ndarray:

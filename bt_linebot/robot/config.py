@@ -58,6 +58,7 @@ class RobotConfig:
 
     def with_overrides(self, **overrides: object) -> "RobotConfig":
         """Return a copy with some fields replaced (names as in the scenario's ``robot:`` mapping)."""
+        # The scenario validator typed each value; mypy cannot match **dict[str, object] to each field.
         return replace(self, **overrides)  # type: ignore[arg-type]
 
     @classmethod

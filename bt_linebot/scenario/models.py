@@ -250,9 +250,10 @@ def _robot_field(name: str, annotation: Any, default: Any) -> tuple[Any, Any]:
         return Annotated[list[Degrees], Field(min_length=n, max_length=n)] | None, Field(None, description=description)
     if annotation is int:
         bounds = _ROBOT_LIMITS.get(name, {"ge": 1, "le": 1_000_000})
+        # Field(**bounds): the bounds are ge/le numbers; mypy sees dict[str, float] against every keyword.
         return Annotated[int, Field(**bounds)] | None, Field(None, description=description)  # type: ignore[arg-type]
     if name in _ROBOT_LIMITS:
-        limits = Field(**_ROBOT_LIMITS[name])  # type: ignore[arg-type]
+        limits = Field(**_ROBOT_LIMITS[name])  # type: ignore[arg-type]  # ge/le numbers, as above
     elif name in _NON_NEGATIVE:
         limits = Field(ge=0, le=MAX_LENGTH)
     else:

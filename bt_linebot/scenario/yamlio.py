@@ -78,7 +78,7 @@ class Located:
         return self.values.get((), Loc(self.file, 1, 1))
 
 
-class _Loader(yaml.SafeLoader):  # type: ignore[misc]
+class _Loader(yaml.SafeLoader):
     """Safe loader used only for parsing, composing and typing scalars.
 
     Composition is recursive in PyYAML; we bound its depth so that ``[[[[...]]]]`` is refused at

@@ -62,4 +62,4 @@ class LineSensors:
         ys[2] = cy + o2 * cos_h
         ys[3] = cy + o3 * cos_h
         ys[4] = cy + o4 * cos_h
-        return _contains_xy(self.paint, xs, ys).tolist()  # type: ignore[no-any-return]
+        return _contains_xy(self.paint, xs, ys).tolist()

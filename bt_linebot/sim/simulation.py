@@ -223,4 +223,5 @@ class Simulation:
         ranges = self.rangers.read(x, y, c, s, normals)
         cpm = self._counts_per_metre
         encoders = (math.floor(self._enc_l * cpm), math.floor(self._enc_r * cpm))
+        # tuple(line) has five bools (five sensors, checked in LineSensors) but its type is tuple[bool, ...].
         return Observation(self.time, tuple(line), ranges, encoders)  # type: ignore[arg-type]
