@@ -45,7 +45,7 @@ class _StoreOnce(argparse._StoreAction):
         self,
         parser: argparse.ArgumentParser,
         namespace: argparse.Namespace,
-        values: object,
+        values: str | Sequence[Any] | None,
         option_string: str | None = None,
     ) -> None:
         seen: dict[str, object] = namespace.__dict__.setdefault("_given", {})

@@ -20,7 +20,7 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import bt_linebot
 from bt_linebot.agent.protocol import Agent
@@ -94,7 +94,7 @@ def seed_limit() -> int:
 
     from bt_linebot.scenario.models import Scenario
 
-    return next(int(m.lt) for m in Scenario.model_fields["seed"].metadata if isinstance(m, Lt))
+    return next(int(cast(int, m.lt)) for m in Scenario.model_fields["seed"].metadata if isinstance(m, Lt))
 
 
 def parse_seed(text: str | None) -> int | None:

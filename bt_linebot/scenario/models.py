@@ -251,9 +251,9 @@ def _robot_field(name: str, annotation: Any, default: Any) -> tuple[Any, Any]:
     if annotation is int:
         bounds = _ROBOT_LIMITS.get(name, {"ge": 1, "le": 1_000_000})
         # Field(**bounds): the bounds are ge/le numbers; mypy sees dict[str, float] against every keyword.
-        return Annotated[int, Field(**bounds)] | None, Field(None, description=description)  # type: ignore[arg-type]
+        return Annotated[int, Field(**bounds)] | None, Field(None, description=description)  # type: ignore[call-overload]
     if name in _ROBOT_LIMITS:
-        limits = Field(**_ROBOT_LIMITS[name])  # type: ignore[arg-type]  # ge/le numbers, as above
+        limits = Field(**_ROBOT_LIMITS[name])  # type: ignore[call-overload]  # ge/le numbers, as above
     elif name in _NON_NEGATIVE:
         limits = Field(ge=0, le=MAX_LENGTH)
     else:
