@@ -210,13 +210,37 @@ class GroundHistory:
             while end + 1 < n and counted[end + 1]:
                 end += 1
             if end - age + 1 < LONG_RUN:
-                low = dists[end] - SWEEP_DISTANCE
-                high = dists[age] + SWEEP_DISTANCE
-                swept = any(entry[inner] and low <= d <= high for entry, d in zip(entries, dists))
+                swept = GroundHistory._swept(entries, dists, age, end, inner)
                 if not swept or not GroundHistory._joined(entries, dists, age, end):
                     for k in range(age, end + 1):
                         counted[k] = False
             age = end + 1
+
+    @staticmethod
+    def _swept(entries: list[tuple[bool, ...]], dists: list[float], newest: int, oldest: int, inner: int) -> bool:
+        """Whether the ``inner`` sensor saw the line within :data:`SWEEP_DISTANCE` of readings ``newest..oldest``.
+
+        Odometry distance only grows (it sums the travel's magnitude), so the readings within that
+        distance are the run and its neighbours on either side: the search walks out from the run and
+        stops at the first reading beyond the window, instead of testing the whole history.
+        """
+        low = dists[oldest] - SWEEP_DISTANCE
+        high = dists[newest] + SWEEP_DISTANCE
+        for k in range(newest, oldest + 1):
+            if entries[k][inner] and low <= dists[k] <= high:
+                return True
+        k = newest - 1
+        while k >= 0 and dists[k] <= high:
+            if entries[k][inner] and dists[k] >= low:
+                return True
+            k -= 1
+        k = oldest + 1
+        n = len(entries)
+        while k < n and dists[k] >= low:
+            if entries[k][inner] and dists[k] <= high:
+                return True
+            k += 1
+        return False
 
     @staticmethod
     def _joined(entries: list[tuple[bool, ...]], dists: list[float], newest: int, oldest: int) -> bool:

@@ -126,3 +126,24 @@ def test_reanchor_moves_the_recorded_path_with_the_odometry():
     history.reanchor((0.4, 0.0, 0.0), (0.0, 1.0, math.pi / 2))
     assert history.position_back(0.0) == pytest.approx((0.0, 1.0))
     assert history.position_back(0.4) == pytest.approx((0.0, 0.6))
+
+
+def test_the_local_sweep_search_agrees_with_a_scan_of_the_whole_history() -> None:
+    """``_swept`` walks out from the run; on any history of growing distances it answers as a full scan."""
+    import random
+
+    from bt_linebot.agent.ground_history import SWEEP_DISTANCE, GroundHistory
+
+    rng = random.Random(13)
+    for _ in range(300):
+        n = rng.randint(1, 60)
+        entries = [tuple(rng.random() < 0.3 for _ in range(5)) for _ in range(n)]
+        dists = sorted((rng.uniform(0.0, 0.3) for _ in range(n)), reverse=True)  # newest first
+        if rng.random() < 0.3:
+            dists = [round(d, 2) for d in dists]  # ties: the robot turning on the spot
+        newest = rng.randrange(n)
+        oldest = rng.randrange(newest, min(n, newest + 3))
+        inner = rng.choice((1, 3))
+        low, high = dists[oldest] - SWEEP_DISTANCE, dists[newest] + SWEEP_DISTANCE
+        full = any(e[inner] and low <= d <= high for e, d in zip(entries, dists, strict=True))
+        assert GroundHistory._swept(entries, dists, newest, oldest, inner) == full
