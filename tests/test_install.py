@@ -22,7 +22,9 @@ def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("wheel")
     subprocess.run(
         [sys.executable, "-m", "pip", "wheel", str(REPO), "--no-deps", "-q", "-w", str(out)],
-        check=True, capture_output=True, text=True,
+        check=True,
+        capture_output=True,
+        text=True,
     )
     (built,) = out.glob("bt_linebot-*.whl")
     return built
@@ -40,8 +42,12 @@ def test_an_installed_bt_linebot_finds_its_default_tree(wheel: Path, tmp_path: P
     env_dir = tmp_path / "venv"
     venv.create(env_dir, with_pip=True)
     python = env_dir / "bin" / "python"
-    subprocess.run([str(python), "-m", "pip", "install", "-q", "--no-deps", "--no-index", str(wheel)],
-                   check=True, capture_output=True, text=True)
+    subprocess.run(
+        [str(python), "-m", "pip", "install", "-q", "--no-deps", "--no-index", str(wheel)],
+        check=True,
+        capture_output=True,
+        text=True,
+    )
     # The dependencies come from this test's environment (PYTHONPATH is not scanned for .pth files, so
     # this checkout's editable install is not seen): bt_linebot itself is the installed wheel.
     deps = os.pathsep.join(site.getsitepackages())
@@ -50,12 +56,19 @@ def test_an_installed_bt_linebot_finds_its_default_tree(wheel: Path, tmp_path: P
     scenario = REPO / "scenarios" / "challenge1.yaml"
     result = subprocess.run(
         [str(env_dir / "bin" / "bt-linebot"), "run", str(scenario), "--json", "-", "--quiet"],
-        cwd=elsewhere, env={**os.environ, "PYTHONPATH": deps}, capture_output=True, text=True,
+        cwd=elsewhere,
+        env={**os.environ, "PYTHONPATH": deps},
+        capture_output=True,
+        text=True,
     )
     assert result.returncode == 0, result.stderr
     where = subprocess.run(
         [str(python), "-c", "import bt_linebot.cli.run as r; print(r.DEFAULT_TREE)"],
-        cwd=elsewhere, env={**os.environ, "PYTHONPATH": deps}, capture_output=True, text=True, check=True,
+        cwd=elsewhere,
+        env={**os.environ, "PYTHONPATH": deps},
+        capture_output=True,
+        text=True,
+        check=True,
     ).stdout.strip()
     assert Path(where).is_relative_to(env_dir), where
     assert json.loads(result.stdout)["passed"] is True

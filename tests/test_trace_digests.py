@@ -48,10 +48,14 @@ def run(tree: str, challenge: int, seed: int) -> tuple[bool, int, str]:
     return result.passed, len(result.trace), result.trace.digest()
 
 
-@pytest.mark.parametrize(("tree", "challenge", "seed", "passed", "steps", "digest"), PINS,
-                         ids=[f"{p[0]}-challenge{p[1]}-seed{p[2]}" for p in PINS])
-def test_the_run_is_the_pinned_one(tree: str, challenge: int, seed: int, passed: bool, steps: int,
-                                   digest: str) -> None:
+@pytest.mark.parametrize(
+    ("tree", "challenge", "seed", "passed", "steps", "digest"),
+    PINS,
+    ids=[f"{p[0]}-challenge{p[1]}-seed{p[2]}" for p in PINS],
+)
+def test_the_run_is_the_pinned_one(
+    tree: str, challenge: int, seed: int, passed: bool, steps: int, digest: str
+) -> None:
     assert run(tree, challenge, seed) == (passed, steps, digest)
 
 

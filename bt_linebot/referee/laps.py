@@ -28,8 +28,9 @@ class LapCounter:
         direction: The starting direction of travel.
     """
 
-    def __init__(self, length: float, closed: bool, config: RefereeConfig, goal: GoalJudge, u: float,
-                 direction: int) -> None:
+    def __init__(
+        self, length: float, closed: bool, config: RefereeConfig, goal: GoalJudge, u: float, direction: int
+    ) -> None:
         self.length = length
         self.closed = closed
         self._tolerance = config.lap_tolerance

@@ -87,10 +87,20 @@ class CenterlineIndex:
         ds.setflags(write=False)
         columns = np.column_stack([a, d, inv, ss[:-1], ds]).tolist()
         return cls(
-            a=a, d=d, inv_len2=inv, s0=ss[:-1], s1=ss[1:], ds=ds, h0=h0, dh=dh, length=float(ss[-1]), closed=closed,
+            a=a,
+            d=d,
+            inv_len2=inv,
+            s0=ss[:-1],
+            s1=ss[1:],
+            ds=ds,
+            h0=h0,
+            dh=dh,
+            length=float(ss[-1]),
+            closed=closed,
             rows=tuple(tuple(r) for r in columns),
             headings=tuple(tuple(r) for r in np.column_stack([h0, dh]).tolist()),
-            s0_list=tuple(ss[:-1].tolist()), s1_list=tuple(ss[1:].tolist()),
+            s0_list=tuple(ss[:-1].tolist()),
+            s1_list=tuple(ss[1:].tolist()),
         )
 
     # ------------------------------------------------------------------ queries
@@ -128,7 +138,9 @@ class CenterlineIndex:
         xy = self.a[i] + t[:, None] * self.d[i]
         return np.column_stack([xy, self.h0[i] + t * self.dh[i]])
 
-    def project(self, x: float, y: float, s_hint: float | None = None, window: float = 0.5) -> tuple[float, float]:
+    def project(
+        self, x: float, y: float, s_hint: float | None = None, window: float = 0.5
+    ) -> tuple[float, float]:
         """The nearest centre-line point to ``(x, y)``.
 
         Args:

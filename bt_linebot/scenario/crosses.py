@@ -96,7 +96,9 @@ def self_crosses(index: CenterlineIndex, width: float) -> list[Cross]:
             continue
         # numpy picks the few candidates near this hit; the exact test is the scalar one.
         near = np.flatnonzero(np.abs(hx - x) + np.abs(hy - y) <= 2 * width)
-        members = [int(n) for n in near if not used[n] and math.hypot(hits[n][0] - x, hits[n][1] - y) <= width]
+        members = [
+            int(n) for n in near if not used[n] and math.hypot(hits[n][0] - x, hits[n][1] - y) <= width
+        ]
         group = [hits[n] for n in members]
         for n in members:
             used[n] = True

@@ -24,7 +24,12 @@ def bar(x: float, y: float, direction: float, length: float, width: float) -> Sh
     ux, uy = math.cos(direction) * length / 2, math.sin(direction) * length / 2
     nx, ny = -math.sin(direction) * width / 2, math.cos(direction) * width / 2
     return ShapelyPolygon(
-        [(x - ux - nx, y - uy - ny), (x + ux - nx, y + uy - ny), (x + ux + nx, y + uy + ny), (x - ux + nx, y - uy + ny)]
+        [
+            (x - ux - nx, y - uy - ny),
+            (x + ux - nx, y + uy - ny),
+            (x + ux + nx, y + uy + ny),
+            (x - ux + nx, y - uy + ny),
+        ]
     )
 
 
@@ -46,7 +51,9 @@ def substring(layout: Layout, a: float, b: float) -> list[tuple[float, float]]:
     return coords
 
 
-def painted_pieces(layout: Layout, closed: bool, gaps: list[tuple[float, float]]) -> list[list[tuple[float, float]]]:
+def painted_pieces(
+    layout: Layout, closed: bool, gaps: list[tuple[float, float]]
+) -> list[list[tuple[float, float]]]:
     """Centre-line pieces that carry paint: the path with the gap intervals removed."""
     length = float(layout.s[-1])
     if not gaps:
@@ -75,7 +82,9 @@ def buffer_piece(coords: list[tuple[float, float]], width: float) -> shapely.Geo
     # out the mitre it then bevels (MITRE_LIMIT); the polygon is valid, but numpy's ufunc wrapper would
     # print a RuntimeWarning among the located diagnostics. The result is checked instead.
     with np.errstate(divide="ignore", invalid="ignore"):
-        paint = LineString(coords).buffer(width / 2, cap_style="flat", join_style="mitre", mitre_limit=MITRE_LIMIT)
+        paint = LineString(coords).buffer(
+            width / 2, cap_style="flat", join_style="mitre", mitre_limit=MITRE_LIMIT
+        )
     if not paint.is_valid:  # pragma: no cover - GEOS's buffer returns valid polygons
         raise AssertionError(f"the painted line is not a valid polygon: {shapely.is_valid_reason(paint)}")
     return paint

@@ -29,7 +29,9 @@ class Rangers:
         self._min_cm = round(config.ranger_min * 100)
         self._max_cm = round(config.ranger_max * 100)
         self._reach = float(config.ranger_max)
-        self._dirs = tuple((math.cos(math.radians(a)), math.sin(math.radians(a))) for a in config.ranger_angles)
+        self._dirs = tuple(
+            (math.cos(math.radians(a)), math.sin(math.radians(a))) for a in config.ranger_angles
+        )
         if len(self._dirs) != 3:
             raise ValueError("the robot has three rangers")
         self.nothing = (self._max_cm, self._max_cm, self._max_cm)

@@ -26,7 +26,9 @@ class CollisionJudge:
             if last is None or time - last > self._gap:
                 self.collisions += 1
                 kind = self._kinds[contact.obstacle]
-                self._events.append(make_event(time, contact.x, contact.y, f"hit obstacle {contact.obstacle} ({kind})"))
+                self._events.append(
+                    make_event(time, contact.x, contact.y, f"hit obstacle {contact.obstacle} ({kind})")
+                )
             self._last_contact[contact.obstacle] = time
         return None
 

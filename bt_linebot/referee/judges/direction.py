@@ -20,7 +20,9 @@ class DirectionJudge:
         self._events: list[Event] = []
         self._requested: list[tuple[str, float]] = []
 
-    def reversal(self, turn_time: float, x: float, y: float, new: int, asked_by: str | None, during: str) -> bool:
+    def reversal(
+        self, turn_time: float, x: float, y: float, new: int, asked_by: str | None, during: str
+    ) -> bool:
         """Judge a reversal that turned at *turn_time* at (x, y); False when it fails the run.
 
         Args:
@@ -48,7 +50,9 @@ class DirectionJudge:
         if self._failed:
             actual = self._actual
         elif self._requested:
-            actual = "reversed only where asked: " + ", ".join(f"{name} at {t:.2f} s" for name, t in self._requested)
+            actual = "reversed only where asked: " + ", ".join(
+                f"{name} at {t:.2f} s" for name, t in self._requested
+            )
         else:
             actual = f"no reversal (travelling {DIRECTION_NAMES[self.direction]})"
         return [

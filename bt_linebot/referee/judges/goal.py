@@ -103,13 +103,17 @@ class GoalJudge:
         elif kind == "laps":
             self._events[step].append(
                 make_event(
-                    time, x, y,
+                    time,
+                    x,
+                    y,
                     f"lap {number} ({name}) does not count: the step asks for "
                     f"{DIRECTION_NAMES[self._direction[step]]} laps",
                 )
             )
         else:
-            self._events[step].append(make_event(time, x, y, f"lap {number} ({name}) while waiting to {kind}"))
+            self._events[step].append(
+                make_event(time, x, y, f"lap {number} ({name}) while waiting to {kind}")
+            )
 
     def update(self, step: Step) -> str | None:
         """Judge a stop after a rest of ``rest_time``; 'goal complete' when that completes the goal."""
@@ -137,7 +141,9 @@ class GoalJudge:
             self._events[step].append(make_event(time, x, y, f"stopped {error:.3f} m from the start line"))
             self._advance(time)
         else:
-            self._events[step].append(make_event(time, x, y, f"at rest {error:.3f} m from the start line (too far)"))
+            self._events[step].append(
+                make_event(time, x, y, f"at rest {error:.3f} m from the start line (too far)")
+            )
 
     # ------------------------------------------------------------------ records
     def criteria(self) -> list[Criterion]:
@@ -156,8 +162,10 @@ class GoalJudge:
                     actual = "not reached"
             elif step.kind == "turn_around":
                 expected = "reverse the direction of travel"
-                actual = self._actual[i] if self._passed[i] else (
-                    "did not turn around" if i == self.step else "not reached"
+                actual = (
+                    self._actual[i]
+                    if self._passed[i]
+                    else ("did not turn around" if i == self.step else "not reached")
                 )
             else:
                 expected = f"at rest within {self._stop_tolerance:.2f} m of the start line"

@@ -1,4 +1,4 @@
-"""``progress``: the robot gets ``progress_step`` farther along the path at least every ``no_progress_time``."""
+"""``progress``: the robot gets ``progress_step`` farther along the path every ``no_progress_time``."""
 
 from __future__ import annotations
 

@@ -28,8 +28,21 @@ class Step:
         end_reason: Why the run ended ('' while it runs).
     """
 
-    __slots__ = ("time", "dt", "x", "y", "dist", "around", "speed", "contacts", "u", "v", "reversed", "done",
-                 "end_reason")
+    __slots__ = (
+        "time",
+        "dt",
+        "x",
+        "y",
+        "dist",
+        "around",
+        "speed",
+        "contacts",
+        "u",
+        "v",
+        "reversed",
+        "done",
+        "end_reason",
+    )
 
     def __init__(self, x: float, y: float) -> None:
         self.time = 0.0

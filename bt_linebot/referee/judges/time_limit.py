@@ -28,7 +28,9 @@ class TimeLimitJudge:
         """'time limit' at the limit, unless the run is already over."""
         if not step.done and step.time >= self.time_limit - 1e-9:
             self._failed = True
-            self._events.append(make_event(step.time, step.x, step.y, f"time limit of {self.time_limit:g} s reached"))
+            self._events.append(
+                make_event(step.time, step.x, step.y, f"time limit of {self.time_limit:g} s reached")
+            )
             return "time limit"
         return None
 
@@ -45,6 +47,11 @@ class TimeLimitJudge:
         else:
             actual = f"running at {step.time:.2f} s"
         return [
-            Criterion("time_limit", f"goal complete within {self.time_limit:g} s", actual, not self._failed,
-                      list(self._events))
+            Criterion(
+                "time_limit",
+                f"goal complete within {self.time_limit:g} s",
+                actual,
+                not self._failed,
+                list(self._events),
+            )
         ]
