@@ -42,9 +42,8 @@ def main() -> int:
         print(f"{key:<12}{stats[key]:>6}")
     share = killed / tested if tested else 0.0
     ok = share >= TARGET
-    print(
-        f"killed {killed} of {tested} tested mutants: {share:.1%} (target >= {TARGET:.0%}): {'met' if ok else 'MISSED'}"
-    )
+    verdict = "met" if ok else "MISSED"
+    print(f"killed {killed} of {tested} tested mutants: {share:.1%} (target >= {TARGET:.0%}): {verdict}")
     return 0 if ok else 1
 
 
