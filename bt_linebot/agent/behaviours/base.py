@@ -108,6 +108,9 @@ class LinebotBehaviour(BehaviourWithPorts):
         """Write a declared key."""
         self.p = SimpleNamespace()
         self._ports_loaded = False
+        # Calls the tick can leave out (py_trees' terminate is a no-op; update only guards step).
+        self._terminates = type(self).terminate is not py_trees.behaviour.Behaviour.terminate
+        self._plain_update = type(self).update is LinebotBehaviour.update
         self.reset_state()
 
     def prepare_blackboard(self, checked: bool) -> None:
@@ -172,7 +175,8 @@ class LinebotBehaviour(BehaviourWithPorts):
         was_running = self.status is Status.RUNNING
         if not was_running:
             self.initialise()
-        new_status = self.update()
+        # step() straight away once the ports are read, unless a subclass overrides update().
+        new_status = self.step() if self._plain_update and self._ports_loaded else self.update()
         if new_status.__class__ is not Status:
             new_status = Status.INVALID
         if new_status is not Status.RUNNING:
@@ -184,7 +188,8 @@ class LinebotBehaviour(BehaviourWithPorts):
 
     def stop(self, new_status: Status) -> None:
         """py_trees' ``Behaviour.stop`` (terminate, set the status, renew the iterator) without logging."""
-        self.terminate(new_status)
+        if self._terminates:
+            self.terminate(new_status)
         if self.label_board is not None and new_status is not self.status:
             self.label_board.note(self, new_status)
         self.status = new_status
