@@ -19,6 +19,7 @@ from py_trees.common import Access
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LabelBoard, LinebotBehaviour, direct_access
+from bt_linebot.agent.quiet_composites import quieten
 from bt_linebot.agent.tree_loader import load_tree, main_tree_ports
 from bt_linebot.robot.config import RobotConfig
 from bt_linebot.scenario.world import GoalStep, World
@@ -93,6 +94,7 @@ class BehaviourTreeAgent:
     def __init__(self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None) -> None:
         self.tree_path = Path(tree_path)
         root = load_tree(self.tree_path, input_mappings)
+        quieten(root)  # composites' stop without py_trees' debug strings
         self.tree = py_trees.trees.BehaviourTree(root=root)
         self._nodes: list[LinebotBehaviour] = [n for n in root.iterate() if isinstance(n, LinebotBehaviour)]
         # Candidates for the label, in tree order: the leaves that drive the robot.
