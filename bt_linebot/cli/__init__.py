@@ -30,6 +30,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "check": ("bt_linebot.cli.check", "validate and compile challenge files without running them"),
     "schema": ("bt_linebot.cli.schema", "print the JSON Schema of scenario files (for editors)"),
     "tree": ("bt_linebot.cli.tree", "draw a behaviour tree (text, DOT, SVG or PNG), with each node's ports"),
+    "models": ("bt_linebot.cli.models", "write the node palette (BehaviorTree.CPP <TreeNodesModel>) for Groot2"),
     "plot": ("bt_linebot.cli.plot", "draw a scenario's compiled track, obstacles and start pose, to scale"),
 }
 
