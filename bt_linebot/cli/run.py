@@ -20,14 +20,14 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import bt_linebot
 from bt_linebot.agent.protocol import Agent
 from bt_linebot.cli.agent_options import (
     add_btlog_option, add_nodes_option, attach_btlog, check_btlog, node_registry, write_btlog,
 )
-from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_table
+from bt_linebot.report import json_report, junit_xml, metrics_line, verdict_table
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
@@ -36,8 +36,23 @@ from bt_linebot.scenario import World, load_world
 if TYPE_CHECKING:
     from bt_linebot.agent.node_registry import NodeRegistry
 
-DEFAULT_TREE = Path(bt_linebot.__file__).resolve().parent.parent / "trees" / "seed_agent.xml"
+DEFAULT_TREE_NAME = "seed_agent.xml"
 """The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
+_PACKAGE = Path(bt_linebot.__file__).resolve().parent
+DEFAULT_TREE_PLACES = (_PACKAGE.parent / "trees", _PACKAGE / "trees")
+"""Where it is looked for: the repository's ``trees/`` (a source checkout, where users edit it), then
+the copy an installed package ships (``bt_linebot/trees/``, put there by the build)."""
+
+
+def default_tree() -> Path:
+    """The default tree file: the first of :data:`DEFAULT_TREE_PLACES` that has it (else the first place)."""
+    for place in DEFAULT_TREE_PLACES:
+        if (place / DEFAULT_TREE_NAME).is_file():
+            return place / DEFAULT_TREE_NAME
+    return DEFAULT_TREE_PLACES[0] / DEFAULT_TREE_NAME
+
+
+DEFAULT_TREE = default_tree()
 
 REPORT_WIDTH = 120
 """Width of the verdict table when the output is not a terminal."""
@@ -89,7 +104,7 @@ def seed_limit() -> int:
 
     from bt_linebot.scenario.models import Scenario
 
-    return next(int(m.lt) for m in Scenario.model_fields["seed"].metadata if isinstance(m, Lt))
+    return next(int(cast(int, m.lt)) for m in Scenario.model_fields["seed"].metadata if isinstance(m, Lt))
 
 
 def parse_seed(text: str | None) -> int | None:

@@ -31,7 +31,7 @@ from bt_linebot.render.gif import MAX_COLOURS, StreamingGifWriter
 from bt_linebot.render.output import check_output_file, output_error
 from bt_linebot.render.palette import COLOURS, label_colours
 from bt_linebot.render.run_plot import TraceLike
-from bt_linebot.render.track import STYLE, draw_track, figure_for, setup_axes
+from bt_linebot.render.track import draw_track, figure_for, setup_axes
 from bt_linebot.scenario.world import World
 
 ANIMATION_SUFFIXES: tuple[str, ...] = (".gif", ".mp4")
@@ -197,7 +197,7 @@ class _Scene:
         colours = [SENSOR_LIT, SENSOR_DARK, RAY_SEEN, RAY_CLEAR, BODY, "#000000", "#ffffff"]
         rgb = [tuple(int(round(v * 255)) for v in _rgba(c)[:3]) for c in colours]
         rgb += [tuple(int(round(v * 255)) for v in row[:3]) for row in self.colour_table]
-        return rgb  # type: ignore[return-value]
+        return rgb  # type: ignore[return-value]  # matplotlib's stubs type the RGBA buffer loosely
 
 
 def _rgba(colour: str, alpha: float = 1.0) -> np.ndarray:

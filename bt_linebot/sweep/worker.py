@@ -105,7 +105,7 @@ def execute(task: Task, world: World | None = None) -> RunRecord:
         started = time.perf_counter()
         record = error_record(task, None)  # filled in below, or its error set
         try:
-            from bt_linebot.referee.report import json_report
+            from bt_linebot.report import json_report
             from bt_linebot.runner import run_episode
 
             run_world = world_for(task, world)
