@@ -22,6 +22,7 @@ from bt_linebot.robot.config import DEFAULT_ROBOT, NoiseConfig, RobotConfig
 from bt_linebot.scenario import models as m
 from bt_linebot.scenario.centerline import CenterlineIndex, Layout, TooManyChordsError, lay_out
 from bt_linebot.scenario.geometry import pose_at, project
+from bt_linebot.scenario.hints import radian_lookalikes
 from bt_linebot.scenario.paths import UnusableNameError, resolve_name
 from bt_linebot.scenario.world import Challenge, Cross, GoalStep, Obstacle, World
 from bt_linebot.scenario.yamlio import Located, Path_
@@ -256,8 +257,9 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     if len(layout.points) < 2:
         errors.fatal(("track", "path"), "the path has no length: it needs at least one `straight` or `arc`", key=True)
     length = float(layout.s[-1])
-    if track.closed:
-        _check_closure(layout, start, errors)
+    if track.closed and not _check_closure(layout, start, errors):
+        for where_, message in radian_lookalikes(scenario):  # the likeliest reason it does not close
+            errors.add(where_, message)
     index = CenterlineIndex.build(layout.points, layout.s, track.closed, layout.heading0, layout.heading1)
     layout.points.setflags(write=False)  # the World is immutable, its arrays too
 
@@ -325,7 +327,8 @@ def _default_name(source: Path) -> str:
     return "scenario" if text.startswith("<") else source.stem
 
 
-def _check_closure(layout: Layout, start: Pose, errors: _Errors) -> None:
+def _check_closure(layout: Layout, start: Pose, errors: _Errors) -> bool:
+    """Whether the path closes (and if so, snap its end onto its start); if not, say so."""
     end = layout.end
     miss = math.hypot(end.x - start.x, end.y - start.y)
     turn = math.degrees(abs(math.remainder(end.heading - start.heading, 2 * math.pi)))
@@ -339,9 +342,10 @@ def _check_closure(layout: Layout, start: Pose, errors: _Errors) -> None:
             "fix the segments or say `closed: false`)",
             key=True,
         )
-        return
+        return False
     # Within tolerance: snap the last vertex onto the start so the ring closes exactly.
     layout.points[-1] = (start.x, start.y)
+    return True
 
 
 def _check_gaps(track: m.Track, length: float, errors: _Errors) -> list[tuple[float, float]]:
@@ -487,7 +491,14 @@ def _robot_start(
     body = Point(pose.x, pose.y).buffer(robot.body_radius, quad_segs=16)
     for k, obstacle in enumerate(obstacles):
         if body.intersects(obstacle.polygon):
-            errors.add(where, f"the robot starts inside obstacle {k + 1} (a {obstacle.kind})")
+            # Reported where the clash was written: at the start, unless only the obstacle is in
+            # this file (a box added on an inherited or default start is this file's mistake).
+            blame = where
+            written = located.values.get(where)
+            inherited = written is None or written.file != located.file
+            if inherited and located.locate(("obstacles", k)).file == located.file:
+                blame = ("obstacles", k)
+            errors.add(blame, f"the robot starts inside obstacle {k + 1} (a {obstacle.kind})")
             break
     return pose
 

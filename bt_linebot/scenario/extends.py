@@ -8,11 +8,12 @@ from, so an error in a value inherited from a base file is reported in the base 
 from __future__ import annotations
 
 import os
+import stat
 from pathlib import Path
 from typing import Any
 
 from bt_linebot.errors import ScenarioError
-from bt_linebot.scenario.paths import UnusableNameError, resolve_name
+from bt_linebot.scenario.paths import UnusableNameError, file_kind, resolve_name
 from bt_linebot.scenario.yamlio import MAX_BYTES, Loc, Located, Path_, decode, parse
 
 #: How many files an ``extends`` chain may span.
@@ -20,9 +21,16 @@ MAX_CHAIN = 16
 
 
 def read_file(path: Path, display: str) -> Located:
-    """Read and parse one YAML file (no ``extends`` processing)."""
+    """Read and parse one YAML file (no ``extends`` processing).
+
+    Only a regular file is opened: opening a FIFO with no writer blocks forever, and a device may
+    never end, so anything else is refused from its ``stat`` before it is opened.
+    """
     try:
-        # Bounded: `check /dev/zero` must not read forever (decode refuses anything this long).
+        mode = os.stat(path).st_mode
+        if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+            raise ScenarioError.single(display, 0, 0, f"is not a regular file ({file_kind(mode)}), not a scenario file")
+        # Bounded all the same: a regular file may still be huge (decode refuses anything this long).
         with path.open("rb") as stream:
             raw = stream.read(MAX_BYTES + 1)
     except IsADirectoryError:
@@ -95,9 +103,16 @@ def _display(file: str, base_dir: Path, target: str) -> str:
     return os.path.normpath(os.path.join(os.path.dirname(file), target))
 
 
+#: Top-level keys a file never inherits: a scenario's name is its own (by default its file name).
+NOT_INHERITED = frozenset({"name"})
+
+
 def merge(base: Located, over: Located) -> Located:
-    """Deep-merge *over* onto *base*; ``extends`` itself is consumed."""
-    replaced: set[Path_] = set()
+    """Deep-merge *over* onto *base*; ``extends`` itself is consumed, and the base's ``name`` too."""
+    replaced: set[Path_] = {(key,) for key in NOT_INHERITED}
+    if isinstance(base.data, dict):
+        base = Located(base.file, {k: v for k, v in base.data.items() if k not in NOT_INHERITED},
+                       base.values, base.keys)
     over_data = dict(over.data)
     over_data.pop("extends", None)
     data = _merge(base.data, over_data, (), replaced) if isinstance(base.data, dict) else over_data

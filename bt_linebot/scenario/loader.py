@@ -8,6 +8,7 @@ from bt_linebot.errors import ScenarioError
 from bt_linebot.scenario.compiler import compile_world
 from bt_linebot.scenario.extends import read_file, require_mapping, resolve
 from bt_linebot.scenario.models import Scenario
+from bt_linebot.scenario.partial import geometry_of_valid_parts
 from bt_linebot.scenario.validate import validate
 from bt_linebot.scenario.world import World
 from bt_linebot.scenario.yamlio import Located, parse
@@ -57,5 +58,14 @@ def _display_name(path: str | Path) -> str:
 def _build(located: Located, base_dir: Path, source: Path, stack: tuple[Path, ...]) -> World:
     require_mapping(located)
     merged, dirs = resolve(located, base_dir, stack)
-    scenario = validate(merged)
+    try:
+        scenario = validate(merged)
+    except ScenarioError as error:
+        # Report the geometric errors of the parts that did validate too: one round, not two.
+        more = geometry_of_valid_parts(merged, dirs, source)
+        if not more:
+            raise
+        main = merged.file
+        every = sorted({*error.diagnostics, *more}, key=lambda d: (d.file != main, d.file, d.line, d.column))
+        raise ScenarioError(every) from None
     return compile_world(scenario, merged, dirs, source)

@@ -14,7 +14,7 @@ import typing
 from dataclasses import fields as dc_fields
 from typing import TYPE_CHECKING, Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, create_model, field_validator, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Discriminator, Field, Tag, create_model, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from bt_linebot.robot.config import NoiseConfig, RobotConfig
@@ -28,7 +28,23 @@ MAX_ITEMS = 1000
 
 SUPPORTED_VERSIONS = (1,)
 
-Length = Annotated[float, Field(gt=0, le=MAX_LENGTH, description="metres, > 0")]
+#: Lengths, sizes and radii below this are refused: far below what the robot can resolve (its
+#: encoder counts 0.25 mm), and a straight of 1e-300 m leaves the centre line with no chord at all.
+MIN_LENGTH = 0.001
+
+
+def _resolvable(value: float) -> float:
+    if value < MIN_LENGTH:
+        raise fail(f"{value:g} m is below {MIN_LENGTH * 1000:g} mm, less than the robot can resolve; "
+                   "remove the piece or make it at least 0.001")
+    return value
+
+
+Length = Annotated[
+    float,
+    Field(gt=0, le=MAX_LENGTH, description="metres, >= 0.001", json_schema_extra={"minimum": MIN_LENGTH}),
+    AfterValidator(_resolvable),
+]
 Distance = Annotated[float, Field(ge=0, le=MAX_LENGTH * MAX_ITEMS, description="arc length s along the path, metres")]
 Offset = Annotated[float, Field(ge=-MAX_LENGTH, le=MAX_LENGTH, description="metres, + to the left of the path")]
 Coord = Annotated[float, Field(ge=-MAX_COORD, le=MAX_COORD, description="metres")]
@@ -131,7 +147,9 @@ class Mark(Strict):
 class Track(Strict):
     """The painted track."""
 
-    line_width: Annotated[float, Field(gt=0, le=1.0)] = Field(0.02, description="painted line width (metres)")
+    line_width: Annotated[float, Field(gt=0, le=1.0), AfterValidator(_resolvable)] = Field(
+        0.02, description="painted line width (metres)"
+    )
     start: StartPose = Field(StartPose())
     path: Annotated[list[Segment], Field(min_length=1, max_length=MAX_ITEMS)] = Field(
         description="segments laid end to end, turtle-style"

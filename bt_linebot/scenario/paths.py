@@ -7,6 +7,7 @@ system allows. ``pathlib`` answers those with ``ValueError`` or ``OSError`` inst
 
 from __future__ import annotations
 
+import stat
 from pathlib import Path
 
 
@@ -34,3 +35,12 @@ def resolve_name(base_dir: Path, name: str) -> tuple[Path, bool]:
         raise UnusableNameError(name, "it contains a NUL byte") from None
     except OSError as error:
         raise UnusableNameError(name, error.strerror or str(error)) from None
+
+
+def file_kind(mode: int) -> str:
+    """What a file that is not a regular file is, in words (``a pipe``, ``a character device``, ...)."""
+    for test, kind in ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"),
+                       (stat.S_ISBLK, "a block device"), (stat.S_ISFIFO, "a pipe"), (stat.S_ISSOCK, "a socket")):
+        if test(mode):
+            return kind
+    return "a special file"

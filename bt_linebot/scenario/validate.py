@@ -14,6 +14,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from bt_linebot.errors import Diagnostic, ScenarioError
+from bt_linebot.scenario.hints import misplaced_key
 from bt_linebot.scenario.models import GOAL_WORDS, MAX_COORD, MAX_LENGTH, Scenario
 from bt_linebot.scenario.yamlio import Located, Path_
 
@@ -124,6 +125,10 @@ def diagnostics(located: Located, errors: list[Any]) -> list[Diagnostic]:
         if e["type"] == "missing" and loc in typo_targets:
             continue
         message, at_key = _message(loc, e)
+        if e["type"] == "extra_forbidden" and isinstance(loc[-1], str):
+            misplaced = misplaced_key(located.data, loc[:-1], loc[-1], model_at)
+            if misplaced is not None:
+                message = f"unknown key `{loc[-1]}` in {where(loc[:-1])}: {misplaced}"
         # A block mapping or list starts on the line after its key: point at the key instead.
         at_key = at_key or isinstance(e.get("input"), (dict, list))
         position = located.locate(loc if not (e["type"] == "missing") else loc[:-1], key=at_key)

@@ -150,7 +150,10 @@ def parse(text: str, source: str) -> Located:
         problem = error.problem or "invalid YAML"
         if error.context:
             problem = f"{error.context}: {problem}" if "found" in problem else f"{problem} ({error.context})"
-        raise ScenarioError.single(source, line, column, f"YAML syntax: {problem}") from None
+        from bt_linebot.scenario.hints import tab_hint
+
+        hint = tab_hint(text, line, problem)
+        raise ScenarioError.single(source, line, column, f"YAML syntax: {problem}" + (f"; {hint}" if hint else "")) from None
     except yaml.reader.ReaderError as error:
         line, column = _position(text, error.position)
         raise ScenarioError.single(

@@ -6,6 +6,7 @@ acceptance of something that stalls a run, or a message that told the user the w
 
 from __future__ import annotations
 
+import os
 import re
 import subprocess
 import sys
@@ -122,8 +123,9 @@ def test_tree_that_is_a_directory(tmp_path: Path, capsys: pytest.CaptureFixture[
     [
         # 500 nearly coincident circles: millions of meeting chords, then a crawling GEOS buffer.
         "arc: {radius: 0.5, angle: 359}",
-        # 1000 loops 0.1 micrometre across: every chord meets every other, and GEOS warned.
-        "arc: {radius: 1.0e-7, angle: 360}",
+        # 1000 loops 2 mm across (0.1 micrometre before sizes under 1 mm were refused): every chord
+        # meets every other, and GEOS warned.
+        "arc: {radius: 1.0e-3, angle: 360}",
     ],
 )
 def test_a_path_laid_over_itself_is_refused_quickly(
@@ -213,7 +215,22 @@ def test_python_dash_m_reports_bad_input_like_the_command(tmp_path: Path) -> Non
 def test_an_endless_scenario_file_is_refused(capsys: pytest.CaptureFixture[str]) -> None:
     # `check /dev/zero` read forever.
     (line,) = invalid(["check", "/dev/zero"], capsys)
-    assert line == "/dev/zero:1:1: error: file is too large (more than 5000000 bytes)"
+    assert line == "/dev/zero:0:0: error: is not a regular file (a character device), not a scenario file"
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
+def test_a_fifo_scenario_with_no_writer_is_refused_not_waited_on(tmp_path: Path) -> None:
+    # `check FIFO` blocked forever in open(), waiting for a writer that never came.
+    fifo = tmp_path / "pipe.yaml"
+    os.mkfifo(fifo)
+    for command in ("check", "run", "plot"):
+        extra = ["-o", str(tmp_path / "t.png")] if command == "plot" else []
+        done = subprocess.run(
+            [sys.executable, "-m", "bt_linebot", command, str(fifo), *extra],
+            capture_output=True, text=True, timeout=60, check=False,
+        )
+        assert done.returncode == 2, command
+        assert done.stderr.splitlines()[-1] == f"{fifo}:0:0: error: is not a regular file (a pipe), not a scenario file"
 
 
 @pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
