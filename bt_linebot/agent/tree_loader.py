@@ -47,6 +47,7 @@ from py_trees.ports_utils import convert_str_to_type
 
 from bt_linebot.agent.behaviours import REGISTRY
 from bt_linebot.errors import Diagnostic, ScenarioError, TreeError
+from bt_linebot.scenario.hints import scenario_given_as_tree
 from bt_linebot.scenario.yamlio import MAX_BYTES, decode
 
 COMPOSITES: dict[str, frozenset[str]] = {
@@ -268,6 +269,9 @@ def _parse(text: str | bytes, source: str) -> _Document:
         raise TreeError.single(source, refused.line, refused.column, refused.message) from None
     except expat.ExpatError as error:
         message = expat.ErrorString(error.code)
+        swapped = scenario_given_as_tree(text)  # a scenario given where a tree belongs
+        if swapped is not None:
+            raise TreeError.single(source, 1, 1, swapped) from None
         raise TreeError.single(source, error.lineno, error.offset + 1, f"malformed XML: {message}") from None
     except (LookupError, ValueError) as error:  # an encoding Python knows but expat cannot use
         raise TreeError.single(source, 1, 1, f"cannot read the declared encoding: {error}") from None

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from bt_linebot.errors import ScenarioError
+from bt_linebot.scenario.hints import TREE_AS_SCENARIO, tree_given_as_scenario
 from bt_linebot.scenario.paths import UnusableNameError, file_kind, resolve_name
 from bt_linebot.scenario.yamlio import MAX_BYTES, Loc, Located, Path_, decode, parse
 
@@ -41,7 +42,10 @@ def read_file(path: Path, display: str) -> Located:
         raise ScenarioError.single(display, 0, 0, f"cannot read: {error.strerror or error}") from None
     except ValueError:  # only from Python callers: a command line cannot carry a NUL byte
         raise ScenarioError.single(display.replace("\0", "\\0"), 0, 0, "the file name contains a NUL byte") from None
-    return parse(decode(raw, display), display)
+    text = decode(raw, display)
+    if tree_given_as_scenario(text):
+        raise ScenarioError.single(display, 1, 1, TREE_AS_SCENARIO)
+    return parse(text, display)
 
 
 def require_mapping(located: Located) -> None:

@@ -8,11 +8,14 @@
   line at the same indentation) makes the parent empty and the key a sibling. :func:`misplaced_key`
   recognises it so the message says where the key belongs.
 * A tab in the indentation gets the YAML scanner's words; :func:`tab_hint` adds "indent with spaces".
+* Swapped arguments: a tree file given as the scenario, or a scenario given as the tree
+  (:func:`tree_given_as_scenario`, :func:`scenario_given_as_tree`).
 """
 
 from __future__ import annotations
 
 import math
+import re
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:  # yamlio imports this module for tab_hint
@@ -107,3 +110,28 @@ def tab_hint(text: str, line: int, problem: str) -> str | None:
     if "'\\t'" in problem or "\t" in indent:
         return "YAML does not allow tabs in indentation: indent with spaces"
     return None
+
+
+#: The start of a behaviour-tree file: an XML declaration, a comment or an element.
+_XML_START = re.compile(r"\A\ufeff?\s*<(?:\?xml|!--|[A-Za-z_])")
+#: A line of a scenario file: a top-level key of the scenario language.
+_SCENARIO_KEY = re.compile(r"^(?:version|track|extends|challenge|obstacles|robot)\s*:", re.MULTILINE)
+
+TREE_AS_SCENARIO = ("this is a behaviour tree (XML), not a scenario (YAML): a scenario is a YAML file like "
+                    "scenarios/challenge1.yaml, and a tree goes after --tree, as in `bt-linebot run SCENARIO --tree TREE`")
+SCENARIO_AS_TREE = ("this is a scenario (YAML), not a behaviour tree (XML): a tree is an XML file like "
+                    "trees/seed_agent.xml, and a scenario goes first, as in `bt-linebot run SCENARIO --tree TREE`")
+
+
+def tree_given_as_scenario(text: str) -> bool:
+    """Whether a file read as a scenario is XML (most likely a behaviour tree)."""
+    return _XML_START.match(text) is not None
+
+
+def scenario_given_as_tree(text: str | bytes) -> str | None:
+    """:data:`SCENARIO_AS_TREE` when a file read as a tree is a scenario (starts with no ``<``, has its keys)."""
+    if isinstance(text, bytes):
+        text = text.decode("utf-8", errors="replace")
+    if text.lstrip("\ufeff \t\r\n").startswith("<") or _SCENARIO_KEY.search(text) is None:
+        return None
+    return SCENARIO_AS_TREE

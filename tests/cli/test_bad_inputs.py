@@ -410,3 +410,28 @@ def test_a_snapshot_directory_that_cannot_be_created(
     (line,) = invalid(["run", CHALLENGE, "--snapshots", str(target)], capsys)
     reason = f"cannot create directory: {file} is not a directory" if under_a_file else "exists and is not a directory"
     assert line == f"{target}:0:0: error: --snapshots: {reason}"
+
+
+# ------------------------------------------------------------------------------ swapped arguments
+TREE_AS_SCENARIO = (
+    "this is a behaviour tree (XML), not a scenario (YAML): a scenario is a YAML file like scenarios/challenge1.yaml, "
+    "and a tree goes after --tree, as in `bt-linebot run SCENARIO --tree TREE`"
+)
+SCENARIO_AS_TREE = (
+    "this is a scenario (YAML), not a behaviour tree (XML): a tree is an XML file like trees/seed_agent.xml, "
+    "and a scenario goes first, as in `bt-linebot run SCENARIO --tree TREE`"
+)
+
+
+@pytest.mark.parametrize("command", ["run", "check", "plot"])
+def test_a_tree_given_as_the_scenario_says_so(command: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    tree = str(REPO / "trees" / "seed_agent.xml")
+    extra = ["-o", str(tmp_path / "t.png")] if command == "plot" else []
+    assert invalid([command, tree, *extra], capsys) == [f"{tree}:1:1: error: {TREE_AS_SCENARIO}"]
+
+
+def test_a_scenario_given_as_the_tree_says_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert invalid(["run", CHALLENGE, "--tree", CHALLENGE], capsys) == [f"{CHALLENGE}:1:1: error: {SCENARIO_AS_TREE}"]
+    assert invalid(["tree", CHALLENGE], capsys) == [f"{CHALLENGE}:1:1: error: {SCENARIO_AS_TREE}"]
+    named = scenario(tmp_path, f"{TRACK}agent: {{tree: {CHALLENGE}}}\n")
+    assert invalid(["run", named], capsys) == [f"{CHALLENGE}:1:1: error: {SCENARIO_AS_TREE}"]
