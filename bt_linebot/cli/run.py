@@ -2,7 +2,7 @@
 [--plot FILE] [--gif FILE] [--snapshots DIR [--snapshots-max N]]``.
 
 Runs one challenge headless and prints the referee's verdict: a table with one row per criterion
-(expected, actual, PASS/FAIL) and a line of metrics. ``--json`` writes the report of SPEC section 2
+(expected, actual, PASS/FAIL) and a line of metrics (``--quiet``: the one-line verdict only). ``--json`` writes the report of SPEC section 2
 (``-`` for stdout, in which case the table goes to stderr), ``--junit`` a JUnit XML file with one
 test case per criterion. Exit status: 0 passed, 1 failed, 2 invalid input.
 
@@ -13,6 +13,7 @@ agent, run, report) so that options can be added at the step they belong to.
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import os
 import re
@@ -24,7 +25,7 @@ from typing import Any
 
 import bt_linebot
 from bt_linebot.agent.protocol import Agent
-from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_table
+from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_line, verdict_table
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
@@ -34,7 +35,7 @@ DEFAULT_TREE = Path(bt_linebot.__file__).resolve().parent.parent / "trees" / "se
 """The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
 
 REPORT_WIDTH = 120
-"""Width of the verdict table when the output is not a terminal."""
+"""Most columns the verdict table takes when the output is not a terminal (lines are not padded to it)."""
 
 PROGRESS_AFTER = 2.0
 """Wall seconds a run must take before the progress bar appears."""
@@ -56,7 +57,8 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--seed", metavar="N", default=None, help="random seed (default: the scenario's seed)")
     parser.add_argument("--json", metavar="FILE|-", default=None, help="write the JSON report here (- for stdout)")
     parser.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report here")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
+    parser.add_argument("--quiet", action="store_true",
+                        help="print only the one-line verdict: no table, no progress bar, no notes on stderr")
     pictures = parser.add_argument_group("pictures (drawn after the run from its trace)")
     pictures.add_argument("--plot", metavar="FILE", default=None,
                           help="the track with the robot's path coloured by behaviour (.png, .svg or .pdf)")
@@ -306,11 +308,20 @@ def report(result: RunResult, args: argparse.Namespace, outputs: dict[str, Path 
 
     to_stdout_json = args.json == "-"
     stream = sys.stderr if to_stdout_json else sys.stdout
-    # A terminal sets its own width; a log file or CI page gets room for the expected/actual texts.
-    width = None if stream.isatty() else REPORT_WIDTH
-    console = Console(file=stream, highlight=False, width=width)
-    console.print(verdict_table(result))
-    console.print(metrics_line(result, wall))
+    if args.quiet:
+        print(verdict_line(result), file=stream)
+    elif stream.isatty():
+        console = Console(file=stream, highlight=False)
+        console.print(verdict_table(result))
+        console.print(metrics_line(result, wall))
+    else:
+        # A log file or CI page: room for the expected/actual texts, but no padding to that width and
+        # the metrics on one line (rich pads and wraps to the console's width).
+        console = Console(file=io.StringIO(), highlight=False, width=REPORT_WIDTH, color_system=None)
+        with console.capture() as captured:
+            console.print(verdict_table(result))
+        lines = [line.rstrip() for line in captured.get().splitlines()]
+        stream.write("\n".join([*lines, str(metrics_line(result, wall))]) + "\n")
     if to_stdout_json:
         sys.stdout.write(json.dumps(json_report(result), indent=2) + "\n")
         sys.stdout.flush()

@@ -12,7 +12,8 @@ and that is the first thing a student debugging a tree needs to see.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from typing import TYPE_CHECKING, cast
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, cast
 
 from rich.table import Table
 from rich.text import Text
@@ -75,6 +76,29 @@ def verdict_table(result: RunResult) -> Table:
         mark = Text("PASS", style="green") if criterion.passed else Text("FAIL", style="bold red")
         table.add_row(criterion.name, criterion.expected, criterion.actual, mark)
     return table
+
+
+def failure_reasons(criteria: Sequence[Any]) -> list[str]:
+    """``goal1_laps: 1 of 2 (expected 2 laps ...)`` per failed criterion; unreached goal steps counted once."""
+    failed = [c for c in criteria if not c.passed]
+    # Goal steps after the first unmet one all read "not reached": one count says it better.
+    unreached = [c for c in failed if c.actual.strip().lower() == "not reached"]
+    reasons = [f"{c.name}: {c.actual} (expected {c.expected})" for c in failed if c not in unreached]
+    if unreached:
+        reasons.append(f"{len(unreached)} later goal step{'s' if len(unreached) > 1 else ''} not reached")
+    return reasons
+
+
+def verdict_line(result: RunResult) -> str:
+    """The verdict in one line (what ``run --quiet`` prints).
+
+    ``challenge1 (seed 1): PASSED in 52.39 s`` or ``challenge1 (seed 1): FAILED: time_limit: goal not
+    complete at 2 s (expected goal complete within 2 s); ...``.
+    """
+    head = f"{result.scenario} (seed {result.seed})"
+    if result.passed:
+        return f"{head}: PASSED in {cast(float, result.metrics['sim_time']):.2f} s"
+    return f"{head}: FAILED: {'; '.join(failure_reasons(result.criteria)) or 'no criteria'}"
 
 
 def _number(value: object, unit: str, digits: int) -> str:

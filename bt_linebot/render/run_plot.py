@@ -20,6 +20,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
+from bt_linebot.referee.report import failure_reasons
 from bt_linebot.render.figure import save_figure
 from bt_linebot.render.palette import label_colours
 from bt_linebot.render.track import add_legend, draw_track, figure_for, setup_axes
@@ -77,13 +78,7 @@ def verdict_title(name: str, passed: bool, criteria: Sequence[CriterionLike], se
     head = f"{name}" + (f" (seed {seed})" if seed is not None else "")
     if passed:
         return f"{head}: PASSED"
-    failed = [c for c in criteria if not c.passed]
-    # Goal steps after the first unmet one all read "not reached": one count says it better.
-    unreached = [c for c in failed if c.actual.strip().lower() == "not reached"]
-    reasons = [f"{c.name}: {c.actual} (expected {c.expected})" for c in failed if c not in unreached]
-    if unreached:
-        reasons.append(f"{len(unreached)} later goal step{'s' if len(unreached) > 1 else ''} not reached")
-    text = f"{head}: FAILED: {'; '.join(reasons) or 'no criteria'}"
+    text = f"{head}: FAILED: {'; '.join(failure_reasons(criteria)) or 'no criteria'}"
     return "\n".join(textwrap.wrap(text, width=90, max_lines=3, placeholder=" ..."))
 
 

@@ -35,7 +35,7 @@ def scenario(tmp_path: Path):  # type: ignore[no-untyped-def]
 
 
 def test_a_passing_run_prints_the_verdict_table_and_exits_0(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
-    code = main(["run", str(scenario(ONE_LAP)), "--quiet"])
+    code = main(["run", str(scenario(ONE_LAP))])
     out = capsys.readouterr().out
     assert code == 0
     assert "PASSED" in out
@@ -47,7 +47,7 @@ def test_a_passing_run_prints_the_verdict_table_and_exits_0(scenario, capsys) ->
 
 
 def test_a_failing_run_exits_1_and_says_why(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
-    code = main(["run", str(scenario(TOO_SHORT)), "--quiet"])
+    code = main(["run", str(scenario(TOO_SHORT))])
     out = capsys.readouterr().out
     assert code == 1
     assert "FAILED" in out and "FAIL" in out
@@ -84,7 +84,7 @@ def test_an_agent_that_miscounts_its_laps_is_shown_disagreeing(scenario, tmp_pat
     monkeypatch.setattr(run_command, "make_agent", lambda world, tree: MiscountingFollower())
     report = tmp_path / "out.json"
     junit = tmp_path / "junit.xml"
-    code = main(["run", str(scenario(LAP_ONLY)), "--json", str(report), "--junit", str(junit), "--quiet"])
+    code = main(["run", str(scenario(LAP_ONLY)), "--json", str(report), "--junit", str(junit)])
     out = capsys.readouterr().out
     assert code == 0  # the referee's verdict does not depend on what the agent believes
     assert "1 laps (agent believes 5: disagrees with the referee)" in out
@@ -215,3 +215,22 @@ def test_progress_bar_appears_after_the_delay_and_is_removed(monkeypatch, capsys
     update(50.0, 100.0)
     close()
     assert any("sim" in chunk for chunk in tty.text)
+
+
+def test_quiet_prints_only_the_one_line_verdict(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    assert main(["run", str(scenario(TOO_SHORT)), "--quiet"]) == 1
+    captured = capsys.readouterr()
+    assert captured.out == (
+        "oval (seed 1): FAILED: goal1_laps: 0 of 1 (expected 1 lap travelling forward); time_limit: goal not "
+        "complete at 2 s (expected goal complete within 2 s)\n"
+    )
+    assert captured.err == ""
+
+
+def test_the_table_is_not_padded_when_stdout_is_not_a_terminal(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    main(["run", str(scenario(TOO_SHORT))])
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "oval (seed 1): FAILED"
+    assert all(line == line.rstrip() for line in lines)
+    assert max(len(line) for line in lines[:-1]) <= run_command.REPORT_WIDTH
+    assert lines[-1].startswith("sim 2.00 s | 0 laps") and lines[-1].endswith("x real time)")  # one line
