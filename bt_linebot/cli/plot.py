@@ -49,6 +49,7 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     """Handle ``bt-linebot plot``; returns the exit status."""
     # Imported here: matplotlib takes a moment to load, and other subcommands do not need it.
+    from bt_linebot.cli.outputs import OutputPlan, atomic_output
     from bt_linebot.render.track import plot_world
     from bt_linebot.scenario import load_world
 
@@ -57,6 +58,10 @@ def run(args: argparse.Namespace) -> int:
     if every is not None and not (every > 0 and math.isfinite(every)):
         raise InputError.single("--tick-every", 0, 0, f"must be a positive length in metres, not {every}")
     world = load_world(args.scenario)
+    plan = OutputPlan()
+    plan.output("-o", args.output)
+    plan.scenario_inputs(world)
+    plan.check()
     if every is None:
         every = next(e for e in (DEFAULT_TICK_EVERY, *_COARSER) if world.length / e <= _DEFAULT_MAX_TICKS)
     elif world.length / every > MAX_TICKS:
@@ -65,6 +70,7 @@ def run(args: argparse.Namespace) -> int:
             f"{every:g} m would draw {world.length / every:.0f} ticks along the {world.length:.2f} m path "
             f"(at most {MAX_TICKS}); give a larger spacing",
         )
-    plot_world(world, target, tick_every=every)
+    with atomic_output(target) as temporary:
+        plot_world(world, temporary, tick_every=every)
     print(f"wrote {target}", file=sys.stderr)
     return 0

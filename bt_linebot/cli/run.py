@@ -27,7 +27,7 @@ import bt_linebot
 from bt_linebot.agent.protocol import Agent
 from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_line, verdict_table
 from bt_linebot.errors import InputError
-from bt_linebot.render.output import check_output_file, write_text
+from bt_linebot.render.output import atomic_output, check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import World, load_world
 
@@ -171,6 +171,19 @@ def check_snapshot_dir(path: str) -> Path:
     return target
 
 
+def guard_outputs(args: argparse.Namespace, world: World, tree_path: Path) -> None:
+    """Refuse an output that names an input of the run or another output (see :mod:`bt_linebot.cli.outputs`)."""
+    from bt_linebot.cli.outputs import OutputPlan, snapshot_file
+
+    plan = OutputPlan()
+    for option in ("json", "junit", "plot", "gif"):
+        plan.output(f"--{option}", getattr(args, option, None))
+    plan.output_dir("--snapshots", getattr(args, "snapshots", None), owns=snapshot_file)
+    plan.scenario_inputs(world)
+    plan.input(tree_path, "the behaviour tree")
+    plan.check()
+
+
 def make_snapshot_dir(directory: Path | None) -> None:
     """Create the ``--snapshots`` directory (checked earlier), right before the run."""
     if directory is not None:
@@ -203,13 +216,15 @@ def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, out
     if plot_path is not None:
         from bt_linebot.render.run_plot import plot_result
 
-        plot_result(world, result, plot_path)
+        with atomic_output(plot_path) as temporary:
+            plot_result(world, result, temporary)
         note(args, f"wrote {plot_path}")
     gif_path = outputs.get("gif")
     if gif_path is not None:
         from bt_linebot.render.animation import animate_run
 
-        info = animate_run(world, result.trace, gif_path)
+        with atomic_output(gif_path) as temporary:
+            info = animate_run(world, result.trace, temporary)
         note(args, f"wrote {gif_path} ({info.frames} frames, {info.speedup:.1f}x real time)")
     snap_dir = outputs.get("snapshots")
     if recorder is not None and snap_dir is not None:
@@ -347,6 +362,7 @@ def run(args: argparse.Namespace) -> int:
     outputs = check_outputs(args)
     world = load_world(args.scenario)
     tree_path = resolve_tree(args.tree, world)
+    guard_outputs(args, world, tree_path)
     agent = make_agent(world, tree_path)
     recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
     make_snapshot_dir(outputs.get("snapshots"))  # every input is valid: only now is anything created

@@ -64,6 +64,12 @@ def run(args: argparse.Namespace) -> int:
     if target is None and fmt == "png":
         raise InputError.single("--format", 0, 0, "png is a binary format: give -o FILE to write it")
     from bt_linebot.agent.tree_loader import load_tree  # the agent layer; imported when needed
+    from bt_linebot.cli.outputs import OutputPlan
+
+    plan = OutputPlan()
+    plan.output("-o", args.output)
+    plan.input(args.tree, "the behaviour tree")
+    plan.check()
 
     root = load_tree(args.tree)
     data = render_tree(root, fmt)

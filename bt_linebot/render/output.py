@@ -2,13 +2,17 @@
 
 Every renderer writes to a path the user typed on the command line. A typo there (a directory that does
 not exist, a file name with the wrong ending, a read-only place) must be reported as a located error
-up front, not as a traceback after a long run.
+up front, not as a traceback after a long run. Files are written through :func:`atomic_output`, so a
+write that is interrupted leaves no partial file.
 """
 
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable
+import stat
+import tempfile
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 from bt_linebot.errors import InputError
@@ -86,12 +90,50 @@ def check_output_dir(path: str | Path, *, option: str) -> Path:
     return target
 
 
-def write_bytes(path: Path, data: bytes) -> None:
-    """Write *data* to *path*, turning an operating-system failure into a located error."""
+@contextmanager
+def atomic_output(path: str | Path) -> Iterator[Path]:
+    """A temporary file beside *path* to write to; it replaces *path* only when the block succeeds.
+
+    An interrupted or failed write (Ctrl-C, a full disk, a renderer's exception) leaves *path* as it
+    was and no temporary file behind. The temporary file keeps *path*'s ending, so writers that pick
+    the format from the name (matplotlib, the GIF and MP4 writers) still do, and it gets the
+    permissions a new file would get (or those of the file it replaces).
+
+    Raises:
+        InputError: The temporary file cannot be created or renamed (located at *path*).
+    """
+    target = Path(path)
+    folder = target.parent if str(target.parent) else Path(".")
     try:
-        path.write_bytes(data)
+        handle, name = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=f".tmp{target.suffix}")
     except OSError as error:
-        raise output_error(path, f"cannot write file: {error.strerror or error}") from error
+        raise output_error(target, f"cannot write file: {error.strerror or error}") from error
+    os.close(handle)
+    temporary = Path(name)
+    try:
+        yield temporary
+        try:
+            mode = stat.S_IMODE(target.stat().st_mode)
+        except OSError:
+            umask = os.umask(0)
+            os.umask(umask)
+            mode = 0o666 & ~umask
+        os.chmod(temporary, mode)
+        os.replace(temporary, target)
+    except OSError as error:
+        raise output_error(target, f"cannot write file: {error.strerror or error}") from error
+    finally:
+        if temporary.exists():
+            temporary.unlink()
+
+
+def write_bytes(path: Path, data: bytes) -> None:
+    """Write *data* to *path* all at once or not at all (see :func:`atomic_output`), with located errors."""
+    with atomic_output(path) as temporary:
+        try:
+            temporary.write_bytes(data)
+        except OSError as error:
+            raise output_error(path, f"cannot write file: {error.strerror or error}") from error
 
 
 def write_text(path: Path, text: str) -> None:

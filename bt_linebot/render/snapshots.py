@@ -20,6 +20,7 @@ visited" comes from the visitor, not from the node.
 from __future__ import annotations
 
 import csv
+import io
 import json
 import re
 import uuid
@@ -198,10 +199,11 @@ class SnapshotRecorder:
                 write_bytes(out / f"{stem}.svg", data)
             rows.append(row)
         fields = ["index", "tick", "time", "active_leaf", "active_path", "txt", "svg"]
-        with (out / "index.csv").open("w", newline="", encoding="utf-8") as handle:
-            writer = csv.DictWriter(handle, fieldnames=fields)
-            writer.writeheader()
-            writer.writerows(rows)
+        table = io.StringIO(newline="")
+        writer = csv.DictWriter(table, fieldnames=fields)
+        writer.writeheader()
+        writer.writerows(rows)
+        write_text(out / "index.csv", table.getvalue())
         summary = {
             "snapshots": rows,
             "recorded": len(self.snapshots),

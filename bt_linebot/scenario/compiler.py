@@ -272,6 +272,7 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
             gaps=(), marks=(), crosses=(), obstacles=(), robot_start=start, robot=DEFAULT_ROBOT,
             noise=NoiseConfig(), tree=None, challenge=Challenge(300.0, ()), bounds=(0.0, 0.0, 0.0, 0.0),
             index=index, primitives=layout.primitives,
+            files=tuple(Path(name) for name in dirs if not name.startswith("<")),
         )
         base.update(kw)
         return World(**base)  # type: ignore[arg-type]

@@ -13,6 +13,7 @@ import numpy as np
 import shapely
 from shapely.geometry.base import BaseGeometry
 
+from bt_linebot.errors import Diagnostic
 from bt_linebot.pose import Pose
 from bt_linebot.robot.config import NoiseConfig, RobotConfig
 from bt_linebot.scenario.centerline import CenterlineIndex, Primitive
@@ -96,6 +97,10 @@ class World:
         index: Per-chord arrays of the centre line for :func:`bt_linebot.scenario.geometry.project`
             and :func:`~bt_linebot.scenario.geometry.pose_at` (built from ``centerline`` when omitted).
         primitives: The path's segments as written (straight / arc / turn) with their s ranges.
+        files: The scenario file and every file it extends, as named in diagnostics (none for a
+            scenario given as text, except the files it extends).
+        warnings: Located warnings: values the robot can hardly use, a challenge likely infeasible
+            (see :mod:`bt_linebot.scenario.plausibility`); they do not make the scenario invalid.
     """
 
     source: Path
@@ -123,6 +128,8 @@ class World:
     extra: dict[str, object] = field(default_factory=dict)
     index: CenterlineIndex | None = field(default=None, repr=False, compare=False)
     primitives: tuple[Primitive, ...] = ()
+    files: tuple[Path, ...] = ()
+    warnings: tuple[Diagnostic, ...] = ()
 
     def __post_init__(self) -> None:
         if self.index is None:
