@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import io
-import json
 import os
 import re
 import sys
@@ -25,7 +24,7 @@ from typing import Any
 
 import bt_linebot
 from bt_linebot.agent.protocol import Agent
-from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_line, verdict_table
+from bt_linebot.referee.report import junit_xml, metrics_line, report_json, verdict_line, verdict_table
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import atomic_output, check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
@@ -338,11 +337,11 @@ def report(result: RunResult, args: argparse.Namespace, outputs: dict[str, Path 
         lines = [line.rstrip() for line in captured.get().splitlines()]
         stream.write("\n".join([*lines, str(metrics_line(result, wall))]) + "\n")
     if to_stdout_json:
-        sys.stdout.write(json.dumps(json_report(result), indent=2) + "\n")
+        sys.stdout.write(report_json(result))
         sys.stdout.flush()
     json_path = outputs["json"]
     if json_path is not None:
-        write_text(json_path, json.dumps(json_report(result), indent=2) + "\n")
+        write_text(json_path, report_json(result))
         note(args, f"wrote {json_path}")
     junit_path = outputs["junit"]
     if junit_path is not None:

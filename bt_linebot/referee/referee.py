@@ -580,7 +580,9 @@ class Referee:
             "cross_track_error_rms": round(math.sqrt(self._sq_error / on), 5) if on else None,
             "cross_track_error_max": round(self._max_error, 5) if on else None,
             "time_off_line": round(self.time_off_line, 3),
-            "stop_error": round(self.start_line_distance(self._x, self._y), 4),
+            # None when there is no start line to stop on (`start_line: null`): a distance to nothing.
+            "stop_error": round(self.start_line_distance(self._x, self._y), 4) if not self.world.start_line.is_empty
+            else None,
             "turnarounds": self._reversals,
             "goal_steps_done": self._step,
             "goal_steps": len(self.goal),

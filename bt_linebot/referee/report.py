@@ -11,6 +11,8 @@ and that is the first thing a student debugging a tree needs to see.
 
 from __future__ import annotations
 
+import json
+import math
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any, cast
@@ -102,7 +104,9 @@ def verdict_line(result: RunResult) -> str:
 
 
 def _number(value: object, unit: str, digits: int) -> str:
-    return "n/a" if value is None else f"{cast(float, value):.{digits}f} {unit}"
+    if value is None or not math.isfinite(cast(float, value)):
+        return "n/a"
+    return f"{cast(float, value):.{digits}f} {unit}"
 
 
 def metrics_line(result: RunResult, wall: float | None = None) -> Text:
@@ -132,11 +136,31 @@ def metrics_line(result: RunResult, wall: float | None = None) -> Text:
     return Text(" | ").join(Text(p) if isinstance(p, str) else p for p in parts)
 
 
+def finite(value: Any) -> Any:
+    """*value* with every NaN or infinite float (at any depth) replaced by None.
+
+    JSON has no NaN or Infinity (Python's ``json`` writes them, and strict readers then refuse the
+    whole report): a measurement that has no finite value is reported as null.
+    """
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {key: finite(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [finite(item) for item in value]
+    return value
+
+
+def report_json(result: RunResult) -> str:
+    """The ``--json`` report as strict JSON text (no NaN or Infinity), indented, with a final newline."""
+    return json.dumps(json_report(result), indent=2, allow_nan=False) + "\n"
+
+
 def json_report(result: RunResult) -> dict[str, object]:
     """The ``--json`` report: :meth:`RunResult.to_dict` with ``metrics.agent_laps`` beside ``laps``.
 
     ``agent_laps`` is the agent's own count (null when the agent keeps none); the whole belief stays
-    under ``agent_belief``.
+    under ``agent_belief``. Non-finite numbers are null (:func:`finite`).
     """
     report = result.to_dict()
     metrics: dict[str, object] = {}
@@ -145,7 +169,7 @@ def json_report(result: RunResult) -> dict[str, object]:
         if key == "laps":
             metrics["agent_laps"] = agent_laps(result)
     report["metrics"] = metrics
-    return report
+    return cast(dict[str, object], finite(report))
 
 
 def junit_xml(result: RunResult) -> str:

@@ -234,3 +234,20 @@ def test_the_table_is_not_padded_when_stdout_is_not_a_terminal(scenario, capsys)
     assert all(line == line.rstrip() for line in lines)
     assert max(len(line) for line in lines[:-1]) <= run_command.REPORT_WIDTH
     assert lines[-1].startswith("sim 2.00 s | 0 laps") and lines[-1].endswith("x real time)")  # one line
+
+
+def test_no_report_holds_nan_or_infinity(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    # No start line: the distance to it was NaN, and `--json` wrote `"stop_error": NaN` (not JSON).
+    text = "version: 1\ntrack:\n  closed: false\n  start_line: null\n  path: [{straight: 1}]\n" \
+           "robot: {start: {at: 0}}\nchallenge: {time_limit: 1}\n"
+    assert main(["run", str(scenario(text)), "--json", "-", "--quiet"]) == 1
+    out = capsys.readouterr().out
+    assert "NaN" not in out and "Infinity" not in out
+    assert json.loads(out, parse_constant=lambda name: pytest.fail(f"{name} in the report"))["metrics"]["stop_error"] is None
+
+
+def test_the_json_report_turns_any_non_finite_number_into_null() -> None:
+    from bt_linebot.referee.report import finite
+
+    assert finite({"a": [1.0, float("nan"), {"b": float("-inf")}], "c": 2, "d": "x"}) == {
+        "a": [1.0, None, {"b": None}], "c": 2, "d": "x"}

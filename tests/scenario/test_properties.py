@@ -1,7 +1,10 @@
-"""Property-based tests: random valid paths compile; random mutations never crash the loader."""
+"""Property-based tests: random valid paths compile; random mutations never crash the loader, and a
+mutated file that compiles runs (briefly) without a traceback and reports strict JSON."""
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import math
 import tempfile
 from pathlib import Path
@@ -14,7 +17,7 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from bt_linebot.errors import ScenarioError
+from bt_linebot.errors import InputError, ScenarioError
 from bt_linebot.scenario import load_world, load_world_from_string
 from bt_linebot.scenario.geometry import pose_at, project
 
@@ -117,8 +120,36 @@ def _replace(data: Any, path: tuple[Any, ...], value: Any) -> Any:
     return [(_replace(v, rest, value) if i == head else v) for i, v in enumerate(data)]
 
 
+#: Sim seconds each mutated world that compiles is run for: enough for every step of the loop
+#: (sensors, tree, referee, report) to meet the mutated values, short enough to keep the test fast.
+RUN_FOR = 0.2
+
+_AGENTS: dict[tuple[object, ...], Any] = {}
+
+
+def run_briefly(world: Any) -> None:
+    """Run a world that passed ``check`` as ``run`` would: it must run, or fail with located errors."""
+    from bt_linebot.cli.run import make_agent, resolve_tree
+    from bt_linebot.referee.report import report_json
+    from bt_linebot.runner import run_episode
+    from bt_linebot.scenario.world import Challenge
+
+    short = dataclasses.replace(world, challenge=Challenge(min(world.challenge.time_limit, RUN_FOR),
+                                                           world.challenge.goal))
+    try:
+        tree = resolve_tree(None, short)
+        key = (tree, world.challenge.goal, world.robot_start, world.start_pose)
+        if key not in _AGENTS:  # building a tree is the slow part: reuse it (reset() clears it)
+            _AGENTS[key] = make_agent(short, tree)
+        result = run_episode(short, _AGENTS[key])
+    except InputError as error:  # e.g. a mutated agent.tree naming a file that is not a tree
+        assert all(d.message for d in error.diagnostics)
+        return
+    json.loads(report_json(result))  # strict JSON: no NaN, no Infinity
+
+
 def load_or_scenario_error(text: str, name: str) -> None:
-    """The only acceptable outcomes: a World, or a ScenarioError with located diagnostics."""
+    """The only acceptable outcomes: a World that runs, or a ScenarioError with located diagnostics."""
     try:
         world = load_world_from_string(text, source=name, base_dir=SCENARIOS)
     except ScenarioError as error:
@@ -126,6 +157,7 @@ def load_or_scenario_error(text: str, name: str) -> None:
             assert d.message and d.line >= 0 and d.column >= 0
         return
     assert np.isfinite(world.length)
+    run_briefly(world)
 
 
 @FAST
