@@ -93,6 +93,10 @@ class Episode:
     def __init__(self, world: World, agent: Agent, seed: int | None = None) -> None:
         self.world = world
         self.agent = agent
+        # The mission comes from the world unless the agent was given one (BehaviourTreeAgent).
+        adopt = getattr(agent, "adopt_challenge", None)
+        if adopt is not None:
+            adopt(world)
         self.sim = Simulation(world, seed)
         self.seed = self.sim.seed
         self.referee = Referee(world)

@@ -79,9 +79,15 @@ class BehaviourTreeAgent:
     Args:
         tree_path: The tree file.
         input_mappings: Values for the main tree's ports, e.g. :func:`mission_inputs` of the goal.
+            None (the default) means "the challenge's own": when a run starts
+            (:class:`bt_linebot.runner.Episode`), the agent takes the world's mission and start
+            placement (:func:`challenge_inputs`, for the ports the tree declares). Given, they are
+            used as they are, for every world.
 
     Attributes:
         tree: The :class:`py_trees.trees.BehaviourTree`; add post-tick handlers to it (snapshots).
+            An agent built without ``input_mappings`` may rebuild its tree when it adopts a world's
+            mission (see :meth:`adopt_challenge`): attach to the tree after creating the episode.
         tree_path: The file the tree came from.
 
     Raises:
@@ -90,7 +96,32 @@ class BehaviourTreeAgent:
 
     def __init__(self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None) -> None:
         self.tree_path = Path(tree_path)
-        root = load_tree(self.tree_path, input_mappings)
+        self._mission_given = input_mappings is not None
+        self._inputs = dict(input_mappings or {})
+        self._build(load_tree(self.tree_path, input_mappings))
+
+    def adopt_challenge(self, world: World) -> None:
+        """Take *world*'s mission (goal, start placement) unless the caller gave the inputs.
+
+        Called by :class:`bt_linebot.runner.Episode` before a run, so that
+        ``run_episode(load_world("scenarios/challenge3.yaml"), BehaviourTreeAgent(tree))`` runs
+        challenge 3's mission, not the one written in the tree file. The tree is rebuilt only when
+        the mission differs from the one it was built with; its tick handlers and visitors are kept.
+        """
+        if self._mission_given:
+            return
+        accepted = declared_inputs(self.tree_path)
+        inputs: dict[str, object] = {k: v for k, v in challenge_inputs(world).items() if k in accepted}
+        if inputs == self._inputs:
+            return
+        old = self.tree
+        self._inputs = inputs
+        self._build(load_tree(self.tree_path, inputs))
+        self.tree.visitors.extend(old.visitors)
+        self.tree.pre_tick_handlers.extend(old.pre_tick_handlers)
+        self.tree.post_tick_handlers.extend(old.post_tick_handlers)
+
+    def _build(self, root: py_trees.behaviour.Behaviour) -> None:
         self.tree = py_trees.trees.BehaviourTree(root=root)
         self._nodes: list[LinebotBehaviour] = [n for n in root.iterate() if isinstance(n, LinebotBehaviour)]
         # Candidates for the label, in tree order: the leaves that drive the robot.

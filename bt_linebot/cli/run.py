@@ -22,16 +22,14 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import bt_linebot
 from bt_linebot.agent.protocol import Agent
+from bt_linebot.api import DEFAULT_TREE  # the seed agent's tree: no --tree, no agent.tree
 from bt_linebot.referee.report import junit_xml, metrics_line, report_json, verdict_line, verdict_table
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import atomic_output, check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import World, load_world
 
-DEFAULT_TREE = Path(bt_linebot.__file__).resolve().parent.parent / "trees" / "seed_agent.xml"
-"""The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
 
 REPORT_WIDTH = 120
 """Most columns the verdict table takes when the output is not a terminal (lines are not padded to it)."""
