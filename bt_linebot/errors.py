@@ -20,20 +20,32 @@ class Diagnostic:
         line: 1-based line number (0 when the problem is about the file as a whole).
         column: 1-based column number (0 when unknown).
         message: What is wrong, phrased so the user can act on it.
+        severity: ``"error"`` (the input is refused) or ``"warning"`` (accepted, but probably not
+            what was meant: printed, and the exit status is unchanged).
     """
 
     file: str
     line: int
     column: int
     message: str
+    severity: str = "error"
 
     def format(self) -> str:
-        """Return ``FILE:LINE:COL: error: MESSAGE``."""
-        return f"{self.file}:{self.line}:{self.column}: error: {self.message}"
+        """Return ``FILE:LINE:COL: error: MESSAGE`` (``warning:`` for a warning)."""
+        return f"{self.file}:{self.line}:{self.column}: {self.severity}: {self.message}"
 
     def to_dict(self) -> dict[str, object]:
         """Return the JSON form used by ``--json`` outputs."""
-        return {"file": self.file, "line": self.line, "column": self.column, "message": self.message}
+        record: dict[str, object] = {"file": self.file, "line": self.line, "column": self.column,
+                                     "message": self.message}
+        if self.severity != "error":
+            record["severity"] = self.severity
+        return record
+
+
+def warning(file: str | Path, line: int, column: int, message: str) -> Diagnostic:
+    """A located warning: accepted input that is probably not what the user meant."""
+    return Diagnostic(str(file), line, column, message, severity="warning")
 
 
 class InputError(Exception):

@@ -1,7 +1,9 @@
 """``bt-linebot check SCENARIO... [--json]``: validate and compile challenge files without running them.
 
 Each file is read, validated and compiled exactly as ``bt-linebot run`` would. Problems are printed
-as ``FILE:LINE:COL: error: MESSAGE`` on stderr; a summary of every file goes to stdout, as a table or,
+as ``FILE:LINE:COL: error: MESSAGE`` on stderr, and values that are valid but probably not meant
+(see :mod:`bt_linebot.scenario.plausibility`) as ``FILE:LINE:COL: warning: MESSAGE``, which do not
+change the exit status; a summary of every file goes to stdout, as a table or,
 with ``--json``, as a JSON list. The exit status is 0 when every file is valid and 2 otherwise.
 """
 
@@ -51,6 +53,7 @@ def summary(file: str, world: World | None, error: InputError | None) -> dict[st
         "goal": None,
         "time_limit": None,
         "errors": [],
+        "warnings": [d.to_dict() for d in world.warnings] if world is not None else [],
     }
     if world is not None:
         record.update(
@@ -76,6 +79,8 @@ def run(args: argparse.Namespace) -> int:
         try:
             world: World | None = load_world(file)
             error: InputError | None = None
+            for caution in world.warnings if world is not None else ():
+                print(caution.format(), file=sys.stderr)
         except InputError as problem:
             world, error = None, problem
             for diagnostic in problem.diagnostics:

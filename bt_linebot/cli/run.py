@@ -18,14 +18,14 @@ import os
 import re
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
 from bt_linebot.agent.protocol import Agent
 from bt_linebot.api import DEFAULT_TREE  # the seed agent's tree: no --tree, no agent.tree
 from bt_linebot.referee.report import junit_xml, metrics_line, report_json, verdict_line, verdict_table
-from bt_linebot.errors import InputError
+from bt_linebot.errors import Diagnostic, InputError
 from bt_linebot.render.output import atomic_output, check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import World, load_world
@@ -347,6 +347,21 @@ def report(result: RunResult, args: argparse.Namespace, outputs: dict[str, Path 
         note(args, f"wrote {junit_path}")
 
 
+def warn(warnings: Iterable[Diagnostic]) -> None:
+    """Print located warnings on stderr (also with ``--quiet``: they are about the input, like errors)."""
+    for caution in warnings:
+        print(caution.format(), file=sys.stderr)
+
+
+def warn_tree(tree_path: Path, agent: Agent) -> None:
+    """Print the tree's warnings (motor commands written as fractions, fallback children shadowed)."""
+    tree = getattr(agent, "tree", None)
+    if tree is not None:
+        from bt_linebot.agent.tree_warnings import tree_warnings
+
+        warn(tree_warnings(tree_path, tree.root))
+
+
 def note(args: argparse.Namespace, message: str) -> None:
     """A note on stderr, unless ``--quiet``."""
     if not args.quiet:
@@ -358,9 +373,11 @@ def run(args: argparse.Namespace) -> int:
     seed = parse_seed(args.seed)
     outputs = check_outputs(args)
     world = load_world(args.scenario)
+    warn(world.warnings)
     tree_path = resolve_tree(args.tree, world)
     guard_outputs(args, world, tree_path)
     agent = make_agent(world, tree_path)
+    warn_tree(tree_path, agent)
     recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
     make_snapshot_dir(outputs.get("snapshots"))  # every input is valid: only now is anything created
     result, wall = execute(world, agent, seed, args.quiet)

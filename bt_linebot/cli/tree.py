@@ -1,5 +1,7 @@
 """``bt-linebot tree TREE [--format unicode|ascii|dot|svg|png] [-o FILE]``: draw a behaviour tree.
 
+Located warnings (``FILE:LINE:COL: warning: ...``, exit status unchanged) flag a motor command written
+as a fraction and a fallback child that can never run (:mod:`bt_linebot.agent.tree_warnings`).
 Text, DOT and SVG go to stdout unless ``-o`` is given; PNG is binary and needs ``-o``. Without
 ``--format``, the format is taken from the ending of ``-o`` (``tree.svg``), else ``unicode``.
 """
@@ -72,6 +74,10 @@ def run(args: argparse.Namespace) -> int:
     plan.check()
 
     root = load_tree(args.tree)
+    from bt_linebot.agent.tree_warnings import tree_warnings
+
+    for caution in tree_warnings(args.tree, root):  # valid, but probably not meant
+        print(caution.format(), file=sys.stderr)
     data = render_tree(root, fmt)
     if target is None:
         sys.stdout.write(data.decode("utf-8"))

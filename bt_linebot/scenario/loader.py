@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 from bt_linebot.errors import ScenarioError
@@ -9,6 +10,7 @@ from bt_linebot.scenario.compiler import compile_world
 from bt_linebot.scenario.extends import read_file, require_mapping, resolve
 from bt_linebot.scenario.models import Scenario
 from bt_linebot.scenario.partial import geometry_of_valid_parts
+from bt_linebot.scenario.plausibility import scenario_warnings
 from bt_linebot.scenario.validate import validate
 from bt_linebot.scenario.world import World
 from bt_linebot.scenario.yamlio import Located, parse
@@ -68,4 +70,5 @@ def _build(located: Located, base_dir: Path, source: Path, stack: tuple[Path, ..
         main = merged.file
         every = sorted({*error.diagnostics, *more}, key=lambda d: (d.file != main, d.file, d.line, d.column))
         raise ScenarioError(every) from None
-    return compile_world(scenario, merged, dirs, source)
+    world = compile_world(scenario, merged, dirs, source)
+    return dataclasses.replace(world, warnings=tuple(scenario_warnings(scenario, world, merged)))

@@ -224,7 +224,10 @@ def test_quiet_prints_only_the_one_line_verdict(scenario, capsys) -> None:  # ty
         "oval (seed 1): FAILED: goal1_laps: 0 of 1 (expected 1 lap travelling forward); time_limit: goal not "
         "complete at 2 s (expected goal complete within 2 s)\n"
     )
-    assert captured.err == ""
+    # Warnings are about the input, like errors: --quiet keeps them (this time limit cannot be met).
+    assert captured.err.endswith(": warning: challenge.time_limit is 2 s, less than the ideal time of 6.1 s (1 lap of "
+                                 "the 3.88 m path at full speed, 0.633 m/s): no robot can finish in time\n")
+    assert captured.err.count("\n") == 1
 
 
 def test_the_table_is_not_padded_when_stdout_is_not_a_terminal(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
