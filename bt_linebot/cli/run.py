@@ -1,5 +1,5 @@
 """``bt-linebot run SCENARIO [--tree FILE] [--seed N] [--json FILE|-] [--junit FILE] [--quiet]
-[--plot FILE] [--gif FILE] [--snapshots DIR [--snapshots-max N]]``.
+[--plot FILE] [--gif FILE [--gif-width PX]] [--snapshots DIR [--snapshots-max N]]``.
 
 Runs one challenge headless and prints the referee's verdict: a table with one row per criterion
 (expected, actual, PASS/FAIL) and a line of metrics (``--quiet``: the one-line verdict only). ``--json`` writes the report of SPEC section 2
@@ -61,8 +61,10 @@ def register(subparsers: Any) -> None:
                           help="the track with the robot's path coloured by behaviour (.png, .svg or .pdf)")
     pictures.add_argument("--gif", metavar="FILE", default=None,
                           help="an animation of the run (.gif; .mp4 when ffmpeg is installed)")
+    pictures.add_argument("--gif-width", metavar="PX", default=None,
+                          help="width of the animation in pixels (default 800; 200-4000)")
     pictures.add_argument("--snapshots", metavar="DIR", default=None,
-                          help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, index")
+                          help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, NNNN.png, index")
     pictures.add_argument("--snapshots-max", metavar="N", type=int, default=200,
                           help="keep at most N snapshots (default 200); later changes are counted, not kept")
     parser.set_defaults(handler=run)
@@ -127,11 +129,28 @@ def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
         from bt_linebot.render.animation import check_animation_target
 
         outputs["gif"] = check_animation_target(gif, option="--gif")
+    width = getattr(args, "gif_width", None)
+    if width is not None and gif is None:
+        raise InputError.single("--gif-width", 0, 0, "sets the width of the --gif animation: give --gif FILE too")
+    args.gif_width = parse_gif_width(width)
     if getattr(args, "snapshots_max", 1) < 1:
         raise InputError.single("--snapshots-max", 0, 0, f"must be 1 or more, got {args.snapshots_max}")
     if snapshots is not None:
         outputs["snapshots"] = check_snapshot_dir(snapshots)
     return outputs
+
+
+def parse_gif_width(text: str | int | None) -> int:
+    """The ``--gif-width`` value in pixels (the default when not given)."""
+    from bt_linebot.render.animation import DEFAULT_WIDTH_PX, WIDTH_RANGE_PX
+
+    if text is None:
+        return DEFAULT_WIDTH_PX
+    low, high = WIDTH_RANGE_PX
+    if isinstance(text, int) or (_SEED.fullmatch(text) is not None and len(text) <= 6):
+        if low <= int(text) <= high:
+            return int(text)
+    raise InputError.single("--gif-width", 0, 0, f"must be a whole number of pixels from {low} to {high}, got {text}")
 
 
 def check_snapshot_dir(path: str) -> Path:
@@ -221,7 +240,7 @@ def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, out
         from bt_linebot.render.animation import animate_run
 
         with atomic_output(gif_path) as temporary:
-            info = animate_run(world, result.trace, temporary)
+            info = animate_run(world, result.trace, temporary, width_px=getattr(args, "gif_width", None))
         note(args, f"wrote {gif_path} ({info.frames} frames, {info.speedup:.1f}x real time)")
     snap_dir = outputs.get("snapshots")
     if recorder is not None and snap_dir is not None:

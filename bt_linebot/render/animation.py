@@ -37,6 +37,10 @@ from bt_linebot.scenario.world import World
 ANIMATION_SUFFIXES: tuple[str, ...] = (".gif", ".mp4")
 DEFAULT_FPS = 10.0
 DEFAULT_MAX_FRAMES = 300
+#: Width in pixels of ``run --gif`` (``--gif-width``): at 800 px the 8-point texts are ~13 px high.
+DEFAULT_WIDTH_PX = 800
+#: The widths ``--gif-width`` accepts.
+WIDTH_RANGE_PX = (200, 4000)
 
 SENSOR_LIT = "#ffe600"
 SENSOR_DARK = "#3b3b3b"
@@ -100,7 +104,7 @@ def frame_indices(t: np.ndarray, fps: float, max_frames: int) -> tuple[np.ndarra
 class _Scene:
     """The reused figure and its animated artists."""
 
-    def __init__(self, world: World, trace: TraceLike, dpi: float, width_in: float) -> None:
+    def __init__(self, world: World, trace: TraceLike, dpi: float, width_in: float, width_px: int | None = None) -> None:
         self.world = world
         # The trace's arrays, read once (its properties flush and slice on every access) and not
         # copied: everything per step is derived a frame's worth at a time, so the animation adds
@@ -116,6 +120,8 @@ class _Scene:
         robot = world.robot
         extent = np.array([[self.x.min(), self.y.min()], [self.x.max(), self.y.max()]])
         self.figure: Figure = figure_for(world, width_in, dpi=dpi, points=extent)
+        if width_px is not None:  # the same drawing, scaled: texts grow with the picture
+            self.figure.set_dpi(width_px / self.figure.get_figwidth())
         ax = self.figure.add_subplot()
         self.ax = ax
         setup_axes(ax, world, grid=False, points=extent)
@@ -228,6 +234,7 @@ def animate_run(
     max_frames: int = DEFAULT_MAX_FRAMES,
     dpi: float = 80.0,
     width_in: float = 6.0,
+    width_px: int | None = None,
 ) -> AnimationInfo:
     """Write an animation of the run (GIF, or MP4 when ffmpeg is available).
 
@@ -240,6 +247,8 @@ def animate_run(
         max_frames: Upper bound on the number of frames.
         dpi: Resolution (pixels per inch of the figure).
         width_in: Size of the figure's longer side in inches.
+        width_px: Width of the frames in pixels (the resolution is chosen for it, so the texts scale
+            with the picture); None uses *dpi*.
 
     Returns:
         What was written.
@@ -253,7 +262,7 @@ def animate_run(
     if len(trace.t) == 0:
         raise InputError.single(str(target), 0, 0, "the run recorded no steps: nothing to animate")
     indices, sim_per_frame = frame_indices(np.asarray(trace.t), fps, max_frames)
-    scene = _Scene(world, trace, dpi, width_in)
+    scene = _Scene(world, trace, dpi, width_in, width_px)
     if target.suffix.lower() == ".mp4":
         _write_mp4(scene, indices, target, fps)
     else:

@@ -158,18 +158,45 @@ def _draw_path(ax: Axes, trace: TraceLike) -> list[Artist]:
     return handles
 
 
+def label_groups(xs: Sequence[float], ys: Sequence[float], radius: float) -> list[list[int]]:
+    """Indices of the points grouped so that each group's points lie within *radius* of its first.
+
+    Labels of points closer than a label's size would be drawn over each other (every lap ends on
+    the start line; a robot that passes a place twice gets two time marks there): each group gets
+    one label listing them all.
+    """
+    groups: list[list[int]] = []
+    for k, (x, y) in enumerate(zip(xs, ys, strict=True)):
+        home = next((g for g in groups if math.hypot(xs[g[0]] - x, ys[g[0]] - y) <= radius), None)
+        if home is None:
+            groups.append([k])
+        else:
+            home.append(k)
+    return groups
+
+
+def _label_radius(ax: Axes) -> float:
+    """How close (metres) two labelled points may be before their labels overlap: ~4 % of the view."""
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    return 0.04 * max(abs(x1 - x0), abs(y1 - y0))
+
+
 def _draw_time_marks(ax: Axes, trace: TraceLike) -> None:
     duration = float(trace.t[-1] - trace.t[0])
     step = time_marks_every(duration)
     times = np.arange(step, duration + 1e-9, step) + float(trace.t[0])
     idx = np.searchsorted(trace.t, times).clip(0, len(trace.t) - 1)
-    for i, t in zip(idx, times, strict=True):
-        ax.plot(trace.x[i], trace.y[i], "o", color="white", markersize=3, markeredgecolor="black",
-                markeredgewidth=0.5, zorder=11)
-        heading = float(trace.heading[i]) + math.pi / 2
-        ax.annotate(f"{t:g} s", (float(trace.x[i]), float(trace.y[i])),
-                    xytext=(9 * math.cos(heading), 9 * math.sin(heading)), textcoords="offset points",
-                    fontsize=6, color="white", ha="center", va="center", zorder=11)
+    xs = [float(trace.x[i]) for i in idx]
+    ys = [float(trace.y[i]) for i in idx]
+    ax.plot(xs, ys, "o", color="white", markersize=3, markeredgecolor="black", markeredgewidth=0.5, zorder=11,
+            linestyle="none")
+    for group in label_groups(xs, ys, _label_radius(ax)):
+        first = idx[group[0]]
+        heading = float(trace.heading[first]) + math.pi / 2
+        text = ", ".join(f"{times[k]:g}" for k in group) + " s"
+        ax.annotate(text, (xs[group[0]], ys[group[0]]), xytext=(9 * math.cos(heading), 9 * math.sin(heading)),
+                    textcoords="offset points", fontsize=6, color="white", ha="center", va="center", zorder=11)
 
 
 def _draw_events(ax: Axes, events: Sequence[Mapping[str, Any]]) -> list[Artist]:
@@ -185,9 +212,13 @@ def _draw_events(ax: Axes, events: Sequence[Mapping[str, Any]]) -> list[Artist]:
         ys = [float(e["y"]) for e in items]
         ax.scatter(xs, ys, marker=marker, s=size, color=colour, edgecolors="black", linewidths=0.7, zorder=13)
         if kind == "lap":
-            for number, (x, y) in enumerate(zip(xs, ys, strict=True), start=1):
-                ax.annotate(str(number), (x, y), xytext=(6, 6), textcoords="offset points", fontsize=7,
-                            color=colour, fontweight="bold", zorder=13)
+            # Every lap ends at the start line: one label per place ("laps 1, 2, 3"), not a pile.
+            for group in label_groups(xs, ys, _label_radius(ax)):
+                numbers = ", ".join(str(k + 1) for k in group)
+                text = f"lap{'s' * (len(group) > 1)} {numbers}"
+                ax.annotate(text, (xs[group[0]], ys[group[0]]), xytext=(6, -10), textcoords="offset points",
+                            fontsize=7, color=colour, fontweight="bold", zorder=13,
+                            bbox={"facecolor": "#000000", "alpha": 0.55, "edgecolor": "none", "pad": 1.5})
         handles.append(Line2D([], [], marker=marker, linestyle="none", markerfacecolor=colour, markeredgecolor="black",
                               markersize=8, label=f"{text} ({len(items)})"))
     return handles

@@ -4,7 +4,7 @@ Recording happens in the control loop, so it is kept to almost nothing: a py_tre
 node as it is ticked, with the status it returned, and a post-tick handler finds the active leaf (the
 first leaf, left to right, that returned RUNNING) and compares it with the last one. Only when it
 changed are the statuses packed into a small ``bytes`` (one byte per node, pre-order) and kept with the
-sim time. The count is bounded, so a long run cannot fill a disk. Drawing (text and SVG per snapshot)
+sim time. The count is bounded, so a long run cannot fill a disk. Drawing (text, SVG and PNG per snapshot)
 happens after the run, from the packed states.
 
 Why not py_trees' ``tip()``: a parallel's tip is its last child, so in a tree whose root is a parallel
@@ -163,18 +163,20 @@ class SnapshotRecorder:
         """Short name of the snapshot's tip ('-' if nothing was running)."""
         return self.short_names[snapshot.tip] if snapshot.tip >= 0 else "-"
 
-    def write(self, directory: Path | str, *, svg: bool = True) -> list[dict[str, object]]:
-        """Write ``NNNN.txt`` and ``NNNN.svg`` per snapshot and ``index.csv`` / ``index.json``.
+    def write(self, directory: Path | str, *, svg: bool = True, png: bool = True) -> list[dict[str, object]]:
+        """Write ``NNNN.txt``, ``NNNN.svg`` and ``NNNN.png`` per snapshot and ``index.csv`` / ``index.json``.
 
         Args:
             directory: Created if missing.
-            svg: Also draw an SVG per snapshot (text only when False).
+            svg: Also draw an SVG per snapshot.
+            png: Also draw a PNG per snapshot (for viewers and documents that do not show SVG).
 
         Returns:
-            The index rows (``index``, ``tick``, ``time``, ``active_leaf``, ``active_path``, ``txt``, ``svg``).
+            The index rows (``index``, ``tick``, ``time``, ``active_leaf``, ``active_path``, ``txt``, ``svg``,
+            ``png``).
         """
         out = check_output_dir(directory, option="--snapshots")
-        graph = TreeGraph(self.tree.root) if svg else None
+        graph = TreeGraph(self.tree.root) if svg or png else None
         rows: list[dict[str, object]] = []
         for number, snapshot in enumerate(self.snapshots, start=1):
             statuses = self.status_map(snapshot)
@@ -192,13 +194,15 @@ class SnapshotRecorder:
                 "active_path": path_text,
                 "txt": f"{stem}.txt",
                 "svg": f"{stem}.svg" if svg else "",
+                "png": f"{stem}.png" if png else "",
             }
             if graph is not None:
                 title = f"t = {snapshot.time:.2f} s   active: {leaf}"
-                data = graph.draw("svg", statuses=statuses, active=[n.id for n in branch], title=title)
-                write_bytes(out / f"{stem}.svg", data)
+                for fmt in [f for f, wanted in (("svg", svg), ("png", png)) if wanted]:
+                    data = graph.draw(fmt, statuses=statuses, active=[n.id for n in branch], title=title)
+                    write_bytes(out / f"{stem}.{fmt}", data)
             rows.append(row)
-        fields = ["index", "tick", "time", "active_leaf", "active_path", "txt", "svg"]
+        fields = ["index", "tick", "time", "active_leaf", "active_path", "txt", "svg", "png"]
         table = io.StringIO(newline="")
         writer = csv.DictWriter(table, fieldnames=fields)
         writer.writeheader()
@@ -217,21 +221,21 @@ class SnapshotRecorder:
                 f"(limit {self.max_snapshots}; raise it with --snapshots-max)"
             )
         write_text(out / "index.json", json.dumps(summary, indent=2) + "\n")
-        _remove_stale(out, len(rows), svg)
+        _remove_stale(out, len(rows), {"svg": svg, "png": png})
         return rows
 
 
-_SNAPSHOT_FILE = re.compile(r"^(\d{4,})\.(txt|svg)$")
+_SNAPSHOT_FILE = re.compile(r"^(\d{4,})\.(txt|svg|png)$")
 
 
-def _remove_stale(directory: Path, count: int, svg: bool) -> None:
-    """Delete snapshot files left in *directory* by an earlier, longer run (only ``NNNN.txt|svg``).
+def _remove_stale(directory: Path, count: int, pictures: dict[str, bool]) -> None:
+    """Delete snapshot files left in *directory* by an earlier, longer run (only ``NNNN.txt|svg|png``).
 
     Otherwise a directory reused for a second run would mix two runs' pictures.
     """
     for path in directory.iterdir():
         match = _SNAPSHOT_FILE.match(path.name)
-        if match and path.is_file() and (int(match.group(1)) > count or (match.group(2) == "svg" and not svg)):
+        if match and path.is_file() and (int(match.group(1)) > count or not pictures.get(match.group(2), True)):
             path.unlink()
 
 

@@ -167,9 +167,9 @@ def tree_text(
 
 
 def _html_label(title: str, extra_lines: list[str], ports: list[str], port_colour: str) -> str:
-    """A Graphviz HTML label: the name in bold, policy lines, then the ports in a smaller font."""
+    """A Graphviz HTML label: the name in bold, the node's type (smaller, italic), then the ports."""
     parts = [f"<B>{html.escape(title)}</B>"]
-    parts += [html.escape(line) for line in extra_lines if line]
+    parts += [f'<FONT POINT-SIZE="8"><I>{html.escape(line)}</I></FONT>' for line in extra_lines if line]
     parts += [f'<FONT POINT-SIZE="8" COLOR="{port_colour}">{html.escape(p)}</FONT>' for p in ports]
     return "<" + "<BR/>".join(parts) + ">"
 
@@ -263,7 +263,8 @@ class TreeGraph:
             # py_trees marks memory and synchronisation with symbols (Ⓜ, ⚡) that common fonts lack,
             # and a parallel's policy on a second line: say the same in words instead.
             self._heading.append(info.short_name)
-            self._extra.append([kind_words(info.node)] if info.node.children else [])
+            # Under the instance name, what the node is: its type (the XML tag) or the composite's kind.
+            self._extra.append([kind_words(info.node)])
             self._base_style.append((str(dot_node.get("fillcolor") or "gray"), str(dot_node.get("fontcolor") or "black")))
             self._ports.append([view.label() for view in describe_ports(info.node)] if show_ports else [])
             dot_node.set("fontsize", "10")

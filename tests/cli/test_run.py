@@ -254,3 +254,19 @@ def test_the_json_report_turns_any_non_finite_number_into_null() -> None:
 
     assert finite({"a": [1.0, float("nan"), {"b": float("-inf")}], "c": 2, "d": "x"}) == {
         "a": [1.0, None, {"b": None}], "c": 2, "d": "x"}
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--gif", "x.gif", "--gif-width", "50"], "--gif-width:0:0: error: must be a whole number of pixels from 200 "
+                                                  "to 4000, got 50"),
+        (["--gif", "x.gif", "--gif-width", "wide"], "--gif-width:0:0: error: must be a whole number of pixels from "
+                                                    "200 to 4000, got wide"),
+        (["--gif-width", "800"], "--gif-width:0:0: error: sets the width of the --gif animation: give --gif FILE too"),
+    ],
+)
+def test_gif_width_is_checked_before_the_run(scenario, tmp_path: Path, capsys, argv: list[str], message: str) -> None:  # type: ignore[no-untyped-def]
+    argv = [a.replace("x.gif", str(tmp_path / "x.gif")) for a in argv]
+    assert main(["run", str(scenario(TOO_SHORT)), *argv]) == 2
+    assert capsys.readouterr().err.splitlines() == [message]

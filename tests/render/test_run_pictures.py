@@ -142,3 +142,36 @@ def test_ffmpeg_failure_is_reported(tmp_path: Path, monkeypatch: pytest.MonkeyPa
     world = oval_world()
     with pytest.raises(InputError, match="ffmpeg failed: Unknown encoder libx264"):
         animate_run(world, oval_trace(world, 0.5), tmp_path / "run.mp4", dpi=40)
+
+
+def test_labels_of_points_in_one_place_are_grouped_not_piled() -> None:
+    from bt_linebot.render.run_plot import label_groups
+
+    # Three laps ending on the start line, a time mark elsewhere and one a little beside the line.
+    xs, ys = [0.0, 0.01, 1.5, -0.02, 0.3], [0.0, 0.0, 0.8, 0.01, 0.0]
+    assert label_groups(xs, ys, radius=0.1) == [[0, 1, 3], [2], [4]]
+
+
+def test_laps_on_the_start_line_get_one_label(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from matplotlib.axes import Axes
+
+    texts: list[str] = []
+    original = Axes.annotate
+
+    def record(self, text, *args, **kwargs):  # type: ignore[no-untyped-def]
+        texts.append(str(text))
+        return original(self, text, *args, **kwargs)
+
+    monkeypatch.setattr(Axes, "annotate", record)
+    world = oval_world()
+    laps = [{"time": 12.0 * k, "x": 0.002 * k, "y": 0.0, "what": f"lap {k} (forward) in 12.0 s"} for k in (1, 2, 3)]
+    plot_run(world, oval_trace(world, 40.0), tmp_path / "run.png", passed=True, events=laps, seed=1)
+    assert [t for t in texts if t.startswith("lap")] == ["laps 1, 2, 3"]
+
+
+def test_gif_width_sets_the_frame_width_and_scales_the_text(tmp_path: Path) -> None:
+    world = oval_world()
+    out = tmp_path / "run.gif"
+    animate_run(world, oval_trace(world, 1.0), out, fps=5.0, width_px=800)
+    with Image.open(out) as image:
+        assert abs(image.width - 800) <= 1

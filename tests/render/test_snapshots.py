@@ -8,6 +8,7 @@ from pathlib import Path
 
 import py_trees
 import pytest
+from PIL import Image
 
 from bt_linebot.errors import InputError
 from bt_linebot.render.snapshots import SnapshotRecorder
@@ -94,5 +95,16 @@ def test_rewriting_a_directory_removes_an_earlier_runs_extra_snapshots(tmp_path:
     (out / "0009.svg").write_text("old")
     (out / "notes.txt").write_text("mine")
     scripted_run().write(out)
+    (out / "0008.png").write_text("old")
+    scripted_run().write(out)
     assert sorted(p.name for p in out.iterdir()) == [
-        "0001.svg", "0001.txt", "0002.svg", "0002.txt", "0003.svg", "0003.txt", "index.csv", "index.json", "notes.txt"]
+        "0001.png", "0001.svg", "0001.txt", "0002.png", "0002.svg", "0002.txt", "0003.png", "0003.svg", "0003.txt",
+        "index.csv", "index.json", "notes.txt"]
+
+
+def test_snapshots_are_written_as_png_too(tmp_path: Path) -> None:
+    rows = scripted_run().write(tmp_path)
+    assert [row["png"] for row in rows] == ["0001.png", "0002.png", "0003.png"]
+    with Image.open(tmp_path / "0002.png") as image:
+        image.load()
+        assert image.format == "PNG" and image.width > 200

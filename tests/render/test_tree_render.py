@@ -104,3 +104,14 @@ def test_unknown_format_is_a_located_error(fmt: str) -> None:
 
 def test_formats_listed() -> None:
     assert FORMATS == ("unicode", "ascii", "dot", "svg", "png")
+
+
+def test_graph_nodes_show_the_instance_name_and_the_node_type_smaller() -> None:
+    from pathlib import Path
+
+    from bt_linebot.agent.tree_loader import load_tree
+
+    root = load_tree(Path(__file__).resolve().parents[2] / "trees" / "seed_agent.xml")
+    dot = TreeGraph(root).dot()
+    assert '<B>follow line</B><BR/><FONT POINT-SIZE="8"><I>FollowLine</I></FONT>' in dot
+    assert '<B>drive</B><BR/><FONT POINT-SIZE="8"><I>fallback</I></FONT>' in dot
