@@ -176,10 +176,10 @@ def label_groups(xs: Sequence[float], ys: Sequence[float], radius: float) -> lis
 
 
 def _label_radius(ax: Axes) -> float:
-    """How close (metres) two labelled points may be before their labels overlap: ~4 % of the view."""
+    """How close (metres) two labelled points may be before their labels overlap: ~8 % of the view."""
     x0, x1 = ax.get_xlim()
     y0, y1 = ax.get_ylim()
-    return 0.04 * max(abs(x1 - x0), abs(y1 - y0))
+    return 0.08 * max(abs(x1 - x0), abs(y1 - y0))
 
 
 def _draw_time_marks(ax: Axes, trace: TraceLike) -> None:
@@ -215,8 +215,8 @@ def _draw_events(ax: Axes, events: Sequence[Mapping[str, Any]]) -> list[Artist]:
             # Every lap ends at the start line: one label per place ("laps 1, 2, 3"), not a pile.
             for group in label_groups(xs, ys, _label_radius(ax)):
                 numbers = ", ".join(str(k + 1) for k in group)
-                text = f"lap{'s' * (len(group) > 1)} {numbers}"
-                ax.annotate(text, (xs[group[0]], ys[group[0]]), xytext=(6, -10), textcoords="offset points",
+                caption = f"lap{'s' * (len(group) > 1)} {numbers}"
+                ax.annotate(caption, (xs[group[0]], ys[group[0]]), xytext=(6, -10), textcoords="offset points",
                             fontsize=7, color=colour, fontweight="bold", zorder=13,
                             bbox={"facecolor": "#000000", "alpha": 0.55, "edgecolor": "none", "pad": 1.5})
         handles.append(Line2D([], [], marker=marker, linestyle="none", markerfacecolor=colour, markeredgecolor="black",
