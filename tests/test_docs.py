@@ -18,14 +18,14 @@ from bt_linebot.cli import main
 REPO = Path(__file__).resolve().parent.parent
 PAGES = [REPO / "README.md", *sorted((REPO / "docs").glob("*.md"))]
 sys.path.insert(0, str(REPO / "docs"))
-import update_visuals  # noqa: E402  (docs/update_visuals.py: the generator of the snapshot story)
+import update_visuals  # docs/update_visuals.py: the generator of the snapshot story
 
 
 def documented_commands() -> list[tuple[str, str]]:
     """``(page, command)`` for every line of a ``bash`` block that is a ``bt-linebot`` or ``cp`` command."""
     found: list[tuple[str, str]] = []
     for page in PAGES:
-        for block in re.findall(r"```bash\n(.*?)```", page.read_text(encoding="utf-8"), flags=re.S):
+        for block in re.findall(r"```bash\n(.*?)```", page.read_text(encoding="utf-8"), flags=re.DOTALL):
             for line in block.replace("\\\n", " ").splitlines():
                 command = line.split("&&")[-1].strip()  # the README's set-up lines end with the command
                 if command.startswith(("bt-linebot ", "cp ")):

@@ -147,7 +147,7 @@ def _shadowed(fallback: py_trees.composites.Selector, shown: dict[int, str]) -> 
         if claims is None:
             continue
         if claims <= covered:
-            first = claimed_by[sorted(claims)[0]]
+            first = claimed_by[min(claims)]
             others = sorted({shown[id(claimed_by[c])] for c in claims})
             out.append((child, (
                 f"`{shown[id(child)]}` ({type(child).__name__}) can never run: in fallback `{shown[id(fallback)]}`, "

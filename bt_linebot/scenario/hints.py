@@ -58,8 +58,9 @@ def radian_lookalikes(scenario: Scenario) -> list[tuple[Path_, str]]:
         meant = looks_like_radians(value)
         if meant is not None:
             name, degrees = meant
-            found.append((path, f"{'.'.join(_parts(path))} is {value:g}: angles are in degrees, and {value:g} looks "
-                                f"like {name} radians; for {degrees} degrees write `{path[-1]}: {degrees}`"))
+            message = (f"{'.'.join(_parts(path))} is {value:g}: angles are in degrees, and {value:g} looks like "
+                       f"{name} radians; for {degrees} degrees write `{path[-1]}: {degrees}`")
+            found.append((path, message))
     return found
 
 

@@ -44,7 +44,9 @@ def geometry_of_valid_parts(located: Located, dirs: dict[str, Path], source: Pat
     Returns:
         Diagnostics not already about a part that failed the schema; empty when nothing can be compiled.
     """
-    from bt_linebot.scenario.compiler import compile_world  # the compiler imports the models too
+    from bt_linebot.scenario.compiler import (
+        compile_world,  # the compiler imports the models too
+    )
 
     try:
         Scenario.model_validate(located.data)
@@ -79,10 +81,11 @@ def _set_aside(data: Any, loc: Path_) -> Path_ | None:
         return None  # the centre line itself (absolute obstacles are placed against its start)
     for prefix, stand_in in _STAND_INS.items():
         n = len(prefix)
-        if loc[:n] == prefix and len(loc) > n and isinstance(loc[n], int):
+        index = loc[n] if len(loc) > n else None
+        if loc[:n] == prefix and isinstance(index, int):
             items = _at(data, prefix)
-            if isinstance(items, list) and loc[n] < len(items):
-                items[loc[n]] = copy.deepcopy(stand_in)
+            if isinstance(items, list) and index < len(items):
+                items[index] = copy.deepcopy(stand_in)
                 return loc[: n + 1]
             return None
         if loc[:n] == prefix:

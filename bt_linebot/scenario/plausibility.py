@@ -79,9 +79,13 @@ def _time_limit(world: World, located: Located) -> list[Diagnostic]:
         return []
     where: Path_ = ("challenge", "time_limit") if ("challenge", "time_limit") in located.values else ("challenge",)
     return [_at(located, where, (
-        f"challenge.time_limit is {limit:g} s, less than the ideal time of {ideal:.1f} s ({laps} lap"
+        f"challenge.time_limit is {limit:g} s, less than the ideal time of {_seconds(ideal)} s ({laps} lap"
         f"{'s' * (laps != 1)} of the {world.length:.2f} m path at full speed, {world.robot.speed_at_100:g} m/s): "
         "no robot can finish in time"))]
+
+
+def _seconds(value: float) -> str:
+    return f"{value:.1f}" if value < 1e6 else f"{value:.3g}"
 
 
 def min_obstacle_arc_radius(robot: RobotConfig) -> float:

@@ -33,7 +33,7 @@ def refused(argv: list[str], capsys: pytest.CaptureFixture[str]) -> list[str]:
     err = capsys.readouterr().err
     assert status == 2, err
     assert "Traceback" not in err
-    return err.splitlines()
+    return [line for line in err.splitlines() if ": warning: " not in line]  # SHORT's time limit is one
 
 
 def test_json_onto_the_scenario_is_refused_and_the_scenario_kept(files: Path, capsys) -> None:  # type: ignore[no-untyped-def]
