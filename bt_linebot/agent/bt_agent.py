@@ -17,7 +17,7 @@ from py_trees.common import Access, Status
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour
-from bt_linebot.agent.tree_loader import load_tree, main_tree_ports
+from bt_linebot.agent.tree_loader import load_tree, load_tree_from_string, main_tree_ports
 from bt_linebot.robot.config import RobotConfig
 from bt_linebot.scenario.world import GoalStep, World
 from bt_linebot.sim.observation import Observation
@@ -83,6 +83,8 @@ class BehaviourTreeAgent:
             (:class:`bt_linebot.runner.Episode`), the agent takes the world's mission and start
             placement (:func:`challenge_inputs`, for the ports the tree declares). Given, they are
             used as they are, for every world.
+        text: The tree's XML when it differs from the file's (a sweep's ``--set`` values applied);
+            ``tree_path`` still names it in diagnostics and labels.
 
     Attributes:
         tree: The :class:`py_trees.trees.BehaviourTree`; add post-tick handlers to it (snapshots).
@@ -94,11 +96,19 @@ class BehaviourTreeAgent:
         TreeError: The file is invalid (located diagnostics).
     """
 
-    def __init__(self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None) -> None:
+    def __init__(
+        self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None, *, text: str | None = None
+    ) -> None:
         self.tree_path = Path(tree_path)
+        self._text = text
         self._mission_given = input_mappings is not None
         self._inputs = dict(input_mappings or {})
-        self._build(load_tree(self.tree_path, input_mappings))
+        self._build(self._load(input_mappings))
+
+    def _load(self, input_mappings: Mapping[str, object] | None) -> py_trees.behaviour.Behaviour:
+        if self._text is None:
+            return load_tree(self.tree_path, input_mappings)
+        return load_tree_from_string(self._text, str(self.tree_path), input_mappings)
 
     def adopt_challenge(self, world: World) -> None:
         """Take *world*'s mission (goal, start placement) unless the caller gave the inputs.
@@ -116,7 +126,7 @@ class BehaviourTreeAgent:
             return
         old = self.tree
         self._inputs = inputs
-        self._build(load_tree(self.tree_path, inputs))
+        self._build(self._load(inputs))
         self.tree.visitors.extend(old.visitors)
         self.tree.pre_tick_handlers.extend(old.pre_tick_handlers)
         self.tree.post_tick_handlers.extend(old.post_tick_handlers)
