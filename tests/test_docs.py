@@ -16,7 +16,10 @@ import pytest
 from bt_linebot.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
-PAGES = [REPO / "README.md", *sorted((REPO / "docs").glob("*.md"))]
+#: The pages checked here. docs/sweeps.md, docs/gym.md and later pages document commands that run
+#: whole sweeps or trainings (minutes each); their own tests run them at a small size.
+PAGES = [REPO / "README.md", *(REPO / "docs" / f"{name}.md" for name in ("architecture", "scenarios", "agent",
+                                                                           "visuals"))]
 sys.path.insert(0, str(REPO / "docs"))
 import update_visuals  # docs/update_visuals.py: the generator of the snapshot story
 
