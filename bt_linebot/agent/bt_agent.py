@@ -17,7 +17,8 @@ from py_trees.common import Access, Status
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour
-from bt_linebot.agent.tree_loader import load_tree, load_tree_from_string, main_tree_ports
+from bt_linebot.agent.node_registry import NodeRegistry
+from bt_linebot.agent.tree_file import TreeFile
 from bt_linebot.robot.config import RobotConfig
 from bt_linebot.scenario.world import GoalStep, World
 from bt_linebot.sim.observation import Observation
@@ -64,25 +65,28 @@ def challenge_inputs(world: World) -> dict[str, str]:
     return inputs
 
 
-def declared_inputs(tree_path: str | Path) -> frozenset[str]:
-    """The ports the tree file's main ``<BehaviorTree>`` declares (the inputs it accepts).
+def declared_inputs(tree_path: str | Path | TreeFile) -> frozenset[str]:
+    """The ports the tree file's main tree declares (the inputs it accepts).
 
     Raises:
         TreeError: The file is invalid.
     """
-    return main_tree_ports(tree_path)
+    tree = tree_path if isinstance(tree_path, TreeFile) else TreeFile.read(tree_path)
+    return frozenset(tree.ports)
 
 
 class BehaviourTreeAgent:
     """Drives the robot with a py_trees behaviour tree loaded from BehaviorTree.CPP v4 XML.
 
     Args:
-        tree_path: The tree file.
+        tree_path: The tree file, or a :class:`~bt_linebot.agent.tree_file.TreeFile` already read.
         input_mappings: Values for the main tree's ports, e.g. :func:`mission_inputs` of the goal.
             None (the default) means "the challenge's own": when a run starts
             (:class:`bt_linebot.runner.Episode`), the agent takes the world's mission and start
             placement (:func:`challenge_inputs`, for the ports the tree declares). Given, they are
             used as they are, for every world.
+        registry: The behaviour nodes the tree may use when ``tree_path`` is a file name (default:
+            the built-in ones; :func:`~bt_linebot.agent.node_registry.load_registry` adds yours).
         text: The tree's XML when it differs from the file's (a sweep's ``--set`` values applied);
             ``tree_path`` still names it in diagnostics and labels.
 
@@ -91,24 +95,26 @@ class BehaviourTreeAgent:
             An agent built without ``input_mappings`` may rebuild its tree when it adopts a world's
             mission (see :meth:`adopt_challenge`): attach to the tree after creating the episode.
         tree_path: The file the tree came from.
+        tree_file: The checked file (its nodes, with their BT.CPP ``_uid``).
 
     Raises:
         TreeError: The file is invalid (located diagnostics).
     """
 
     def __init__(
-        self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None, *, text: str | None = None
+        self, tree_path: str | Path | TreeFile, input_mappings: Mapping[str, object] | None = None,
+        registry: NodeRegistry | None = None, *, text: str | None = None,
     ) -> None:
-        self.tree_path = Path(tree_path)
-        self._text = text
+        if isinstance(tree_path, TreeFile):
+            self.tree_file = tree_path
+        elif text is not None:
+            self.tree_file = TreeFile.from_string(text, str(tree_path), registry)
+        else:
+            self.tree_file = TreeFile.read(tree_path, registry)
+        self.tree_path = Path(self.tree_file.source)
         self._mission_given = input_mappings is not None
         self._inputs = dict(input_mappings or {})
-        self._build(self._load(input_mappings))
-
-    def _load(self, input_mappings: Mapping[str, object] | None) -> py_trees.behaviour.Behaviour:
-        if self._text is None:
-            return load_tree(self.tree_path, input_mappings)
-        return load_tree_from_string(self._text, str(self.tree_path), input_mappings)
+        self._build(self.tree_file.build(input_mappings))
 
     def adopt_challenge(self, world: World) -> None:
         """Take *world*'s mission (goal, start placement) unless the caller gave the inputs.
@@ -120,13 +126,13 @@ class BehaviourTreeAgent:
         """
         if self._mission_given:
             return
-        accepted = declared_inputs(self.tree_path)
+        accepted = declared_inputs(self.tree_file)
         inputs: dict[str, object] = {k: v for k, v in challenge_inputs(world).items() if k in accepted}
         if inputs == self._inputs:
             return
         old = self.tree
         self._inputs = inputs
-        self._build(self._load(inputs))
+        self._build(self.tree_file.build(inputs))
         self.tree.visitors.extend(old.visitors)
         self.tree.pre_tick_handlers.extend(old.pre_tick_handlers)
         self.tree.post_tick_handlers.extend(old.post_tick_handlers)

@@ -14,8 +14,9 @@ from typing import Any
 
 from bt_linebot.errors import ScenarioError
 from bt_linebot.scenario.hints import TREE_AS_SCENARIO, tree_given_as_scenario
-from bt_linebot.scenario.paths import UnusableNameError, file_kind, resolve_name
-from bt_linebot.scenario.yamlio import MAX_BYTES, Loc, Located, Path_, decode, parse
+from bt_linebot.scenario.paths import UnusableNameError, resolve_name
+from bt_linebot.scenario.yamlio import Loc, Located, Path_, decode, parse
+from bt_linebot.textio import file_kind, read_bounded
 
 #: How many files an ``extends`` chain may span.
 MAX_CHAIN = 16
@@ -29,19 +30,12 @@ def read_file(path: Path, display: str) -> Located:
     """
     try:
         mode = os.stat(path).st_mode
-        if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
-            raise ScenarioError.single(display, 0, 0, f"is not a regular file ({file_kind(mode)}), not a scenario file")
-        # Bounded all the same: a regular file may still be huge (decode refuses anything this long).
-        with path.open("rb") as stream:
-            raw = stream.read(MAX_BYTES + 1)
-    except IsADirectoryError:
-        raise ScenarioError.single(display, 0, 0, "is a directory, not a scenario file") from None
-    except FileNotFoundError:
-        raise ScenarioError.single(display, 0, 0, "no such file") from None
-    except OSError as error:
-        raise ScenarioError.single(display, 0, 0, f"cannot read: {error.strerror or error}") from None
-    except ValueError:  # only from Python callers: a command line cannot carry a NUL byte
-        raise ScenarioError.single(display.replace("\0", "\\0"), 0, 0, "the file name contains a NUL byte") from None
+    except (OSError, ValueError):
+        mode = None  # missing, unreadable or an unusable name: read_bounded says which
+    if mode is not None and not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+        raise ScenarioError.single(display, 0, 0, f"is not a regular file ({file_kind(mode)}), not a scenario file")
+    # Bounded all the same: a regular file may still be huge (decode refuses anything this long).
+    raw = read_bounded(path, display, ScenarioError, what="a scenario file")
     text = decode(raw, display)
     if tree_given_as_scenario(text):
         raise ScenarioError.single(display, 1, 1, TREE_AS_SCENARIO)

@@ -253,17 +253,21 @@ class Prepared:
         return next((task for task in self.tasks if task.key == key), None)
 
 
-def prepare(specs: Iterable[RunSpec]) -> Prepared:
+def prepare(specs: Iterable[RunSpec], nodes: Sequence[str] = ()) -> Prepared:
     """Resolve specs into tasks: compile each scenario once, validate each tree and its settings once.
+
+    ``nodes`` are the ``--nodes`` files or modules the trees' own behaviours come from.
 
     Raises:
         InputError: Every problem found, in every scenario, tree and setting, at once.
     """
+    from bt_linebot.agent.node_registry import load_registry
     from bt_linebot.agent.tree_loader import main_tree_ports
     from bt_linebot.cli.run import resolve_tree
     from bt_linebot.scenario import load_world
 
     specs = list(specs)
+    registry = load_registry(nodes)
     problems: list[Diagnostic] = []
     worlds: dict[str, tuple[World, str] | None] = {}
     for spec in specs:
@@ -278,7 +282,7 @@ def prepare(specs: Iterable[RunSpec]) -> Prepared:
     trees: dict[str, tuple[str, bytes] | None] = {}
     texts: dict[tuple[str, tuple[tuple[str, str], ...]], str | None] = {}
     tasks: list[Task] = []
-    inputs: set[Path] = {Path(s).resolve() for s in worlds}
+    inputs: set[Path] = {Path(s).resolve() for s in worlds} | {Path(n).resolve() for n in nodes if n.endswith(".py")}
     for spec in specs:
         loaded = worlds[spec.scenario]
         if loaded is None:
@@ -298,7 +302,7 @@ def prepare(specs: Iterable[RunSpec]) -> Prepared:
             continue
         if tree_path not in trees:
             try:
-                main_tree_ports(tree_path)  # the file itself is valid: its own located errors
+                main_tree_ports(tree_path, registry)  # the file itself is valid: its own located errors
                 raw = Path(tree_path).read_bytes()
                 trees[tree_path] = (file_digest(tree_path), raw)
                 inputs.add(Path(tree_path).resolve())
@@ -314,7 +318,7 @@ def prepare(specs: Iterable[RunSpec]) -> Prepared:
             try:
                 if spec.settings:
                     check_targets(tree_path, raw, _settings_of(spec))
-                texts[text_key] = (checked_tree_text(tree_path, raw, spec.settings) if spec.settings
+                texts[text_key] = (checked_tree_text(tree_path, raw, spec.settings, registry) if spec.settings
                                    else apply_settings(raw, ()))
             except InputError as error:
                 texts[text_key] = None
@@ -325,7 +329,7 @@ def prepare(specs: Iterable[RunSpec]) -> Prepared:
         seed = world.seed if spec.seed is None else spec.seed
         shown_tree = spec.tree if spec.tree is not None else shown_path(tree_path)  # as given, like the scenario
         tasks.append(Task(spec=spec, tree=shown_tree, seed=seed, scenario_digest=digest,
-                          tree_digest=tree_digest, tree_text=text))
+                          tree_digest=tree_digest, tree_text=text, nodes=tuple(nodes)))
     if problems:
         raise InputError(problems)
     for world, _ in (w for w in worlds.values() if w is not None):

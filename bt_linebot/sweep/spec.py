@@ -99,6 +99,8 @@ class Task:
     scenario_digest: str
     tree_digest: str
     tree_text: str
+    nodes: tuple[str, ...] = ()
+    """``--nodes`` files or modules the tree's own behaviours come from (loaded again in each worker)."""
 
     @property
     def key(self) -> tuple[Any, ...]:
