@@ -67,6 +67,7 @@ def test_every_python_name_the_docs_give_exists() -> None:
     for page in PAGES:
         names |= set(re.findall(r"`?(bt_linebot(?:\.[A-Za-z_][A-Za-z0-9_]*)+)", page.read_text(encoding="utf-8")))
     assert "bt_linebot.runner.run_episode" in names
+    names.discard("bt_linebot.nodes")  # the entry-point group for users' nodes, not a module
     missing = []
     for name in sorted(names):
         parts = name.split(".")
