@@ -11,13 +11,17 @@ and that is the first thing a student debugging a tree needs to see.
 
 from __future__ import annotations
 
+import json
+import math
 import xml.etree.ElementTree as ET
-from typing import cast
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, cast
 
 from rich.table import Table
 from rich.text import Text
 
-from bt_linebot.runner import RunResult
+if TYPE_CHECKING:  # the runner imports the referee; only types flow back
+    from bt_linebot.runner import RunResult
 
 
 DISAGREE_STYLE = "bold yellow"
@@ -76,8 +80,33 @@ def verdict_table(result: RunResult) -> Table:
     return table
 
 
+def failure_reasons(criteria: Sequence[Any]) -> list[str]:
+    """``goal1_laps: 1 of 2 (expected 2 laps ...)`` per failed criterion; unreached goal steps counted once."""
+    failed = [c for c in criteria if not c.passed]
+    # Goal steps after the first unmet one all read "not reached": one count says it better.
+    unreached = [c for c in failed if c.actual.strip().lower() == "not reached"]
+    reasons = [f"{c.name}: {c.actual} (expected {c.expected})" for c in failed if c not in unreached]
+    if unreached:
+        reasons.append(f"{len(unreached)} later goal step{'s' if len(unreached) > 1 else ''} not reached")
+    return reasons
+
+
+def verdict_line(result: RunResult) -> str:
+    """The verdict in one line (what ``run --quiet`` prints).
+
+    ``challenge1 (seed 1): PASSED in 52.39 s`` or ``challenge1 (seed 1): FAILED: time_limit: goal not
+    complete at 2 s (expected goal complete within 2 s); ...``.
+    """
+    head = f"{result.scenario} (seed {result.seed})"
+    if result.passed:
+        return f"{head}: PASSED in {cast(float, result.metrics['sim_time']):.2f} s"
+    return f"{head}: FAILED: {'; '.join(failure_reasons(result.criteria)) or 'no criteria'}"
+
+
 def _number(value: object, unit: str, digits: int) -> str:
-    return "n/a" if value is None else f"{cast(float, value):.{digits}f} {unit}"
+    if value is None or not math.isfinite(cast(float, value)):
+        return "n/a"
+    return f"{cast(float, value):.{digits}f} {unit}"
 
 
 def metrics_line(result: RunResult, wall: float | None = None) -> Text:
@@ -107,11 +136,31 @@ def metrics_line(result: RunResult, wall: float | None = None) -> Text:
     return Text(" | ").join(Text(p) if isinstance(p, str) else p for p in parts)
 
 
+def finite(value: Any) -> Any:
+    """*value* with every NaN or infinite float (at any depth) replaced by None.
+
+    JSON has no NaN or Infinity (Python's ``json`` writes them, and strict readers then refuse the
+    whole report): a measurement that has no finite value is reported as null.
+    """
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {key: finite(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [finite(item) for item in value]
+    return value
+
+
+def report_json(result: RunResult) -> str:
+    """The ``--json`` report as strict JSON text (no NaN or Infinity), indented, with a final newline."""
+    return json.dumps(json_report(result), indent=2, allow_nan=False) + "\n"
+
+
 def json_report(result: RunResult) -> dict[str, object]:
     """The ``--json`` report: :meth:`RunResult.to_dict` with ``metrics.agent_laps`` beside ``laps``.
 
     ``agent_laps`` is the agent's own count (null when the agent keeps none); the whole belief stays
-    under ``agent_belief``.
+    under ``agent_belief``. Non-finite numbers are null (:func:`finite`).
     """
     report = result.to_dict()
     metrics: dict[str, object] = {}
@@ -120,7 +169,7 @@ def json_report(result: RunResult) -> dict[str, object]:
         if key == "laps":
             metrics["agent_laps"] = agent_laps(result)
     report["metrics"] = metrics
-    return report
+    return cast(dict[str, object], finite(report))
 
 
 def junit_xml(result: RunResult) -> str:

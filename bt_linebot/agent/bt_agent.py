@@ -84,6 +84,10 @@ class BehaviourTreeAgent:
     Args:
         tree_path: The tree file, or a :class:`~bt_linebot.agent.tree_file.TreeFile` already read.
         input_mappings: Values for the main tree's ports, e.g. :func:`mission_inputs` of the goal.
+            None (the default) means "the challenge's own": when a run starts
+            (:class:`bt_linebot.runner.Episode`), the agent takes the world's mission and start
+            placement (:func:`challenge_inputs`, for the ports the tree declares). Given, they are
+            used as they are, for every world.
         registry: The behaviour nodes the tree may use when ``tree_path`` is a file name (default:
             the built-in ones; :func:`~bt_linebot.agent.node_registry.load_registry` adds yours).
         text: The tree's XML when it differs from the file's (a sweep's ``--set`` values applied);
@@ -91,6 +95,8 @@ class BehaviourTreeAgent:
 
     Attributes:
         tree: The :class:`py_trees.trees.BehaviourTree`; add post-tick handlers to it (snapshots).
+            An agent built without ``input_mappings`` may rebuild its tree when it adopts a world's
+            mission (see :meth:`adopt_challenge`): attach to the tree after creating the episode.
         tree_path: The file the tree came from.
         tree_file: The checked file (its nodes, with their BT.CPP ``_uid``).
 
@@ -109,7 +115,32 @@ class BehaviourTreeAgent:
         else:
             self.tree_file = TreeFile.read(tree_path, registry)
         self.tree_path = Path(self.tree_file.source)
-        root = self.tree_file.build(input_mappings)
+        self._mission_given = input_mappings is not None
+        self._inputs = dict(input_mappings or {})
+        self._build(self.tree_file.build(input_mappings))
+
+    def adopt_challenge(self, world: World) -> None:
+        """Take *world*'s mission (goal, start placement) unless the caller gave the inputs.
+
+        Called by :class:`bt_linebot.runner.Episode` before a run, so that
+        ``run_episode(load_world("scenarios/challenge3.yaml"), BehaviourTreeAgent(tree))`` runs
+        challenge 3's mission, not the one written in the tree file. The tree is rebuilt only when
+        the mission differs from the one it was built with; its tick handlers and visitors are kept.
+        """
+        if self._mission_given:
+            return
+        accepted = declared_inputs(self.tree_file)
+        inputs: dict[str, object] = {k: v for k, v in challenge_inputs(world).items() if k in accepted}
+        if inputs == self._inputs:
+            return
+        old = self.tree
+        self._inputs = inputs
+        self._build(self.tree_file.build(inputs))
+        self.tree.visitors.extend(old.visitors)
+        self.tree.pre_tick_handlers.extend(old.pre_tick_handlers)
+        self.tree.post_tick_handlers.extend(old.post_tick_handlers)
+
+    def _build(self, root: py_trees.behaviour.Behaviour) -> None:
         quieten(root)  # composites' stop without py_trees' debug strings
         self.tree = py_trees.trees.BehaviourTree(root=root)
         self._nodes: list[LinebotBehaviour] = [n for n in root.iterate() if isinstance(n, LinebotBehaviour)]

@@ -1,8 +1,8 @@
 """``bt-linebot run SCENARIO [--tree FILE] [--seed N] [--json FILE|-] [--junit FILE] [--quiet]
-[--plot FILE] [--gif FILE] [--snapshots DIR [--snapshots-max N]] [--html FILE]``.
+[--plot FILE] [--gif FILE [--gif-width PX]] [--snapshots DIR [--snapshots-max N]] [--html FILE]``.
 
 Runs one challenge headless and prints the referee's verdict: a table with one row per criterion
-(expected, actual, PASS/FAIL) and a line of metrics. ``--json`` writes the report of SPEC section 2
+(expected, actual, PASS/FAIL) and a line of metrics (``--quiet``: the one-line verdict only). ``--json`` writes the report of SPEC section 2
 (``-`` for stdout, in which case the table goes to stderr), ``--junit`` a JUnit XML file with one
 test case per criterion. Exit status: 0 passed, 1 failed, 2 invalid input.
 
@@ -13,49 +13,31 @@ agent, run, report) so that options can be added at the step they belong to.
 from __future__ import annotations
 
 import argparse
-import json
+import io
 import os
 import re
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
-import bt_linebot
 from bt_linebot.agent.protocol import Agent
+from bt_linebot.api import DEFAULT_TREE  # the seed agent's tree: no --tree, no agent.tree
 from bt_linebot.cli.agent_options import (
     add_btlog_option, add_nodes_option, attach_btlog, check_btlog, node_registry, write_btlog,
 )
-from bt_linebot.report import json_report, junit_xml, metrics_line, verdict_table
-from bt_linebot.errors import InputError
-from bt_linebot.render.output import check_output_file, write_text
+from bt_linebot.report import junit_xml, metrics_line, report_json, verdict_line, verdict_table
+from bt_linebot.errors import Diagnostic, InputError
+from bt_linebot.render.output import atomic_output, check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import World, load_world
 
 if TYPE_CHECKING:
     from bt_linebot.agent.node_registry import NodeRegistry
 
-DEFAULT_TREE_NAME = "seed_agent.xml"
-"""The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
-_PACKAGE = Path(bt_linebot.__file__).resolve().parent
-DEFAULT_TREE_PLACES = (_PACKAGE.parent / "trees", _PACKAGE / "trees")
-"""Where it is looked for: the repository's ``trees/`` (a source checkout, where users edit it), then
-the copy an installed package ships (``bt_linebot/trees/``, put there by the build)."""
-
-
-def default_tree() -> Path:
-    """The default tree file: the first of :data:`DEFAULT_TREE_PLACES` that has it (else the first place)."""
-    for place in DEFAULT_TREE_PLACES:
-        if (place / DEFAULT_TREE_NAME).is_file():
-            return place / DEFAULT_TREE_NAME
-    return DEFAULT_TREE_PLACES[0] / DEFAULT_TREE_NAME
-
-
-DEFAULT_TREE = default_tree()
-
 REPORT_WIDTH = 120
-"""Width of the verdict table when the output is not a terminal."""
+"""Most columns the verdict table takes when the output is not a terminal (lines are not padded to it)."""
 
 PROGRESS_AFTER = 2.0
 """Wall seconds a run must take before the progress bar appears."""
@@ -77,7 +59,8 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--seed", metavar="N", default=None, help="random seed (default: the scenario's seed)")
     parser.add_argument("--json", metavar="FILE|-", default=None, help="write the JSON report here (- for stdout)")
     parser.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report here")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
+    parser.add_argument("--quiet", action="store_true",
+                        help="print only the one-line verdict: no table, no progress bar, no notes on stderr")
     add_nodes_option(parser)
     add_btlog_option(parser)
     pictures = parser.add_argument_group("pictures (drawn after the run from its trace)")
@@ -85,8 +68,10 @@ def register(subparsers: Any) -> None:
                           help="the track with the robot's path coloured by behaviour (.png, .svg or .pdf)")
     pictures.add_argument("--gif", metavar="FILE", default=None,
                           help="an animation of the run (.gif; .mp4 when ffmpeg is installed)")
+    pictures.add_argument("--gif-width", metavar="PX", default=None,
+                          help="width of the animation in pixels (default 800; 200-4000)")
     pictures.add_argument("--snapshots", metavar="DIR", default=None,
-                          help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, index")
+                          help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, NNNN.png, index")
     pictures.add_argument("--snapshots-max", metavar="N", type=int, default=200,
                           help="keep at most N snapshots (default 200); later changes are counted, not kept")
     pictures.add_argument("--html", metavar="FILE", default=None,
@@ -154,6 +139,10 @@ def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
         from bt_linebot.render.animation import check_animation_target
 
         outputs["gif"] = check_animation_target(gif, option="--gif")
+    width = getattr(args, "gif_width", None)
+    if width is not None and gif is None:
+        raise InputError.single("--gif-width", 0, 0, "sets the width of the --gif animation: give --gif FILE too")
+    args.gif_width = parse_gif_width(width)
     if getattr(args, "snapshots_max", 1) < 1:
         raise InputError.single("--snapshots-max", 0, 0, f"must be 1 or more, got {args.snapshots_max}")
     if snapshots is not None:
@@ -163,6 +152,19 @@ def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
 
         outputs["html"] = check_replay_target(args.html)
     return outputs
+
+
+def parse_gif_width(text: str | int | None) -> int:
+    """The ``--gif-width`` value in pixels (the default when not given)."""
+    from bt_linebot.render.animation import DEFAULT_WIDTH_PX, WIDTH_RANGE_PX
+
+    if text is None:
+        return DEFAULT_WIDTH_PX
+    low, high = WIDTH_RANGE_PX
+    if isinstance(text, int) or (_SEED.fullmatch(text) is not None and len(text) <= 6):
+        if low <= int(text) <= high:
+            return int(text)
+    raise InputError.single("--gif-width", 0, 0, f"must be a whole number of pixels from {low} to {high}, got {text}")
 
 
 def check_snapshot_dir(path: str, option: str = "--snapshots") -> Path:
@@ -198,6 +200,21 @@ def check_snapshot_dir(path: str, option: str = "--snapshots") -> Path:
     return target
 
 
+def guard_outputs(args: argparse.Namespace, world: World, tree_path: Path) -> None:
+    """Refuse an output that names an input of the run or another output (see :mod:`bt_linebot.cli.outputs`)."""
+    from bt_linebot.cli.outputs import OutputPlan, snapshot_file
+
+    plan = OutputPlan()
+    for option in ("json", "junit", "plot", "gif", "btlog"):
+        plan.output(f"--{option}", getattr(args, option, None))
+    plan.output_dir("--snapshots", getattr(args, "snapshots", None), owns=snapshot_file)
+    plan.scenario_inputs(world)
+    plan.input(tree_path, "the behaviour tree")
+    for node_file in getattr(args, "nodes", None) or []:
+        plan.input(node_file, "a node file (--nodes)")
+    plan.check()
+
+
 def make_snapshot_dir(directory: Path | None) -> None:
     """Create the ``--snapshots`` directory (checked earlier), right before the run."""
     if directory is not None:
@@ -230,13 +247,15 @@ def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, out
     if plot_path is not None:
         from bt_linebot.render.run_plot import plot_result
 
-        plot_result(world, result, plot_path)
+        with atomic_output(plot_path) as temporary:
+            plot_result(world, result, temporary)
         note(args, f"wrote {plot_path}")
     gif_path = outputs.get("gif")
     if gif_path is not None:
         from bt_linebot.render.animation import animate_run
 
-        info = animate_run(world, result.trace, gif_path)
+        with atomic_output(gif_path) as temporary:
+            info = animate_run(world, result.trace, temporary, width_px=getattr(args, "gif_width", None))
         note(args, f"wrote {gif_path} ({info.frames} frames, {info.speedup:.1f}x real time)")
     snap_dir = outputs.get("snapshots")
     if recorder is not None and snap_dir is not None:
@@ -349,22 +368,46 @@ def report(result: RunResult, args: argparse.Namespace, outputs: dict[str, Path 
 
     to_stdout_json = args.json == "-"
     stream = sys.stderr if to_stdout_json else sys.stdout
-    # A terminal sets its own width; a log file or CI page gets room for the expected/actual texts.
-    width = None if stream.isatty() else REPORT_WIDTH
-    console = Console(file=stream, highlight=False, width=width)
-    console.print(verdict_table(result))
-    console.print(metrics_line(result, wall))
+    if args.quiet:
+        print(verdict_line(result), file=stream)
+    elif stream.isatty():
+        console = Console(file=stream, highlight=False)
+        console.print(verdict_table(result))
+        console.print(metrics_line(result, wall))
+    else:
+        # A log file or CI page: room for the expected/actual texts, but no padding to that width and
+        # the metrics on one line (rich pads and wraps to the console's width).
+        console = Console(file=io.StringIO(), highlight=False, width=REPORT_WIDTH, color_system=None)
+        with console.capture() as captured:
+            console.print(verdict_table(result))
+        lines = [line.rstrip() for line in captured.get().splitlines()]
+        stream.write("\n".join([*lines, str(metrics_line(result, wall))]) + "\n")
     if to_stdout_json:
-        sys.stdout.write(json.dumps(json_report(result), indent=2) + "\n")
+        sys.stdout.write(report_json(result))
         sys.stdout.flush()
     json_path = outputs["json"]
     if json_path is not None:
-        write_text(json_path, json.dumps(json_report(result), indent=2) + "\n")
+        write_text(json_path, report_json(result))
         note(args, f"wrote {json_path}")
     junit_path = outputs["junit"]
     if junit_path is not None:
         write_text(junit_path, junit_xml(result))
         note(args, f"wrote {junit_path}")
+
+
+def warn(warnings: Iterable[Diagnostic]) -> None:
+    """Print located warnings on stderr (also with ``--quiet``: they are about the input, like errors)."""
+    for caution in warnings:
+        print(caution.format(), file=sys.stderr)
+
+
+def warn_tree(tree_path: Path, agent: Agent) -> None:
+    """Print the tree's warnings (motor commands written as fractions, fallback children shadowed)."""
+    tree = getattr(agent, "tree", None)
+    if tree is not None:
+        from bt_linebot.agent.tree_warnings import tree_warnings
+
+        warn(tree_warnings(tree_path, tree.root))
 
 
 def note(args: argparse.Namespace, message: str) -> None:
@@ -378,9 +421,12 @@ def run(args: argparse.Namespace) -> int:
     seed = parse_seed(args.seed)
     outputs = check_outputs(args)
     world = load_world(args.scenario)
+    warn(world.warnings)
     tree_path = resolve_tree(args.tree, world)
+    guard_outputs(args, world, tree_path)
     # Called with two arguments unless --nodes is given: callers and tests replace make_agent(world, tree).
     agent = make_agent(world, tree_path, node_registry(args)) if args.nodes else make_agent(world, tree_path)
+    warn_tree(tree_path, agent)
     btlog = attach_btlog(agent, outputs.get("btlog"))
     recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
     make_snapshot_dir(outputs.get("snapshots"))  # every input is valid: only now is anything created

@@ -1,5 +1,7 @@
 """``bt-linebot tree TREE [--format unicode|ascii|dot|svg|png|btcpp] [-o FILE] [--nodes F]``: draw a tree.
 
+Located warnings (``FILE:LINE:COL: warning: ...``, exit status unchanged) flag a motor command written
+as a fraction and a fallback child that can never run (:mod:`bt_linebot.agent.tree_warnings`).
 Text, DOT and SVG go to stdout unless ``-o`` is given; PNG is binary and needs ``-o``. Without
 ``--format``, the format is taken from the ending of ``-o`` (``tree.svg``), else ``unicode``.
 ``btcpp`` (``-o tree.xml``) writes the tree in canonical BehaviorTree.CPP form with its node palette
@@ -74,6 +76,15 @@ def run(args: argparse.Namespace) -> int:
     if target is None and fmt == "png":
         raise InputError.single("--format", 0, 0, "png is a binary format: give -o FILE to write it")
     from bt_linebot.agent.tree_file import TreeFile  # the agent layer; imported when needed
+    from bt_linebot.agent.tree_warnings import tree_warnings
+    from bt_linebot.cli.outputs import OutputPlan
+
+    plan = OutputPlan()
+    plan.output("-o", args.output)
+    plan.input(args.tree, "the behaviour tree")
+    for node_file in getattr(args, "nodes", None) or []:
+        plan.input(node_file, "a node file (--nodes)")
+    plan.check()
 
     tree = TreeFile.read(args.tree, node_registry(args))
     if fmt == BTCPP:
@@ -81,7 +92,10 @@ def run(args: argparse.Namespace) -> int:
 
         data = canonical_xml(tree).encode("utf-8")
     else:
-        data = render_tree(tree.build(), fmt)
+        root = tree.build()
+        for caution in tree_warnings(args.tree, root):  # valid, but probably not meant
+            print(caution.format(), file=sys.stderr)
+        data = render_tree(root, fmt)
     if target is None:
         sys.stdout.write(data.decode("utf-8"))
         sys.stdout.flush()

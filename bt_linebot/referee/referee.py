@@ -283,7 +283,9 @@ class Referee:
             "collisions": self.collisions,
             "distance": round(self.distance, 4),
             **self._track.metrics(),
-            "stop_error": round(self.start_line_distance(step.x, step.y), 4),
+            # None when there is no start line to stop on (`start_line: null`): a distance to nothing.
+            "stop_error": round(self.start_line_distance(step.x, step.y), 4) if not self.world.start_line.is_empty
+            else None,
             "turnarounds": self.reversals,
             "goal_steps_done": self._goal.step,
             "goal_steps": len(self.goal),

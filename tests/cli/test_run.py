@@ -35,7 +35,7 @@ def scenario(tmp_path: Path):  # type: ignore[no-untyped-def]
 
 
 def test_a_passing_run_prints_the_verdict_table_and_exits_0(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
-    code = main(["run", str(scenario(ONE_LAP)), "--quiet"])
+    code = main(["run", str(scenario(ONE_LAP))])
     out = capsys.readouterr().out
     assert code == 0
     assert "PASSED" in out
@@ -47,7 +47,7 @@ def test_a_passing_run_prints_the_verdict_table_and_exits_0(scenario, capsys) ->
 
 
 def test_a_failing_run_exits_1_and_says_why(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
-    code = main(["run", str(scenario(TOO_SHORT)), "--quiet"])
+    code = main(["run", str(scenario(TOO_SHORT))])
     out = capsys.readouterr().out
     assert code == 1
     assert "FAILED" in out and "FAIL" in out
@@ -84,7 +84,7 @@ def test_an_agent_that_miscounts_its_laps_is_shown_disagreeing(scenario, tmp_pat
     monkeypatch.setattr(run_command, "make_agent", lambda world, tree: MiscountingFollower())
     report = tmp_path / "out.json"
     junit = tmp_path / "junit.xml"
-    code = main(["run", str(scenario(LAP_ONLY)), "--json", str(report), "--junit", str(junit), "--quiet"])
+    code = main(["run", str(scenario(LAP_ONLY)), "--json", str(report), "--junit", str(junit)])
     out = capsys.readouterr().out
     assert code == 0  # the referee's verdict does not depend on what the agent believes
     assert "1 laps (agent believes 5: disagrees with the referee)" in out
@@ -215,3 +215,58 @@ def test_progress_bar_appears_after_the_delay_and_is_removed(monkeypatch, capsys
     update(50.0, 100.0)
     close()
     assert any("sim" in chunk for chunk in tty.text)
+
+
+def test_quiet_prints_only_the_one_line_verdict(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    assert main(["run", str(scenario(TOO_SHORT)), "--quiet"]) == 1
+    captured = capsys.readouterr()
+    assert captured.out == (
+        "oval (seed 1): FAILED: goal1_laps: 0 of 1 (expected 1 lap travelling forward); time_limit: goal not "
+        "complete at 2 s (expected goal complete within 2 s)\n"
+    )
+    # Warnings are about the input, like errors: --quiet keeps them (this time limit cannot be met).
+    assert captured.err.endswith(": warning: challenge.time_limit is 2 s, less than the ideal time of 6.1 s (1 lap of "
+                                 "the 3.88 m path at full speed, 0.633 m/s): no robot can finish in time\n")
+    assert captured.err.count("\n") == 1
+
+
+def test_the_table_is_not_padded_when_stdout_is_not_a_terminal(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    main(["run", str(scenario(TOO_SHORT))])
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "oval (seed 1): FAILED"
+    assert all(line == line.rstrip() for line in lines)
+    assert max(len(line) for line in lines[:-1]) <= run_command.REPORT_WIDTH
+    assert lines[-1].startswith("sim 2.00 s | 0 laps") and lines[-1].endswith("x real time)")  # one line
+
+
+def test_no_report_holds_nan_or_infinity(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
+    # No start line: the distance to it was NaN, and `--json` wrote `"stop_error": NaN` (not JSON).
+    text = "version: 1\ntrack:\n  closed: false\n  start_line: null\n  path: [{straight: 1}]\n" \
+           "robot: {start: {at: 0}}\nchallenge: {time_limit: 1}\n"
+    assert main(["run", str(scenario(text)), "--json", "-", "--quiet"]) == 1
+    out = capsys.readouterr().out
+    assert "NaN" not in out and "Infinity" not in out
+    assert json.loads(out, parse_constant=lambda name: pytest.fail(f"{name} in the report"))["metrics"]["stop_error"] is None
+
+
+def test_the_json_report_turns_any_non_finite_number_into_null() -> None:
+    from bt_linebot.referee.report import finite
+
+    assert finite({"a": [1.0, float("nan"), {"b": float("-inf")}], "c": 2, "d": "x"}) == {
+        "a": [1.0, None, {"b": None}], "c": 2, "d": "x"}
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--gif", "x.gif", "--gif-width", "50"], "--gif-width:0:0: error: must be a whole number of pixels from 200 "
+                                                  "to 4000, got 50"),
+        (["--gif", "x.gif", "--gif-width", "wide"], "--gif-width:0:0: error: must be a whole number of pixels from "
+                                                    "200 to 4000, got wide"),
+        (["--gif-width", "800"], "--gif-width:0:0: error: sets the width of the --gif animation: give --gif FILE too"),
+    ],
+)
+def test_gif_width_is_checked_before_the_run(scenario, tmp_path: Path, capsys, argv: list[str], message: str) -> None:  # type: ignore[no-untyped-def]
+    argv = [a.replace("x.gif", str(tmp_path / "x.gif")) for a in argv]
+    assert main(["run", str(scenario(TOO_SHORT)), *argv]) == 2
+    assert capsys.readouterr().err.splitlines() == [message]
