@@ -15,7 +15,7 @@ from typing import Any
 from pathlib import Path
 
 import py_trees
-from py_trees.common import Access
+from py_trees.common import Access, Status
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LabelBoard, LinebotBehaviour, direct_access
