@@ -70,6 +70,9 @@ OBSTACLE_MET: Final = "/obstacle/met_at"
 OBSTACLE_CURVATURE: Final = "/obstacle/curvature"
 """Curvature (1/m, positive turning left) of the line followed just before the obstacle was met:
 the line beyond it is expected to continue on that arc."""
+OBSTACLE_LINE_HEADING: Final = "/obstacle/line_heading"
+"""Odometry direction (radians) the line found beyond the obstacle is expected to run where the
+sensor bar found it: which way, and how far, to turn onto it."""
 OBSTACLE_CORNERS: Final = "/obstacle/corners"
 """Corners turned since the obstacle was met (int)."""
 OBSTACLE_ACTIVE: Final = "/obstacle/active"
@@ -97,6 +100,7 @@ ALL_KEYS: Final[tuple[str, ...]] = (
     DONE,
     OBSTACLE_MET,
     OBSTACLE_CURVATURE,
+    OBSTACLE_LINE_HEADING,
     OBSTACLE_CORNERS,
     OBSTACLE_ACTIVE,
     OBSTACLE_WALL_SEEN,
@@ -132,6 +136,7 @@ def initial_values(robot: object) -> dict[str, object]:
         DONE: False,
         OBSTACLE_MET: (0.0, 0.0, 0.0),
         OBSTACLE_CURVATURE: 0.0,
+        OBSTACLE_LINE_HEADING: 0.0,
         OBSTACLE_CORNERS: 0,
         OBSTACLE_ACTIVE: False,
         OBSTACLE_WALL_SEEN: False,

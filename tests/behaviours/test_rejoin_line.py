@@ -16,10 +16,9 @@ AHEAD = DEFAULT_ROBOT.line_sensor_ahead
 
 @pytest.fixture(autouse=True)
 def line_runs_south(board):
-    """The robot heads east at the origin; the remembered line runs south under its bar: a right turn of 90."""
+    """The robot heads east at the origin; the line found runs south under its bar: a right turn of 90."""
     board[keys.POSE] = (0.0, 0.0, 0.0)
-    board[keys.OBSTACLE_MET] = (AHEAD, 0.5, -math.pi / 2)
-    board[keys.OBSTACLE_CURVATURE] = 0.0
+    board[keys.OBSTACLE_LINE_HEADING] = -math.pi / 2
 
 
 def test_forward_then_right_until_the_centre_sensor(board, make_node):
@@ -84,18 +83,71 @@ def test_interrupted_it_starts_with_the_forward_stretch(board, make_node):
     assert board[keys.COMMAND] == (40.0, 40.0)
 
 
+def drive_over(board, node, pattern, metres: float, step: float = 0.0025) -> None:
+    """Tick ``node`` while going forward ``metres``, the bits given by ``pattern(travelled)``."""
+    travelled = 0.0
+    while travelled < metres - 1e-9 and node.status in (Status.RUNNING, Status.INVALID):
+        board[keys.LINE] = bits(pattern(travelled))
+        tick(node)
+        advance(board, step)
+        travelled += step
+
+
 def test_a_line_met_at_a_shallow_angle_is_left_to_line_following(board, make_node):
+    # The line stays under the bar all along the forward stretch: it runs along the heading.
     node = make_node("RejoinLine")
     board[keys.OBSTACLE_ACTIVE] = True
-    board[keys.OBSTACLE_MET] = (-0.5, 0.1, math.radians(-20))  # runs 20 degrees right of the heading
-    board[keys.LINE] = bits("00110")
-    assert tick(node) is Status.SUCCESS
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-20)  # runs 20 degrees right of the heading
+    drive_over(board, node, lambda d: "00110" if d < 0.04 else "00011", 0.09)
+    assert node.status is Status.SUCCESS
     assert board[keys.OBSTACLE_ACTIVE] is False
+
+
+def slanted(theta_deg: float, start: float = -0.056):
+    """The bits over a 2 cm line running ``theta_deg`` clockwise of the heading (-90..90), met at lateral ``start``."""
+    offsets = DEFAULT_ROBOT.line_sensor_offsets
+    slope = math.tan(math.radians(theta_deg))
+
+    def pattern(travelled: float) -> str:
+        centre = start + travelled * slope  # where the line crosses the bar, right positive
+        half = 0.01 / math.cos(math.radians(theta_deg))
+        return "".join("1" if abs(-o - centre) <= half else "0" for o in offsets)
+
+    return pattern
+
+
+def test_the_turn_is_read_off_the_line_crossing_the_bar(board, make_node):
+    # Beyond an obstacle where a curve ends, the remembered arc says the line runs 30 degrees right of
+    # the heading; it runs 70. Handed to line following, a line entering the bar from the left was
+    # turned onto leftward (backward). Watched crossing the bar, it is turned onto rightward, and
+    # the search is not given up before 70 degrees.
+    node = make_node("RejoinLine", overshoot="20")
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-30)
+    drive_over(board, node, slanted(70.0), 0.08)
+    assert node.status is Status.RUNNING
+    board[keys.LINE] = bits("00000")
+    spin(board, node, -3.0, 1)
+    assert board[keys.COMMAND] == (40.0, -40.0)  # turning right
+    assert math.degrees(node._most) > 75.0
+    spin(board, node, -3.0, 40)  # 70 degrees
+    assert node.status is Status.RUNNING
+
+
+def test_a_line_moving_left_across_the_bar_runs_back_right_when_the_found_line_says_so(board, make_node):
+    # Moving left across the bar: it runs 60 degrees anticlockwise or 120 clockwise of the heading;
+    # the line found runs clockwise, so the robot turns right, far.
+    node = make_node("RejoinLine")
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-100)
+    drive_over(board, node, slanted(-60.0, start=0.056), 0.08)
+    board[keys.LINE] = bits("00000")
+    spin(board, node, -3.0, 1)
+    assert board[keys.COMMAND] == (40.0, -40.0)
+    assert math.degrees(node._most) > 150.0
 
 
 def test_a_line_running_to_the_left_is_turned_onto_leftward(board, make_node):
     node = make_node("RejoinLine", forward="0")
-    board[keys.OBSTACLE_MET] = (AHEAD, -0.5, math.pi / 2)  # the line runs north
+    board[keys.OBSTACLE_LINE_HEADING] = math.pi / 2  # the line runs north
     board[keys.LINE] = bits("00000")
     tick(node)
     assert board[keys.COMMAND] == (-40.0, 40.0)  # turning left
@@ -106,16 +158,15 @@ def test_a_line_running_to_the_left_is_turned_onto_leftward(board, make_node):
 
 
 def test_on_a_curve_the_turn_follows_the_bend(board, make_node):
-    # Met heading south 0.5 m north of the bar on a left-hand curve of radius 0.4: the line bends
-    # toward the east (it runs 67 degrees right of east there), so the robot (heading east) has less
-    # than 90 degrees to turn right, and gives up searching sooner than on a straight.
+    # The line found bends toward the east (it runs 67 degrees right of east there, as beyond an
+    # obstacle on a left-hand curve), so the robot (heading east) has less than 90 degrees to turn
+    # right, and gives up searching sooner than on a straight.
     node = make_node("RejoinLine", forward="0", overshoot="10")
-    board[keys.OBSTACLE_MET] = (AHEAD - 0.1, 0.5, -math.pi / 2)
-    board[keys.OBSTACLE_CURVATURE] = 2.5
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-67)
     board[keys.LINE] = bits("00000")
     tick(node)
     assert board[keys.COMMAND] == (40.0, -40.0)
     spin(board, node, -3.0, 40)  # 69 degrees, nothing seen
     assert node.status is Status.RUNNING
-    spin(board, node, -3.0, 10)  # 86 degrees: past 67 + 10
+    spin(board, node, -3.0, 5)  # 77 degrees: past 67 + 10
     assert node.status is Status.SUCCESS

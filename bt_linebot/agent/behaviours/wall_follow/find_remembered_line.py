@@ -6,7 +6,7 @@ import math
 from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
 
 _STRAIGHT = 1e-3
 """Curvature (1/m) under which the remembered line is taken as straight (radius over 1 km)."""
@@ -42,19 +42,23 @@ def along_and_off(point: tuple[float, float], met: tuple[float, float, float], c
     return size * angle, abs(math.hypot(ahead, left - radius) - size)
 
 
-def match_line(point: tuple[float, float], met: tuple[float, float, float], curvature: float) -> tuple[float, float, float]:
-    """How well ``point`` continues the line met at ``met``, bending by anything from 0 to ``curvature``.
+def match_line(
+    point: tuple[float, float], met: tuple[float, float, float], curvature: float, bend: float = 0.0
+) -> tuple[float, float, float]:
+    """How well ``point`` continues the line met at ``met``, bending by anything from 0 to ``curvature``, or ``bend`` either way.
 
     Measured just before an obstacle, the curvature says how the line bent there, not how it goes
     on under the obstacle: a curve may end there (the line straightens) or a straight may give way
-    to a curve. So the line beyond is looked for in the fan of arcs tangent to the heading at
-    ``met`` with curvatures between 0 (the tangent) and ``curvature``: a point inside the fan is on
+    to a curve either way (``bend``: the tightest curve a track may start under an obstacle). So the
+    line beyond is looked for in the fan of arcs tangent to the heading at ``met`` with curvatures
+    from ``min(curvature, -bend, 0)`` to ``max(curvature, bend, 0)``: a point inside the fan is on
     one of them (off 0), one outside is as far off as the nearer edge.
 
     Args:
         point: The (x, y) to place, odometry frame.
         met: The pose ``(x, y, heading)`` where the line was last followed.
         curvature: The curvature (1/m, positive turning left) measured there.
+        bend: The largest curvature (1/m, >= 0) the line may take either way under the obstacle.
 
     Returns:
         ``(along, off, heading)``: the arc length (m) along the fitting arc to the point's foot,
@@ -65,7 +69,7 @@ def match_line(point: tuple[float, float], met: tuple[float, float, float], curv
     square = ahead * ahead + left * left
     # The arc through the point, tangent to the heading at ``met``: curvature 2 * left / d^2.
     through = 2.0 * left / square if square > 0.0 else 0.0
-    low, high = min(0.0, curvature), max(0.0, curvature)
+    low, high = min(0.0, curvature, -bend), max(0.0, curvature, bend)
     fitted = min(max(through, low), high)
     along, off = along_and_off(point, met, fitted)
     return along, off, met[2] + fitted * along
@@ -83,6 +87,15 @@ class FindRememberedLine(LinebotBehaviour):
     the line the robot came on (behind, or between the meeting point and the obstacle). Only armed
     after ``min_corners`` corners. The line must stay seen over ``confirm_distance`` metres of
     travel: a single flipped sensor bit is not a line. Fails otherwise (a condition).
+
+    The fan also spreads ``bend`` either way (a straight may turn into a curve under the obstacle),
+    so a point in it is not enough: the robot goes round with the obstacle on its left, turning
+    left, so it crosses a line that runs away from the obstacle from the line's right to its left,
+    heading across it: the line runs clockwise of the robot's heading, by at most ``max_crossing``
+    degrees (``min_crossing`` below zero allows a shallow crossing the other way). A line the fan
+    predicts nearly opposite to the robot's heading runs toward the obstacle (the other line of an
+    obstacle over two lines, met on the obstacle's far side). On success it writes the expected
+    direction of the line there, ``/obstacle/line_heading``, for the rejoin.
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
@@ -90,15 +103,27 @@ class FindRememberedLine(LinebotBehaviour):
         "min_ahead": port(float, 0.25, "Distance (m) along the remembered line past the meeting point before a line counts."),
         "min_corners": port(int, 1, "Corners to turn before a line may be accepted."),
         "confirm_distance": port(float, 0.004, "Travel (m) over which the line must stay seen."),
+        "bend": port(float, 0.0, "Largest curvature (1/m) the line may take either way under the obstacle (0: only the one measured)."),
+        "min_crossing": port(float, -45.0, "Least clockwise angle (degrees) from the heading to the expected line direction."),
+        "max_crossing": port(float, 135.0, "Largest clockwise angle (degrees) from the heading to the expected line direction."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"tolerance": (0.0, None), "min_ahead": (0.0, None), "min_corners": (0, None), "confirm_distance": (0.0, None)}
+    PORT_RANGES = {
+        "tolerance": (0.0, None),
+        "min_ahead": (0.0, None),
+        "min_corners": (0, None),
+        "confirm_distance": (0.0, None),
+        "bend": (0.0, 20.0),
+        "min_crossing": (-180.0, 180.0),
+        "max_crossing": (-180.0, 180.0),
+    }
     READS = (keys.LINE, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CURVATURE, keys.OBSTACLE_CORNERS)
-    WRITES = ()
+    WRITES = (keys.OBSTACLE_LINE_HEADING,)
 
     def configure(self) -> None:
         """The bar's offset from the axle."""
         self._ahead = self.read(keys.ROBOT).line_sensor_ahead
+        self._crossing = (math.radians(self.p.min_crossing), math.radians(self.p.max_crossing))
 
     def reset_state(self) -> None:
         """No line being confirmed."""
@@ -113,8 +138,9 @@ class FindRememberedLine(LinebotBehaviour):
             return Status.FAILURE
         x, y, heading = getattr(bb, keys.POSE)
         bar = (x + self._ahead * math.cos(heading), y + self._ahead * math.sin(heading))
-        along, off, _ = match_line(bar, getattr(bb, keys.OBSTACLE_MET), getattr(bb, keys.OBSTACLE_CURVATURE))
-        if along <= self.p.min_ahead or off > self.p.tolerance:
+        along, off, direction = match_line(bar, getattr(bb, keys.OBSTACLE_MET), getattr(bb, keys.OBSTACLE_CURVATURE), self.p.bend)
+        clockwise = wrap_angle(heading - direction)
+        if along <= self.p.min_ahead or off > self.p.tolerance or not self._crossing[0] <= clockwise <= self._crossing[1]:
             self._seen_since = None
             return Status.FAILURE
         distance = getattr(bb, keys.DISTANCE)
@@ -122,5 +148,11 @@ class FindRememberedLine(LinebotBehaviour):
             self._seen_since = distance
         if distance - self._seen_since >= self.p.confirm_distance:
             self._seen_since = None
+            _, measured_off, measured = match_line(bar, getattr(bb, keys.OBSTACLE_MET), getattr(bb, keys.OBSTACLE_CURVATURE))
+            # Only the arcs between the tangent and the measured bend say which way the line runs;
+            # one found only thanks to ``bend`` may be a curve that straightened under the obstacle
+            # or one that began there, running anywhere between: take it as crossed square on, so
+            # the rejoin turns right onto it and finds it with the centre sensor.
+            setattr(bb, keys.OBSTACLE_LINE_HEADING, measured if measured_off <= self.p.tolerance else heading - 0.5 * math.pi)
             return Status.SUCCESS
         return Status.FAILURE

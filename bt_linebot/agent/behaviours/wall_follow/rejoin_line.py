@@ -8,24 +8,29 @@ from typing import ClassVar
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
 from bt_linebot.agent.behaviours.rotation import RotationTracker
-from bt_linebot.agent.behaviours.wall_follow.find_remembered_line import match_line
 
 
 class RejoinLine(LinebotBehaviour):
     """The paper's finishing zone.
 
     The robot went round with the wall on its left, so it usually meets the line heading across it
-    and must turn right to follow it on. Which way and how far comes from the remembered line
-    (``/obstacle/met_at`` and ``/obstacle/curvature``): its expected direction where the bar found
-    it, against the robot's heading. When the robot already heads within ``aligned_turn`` degrees of
-    it (a line met at a shallow angle, as beyond an obstacle on a curve) it hands straight back to
-    line following, which steers onto it. Otherwise it drives ``forward`` metres (the sensor bar's
-    distance ahead of the axle, so the axle is over the line and turning on the spot sweeps the bar
-    back onto it), then rotates that way until the centre sensor sees the line — steadily, over
-    ``confirm_turn`` degrees of rotation, so one flipped bit does not stop it off the line — not
-    before ``min_turn`` degrees (at most half the expected turn) and at most ``overshoot`` degrees
-    past the expected turn (and never over ``max_turn``). It then clears ``/obstacle/active`` and
-    succeeds, handing back to line following.
+    and must turn right to follow it on. How far, and which way, it reads off the line itself: it
+    drives ``forward`` metres (the sensor bar's distance ahead of the axle, so the axle ends over
+    where the bar found the line and turning on the spot sweeps the bar back onto it) and watches
+    the line cross the bar. A line still under the bar at the end runs along the heading (met at a
+    shallow angle, as beyond an obstacle on a curve): line following takes over. Otherwise the
+    travel over which the line moved across the bar gives its axis (a line square across passes
+    under every sensor at once; one at a slant moves across the bar as the robot advances), and the
+    line found (``/obstacle/line_heading``, written by "choose the right line") says which way
+    along that axis it runs: the robot turns that way, on the spot, until the centre sensor sees
+    the line — steadily, over ``confirm_turn`` degrees of rotation, so one flipped bit does not stop
+    it off the line — not before ``min_turn`` degrees (at most half the expected turn) and at most
+    ``overshoot`` degrees past the expected turn (and never over ``max_turn``). It then clears
+    ``/obstacle/active`` and succeeds, handing back to line following.
+
+    The expected direction alone was not enough: beyond an obstacle where a curve ends (or begins)
+    the remembered arc says the line runs 20-40 degrees off the heading where it runs 70, and line
+    following, handed a line crossing the bar from the left, turned left onto it: backward.
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
@@ -36,6 +41,7 @@ class RejoinLine(LinebotBehaviour):
         "overshoot": port(float, 90.0, "Degrees past the expected turn to go on looking for the line."),
         "max_turn": port(float, 200.0, "Degrees to turn at most."),
         "confirm_turn": port(float, 2.0, "Degrees over which the centre sensor must keep seeing the line."),
+        "still_seen": port(float, 0.02, "Travel (m) at the end of the forward stretch over which a line still seen runs along the heading."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
     PORT_RANGES = {
@@ -46,15 +52,17 @@ class RejoinLine(LinebotBehaviour):
         "overshoot": (0.0, 360.0),
         "max_turn": (0.0, 720.0),
         "confirm_turn": (0.0, 90.0),
+        "still_seen": (0.0, None),
     }
-    READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CURVATURE)
+    READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.OBSTACLE_LINE_HEADING)
     WRITES = (keys.COMMAND, keys.OBSTACLE_ACTIVE)
 
     def configure(self) -> None:
         """Constants of the manoeuvre."""
         robot = self.read(keys.ROBOT)
         self._tau = robot.motor_time_constant
-        self._ahead = robot.line_sensor_ahead
+        self._offsets = robot.line_sensor_offsets
+        self._spacing = robot.line_sensor_spacing
         self._aligned = math.radians(self.p.aligned_turn)
         self._min_turn = math.radians(self.p.min_turn)
         self._overshoot = math.radians(self.p.overshoot)
@@ -64,29 +72,60 @@ class RejoinLine(LinebotBehaviour):
     def reset_state(self) -> None:
         """No manoeuvre in progress."""
         self._rotation = RotationTracker()
-        self._goal: float | None = None
-        self._turning = False
-        self._seen_at: float | None = None
+        self.initialise()
         self._sign = -1.0
-        # Set from the expected turn when the manoeuvre starts.
+        # Set from the expected turn when the rotation starts.
         self._least = 0.0
         self._most = 0.0
 
     def initialise(self) -> None:
         """Start with the forward stretch."""
-        self._goal = None
+        self._goal: float | None = None
         self._turning = False
-        self._seen_at = None
+        self._seen_at: float | None = None
+        # (distance, lateral offset) of the first and the last reading that saw the line, and the
+        # readings that saw it in the last ``still_seen`` metres.
+        self._first: tuple[float, float] | None = None
+        self._last: tuple[float, float] | None = None
+        self._recent: list[float] = []
 
     def expected_turn(self) -> float:
-        """The signed turn (radians, CCW positive) from the heading onto the remembered line where the bar is."""
+        """The signed turn (radians, CCW positive) from the heading onto the line found (its expected direction)."""
         bb = self.bb
-        x, y, heading = getattr(bb, keys.POSE)
-        met = getattr(bb, keys.OBSTACLE_MET)
-        curvature = getattr(bb, keys.OBSTACLE_CURVATURE)
-        bar = (x + self._ahead * math.cos(heading), y + self._ahead * math.sin(heading))
-        _, _, direction = match_line(bar, met, curvature)
-        return wrap_angle(direction - heading)
+        return wrap_angle(getattr(bb, keys.OBSTACLE_LINE_HEADING) - getattr(bb, keys.POSE)[2])
+
+    def _watch(self, distance: float, line: tuple[bool, ...]) -> None:
+        """Record where across the bar the line is (right positive), while going forward."""
+        lit = [offset for offset, bit in zip(self._offsets, line) if bit]
+        if not lit:
+            return
+        sample = (distance, -sum(lit) / len(lit))  # the robot's offsets are left positive
+        if self._first is None:
+            self._first = sample
+        self._last = sample
+        self._recent.append(distance)
+
+    def crossing_turn(self, distance: float) -> float | None:
+        """The turn (radians, CCW positive) onto the line watched, or None if it runs along the heading."""
+        expected = self.expected_turn()
+        if self._first is None or self._last is None:
+            return expected
+        shift = self._last[1] - self._first[1]
+        travel = max(self._last[0] - self._first[0], 1e-6)
+        recent = [d for d in self._recent if d >= distance - self.p.still_seen]
+        if len(recent) >= 3 and abs(shift) <= travel:
+            return None  # still under the bar, less than 45 degrees off the heading
+        # A line at a clockwise angle a from the heading moves tan(a) to the right across the bar per
+        # metre advanced (square across, it is under every sensor at once). One gone, or moving
+        # faster than that at 45 degrees, is steeper; it runs forward on the side it moved to or
+        # backward on the other, and the line found says which.
+        if abs(shift) < 0.5 * self._spacing:
+            options = (-0.5 * math.pi, 0.5 * math.pi)
+        else:
+            angle = min(max(math.atan2(abs(shift), travel), 0.25 * math.pi), 0.5 * math.pi)
+            side = -1.0 if shift > 0.0 else 1.0  # moving right: the line runs forward-right
+            options = (side * angle, -side * (math.pi - angle))
+        return min(options, key=lambda turn: abs(wrap_angle(turn - expected)))
 
     def _done(self) -> Status:
         setattr(self.bb, keys.COMMAND, (0.0, 0.0))
@@ -94,23 +133,24 @@ class RejoinLine(LinebotBehaviour):
         return Status.SUCCESS
 
     def step(self) -> Status:
-        """Forward, then turn onto the line."""
+        """Forward watching the line, then turn onto it."""
         bb = self.bb
         speed = self.p.speed
         distance = getattr(bb, keys.DISTANCE)
         if self._goal is None:
-            turn = self.expected_turn()
-            if abs(turn) < self._aligned:
-                return self._done()
-            self._sign = 1.0 if turn > 0.0 else -1.0
-            self._least = min(self._min_turn, 0.5 * abs(turn))
-            self._most = min(self._max_turn, abs(turn) + self._overshoot)
             self._goal = distance + self.p.forward
         if not self._turning:
+            self._watch(distance, getattr(bb, keys.LINE))
             v = getattr(bb, keys.SPEED)[0]
             if distance + max(v, 0.0) * self._tau < self._goal:
                 setattr(bb, keys.COMMAND, (speed, speed))
                 return Status.RUNNING
+            turn = self.crossing_turn(distance)
+            if turn is None:
+                return self._done()
+            self._sign = 1.0 if turn > 0.0 else -1.0
+            self._least = min(self._min_turn, 0.5 * abs(turn))
+            self._most = min(self._max_turn, abs(turn) + self._overshoot)
             self._turning = True
             self._rotation.start(getattr(bb, keys.POSE)[2])
         else:
