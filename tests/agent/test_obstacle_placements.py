@@ -114,3 +114,53 @@ def test_the_fast_tree_goes_round_an_obstacle_on_a_curve(case: str) -> None:
 @pytest.mark.parametrize("case", ["centred on a tight clockwise curve", "5 cm inside a tight clockwise curve"])
 def test_the_fast_tree_clears_a_box_inside_a_tight_curve(case: str, seed: int) -> None:
     assert_gone_round(run(CASES[case], seed, FAST_TREE))
+
+
+# ---------------------------------------------------------------- anywhere: the start and the end
+# of curves, boxes and circles of 0.15-0.25 m. Met on a straight just before a curve begins under it,
+# the line beyond is not on the tangent (nor on the arc measured, a straight's): "choose the right
+# line" accepts it within the fan of arcs up to `bend` either way, crossed from its right. Where a
+# curve ends under the obstacle, the arc measured says the line runs 20-40 degrees off the heading
+# where it runs 70: "rejoin the line" reads the turn off the line crossing the sensor bar.
+def shape(kind: str, size: float, at: float, offset: float = 0.0) -> str:
+    if kind == "box":
+        return f"box: {{at: {at:.3f}, offset: {offset}, size: [{size}, {size}]}}"
+    return f"circle: {{at: {at:.3f}, offset: {offset}, radius: {size / 2}}}"
+
+
+def curve_case(kind: str, size: float, where: str, radius: float, turn: int) -> str:
+    at = {"start": STRAIGHT, "middle": STRAIGHT + math.pi * radius / 2, "end": STRAIGHT + math.pi * radius}[where]
+    return oval(f"{kind} {where}", shape(kind, size, at), turn, radius)
+
+
+ANYWHERE = {
+    f"{kind} {size} at the {where} of a {'counter-' if turn > 0 else ''}clockwise curve of radius {radius}": (
+        kind, size, where, radius, turn)
+    for kind, size, where, radius, turn in [
+        ("box", 0.20, "start", 0.3, 1),
+        ("box", 0.25, "start", 0.3, -1),
+        ("circle", 0.25, "start", 0.3, 1),
+        ("circle", 0.20, "start", 0.3, -1),
+        ("box", 0.25, "start", 0.4, 1),
+        ("box", 0.15, "start", 0.4, -1),
+        ("circle", 0.20, "start", 0.4, -1),
+        ("box", 0.20, "end", 0.3, 1),
+        ("box", 0.15, "end", 0.3, -1),
+        ("circle", 0.25, "end", 0.3, 1),
+        ("box", 0.25, "end", 0.4, 1),
+        ("circle", 0.25, "end", 0.4, 1),
+        ("circle", 0.15, "middle", 0.3, -1),
+        ("box", 0.25, "middle", 0.4, 1),
+    ]
+}
+
+
+@pytest.mark.parametrize("case", list(ANYWHERE))
+def test_boxes_and_circles_at_the_start_and_end_of_curves_are_gone_round(case: str) -> None:
+    assert_gone_round(run(curve_case(*ANYWHERE[case]), 1))
+
+
+@pytest.mark.parametrize("case", ["circle 0.25 at the start of a counter-clockwise curve of radius 0.3",
+                                  "box 0.2 at the end of a counter-clockwise curve of radius 0.3"])
+def test_the_fast_tree_goes_round_at_the_start_and_end_of_curves(case: str) -> None:
+    assert_gone_round(run(curve_case(*ANYWHERE[case]), 2, FAST_TREE))
