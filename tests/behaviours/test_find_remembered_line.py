@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import pytest
 from py_trees.common import Status
 
 from behaviours.helpers import bits, tick
@@ -138,3 +139,43 @@ def test_the_line_between_the_meeting_point_and_the_obstacle_is_not_the_one(boar
     for i in range(3):
         place_bar(board, 0.30 - 0.15, 1.20, math.pi / 2, 3.0 + 0.005 * i)  # 15 cm ahead: short of min_ahead
         assert tick(node) is Status.FAILURE
+
+
+def met_on_a_straight(board) -> None:
+    """Met at the origin heading east after a straight (curvature 0)."""
+    board[keys.OBSTACLE_MET] = (0.0, 0.0, 0.0)
+    board[keys.OBSTACLE_CURVATURE] = 0.0
+    board[keys.OBSTACLE_CORNERS] = 2
+    board[keys.LINE] = bits("00100")
+
+
+def confirm(board, node, x: float, y: float, heading: float) -> Status:
+    place_bar(board, x, y, heading, 3.000)
+    tick(node)
+    place_bar(board, x, y, heading, 3.005)
+    return tick(node)
+
+
+def test_a_curve_that_begins_under_the_obstacle_is_accepted_within_bend(board, make_node):
+    # 0.35 m ahead and 0.15 m right: on an arc of radius 0.48 m turning right (the line beyond a box
+    # at the start of a clockwise curve), crossed heading east: 45 degrees clockwise of the robot.
+    met_on_a_straight(board)
+    assert confirm(board, make_node("FindRememberedLine"), 0.35, -0.15, 0.0) is Status.FAILURE  # the tangent only
+    met_on_a_straight(board)
+    assert confirm(board, make_node("FindRememberedLine", bend="5"), 0.35, -0.15, 0.0) is Status.SUCCESS
+    assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(-0.5 * math.pi)  # admitted by bend only: square across
+
+
+def test_a_line_crossed_the_wrong_way_runs_toward_the_obstacle(board, make_node):
+    # The same place, crossed heading west-south-west: the arc there would run nearly opposite the
+    # robot (125 degrees anticlockwise of it), as the other line of an obstacle over two lines does.
+    met_on_a_straight(board)
+    assert confirm(board, make_node("FindRememberedLine", bend="5"), 0.35, -0.15, math.radians(-170)) is Status.FAILURE
+
+
+def test_on_the_measured_arc_the_line_heading_is_the_arcs(board, make_node):
+    node = make_node("FindRememberedLine", bend="5")
+    met_on_a_left_curve(board)
+    x, y = on_the_curve(1.4)
+    assert confirm(board, node, x, y, math.pi) is Status.SUCCESS
+    assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(1.4, abs=0.05)

@@ -134,15 +134,15 @@ def test_the_turn_is_read_off_the_line_crossing_the_bar(board, make_node):
 
 
 def test_a_line_moving_left_across_the_bar_runs_back_right_when_the_found_line_says_so(board, make_node):
-    # Moving left across the bar: it runs 60 degrees anticlockwise or 120 clockwise of the heading;
+    # Moving left across the bar: it runs 70 degrees anticlockwise or 110 clockwise of the heading;
     # the line found runs clockwise, so the robot turns right, far.
     node = make_node("RejoinLine")
     board[keys.OBSTACLE_LINE_HEADING] = math.radians(-100)
-    drive_over(board, node, slanted(-60.0, start=0.056), 0.08)
+    drive_over(board, node, slanted(-70.0, start=0.056), 0.08)
     board[keys.LINE] = bits("00000")
     spin(board, node, -3.0, 1)
     assert board[keys.COMMAND] == (40.0, -40.0)
-    assert math.degrees(node._most) > 150.0
+    assert math.degrees(node._most) > 150.0  # 110 + 90, not 70 + 90
 
 
 def test_a_line_running_to_the_left_is_turned_onto_leftward(board, make_node):

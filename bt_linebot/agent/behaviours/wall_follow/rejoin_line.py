@@ -17,8 +17,8 @@ class RejoinLine(LinebotBehaviour):
     and must turn right to follow it on. How far, and which way, it reads off the line itself: it
     drives ``forward`` metres (the sensor bar's distance ahead of the axle, so the axle ends over
     where the bar found the line and turning on the spot sweeps the bar back onto it) and watches
-    the line cross the bar. A line still under the bar at the end runs along the heading (met at a
-    shallow angle, as beyond an obstacle on a curve): line following takes over. Otherwise the
+    the line cross the bar. A line still under the bar at the end, moving across it no faster than
+    one at ``aligned_turn`` degrees would, runs along the heading (met at a shallow angle, as beyond an obstacle on a curve): line following takes over. Otherwise the
     travel over which the line moved across the bar gives its axis (a line square across passes
     under every sensor at once; one at a slant moves across the bar as the robot advances), and the
     line found (``/obstacle/line_heading``, written by "choose the right line") says which way
@@ -36,7 +36,7 @@ class RejoinLine(LinebotBehaviour):
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
         "forward": port(float, 0.08, "Travel (m) before turning: the sensor bar's distance ahead of the axle."),
         "speed": port(float, 40.0, "Motor command, forward and while rotating."),
-        "aligned_turn": port(float, 50.0, "Expected turn (degrees) under which line following takes over at once."),
+        "aligned_turn": port(float, 50.0, "Angle (degrees) to the heading under which a line still under the bar is left to line following."),
         "min_turn": port(float, 20.0, "Degrees to turn before the centre sensor counts (at most half the expected turn)."),
         "overshoot": port(float, 90.0, "Degrees past the expected turn to go on looking for the line."),
         "max_turn": port(float, 200.0, "Degrees to turn at most."),
@@ -47,7 +47,7 @@ class RejoinLine(LinebotBehaviour):
     PORT_RANGES = {
         "forward": (0.0, None),
         "speed": (0.0, 100.0),
-        "aligned_turn": (0.0, 180.0),
+        "aligned_turn": (0.0, 89.0),
         "min_turn": (0.0, 360.0),
         "overshoot": (0.0, 360.0),
         "max_turn": (0.0, 720.0),
@@ -63,7 +63,7 @@ class RejoinLine(LinebotBehaviour):
         self._tau = robot.motor_time_constant
         self._offsets = robot.line_sensor_offsets
         self._spacing = robot.line_sensor_spacing
-        self._aligned = math.radians(self.p.aligned_turn)
+        self._aligned = math.tan(math.radians(self.p.aligned_turn))
         self._min_turn = math.radians(self.p.min_turn)
         self._overshoot = math.radians(self.p.overshoot)
         self._max_turn = math.radians(self.p.max_turn)
@@ -113,11 +113,11 @@ class RejoinLine(LinebotBehaviour):
         shift = self._last[1] - self._first[1]
         travel = max(self._last[0] - self._first[0], 1e-6)
         recent = [d for d in self._recent if d >= distance - self.p.still_seen]
-        if len(recent) >= 3 and abs(shift) <= travel:
-            return None  # still under the bar, less than 45 degrees off the heading
+        if len(recent) >= 3 and abs(shift) <= self._aligned * travel:
+            return None  # still under the bar, less than aligned_turn off the heading
         # A line at a clockwise angle a from the heading moves tan(a) to the right across the bar per
         # metre advanced (square across, it is under every sensor at once). One gone, or moving
-        # faster than that at 45 degrees, is steeper; it runs forward on the side it moved to or
+        # faster than at ``aligned_turn``, is steeper; it runs forward on the side it moved to or
         # backward on the other, and the line found says which.
         if abs(shift) < 0.5 * self._spacing:
             options = (-0.5 * math.pi, 0.5 * math.pi)
