@@ -49,7 +49,7 @@
                     speed="40" lost_range="40"/>
         <TurnCorner name="corner" forward="0.20" blind_forward="0.10" speed="40"/>
       </Fallback>
-      <RejoinLine name="rejoin the line" forward="0.08" speed="40" aligned_turn="50"/>
+      <RejoinLine name="rejoin the line" forward="0.08" speed="40" aligned_turn="45"/>
     </Sequence>
   </BehaviorTree>
 

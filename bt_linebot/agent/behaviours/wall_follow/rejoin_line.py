@@ -36,7 +36,7 @@ class RejoinLine(LinebotBehaviour):
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
         "forward": port(float, 0.08, "Travel (m) before turning: the sensor bar's distance ahead of the axle."),
         "speed": port(float, 40.0, "Motor command, forward and while rotating."),
-        "aligned_turn": port(float, 50.0, "Angle (degrees) to the heading under which a line still under the bar is left to line following."),
+        "aligned_turn": port(float, 45.0, "Angle (degrees) to the heading under which a line still under the bar is left to line following."),
         "min_turn": port(float, 20.0, "Degrees to turn before the centre sensor counts (at most half the expected turn)."),
         "overshoot": port(float, 90.0, "Degrees past the expected turn to go on looking for the line."),
         "max_turn": port(float, 200.0, "Degrees to turn at most."),
