@@ -173,6 +173,18 @@ def test_a_line_crossed_the_wrong_way_runs_toward_the_obstacle(board, make_node)
     assert confirm(board, make_node("FindRememberedLine", bend="5"), 0.35, -0.15, math.radians(-170)) is Status.FAILURE
 
 
+def test_the_other_of_two_parallel_lines_crossed_steeply_is_not_the_one(board, make_node):
+    # An obstacle over two lines, met on its far side: going round, the robot comes back across the
+    # other line, 0.3 m to the right of the tangent, heading 75 degrees. A gentle arc of the bend fan
+    # (radius 0.65 m) puts a line there running 130 degrees clockwise of the robot: only the bend
+    # places it, and that steep a crossing is not a curve that began under the obstacle (55-100).
+    met_on_a_straight(board)
+    assert confirm(board, make_node("FindRememberedLine", bend="5"), 0.55, -0.30, math.radians(75)) is Status.FAILURE
+    met_on_a_straight(board)  # the limit for lines the measured arcs place is wider: this one passed it
+    node = make_node("FindRememberedLine", bend="5", bend_max_crossing="135")
+    assert confirm(board, node, 0.55, -0.30, math.radians(75)) is Status.SUCCESS
+
+
 def test_on_the_measured_arc_the_line_heading_is_the_arcs(board, make_node):
     node = make_node("FindRememberedLine", bend="5")
     met_on_a_left_curve(board)

@@ -106,6 +106,7 @@ class FindRememberedLine(LinebotBehaviour):
         "bend": port(float, 0.0, "Largest curvature (1/m) the line may take either way under the obstacle (0: only the one measured)."),
         "min_crossing": port(float, -45.0, "Least clockwise angle (degrees) from the heading to the expected line direction."),
         "max_crossing": port(float, 135.0, "Largest clockwise angle (degrees) from the heading to the expected line direction."),
+        "bend_max_crossing": port(float, 120.0, "The same, for a line that only the bend either way places where it is."),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
     PORT_RANGES = {
@@ -116,6 +117,7 @@ class FindRememberedLine(LinebotBehaviour):
         "bend": (0.0, 20.0),
         "min_crossing": (-180.0, 180.0),
         "max_crossing": (-180.0, 180.0),
+        "bend_max_crossing": (-180.0, 180.0),
     }
     READS = (keys.LINE, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CURVATURE, keys.OBSTACLE_CORNERS)
     WRITES = (keys.OBSTACLE_LINE_HEADING,)
@@ -124,6 +126,7 @@ class FindRememberedLine(LinebotBehaviour):
         """The bar's offset from the axle."""
         self._ahead = self.read(keys.ROBOT).line_sensor_ahead
         self._crossing = (math.radians(self.p.min_crossing), math.radians(self.p.max_crossing))
+        self._bend_crossing = math.radians(self.p.bend_max_crossing)
 
     def reset_state(self) -> None:
         """No line being confirmed."""
@@ -138,9 +141,16 @@ class FindRememberedLine(LinebotBehaviour):
             return Status.FAILURE
         x, y, heading = getattr(bb, keys.POSE)
         bar = (x + self._ahead * math.cos(heading), y + self._ahead * math.sin(heading))
-        along, off, direction = match_line(bar, getattr(bb, keys.OBSTACLE_MET), getattr(bb, keys.OBSTACLE_CURVATURE), self.p.bend)
+        met, curvature = getattr(bb, keys.OBSTACLE_MET), getattr(bb, keys.OBSTACLE_CURVATURE)
+        along, off, direction = match_line(bar, met, curvature, self.p.bend)
+        _, measured_off, measured = match_line(bar, met, curvature)
         clockwise = wrap_angle(heading - direction)
-        if along <= self.p.min_ahead or off > self.p.tolerance or not self._crossing[0] <= clockwise <= self._crossing[1]:
+        # A line only the bend places (off the arcs measured) is crossed no steeper than
+        # ``bend_max_crossing``: the other line of an obstacle over two parallel lines, met on the
+        # obstacle's far side, is some 0.3 m off the tangent (a gentle arc of the fan reaches it) and
+        # crossed at 130 degrees, while a curve that begins under an obstacle is crossed at 55-100.
+        steepest = self._crossing[1] if measured_off <= self.p.tolerance else min(self._crossing[1], self._bend_crossing)
+        if along <= self.p.min_ahead or off > self.p.tolerance or not self._crossing[0] <= clockwise <= steepest:
             self._seen_since = None
             return Status.FAILURE
         distance = getattr(bb, keys.DISTANCE)
@@ -148,7 +158,6 @@ class FindRememberedLine(LinebotBehaviour):
             self._seen_since = distance
         if distance - self._seen_since >= self.p.confirm_distance:
             self._seen_since = None
-            _, measured_off, measured = match_line(bar, getattr(bb, keys.OBSTACLE_MET), getattr(bb, keys.OBSTACLE_CURVATURE))
             # Only the arcs between the tangent and the measured bend say which way the line runs;
             # one found only thanks to ``bend`` may be a curve that straightened under the obstacle
             # or one that began there, running anywhere between: take it as crossed square on, so
