@@ -24,6 +24,7 @@ from bt_linebot.errors import InputError
 SUBCOMMANDS: tuple[str, ...] = (
     "bt_linebot.cli.run",
     "bt_linebot.cli.sweep",
+    "bt_linebot.cli.tune",
     "bt_linebot.cli.check",
     "bt_linebot.cli.schema",
     "bt_linebot.cli.tree",

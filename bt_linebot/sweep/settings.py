@@ -75,7 +75,7 @@ def _nodes(root: ET.Element) -> list[ET.Element]:
     return [node for tree in root.findall("BehaviorTree") for node in tree.iter() if node is not tree]
 
 
-def check_targets(tree_source: str, text: str | bytes, settings: Iterable[Setting]) -> None:
+def check_targets(tree_source: str, text: str | bytes, settings: Iterable[Setting], option: str = OPTION) -> None:
     """Refuse a target that is neither a node name nor a node type in the tree.
 
     Raises:
@@ -91,7 +91,7 @@ def check_targets(tree_source: str, text: str | bytes, settings: Iterable[Settin
             continue
         close = difflib.get_close_matches(setting.target, sorted(names | types), n=1)
         hint = f"; did you mean `{close[0]}`?" if close else ""
-        problems.append(Diagnostic(OPTION, 0, 0, f"{setting.name}: no node named or of type `{setting.target}` "
+        problems.append(Diagnostic(option, 0, 0, f"{setting.name}: no node named or of type `{setting.target}` "
                                    f"in {tree_source}{hint}"))
     if problems:
         raise InputError(problems)
@@ -114,7 +114,9 @@ def apply_settings(text: str | bytes, values: Iterable[tuple[str, str]]) -> str:
     return ET.tostring(root, encoding="unicode")
 
 
-def checked_tree_text(tree_source: str, text: str | bytes, values: tuple[tuple[str, str], ...]) -> str:
+def checked_tree_text(
+    tree_source: str, text: str | bytes, values: tuple[tuple[str, str], ...], option: str = OPTION
+) -> str:
     """Apply ``values`` and validate the result with the tree loader; problems located at ``--set``.
 
     Args:
@@ -129,6 +131,6 @@ def checked_tree_text(tree_source: str, text: str | bytes, values: tuple[tuple[s
         validate_tree_text(modified, tree_source)
     except TreeError as error:
         shown = ", ".join(f"{k}={v}" for k, v in values)
-        raise InputError([Diagnostic(OPTION, 0, 0, f"{shown}: {d.message} (in {tree_source})")
+        raise InputError([Diagnostic(option, 0, 0, f"{shown}: {d.message} (in {tree_source})")
                           for d in error.diagnostics]) from None
     return modified
