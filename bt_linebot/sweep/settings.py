@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import difflib
 import xml.etree.ElementTree as ET
+from typing import Any
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -115,7 +116,11 @@ def apply_settings(text: str | bytes, values: Iterable[tuple[str, str]]) -> str:
 
 
 def checked_tree_text(
-    tree_source: str, text: str | bytes, values: tuple[tuple[str, str], ...], option: str = OPTION
+    tree_source: str,
+    text: str | bytes,
+    values: tuple[tuple[str, str], ...],
+    registry: Any = None,
+    option: str = OPTION,
 ) -> str:
     """Apply ``values`` and validate the result with the tree loader; problems located at ``--set``.
 
@@ -123,12 +128,13 @@ def checked_tree_text(
         tree_source: The tree file's name, for messages.
         text: The tree file's (valid) XML.
         values: The run's settings.
+        registry: The behaviour nodes the tree may use (``--nodes``; default: the built-in ones).
     """
     from bt_linebot.agent.tree_loader import validate_tree_text
 
     modified = apply_settings(text, values)
     try:
-        validate_tree_text(modified, tree_source)
+        validate_tree_text(modified, tree_source, registry=registry)
     except TreeError as error:
         shown = ", ".join(f"{k}={v}" for k, v in values)
         raise InputError([Diagnostic(option, 0, 0, f"{shown}: {d.message} (in {tree_source})")

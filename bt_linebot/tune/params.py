@@ -3,7 +3,7 @@
 ``TARGET`` is what ``sweep --set`` takes (a node's ``name`` or a node type: every node of it), so a
 trial's values are applied exactly as ``--set`` applies them. A range is refused unless every node
 it reaches has that port, the port is a number (``int`` or ``float``), ``LOW <= HIGH`` and both ends
-lie within the range the node declares (``PORT_RANGES``) and load as a tree (the loader's own
+lie within the range the port declares (its ``low`` and ``high``) and load as a tree (the loader's own
 checks, e.g. a port that must be below another).
 
 The tuned tree is the original file's *text* with only the chosen attributes rewritten (or added
@@ -123,8 +123,7 @@ def check_params(tree_source: str, raw: bytes, texts: Iterable[str]) -> list[Par
                            f"({getattr(kind, '__name__', kind)}); only numeric ports can be tuned")
                 break
             kinds.add(kind)
-            assert cls is not None  # a node without a class has no ports (refused above)
-            lo, hi = cls.PORT_RANGES.get(port, (None, None))
+            lo, hi = getattr(ports[port], "low", None), getattr(ports[port], "high", None)
             bounds = [max(bounds[0], -math.inf if lo is None else lo), min(bounds[1], math.inf if hi is None else hi)]
         if problem is None and low > high:
             problem = f"{name}: LOW {low_text} is above HIGH {high_text}"

@@ -34,7 +34,7 @@ def test_a_range_by_name_and_by_type() -> None:
 @pytest.mark.parametrize(("text", "message"), [
     ("FollowLine.kp=25:10", "LOW 25 is above HIGH 10"),
     ("FindRememberedLine.bend=0:30", "outside the range the port accepts (0..20)"),
-    ("FindRememberedLine.tolerance=-1:0.1", "outside the range the port accepts (0..)"),
+    ("FindRememberedLine.tolerance=-1:0.1", "outside the range the port accepts (0..1)"),
     ("TightCurveRecovery.ignore_isolated=0:1", "is not a number (bool)"),
     ("FollowLine.nosuch=0:1", "has no input port 'nosuch'"),
     ("FolowLine.kp=1:2", "did you mean `FollowLine`?"),

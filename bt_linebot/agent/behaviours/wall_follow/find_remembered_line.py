@@ -99,25 +99,21 @@ class FindRememberedLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "tolerance": port(float, 0.10, "Largest distance (m) from the remembered line's continuation."),
-        "min_ahead": port(float, 0.25, "Distance (m) along the remembered line past the meeting point before a line counts."),
-        "min_corners": port(int, 1, "Corners to turn before a line may be accepted."),
-        "confirm_distance": port(float, 0.004, "Travel (m) over which the line must stay seen."),
-        "bend": port(float, 0.0, "Largest curvature (1/m) the line may take either way under the obstacle (0: only the one measured)."),
-        "min_crossing": port(float, -45.0, "Least clockwise angle (degrees) from the heading to the expected line direction."),
-        "max_crossing": port(float, 135.0, "Largest clockwise angle (degrees) from the heading to the expected line direction."),
-        "bend_max_crossing": port(float, 120.0, "The same, for a line that only the bend either way places where it is."),
-    }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {
-        "tolerance": (0.0, None),
-        "min_ahead": (0.0, None),
-        "min_corners": (0, None),
-        "confirm_distance": (0.0, None),
-        "bend": (0.0, 20.0),
-        "min_crossing": (-180.0, 180.0),
-        "max_crossing": (-180.0, 180.0),
-        "bend_max_crossing": (-180.0, 180.0),
+        "tolerance": port(float, 0.10, "Largest distance (m) from the remembered line's continuation.",
+                          low=0.0, high=1.0),
+        "min_ahead": port(float, 0.25, "Distance (m) along the remembered line past the meeting point before a line counts.",
+                          low=0.0, high=5.0),
+        "min_corners": port(int, 1, "Corners to turn before a line may be accepted.", low=0, high=8),
+        "confirm_distance": port(float, 0.004, "Travel (m) over which the line must stay seen.",
+                                 low=0.0, high=0.5),
+        "bend": port(float, 0.0, "Largest curvature (1/m) the line may take either way under the obstacle (0: only the one measured).",
+                     low=0.0, high=20.0),
+        "min_crossing": port(float, -45.0, "Least clockwise angle (degrees) from the heading to the expected line direction.",
+                             low=-180.0, high=180.0),
+        "max_crossing": port(float, 135.0, "Largest clockwise angle (degrees) from the heading to the expected line direction.",
+                             low=-180.0, high=180.0),
+        "bend_max_crossing": port(float, 120.0, "The same, for a line that only the bend either way places where it is.",
+                                  low=-180.0, high=180.0),
     }
     READS = (keys.LINE, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CURVATURE, keys.OBSTACLE_CORNERS)
     WRITES = (keys.OBSTACLE_LINE_HEADING,)

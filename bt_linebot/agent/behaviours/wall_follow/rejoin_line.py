@@ -34,25 +34,20 @@ class RejoinLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "forward": port(float, 0.08, "Travel (m) before turning: the sensor bar's distance ahead of the axle."),
-        "speed": port(float, 40.0, "Motor command, forward and while rotating."),
-        "aligned_turn": port(float, 45.0, "Angle (degrees) to the heading under which a line still under the bar is left to line following."),
-        "min_turn": port(float, 20.0, "Degrees to turn before the centre sensor counts (at most half the expected turn)."),
-        "overshoot": port(float, 90.0, "Degrees past the expected turn to go on looking for the line."),
-        "max_turn": port(float, 200.0, "Degrees to turn at most."),
-        "confirm_turn": port(float, 2.0, "Degrees over which the centre sensor must keep seeing the line."),
-        "still_seen": port(float, 0.02, "Travel (m) at the end of the forward stretch over which a line still seen runs along the heading."),
-    }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {
-        "forward": (0.0, None),
-        "speed": (0.0, 100.0),
-        "aligned_turn": (0.0, 89.0),
-        "min_turn": (0.0, 360.0),
-        "overshoot": (0.0, 360.0),
-        "max_turn": (0.0, 720.0),
-        "confirm_turn": (0.0, 90.0),
-        "still_seen": (0.0, None),
+        "forward": port(float, 0.08, "Travel (m) before turning: the sensor bar's distance ahead of the axle.",
+                        low=0.0, high=2.0),
+        "speed": port(float, 40.0, "Motor command, forward and while rotating.", low=0.0, high=100.0),
+        "aligned_turn": port(float, 45.0, "Angle (degrees) to the heading under which a line still under the bar is left to line following.",
+                             low=0.0, high=89.0),
+        "min_turn": port(float, 20.0, "Degrees to turn before the centre sensor counts (at most half the expected turn).",
+                         low=0.0, high=360.0),
+        "overshoot": port(float, 90.0, "Degrees past the expected turn to go on looking for the line.",
+                          low=0.0, high=360.0),
+        "max_turn": port(float, 200.0, "Degrees to turn at most.", low=0.0, high=720.0),
+        "confirm_turn": port(float, 2.0, "Degrees over which the centre sensor must keep seeing the line.",
+                             low=0.0, high=90.0),
+        "still_seen": port(float, 0.02, "Travel (m) at the end of the forward stretch over which a line still seen runs along the heading.",
+                           low=0.0, high=0.5),
     }
     READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.OBSTACLE_LINE_HEADING)
     WRITES = (keys.COMMAND, keys.OBSTACLE_ACTIVE)
