@@ -51,13 +51,13 @@
       <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12"/>
       <RotateInPlace name="rotate right 90" angle="-90" speed="50"/>
       <ReactiveFallback name="round the obstacle">
-        <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1"
+        <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
                             confirm_distance="0.004"/>
         <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
                     speed="40" lost_range="40"/>
         <TurnCorner name="corner" forward="0.20" blind_forward="0.10" speed="40"/>
       </ReactiveFallback>
-      <RejoinLine name="rejoin the line" forward="0.08" speed="40" aligned_turn="50"/>
+      <RejoinLine name="rejoin the line" forward="0.08" speed="40" aligned_turn="45"/>
     </Sequence>
   </BehaviorTree>
 
@@ -80,10 +80,14 @@
       <input_port name="max_curvature" type="double" default="8.0">Largest curvature (1/m) believed: a tighter bend is a wiggle.</input_port>
     </Action>
     <Action ID="FindRememberedLine">
-      <input_port name="tolerance" type="double" default="0.1">Largest distance (m) from the remembered line's continuation.</input_port>
-      <input_port name="min_ahead" type="double" default="0.25">Distance (m) along the remembered line past the meeting point before a line counts.</input_port>
-      <input_port name="min_corners" type="int" default="1">Corners to turn before a line may be accepted.</input_port>
-      <input_port name="confirm_distance" type="double" default="0.004">Travel (m) over which the line must stay seen.</input_port>
+        <input_port name="tolerance" type="double" default="0.1">Largest distance (m) from the remembered line's continuation.</input_port>
+        <input_port name="min_ahead" type="double" default="0.25">Distance (m) along the remembered line past the meeting point before a line counts.</input_port>
+        <input_port name="min_corners" type="int" default="1">Corners to turn before a line may be accepted.</input_port>
+        <input_port name="confirm_distance" type="double" default="0.004">Travel (m) over which the line must stay seen.</input_port>
+        <input_port name="bend" type="double" default="0.0">Largest curvature (1/m) the line may take either way under the obstacle (0: only the one measured).</input_port>
+        <input_port name="min_crossing" type="double" default="-45.0">Least clockwise angle (degrees) from the heading to the expected line direction.</input_port>
+        <input_port name="max_crossing" type="double" default="135.0">Largest clockwise angle (degrees) from the heading to the expected line direction.</input_port>
+        <input_port name="bend_max_crossing" type="double" default="120.0">The same, for a line that only the bend either way places where it is.</input_port>
     </Action>
     <Action ID="FollowLine">
       <input_port name="kp" type="double" default="19.0">Proportional gain (the paper: 19).</input_port>
@@ -121,13 +125,14 @@
       <input_port name="history_size" type="int" default="100">Readings kept in the ground history (the paper: 100).</input_port>
     </Action>
     <Action ID="RejoinLine">
-      <input_port name="forward" type="double" default="0.08">Travel (m) before turning: the sensor bar's distance ahead of the axle.</input_port>
-      <input_port name="speed" type="double" default="40.0">Motor command, forward and while rotating.</input_port>
-      <input_port name="aligned_turn" type="double" default="50.0">Expected turn (degrees) under which line following takes over at once.</input_port>
-      <input_port name="min_turn" type="double" default="20.0">Degrees to turn before the centre sensor counts (at most half the expected turn).</input_port>
-      <input_port name="overshoot" type="double" default="90.0">Degrees past the expected turn to go on looking for the line.</input_port>
-      <input_port name="max_turn" type="double" default="200.0">Degrees to turn at most.</input_port>
-      <input_port name="confirm_turn" type="double" default="2.0">Degrees over which the centre sensor must keep seeing the line.</input_port>
+        <input_port name="forward" type="double" default="0.08">Travel (m) before turning: the sensor bar's distance ahead of the axle.</input_port>
+        <input_port name="speed" type="double" default="40.0">Motor command, forward and while rotating.</input_port>
+        <input_port name="aligned_turn" type="double" default="45.0">Angle (degrees) to the heading under which a line still under the bar is left to line following.</input_port>
+        <input_port name="min_turn" type="double" default="20.0">Degrees to turn before the centre sensor counts (at most half the expected turn).</input_port>
+        <input_port name="overshoot" type="double" default="90.0">Degrees past the expected turn to go on looking for the line.</input_port>
+        <input_port name="max_turn" type="double" default="200.0">Degrees to turn at most.</input_port>
+        <input_port name="confirm_turn" type="double" default="2.0">Degrees over which the centre sensor must keep seeing the line.</input_port>
+        <input_port name="still_seen" type="double" default="0.02">Travel (m) at the end of the forward stretch over which a line still seen runs along the heading.</input_port>
     </Action>
     <Action ID="RotateInPlace">
       <input_port name="angle" type="double" default="-90.0">Rotation in degrees, counter-clockwise positive (-90: right).</input_port>

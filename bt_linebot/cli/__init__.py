@@ -27,6 +27,7 @@ from bt_linebot.errors import InputError
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "run": ("bt_linebot.cli.run", "run one challenge headless and print the referee's verdict"),
     "sweep": ("bt_linebot.cli.sweep", "run many challenges x trees x seeds x settings in parallel and summarise them"),
+    "tune": ("bt_linebot.cli.tune", "search port values with Optuna for the fastest tree that passes every run"),
     "check": ("bt_linebot.cli.check", "validate and compile challenge files without running them"),
     "schema": ("bt_linebot.cli.schema", "print the JSON Schema of scenario files (for editors)"),
     "tree": ("bt_linebot.cli.tree", "draw a behaviour tree (text, DOT, SVG or PNG), with each node's ports"),
