@@ -21,7 +21,7 @@ REPO = Path(__file__).resolve().parent.parent
 PAGES = [REPO / "README.md", *(REPO / "docs" / f"{name}.md" for name in ("architecture", "scenarios", "agent",
                                                                            "visuals"))]
 sys.path.insert(0, str(REPO / "docs"))
-import update_visuals  # docs/update_visuals.py: the generator of the snapshot story
+import update_visuals  # noqa: E402  (docs/update_visuals.py, on the path just above: the snapshot story)
 
 
 def documented_commands() -> list[tuple[str, str]]:
