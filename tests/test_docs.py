@@ -48,7 +48,7 @@ def test_every_documented_command_runs(tmp_path: Path, monkeypatch: pytest.Monke
     (tmp_path / "docs" / "img").mkdir(parents=True)
     monkeypatch.chdir(tmp_path)
     for page, command in documented_commands():
-        argv = shlex.split(command)
+        argv = shlex.split(command, comments=True)  # a shell comment after the command, as a shell reads it
         if argv[0] == "cp":
             assert Path(argv[1]).is_file(), f"{page}: {command}: {argv[1]} was not written"
             shutil.copy(argv[1], argv[2])
