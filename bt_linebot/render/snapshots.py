@@ -76,7 +76,36 @@ class TickedVisitor(py_trees.visitors.VisitorBase):
         self.ticked.append((behaviour, behaviour.status))
 
 
-class SnapshotRecorder:
+class TickWatcher:
+    """What every recorder of a tree's ticks shares: its nodes in pre-order, a :class:`TickedVisitor`
+    and a post-tick handler, added to the tree here and removed by :meth:`detach`.
+
+    Args:
+        tree: The agent's behaviour tree.
+    """
+
+    def __init__(self, tree: py_trees.trees.BehaviourTree) -> None:
+        self.tree = tree
+        self.infos = preorder(tree.root)
+        self.nodes = [info.node for info in self.infos]
+        self._index: dict[uuid.UUID, int] = {node.id: i for i, node in enumerate(self.nodes)}
+        self._visitor = TickedVisitor()
+        tree.visitors.append(self._visitor)
+        tree.add_post_tick_handler(self._after_tick)
+
+    def detach(self) -> None:
+        """Stop recording (remove the visitor and the handler from the tree)."""
+        if self._visitor in self.tree.visitors:
+            self.tree.visitors.remove(self._visitor)
+        if self._after_tick in self.tree.post_tick_handlers:
+            self.tree.post_tick_handlers.remove(self._after_tick)
+
+    def _after_tick(self, tree: py_trees.trees.BehaviourTree) -> None:
+        """Post-tick handler (override): read ``self._visitor.ticked``."""
+        raise NotImplementedError
+
+
+class SnapshotRecorder(TickWatcher):
     """Records the tree's state each time its active branch (root to active leaf) changes.
 
     Args:
@@ -98,26 +127,13 @@ class SnapshotRecorder:
     ) -> None:
         if max_snapshots < 1:
             raise ValueError("max_snapshots must be at least 1")
-        self.tree = tree
+        super().__init__(tree)
         self.clock = clock
         self.max_snapshots = max_snapshots
-        infos = preorder(tree.root)
-        self.nodes = [info.node for info in infos]
-        self.short_names = [info.short_name for info in infos]
-        self._index: dict[uuid.UUID, int] = {node.id: i for i, node in enumerate(self.nodes)}
-        self._visitor = TickedVisitor()
+        self.short_names = [info.short_name for info in self.infos]
         self._last_tip: py_trees.behaviour.Behaviour | None | bool = False  # False: nothing seen yet
         self.snapshots: list[Snapshot] = []
         self.dropped = 0
-        tree.visitors.append(self._visitor)
-        tree.add_post_tick_handler(self._after_tick)
-
-    def detach(self) -> None:
-        """Stop recording (remove the visitor and the handler from the tree)."""
-        if self._visitor in self.tree.visitors:
-            self.tree.visitors.remove(self._visitor)
-        if self._after_tick in self.tree.post_tick_handlers:
-            self.tree.post_tick_handlers.remove(self._after_tick)
 
     def _after_tick(self, tree: py_trees.trees.BehaviourTree) -> None:
         """Post-tick handler: cheap unless the active leaf changed."""

@@ -16,14 +16,12 @@ trace's row k (one tick per control step).
 from __future__ import annotations
 
 import math
-import uuid
 
 import numpy as np
 import py_trees
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.render.snapshots import CODE_OF, TickedVisitor
-from bt_linebot.render.tree import preorder
+from bt_linebot.render.snapshots import CODE_OF, TickWatcher
 
 BELIEF_FIELDS: tuple[str, ...] = (
     "odom_x", "odom_y", "odom_heading", "odom_distance", "laps", "turned", "done", "obstacle", "corners",
@@ -46,7 +44,7 @@ def _belief_row(storage: dict[str, object]) -> tuple[float, ...]:
     return (*pose, *[v if isinstance(v, (int, float)) else math.nan for v in values])  # type: ignore[misc]
 
 
-class ReplayRecorder:
+class ReplayRecorder(TickWatcher):
     """Records status changes and blackboard values of an agent's tree, tick by tick.
 
     Args:
@@ -61,23 +59,11 @@ class ReplayRecorder:
     """
 
     def __init__(self, tree: py_trees.trees.BehaviourTree) -> None:
-        self.tree = tree
-        self.nodes = [info.node for info in preorder(tree.root)]
-        self._index: dict[uuid.UUID, int] = {node.id: i for i, node in enumerate(self.nodes)}
-        self._visitor = TickedVisitor()
+        super().__init__(tree)
         self._last = bytes(len(self.nodes))
         self.changes: list[tuple[int, bytes]] = []
         self._beliefs: list[tuple[float, ...]] = []
         self.ticks = 0
-        tree.visitors.append(self._visitor)
-        tree.add_post_tick_handler(self._after_tick)
-
-    def detach(self) -> None:
-        """Stop recording (the tree ticks as fast as before)."""
-        if self._visitor in self.tree.visitors:
-            self.tree.visitors.remove(self._visitor)
-        if self._after_tick in self.tree.post_tick_handlers:
-            self.tree.post_tick_handlers.remove(self._after_tick)
 
     def _after_tick(self, tree: py_trees.trees.BehaviourTree) -> None:
         packed = bytearray(len(self.nodes))
