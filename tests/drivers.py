@@ -8,6 +8,7 @@ not depend on the behaviour-tree agent. :func:`run_truth` plays one judged run w
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 from bt_linebot.pose import Pose
 from bt_linebot.robot.config import RobotConfig
@@ -371,3 +372,31 @@ challenge:
   time_limit: 60
   goal: {goal}
 """
+
+
+ONE_LAP_OVAL = """version: 1
+name: {name}
+seed: 3
+track:
+  line_width: 0.02
+  start: {{x: 0, y: 0, heading: 0}}
+  path:
+    - straight: 0.6
+    - arc: {{radius: 0.3, angle: 180}}
+    - straight: 0.6
+    - arc: {{radius: 0.3, angle: 180}}
+  start_line: {{length: 0.30}}
+robot:
+  start: {{at: 0.10}}
+challenge:
+  time_limit: {time_limit}
+  goal: [{{laps: 1}}]
+"""
+"""A 3 m oval driven for one lap (about 8 sim seconds) with the scenario's default noise."""
+
+
+def write_one_lap_oval(directory: Path, name: str = "oval", time_limit: float = 30) -> Path:
+    """Write :data:`ONE_LAP_OVAL` as ``directory/NAME.yaml``; a time limit under 8 s makes every run fail on time."""
+    path = directory / f"{name}.yaml"
+    path.write_text(ONE_LAP_OVAL.format(name=name, time_limit=time_limit), encoding="utf-8")
+    return path
