@@ -9,15 +9,19 @@ observation and the robot's nominal constants.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
+from functools import partial
+from typing import Any
 from pathlib import Path
 
 import py_trees
 from py_trees.common import Access, Status
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour
-from bt_linebot.agent.tree_loader import load_tree, load_tree_from_string, main_tree_ports
+from bt_linebot.agent.behaviours.base import LabelBoard, LinebotBehaviour, direct_access
+from bt_linebot.agent.node_registry import NodeRegistry
+from bt_linebot.agent.quiet_composites import quieten
+from bt_linebot.agent.tree_file import TreeFile
 from bt_linebot.robot.config import RobotConfig
 from bt_linebot.scenario.world import GoalStep, World
 from bt_linebot.sim.observation import Observation
@@ -64,50 +68,104 @@ def challenge_inputs(world: World) -> dict[str, str]:
     return inputs
 
 
-def declared_inputs(tree_path: str | Path) -> frozenset[str]:
-    """The ports the tree file's main ``<BehaviorTree>`` declares (the inputs it accepts).
+def declared_inputs(tree_path: str | Path | TreeFile) -> frozenset[str]:
+    """The ports the tree file's main tree declares (the inputs it accepts).
 
     Raises:
         TreeError: The file is invalid.
     """
-    return main_tree_ports(tree_path)
+    tree = tree_path if isinstance(tree_path, TreeFile) else TreeFile.read(tree_path)
+    return frozenset(tree.ports)
 
 
 class BehaviourTreeAgent:
     """Drives the robot with a py_trees behaviour tree loaded from BehaviorTree.CPP v4 XML.
 
     Args:
-        tree_path: The tree file.
+        tree_path: The tree file, or a :class:`~bt_linebot.agent.tree_file.TreeFile` already read.
         input_mappings: Values for the main tree's ports, e.g. :func:`mission_inputs` of the goal.
+            None (the default) means "the challenge's own": when a run starts
+            (:class:`bt_linebot.runner.Episode`), the agent takes the world's mission and start
+            placement (:func:`challenge_inputs`, for the ports the tree declares). Given, they are
+            used as they are, for every world.
+        registry: The behaviour nodes the tree may use when ``tree_path`` is a file name (default:
+            the built-in ones; :func:`~bt_linebot.agent.node_registry.load_registry` adds yours).
         text: The tree's XML when it differs from the file's (a sweep's ``--set`` values applied);
             ``tree_path`` still names it in diagnostics and labels.
 
     Attributes:
         tree: The :class:`py_trees.trees.BehaviourTree`; add post-tick handlers to it (snapshots).
+            An agent built without ``input_mappings`` may rebuild its tree when it adopts a world's
+            mission (see :meth:`adopt_challenge`): attach to the tree after creating the episode.
         tree_path: The file the tree came from.
+        tree_file: The checked file (its nodes, with their BT.CPP ``_uid``).
 
     Raises:
         TreeError: The file is invalid (located diagnostics).
     """
 
     def __init__(
-        self, tree_path: str | Path, input_mappings: Mapping[str, object] | None = None, *, text: str | None = None
+        self, tree_path: str | Path | TreeFile, input_mappings: Mapping[str, object] | None = None,
+        registry: NodeRegistry | None = None, *, text: str | None = None,
     ) -> None:
-        self.tree_path = Path(tree_path)
-        if text is None:
-            root = load_tree(self.tree_path, input_mappings)
+        if isinstance(tree_path, TreeFile):
+            self.tree_file = tree_path
+        elif text is not None:
+            self.tree_file = TreeFile.from_string(text, str(tree_path), registry)
         else:
-            root = load_tree_from_string(text, str(tree_path), input_mappings)
+            self.tree_file = TreeFile.read(tree_path, registry)
+        self.tree_path = Path(self.tree_file.source)
+        self._mission_given = input_mappings is not None
+        self._inputs = dict(input_mappings or {})
+        self._build(self.tree_file.build(input_mappings))
+
+    def adopt_challenge(self, world: World) -> None:
+        """Take *world*'s mission (goal, start placement) unless the caller gave the inputs.
+
+        Called by :class:`bt_linebot.runner.Episode` before a run, so that
+        ``run_episode(load_world("scenarios/challenge3.yaml"), BehaviourTreeAgent(tree))`` runs
+        challenge 3's mission, not the one written in the tree file. The tree is rebuilt only when
+        the mission differs from the one it was built with; its tick handlers and visitors are kept.
+        """
+        if self._mission_given:
+            return
+        accepted = declared_inputs(self.tree_file)
+        inputs: dict[str, object] = {k: v for k, v in challenge_inputs(world).items() if k in accepted}
+        if inputs == self._inputs:
+            return
+        old = self.tree
+        self._inputs = inputs
+        self._build(self.tree_file.build(inputs))
+        self.tree.visitors.extend(old.visitors)
+        self.tree.pre_tick_handlers.extend(old.pre_tick_handlers)
+        self.tree.post_tick_handlers.extend(old.post_tick_handlers)
+
+    def _build(self, root: py_trees.behaviour.Behaviour) -> None:
+        quieten(root)  # composites' stop without py_trees' debug strings
         self.tree = py_trees.trees.BehaviourTree(root=root)
         self._nodes: list[LinebotBehaviour] = [n for n in root.iterate() if isinstance(n, LinebotBehaviour)]
         # Candidates for the label, in tree order: the leaves that drive the robot.
-        self._actors = [n for n in self._nodes if not n.SERVICE]
-        self._short = {id(n): n.name.rsplit(".", 1)[-1] for n in self._nodes}
+        self._labels = LabelBoard([n for n in self._nodes if not n.SERVICE])
         self._client = py_trees.blackboard.Client(name="BehaviourTreeAgent")
         for key in keys.ALL_KEYS:
             self._client.register_key(key=key, access=Access.WRITE)
         self._label = IDLE_LABEL
         self._ready = False
+        self._checked: bool | None = None
+        self._read: Callable[[str], Any] = partial(getattr, self._client)
+        self._write: Callable[[str, Any], None] = partial(setattr, self._client)
+
+    def _prepare_blackboard(self, checked: bool) -> None:
+        """Every node's blackboard path, and the agent's own: checked (py_trees client) or direct."""
+        for node in self._nodes:
+            node.prepare_blackboard(checked)
+        if checked:
+            self._read = partial(getattr, self._client)
+            self._write = partial(setattr, self._client)
+        else:
+            names = {key: key for key in keys.ALL_KEYS}
+            self._read, self._write = direct_access(names, names)
+        self._checked = checked
 
     def reset(self, robot: RobotConfig) -> None:
         """Seed the blackboard for a new run, read every node's ports and clear their memories.
@@ -116,22 +174,32 @@ class BehaviourTreeAgent:
             robot: The robot's nominal constants (its spec sheet).
         """
         keys.seed_blackboard(robot)
-        self.tree.interrupt()
+        # Stop every node (statuses INVALID, composites forget their current child): the tree's
+        # own interrupt() only ends a tick_tock loop, so a run cut short mid-bypass would leave the
+        # memory sequence to resume there in the next run.
+        self.tree.root.stop(Status.INVALID)
         if not self._ready:
             self.tree.setup()
             self._ready = True
         for node in self._nodes:
             node.load_ports()  # again: the robot's constants may differ from the last run's
             node.reset_state()
+        self._prepare_blackboard(self._watched())
         self._label = IDLE_LABEL
+
+    def _watched(self) -> bool:
+        """Whether anything tracks blackboard access or node visits (activity stream, snapshot visitor)."""
+        return bool(self.tree.visitors) or py_trees.blackboard.Blackboard.activity_stream is not None
 
     def act(self, observation: Observation) -> tuple[float, float]:
         """Tick the tree once on ``observation`` and return its (left, right) motor commands."""
         if not self._ready:
             raise RuntimeError("BehaviourTreeAgent.reset(robot) must be called before act()")
-        client = self._client
-        setattr(client, keys.OBSERVATION, observation)
         tree = self.tree
+        watched = bool(tree.visitors) or py_trees.blackboard.Blackboard.activity_stream is not None
+        if watched is not self._checked:
+            self._prepare_blackboard(watched)
+        self._write(keys.OBSERVATION, observation)
         if tree.visitors:
             tree.tick()
         else:
@@ -145,16 +213,10 @@ class BehaviourTreeAgent:
             tree.count += 1
         # The label: the driving leaf still running, else one that finished this tick (a turn that
         # just completed, the final stop); bookkeeping nodes never count.
-        for node in self._actors:
-            if node.status is Status.RUNNING:
-                self._label = self._short[id(node)]
-                break
-        else:
-            for node in self._actors:
-                if node.status is Status.SUCCESS:
-                    self._label = self._short[id(node)]
-                    break
-        left, right = getattr(client, keys.OUTPUT)
+        label = self._labels.label()
+        if label is not None:
+            self._label = label
+        left, right = self._read(keys.OUTPUT)
         return float(left), float(right)
 
     @property
@@ -164,14 +226,15 @@ class BehaviourTreeAgent:
 
     def belief(self) -> dict[str, object]:
         """What the agent believes: its lap count, turn-arounds, whether it is done, its mode, what is broken."""
-        client = self._client
-        health = getattr(client, keys.HEALTH)
+        read = self._read
+        health = read(keys.HEALTH)
         return {
-            "laps": int(getattr(client, keys.LAPS)),
-            "turned": int(getattr(client, keys.TURNED)),
-            "done": bool(getattr(client, keys.DONE)),
-            "mode": "obstacle" if getattr(client, keys.OBSTACLE_ACTIVE) else "follow_line",
+            "laps": int(read(keys.LAPS)),
+            "turned": int(read(keys.TURNED)),
+            "done": bool(read(keys.DONE)),
+            "mode": "obstacle" if read(keys.OBSTACLE_ACTIVE) else "follow_line",
             "activity": self._label,
             "faults": health.labels(),
             "fault_beliefs": health.to_list(),
+            "fault_history": health.spans(),
         }

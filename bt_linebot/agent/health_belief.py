@@ -16,21 +16,26 @@ class HealthBelief:
     Stored once on the blackboard (``/health/faults``) and updated in place, like the ground history.
     """
 
-    __slots__ = ("_since", "detections")
+    __slots__ = ("_since", "detections", "history")
 
     def __init__(self) -> None:
         self._since: dict[str, tuple[str, float]] = {}
         self.detections = 0
+        self.history: list[tuple[float, str, str]] = []
+        """Every change of belief in time order: ``(time, device, label)``, label ``""`` when the
+        device was believed healthy again (rare events: a replay shows what was believed when)."""
 
     def believe(self, device: str, label: str, time: float) -> None:
         """Believe *device* (e.g. ``line_sensor[4]``) broken as *label* from *time* on."""
         if self._since.get(device, ("", 0.0))[0] != label:
             self._since[device] = (label, time)
             self.detections += 1
+            self.history.append((time, device, label))
 
-    def clear(self, device: str) -> None:
-        """*device* behaves: no longer believed broken."""
-        self._since.pop(device, None)
+    def clear(self, device: str, time: float) -> None:
+        """*device* behaves again from *time* on: no longer believed broken."""
+        if self._since.pop(device, None) is not None:
+            self.history.append((time, device, ""))
 
     def broken(self, device: str) -> bool:
         """Whether *device* is believed broken."""
@@ -39,6 +44,26 @@ class HealthBelief:
     def labels(self) -> list[str]:
         """Every current belief's label, sorted."""
         return sorted(label for label, _ in self._since.values())
+
+    def spans(self, end: float | None = None) -> list[dict[str, object]]:
+        """Each belief held during the run with when it was held, like the referee's fault spans.
+
+        Args:
+            end: Where a belief still held ends (None: it is still held).
+
+        Returns:
+            ``{"device", "fault", "active": [t0, t1]}`` per belief held, in the order they began.
+        """
+        out: list[dict[str, object]] = []
+        open_: dict[str, dict[str, object]] = {}
+        for time, device, label in self.history:
+            held = open_.pop(device, None)
+            if held is not None:
+                held["active"] = [held["active"][0], time]  # type: ignore[index]
+            if label:
+                open_[device] = {"device": device, "fault": label, "active": [time, end]}
+                out.append(open_[device])
+        return out
 
     def to_list(self) -> list[dict[str, object]]:
         """The beliefs as ``{"device", "fault", "since"}`` records, by device."""

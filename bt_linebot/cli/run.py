@@ -1,8 +1,8 @@
 """``bt-linebot run SCENARIO [--tree FILE] [--seed N] [--json FILE|-] [--junit FILE] [--quiet]
-[--plot FILE] [--gif FILE] [--snapshots DIR [--snapshots-max N]]``.
+[--plot FILE] [--gif FILE [--gif-width PX]] [--snapshots DIR [--snapshots-max N]] [--html FILE]``.
 
 Runs one challenge headless and prints the referee's verdict: a table with one row per criterion
-(expected, actual, PASS/FAIL) and a line of metrics. ``--json`` writes the report of SPEC section 2
+(expected, actual, PASS/FAIL) and a line of metrics (``--quiet``: the one-line verdict only). ``--json`` writes the report of SPEC section 2
 (``-`` for stdout, in which case the table goes to stderr), ``--junit`` a JUnit XML file with one
 test case per criterion. Exit status: 0 passed, 1 failed, 2 invalid input.
 
@@ -13,28 +13,31 @@ agent, run, report) so that options can be added at the step they belong to.
 from __future__ import annotations
 
 import argparse
-import json
+import io
 import os
 import re
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
-import bt_linebot
 from bt_linebot.agent.protocol import Agent
-from bt_linebot.referee.report import json_report, junit_xml, metrics_line, verdict_table
-from bt_linebot.errors import InputError
-from bt_linebot.render.output import check_output_file, write_text
+from bt_linebot.api import DEFAULT_TREE  # the seed agent's tree: no --tree, no agent.tree
+from bt_linebot.cli.agent_options import (
+    add_btlog_option, add_nodes_option, attach_btlog, check_btlog, node_registry, write_btlog,
+)
+from bt_linebot.report import junit_xml, metrics_line, report_json, verdict_line, verdict_table
+from bt_linebot.errors import Diagnostic, InputError
+from bt_linebot.render.output import atomic_output, check_output_file, write_text
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import World, load_world
 
-DEFAULT_TREE = Path(bt_linebot.__file__).resolve().parent.parent / "trees" / "seed_agent.xml"
-"""The seed agent's tree, used when neither ``--tree`` nor the scenario names one."""
+if TYPE_CHECKING:
+    from bt_linebot.agent.node_registry import NodeRegistry
 
 REPORT_WIDTH = 120
-"""Width of the verdict table when the output is not a terminal."""
+"""Most columns the verdict table takes when the output is not a terminal (lines are not padded to it)."""
 
 PROGRESS_AFTER = 2.0
 """Wall seconds a run must take before the progress bar appears."""
@@ -56,16 +59,23 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--seed", metavar="N", default=None, help="random seed (default: the scenario's seed)")
     parser.add_argument("--json", metavar="FILE|-", default=None, help="write the JSON report here (- for stdout)")
     parser.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report here")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
+    parser.add_argument("--quiet", action="store_true",
+                        help="print only the one-line verdict: no table, no progress bar, no notes on stderr")
+    add_nodes_option(parser)
+    add_btlog_option(parser)
     pictures = parser.add_argument_group("pictures (drawn after the run from its trace)")
     pictures.add_argument("--plot", metavar="FILE", default=None,
                           help="the track with the robot's path coloured by behaviour (.png, .svg or .pdf)")
     pictures.add_argument("--gif", metavar="FILE", default=None,
                           help="an animation of the run (.gif; .mp4 when ffmpeg is installed)")
+    pictures.add_argument("--gif-width", metavar="PX", default=None,
+                          help="width of the animation in pixels (default 800; 200-4000)")
     pictures.add_argument("--snapshots", metavar="DIR", default=None,
-                          help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, index")
+                          help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, NNNN.png, index")
     pictures.add_argument("--snapshots-max", metavar="N", type=int, default=200,
                           help="keep at most N snapshots (default 200); later changes are counted, not kept")
+    pictures.add_argument("--html", metavar="FILE", default=None,
+                          help="a self-contained HTML replay: track, robot and tree on one timeline (.html)")
     parser.set_defaults(handler=run)
 
 
@@ -79,7 +89,7 @@ def seed_limit() -> int:
 
     from bt_linebot.scenario.models import Scenario
 
-    return next(int(m.lt) for m in Scenario.model_fields["seed"].metadata if isinstance(m, Lt))
+    return next(int(cast(int, m.lt)) for m in Scenario.model_fields["seed"].metadata if isinstance(m, Lt))
 
 
 def parse_seed(text: str | None) -> int | None:
@@ -111,6 +121,7 @@ def check_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
     if args.junit is not None:
         outputs["junit"] = check_output_file(args.junit, option="--junit")
     outputs.update(check_picture_outputs(args))
+    outputs["btlog"] = check_btlog(getattr(args, "btlog", None))
     return outputs
 
 
@@ -128,22 +139,42 @@ def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
         from bt_linebot.render.animation import check_animation_target
 
         outputs["gif"] = check_animation_target(gif, option="--gif")
+    width = getattr(args, "gif_width", None)
+    if width is not None and gif is None:
+        raise InputError.single("--gif-width", 0, 0, "sets the width of the --gif animation: give --gif FILE too")
+    args.gif_width = parse_gif_width(width)
     if getattr(args, "snapshots_max", 1) < 1:
         raise InputError.single("--snapshots-max", 0, 0, f"must be 1 or more, got {args.snapshots_max}")
     if snapshots is not None:
         outputs["snapshots"] = check_snapshot_dir(snapshots)
+    if getattr(args, "html", None) is not None:
+        from bt_linebot.render.replay import check_replay_target
+
+        outputs["html"] = check_replay_target(args.html)
     return outputs
 
 
-def check_snapshot_dir(path: str) -> Path:
-    """Check, without creating anything, that ``--snapshots DIR`` can be used as a directory.
+def parse_gif_width(text: str | int | None) -> int:
+    """The ``--gif-width`` value in pixels (the default when not given)."""
+    from bt_linebot.render.animation import DEFAULT_WIDTH_PX, WIDTH_RANGE_PX
+
+    if text is None:
+        return DEFAULT_WIDTH_PX
+    low, high = WIDTH_RANGE_PX
+    if isinstance(text, int) or (_SEED.fullmatch(text) is not None and len(text) <= 6):
+        if low <= int(text) <= high:
+            return int(text)
+    raise InputError.single("--gif-width", 0, 0, f"must be a whole number of pixels from {low} to {high}, got {text}")
+
+
+def check_snapshot_dir(path: str, option: str = "--snapshots") -> Path:
+    """Check, without creating anything, that ``--snapshots DIR`` (or *option*) can be used as a directory.
 
     It must be an existing writable directory, or not exist and have a nearest existing ancestor
     that is a writable directory (``mkdir -p`` will then succeed).
     """
     from bt_linebot.render.output import output_error
 
-    option = "--snapshots"
     if not path.strip():
         raise output_error(repr(path), f"{option}: the directory name is empty")
     if "\0" in path:  # only from Python callers: a command line cannot carry a NUL byte
@@ -167,6 +198,21 @@ def check_snapshot_dir(path: str) -> Path:
     elif not os.access(ancestor, os.W_OK | os.X_OK):
         raise output_error(target, f"{option}: cannot create directory: {ancestor} is not writable")
     return target
+
+
+def guard_outputs(args: argparse.Namespace, world: World, tree_path: Path) -> None:
+    """Refuse an output that names an input of the run or another output (see :mod:`bt_linebot.cli.outputs`)."""
+    from bt_linebot.cli.outputs import OutputPlan, snapshot_file
+
+    plan = OutputPlan()
+    for option in ("json", "junit", "plot", "gif", "btlog"):
+        plan.output(f"--{option}", getattr(args, option, None))
+    plan.output_dir("--snapshots", getattr(args, "snapshots", None), owns=snapshot_file)
+    plan.scenario_inputs(world)
+    plan.input(tree_path, "the behaviour tree")
+    for node_file in getattr(args, "nodes", None) or []:
+        plan.input(node_file, "a node file (--nodes)")
+    plan.check()
 
 
 def make_snapshot_dir(directory: Path | None) -> None:
@@ -201,13 +247,15 @@ def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, out
     if plot_path is not None:
         from bt_linebot.render.run_plot import plot_result
 
-        plot_result(world, result, plot_path)
+        with atomic_output(plot_path) as temporary:
+            plot_result(world, result, temporary)
         note(args, f"wrote {plot_path}")
     gif_path = outputs.get("gif")
     if gif_path is not None:
         from bt_linebot.render.animation import animate_run
 
-        info = animate_run(world, result.trace, gif_path)
+        with atomic_output(gif_path) as temporary:
+            info = animate_run(world, result.trace, temporary, width_px=getattr(args, "gif_width", None))
         note(args, f"wrote {gif_path} ({info.frames} frames, {info.speedup:.1f}x real time)")
     snap_dir = outputs.get("snapshots")
     if recorder is not None and snap_dir is not None:
@@ -215,6 +263,15 @@ def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, out
         rows = recorder.write(snap_dir)
         dropped = f"; {recorder.dropped} later changes not kept (--snapshots-max)" if recorder.dropped else ""
         note(args, f"wrote {len(rows)} snapshots to {snap_dir}{dropped}")
+
+
+def attach_replay(agent: Agent, path: Path | None) -> Any:
+    """Start recording for the ``--html`` replay (None, and nothing recorded or imported, without it)."""
+    if path is None:
+        return None
+    from bt_linebot.render.replay import Replay
+
+    return Replay(agent, path)
 
 
 def resolve_tree(cli_tree: str | None, world: World) -> Path:
@@ -237,19 +294,24 @@ def resolve_tree(cli_tree: str | None, world: World) -> Path:
     return DEFAULT_TREE
 
 
-def make_agent(world: World, tree_path: Path) -> Agent:
+def make_agent(world: World, tree_path: Path, registry: NodeRegistry | None = None) -> Agent:
     """The agent that drives the run: the behaviour tree in ``tree_path``.
 
     What the challenge publishes — its goal (laps before turning around, laps before stopping) and
     where the robot is placed relative to the start line — is passed to the tree's main ports, as
     the paper's programmer knew it; nothing else about the world is. A tree receives only the inputs
-    its main ``<BehaviorTree>`` declares. An invalid tree raises a located ``TreeError``.
+    its main tree declares. An invalid tree raises a located ``TreeError``.
     """
-    from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs, declared_inputs
+    from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
+    from bt_linebot.agent.tree_file import TreeFile
 
-    accepted = declared_inputs(tree_path)
-    inputs = {k: v for k, v in challenge_inputs(world).items() if k in accepted}
-    return BehaviourTreeAgent(tree_path, inputs)
+    if registry is None:
+        from bt_linebot.agent.node_registry import load_registry
+
+        registry = load_registry()  # the built-in nodes and those of installed packages (entry points)
+    tree = TreeFile.read(tree_path, registry)
+    inputs = {k: v for k, v in challenge_inputs(world).items() if k in tree.ports}
+    return BehaviourTreeAgent(tree, inputs)
 
 
 def progress_reporter(quiet: bool) -> tuple[Callable[[float, float], None] | None, Callable[[], None]]:
@@ -306,22 +368,46 @@ def report(result: RunResult, args: argparse.Namespace, outputs: dict[str, Path 
 
     to_stdout_json = args.json == "-"
     stream = sys.stderr if to_stdout_json else sys.stdout
-    # A terminal sets its own width; a log file or CI page gets room for the expected/actual texts.
-    width = None if stream.isatty() else REPORT_WIDTH
-    console = Console(file=stream, highlight=False, width=width)
-    console.print(verdict_table(result))
-    console.print(metrics_line(result, wall))
+    if args.quiet:
+        print(verdict_line(result), file=stream)
+    elif stream.isatty():
+        console = Console(file=stream, highlight=False)
+        console.print(verdict_table(result))
+        console.print(metrics_line(result, wall))
+    else:
+        # A log file or CI page: room for the expected/actual texts, but no padding to that width and
+        # the metrics on one line (rich pads and wraps to the console's width).
+        console = Console(file=io.StringIO(), highlight=False, width=REPORT_WIDTH, color_system=None)
+        with console.capture() as captured:
+            console.print(verdict_table(result))
+        lines = [line.rstrip() for line in captured.get().splitlines()]
+        stream.write("\n".join([*lines, str(metrics_line(result, wall))]) + "\n")
     if to_stdout_json:
-        sys.stdout.write(json.dumps(json_report(result), indent=2) + "\n")
+        sys.stdout.write(report_json(result))
         sys.stdout.flush()
     json_path = outputs["json"]
     if json_path is not None:
-        write_text(json_path, json.dumps(json_report(result), indent=2) + "\n")
+        write_text(json_path, report_json(result))
         note(args, f"wrote {json_path}")
     junit_path = outputs["junit"]
     if junit_path is not None:
         write_text(junit_path, junit_xml(result))
         note(args, f"wrote {junit_path}")
+
+
+def warn(warnings: Iterable[Diagnostic]) -> None:
+    """Print located warnings on stderr (also with ``--quiet``: they are about the input, like errors)."""
+    for caution in warnings:
+        print(caution.format(), file=sys.stderr)
+
+
+def warn_tree(tree_path: Path, agent: Agent) -> None:
+    """Print the tree's warnings (motor commands written as fractions, fallback children shadowed)."""
+    tree = getattr(agent, "tree", None)
+    if tree is not None:
+        from bt_linebot.agent.tree_warnings import tree_warnings
+
+        warn(tree_warnings(tree_path, tree.root))
 
 
 def note(args: argparse.Namespace, message: str) -> None:
@@ -335,11 +421,22 @@ def run(args: argparse.Namespace) -> int:
     seed = parse_seed(args.seed)
     outputs = check_outputs(args)
     world = load_world(args.scenario)
+    warn(world.warnings)
     tree_path = resolve_tree(args.tree, world)
-    agent = make_agent(world, tree_path)
+    guard_outputs(args, world, tree_path)
+    # Called with two arguments unless --nodes is given: callers and tests replace make_agent(world, tree).
+    agent = make_agent(world, tree_path, node_registry(args)) if args.nodes else make_agent(world, tree_path)
+    warn_tree(tree_path, agent)
+    btlog = attach_btlog(agent, outputs.get("btlog"))
     recorder = attach_snapshots(agent, outputs.get("snapshots"), getattr(args, "snapshots_max", 200))
     make_snapshot_dir(outputs.get("snapshots"))  # every input is valid: only now is anything created
+    replay = attach_replay(agent, outputs.get("html"))
     result, wall = execute(world, agent, seed, args.quiet)
     report(result, args, outputs, wall)
+    written = write_btlog(btlog, outputs.get("btlog"))
+    if written:
+        note(args, written)
     draw_pictures(world, result, args, outputs, recorder)
+    if replay is not None:
+        note(args, replay.write(world, result))
     return 0 if result.passed else 1

@@ -1,6 +1,6 @@
 """``bt-linebot sweep SCENARIO_OR_DIR... [--tree FILE]... [--seeds SPEC] [--set TARGET.PORT=V1,V2,...]...
 [--noise-scale K1,K2,...] [--workers N] [--dask ADDRESS|local] [--results FILE.jsonl] [--resume]
-[--json FILE|-] [--junit FILE] [--quiet]``.
+[--json FILE|-] [--junit FILE] [--html DIR [--html-all]] [--quiet]``.
 
 Runs the matrix scenarios × trees × seeds × settings × noise scales on local worker processes or a
 Dask cluster (engine: :mod:`bt_linebot.sweep`), appends one JSON line per run to the results file
@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from bt_linebot.cli.agent_options import add_nodes_option
 from bt_linebot.errors import InputError
 from bt_linebot.render.output import check_output_file, write_text
 from bt_linebot.sweep import (
@@ -85,6 +86,7 @@ def register(subparsers: Any) -> None:
     matrix.add_argument("--fault", metavar="YAML", action="append", default=[], dest="faults",
                         help="add this fault to every run, written as a scenario's faults: item, e.g. "
                         "'line_sensor: {index: 4, stuck: 0}'; repeat for several at once")
+    add_nodes_option(matrix)
     execution = parser.add_argument_group("execution")
     execution.add_argument("--workers", metavar="N", default=None,
                            help=f"local worker processes (default: the cores, {default_workers()} here); "
@@ -99,6 +101,9 @@ def register(subparsers: Any) -> None:
                          help="skip the runs already in the results file (errors are run again)")
     outputs.add_argument("--json", metavar="FILE|-", default=None, help="write the summary as JSON (- for stdout)")
     outputs.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report, one case per run")
+    outputs.add_argument("--html", metavar="DIR", default=None,
+                         help="DIR/index.html: the summary table linking to HTML replays of the failing runs")
+    outputs.add_argument("--html-all", action="store_true", help="with --html: replays of every run, passing too")
     outputs.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
     parser.set_defaults(handler=sweep)
 
@@ -154,7 +159,7 @@ def plan(args: argparse.Namespace) -> Plan:
         raise InputError(problems)
     specs = build_matrix(parsed["found"].files, trees=args.tree or [None], seeds=parsed["seeds"],
                          settings=parsed["settings"], noise_scales=parsed["noise"], modifiers=parsed["faults"])
-    prepared = prepare(specs)
+    prepared = prepare(specs, args.nodes)
     result = Plan(prepared=prepared, skipped=parsed["found"].skipped, workers=parsed["workers"],
                   order={task.key: index for index, task in enumerate(prepared.tasks)})
     result.outputs = check_outputs(args, prepared)
@@ -174,6 +179,12 @@ def check_outputs(args: argparse.Namespace, prepared: Prepared) -> dict[str, Pat
             outputs[name] = path
     if args.junit == "-":
         raise InputError.single("--junit", 0, 0, "give a file name (only --json may write to stdout)")
+    if args.html_all and args.html is None:
+        raise InputError.single("--html-all", 0, 0, "needs --html DIR (where the replays go)")
+    if args.html is not None:
+        from bt_linebot.cli.run import check_snapshot_dir
+
+        outputs["html"] = check_snapshot_dir(args.html, option="--html")
     return outputs
 
 
@@ -281,6 +292,7 @@ def sweep(args: argparse.Namespace) -> int:
         verb = "extends" if len(users) == 1 else "extend"
         note(args, f"skipped {base}: a track without a challenge that {', '.join(users)} {verb}; "
              "name it on its own to sweep it")
+    tasks = list(the_plan.prepared.tasks)  # the replays may need the runs --resume skips
     resume(args, the_plan)
     backend = make_backend(args, the_plan)
     try:
@@ -288,4 +300,10 @@ def sweep(args: argparse.Namespace) -> int:
     finally:
         backend.close()
     summary = report(args, the_plan, records)
+    if the_plan.outputs.get("html") is not None:
+        from bt_linebot.render.replay.sweep_pages import write_sweep_pages
+
+        index = write_sweep_pages(the_plan.outputs["html"], summary, tasks, the_plan.prepared.worlds,  # type: ignore[arg-type]
+                                  all_runs=args.html_all, progress=lambda text: note(args, text))
+        note(args, f"wrote {index}")
     return 0 if summary.all_passed else 1

@@ -8,32 +8,38 @@ from, so an error in a value inherited from a base file is reported in the base 
 from __future__ import annotations
 
 import os
+import stat
 from pathlib import Path
 from typing import Any
 
 from bt_linebot.errors import ScenarioError
+from bt_linebot.scenario.hints import TREE_AS_SCENARIO, tree_given_as_scenario
 from bt_linebot.scenario.paths import UnusableNameError, resolve_name
-from bt_linebot.scenario.yamlio import MAX_BYTES, Loc, Located, Path_, decode, parse
+from bt_linebot.scenario.yamlio import Loc, Located, Path_, decode, parse
+from bt_linebot.textio import file_kind, read_bounded
 
 #: How many files an ``extends`` chain may span.
 MAX_CHAIN = 16
 
 
 def read_file(path: Path, display: str) -> Located:
-    """Read and parse one YAML file (no ``extends`` processing)."""
+    """Read and parse one YAML file (no ``extends`` processing).
+
+    Only a regular file is opened: opening a FIFO with no writer blocks forever, and a device may
+    never end, so anything else is refused from its ``stat`` before it is opened.
+    """
     try:
-        # Bounded: `check /dev/zero` must not read forever (decode refuses anything this long).
-        with path.open("rb") as stream:
-            raw = stream.read(MAX_BYTES + 1)
-    except IsADirectoryError:
-        raise ScenarioError.single(display, 0, 0, "is a directory, not a scenario file") from None
-    except FileNotFoundError:
-        raise ScenarioError.single(display, 0, 0, "no such file") from None
-    except OSError as error:
-        raise ScenarioError.single(display, 0, 0, f"cannot read: {error.strerror or error}") from None
-    except ValueError:  # only from Python callers: a command line cannot carry a NUL byte
-        raise ScenarioError.single(display.replace("\0", "\\0"), 0, 0, "the file name contains a NUL byte") from None
-    return parse(decode(raw, display), display)
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):
+        mode = None  # missing, unreadable or an unusable name: read_bounded says which
+    if mode is not None and not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+        raise ScenarioError.single(display, 0, 0, f"is not a regular file ({file_kind(mode)}), not a scenario file")
+    # Bounded all the same: a regular file may still be huge (decode refuses anything this long).
+    raw = read_bounded(path, display, ScenarioError, what="a scenario file")
+    text = decode(raw, display)
+    if tree_given_as_scenario(text):
+        raise ScenarioError.single(display, 1, 1, TREE_AS_SCENARIO)
+    return parse(text, display)
 
 
 def require_mapping(located: Located) -> None:
@@ -95,9 +101,16 @@ def _display(file: str, base_dir: Path, target: str) -> str:
     return os.path.normpath(os.path.join(os.path.dirname(file), target))
 
 
+#: Top-level keys a file never inherits: a scenario's name is its own (by default its file name).
+NOT_INHERITED = frozenset({"name"})
+
+
 def merge(base: Located, over: Located) -> Located:
-    """Deep-merge *over* onto *base*; ``extends`` itself is consumed."""
-    replaced: set[Path_] = set()
+    """Deep-merge *over* onto *base*; ``extends`` itself is consumed, and the base's ``name`` too."""
+    replaced: set[Path_] = {(key,) for key in NOT_INHERITED}
+    if isinstance(base.data, dict):
+        base = Located(base.file, {k: v for k, v in base.data.items() if k not in NOT_INHERITED},
+                       base.values, base.keys)
     over_data = dict(over.data)
     over_data.pop("extends", None)
     data = _merge(base.data, over_data, (), replaced) if isinstance(base.data, dict) else over_data

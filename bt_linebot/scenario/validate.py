@@ -7,15 +7,16 @@ message for someone editing a YAML file (``did you mean``, units, what was given
 
 from __future__ import annotations
 
-import difflib
 import typing
 from typing import Any
 
 from pydantic import BaseModel, ValidationError
 
 from bt_linebot.errors import Diagnostic, ScenarioError
+from bt_linebot.scenario.hints import misplaced_key
 from bt_linebot.scenario.models import GOAL_WORDS, MAX_COORD, MAX_LENGTH, Scenario
 from bt_linebot.scenario.yamlio import Located, Path_
+from bt_linebot.textio import closest
 
 _EXPECTED = {
     "float_type": "a number",
@@ -91,8 +92,7 @@ def model_at(path: Path_) -> type[BaseModel] | None:
 
 def suggest(word: str, choices: list[str] | tuple[str, ...]) -> str | None:
     """The closest of *choices* to *word*, if any is close enough to be a typo."""
-    found = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.6)
-    return found[0] if found else None
+    return closest(word, choices)
 
 
 def validate(located: Located) -> Scenario:
@@ -124,6 +124,10 @@ def diagnostics(located: Located, errors: list[Any]) -> list[Diagnostic]:
         if e["type"] == "missing" and loc in typo_targets:
             continue
         message, at_key = _message(loc, e)
+        if e["type"] == "extra_forbidden" and isinstance(loc[-1], str):
+            misplaced = misplaced_key(located.data, loc[:-1], loc[-1], model_at)
+            if misplaced is not None:
+                message = f"unknown key `{loc[-1]}` in {where(loc[:-1])}: {misplaced}"
         # A block mapping or list starts on the line after its key: point at the key instead.
         at_key = at_key or isinstance(e.get("input"), (dict, list))
         position = located.locate(loc if not (e["type"] == "missing") else loc[:-1], key=at_key)

@@ -13,6 +13,7 @@ import numpy as np
 import shapely
 from shapely.geometry.base import BaseGeometry
 
+from bt_linebot.errors import Diagnostic
 from bt_linebot.pose import Pose
 from bt_linebot.robot.config import NoiseConfig, RobotConfig
 from bt_linebot.scenario.centerline import CenterlineIndex, Primitive
@@ -93,11 +94,14 @@ class World:
         tree: The behaviour-tree file named by the scenario (resolved path), or None.
         challenge: Time limit and goal.
         bounds: ``(minx, miny, maxx, maxy)`` of paint and obstacles.
-        extra: Free-form extras (unused by the compiler).
         index: Per-chord arrays of the centre line for :func:`bt_linebot.scenario.geometry.project`
             and :func:`~bt_linebot.scenario.geometry.pose_at` (built from ``centerline`` when omitted).
         primitives: The path's segments as written (straight / arc / turn) with their s ranges.
         faults: Broken sensors and motors (:class:`~bt_linebot.scenario.faults.Fault`), in file order.
+        files: The scenario file and every file it extends, as named in diagnostics (none for a
+            scenario given as text, except the files it extends).
+        warnings: Located warnings: values the robot can hardly use, a challenge likely infeasible
+            (see :mod:`bt_linebot.scenario.plausibility`); they do not make the scenario invalid.
     """
 
     source: Path
@@ -122,10 +126,11 @@ class World:
     tree: Path | None
     challenge: Challenge
     bounds: tuple[float, float, float, float]
-    extra: dict[str, object] = field(default_factory=dict)
     index: CenterlineIndex | None = field(default=None, repr=False, compare=False)
     primitives: tuple[Primitive, ...] = ()
     faults: tuple[Fault, ...] = ()
+    files: tuple[Path, ...] = ()
+    warnings: tuple[Diagnostic, ...] = ()
 
     def __post_init__(self) -> None:
         if self.index is None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import difflib
 import xml.etree.ElementTree as ET
+from typing import Any
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -75,7 +76,7 @@ def _nodes(root: ET.Element) -> list[ET.Element]:
     return [node for tree in root.findall("BehaviorTree") for node in tree.iter() if node is not tree]
 
 
-def check_targets(tree_source: str, text: str | bytes, settings: Iterable[Setting]) -> None:
+def check_targets(tree_source: str, text: str | bytes, settings: Iterable[Setting], option: str = OPTION) -> None:
     """Refuse a target that is neither a node name nor a node type in the tree.
 
     Raises:
@@ -91,7 +92,7 @@ def check_targets(tree_source: str, text: str | bytes, settings: Iterable[Settin
             continue
         close = difflib.get_close_matches(setting.target, sorted(names | types), n=1)
         hint = f"; did you mean `{close[0]}`?" if close else ""
-        problems.append(Diagnostic(OPTION, 0, 0, f"{setting.name}: no node named or of type `{setting.target}` "
+        problems.append(Diagnostic(option, 0, 0, f"{setting.name}: no node named or of type `{setting.target}` "
                                    f"in {tree_source}{hint}"))
     if problems:
         raise InputError(problems)
@@ -114,21 +115,28 @@ def apply_settings(text: str | bytes, values: Iterable[tuple[str, str]]) -> str:
     return ET.tostring(root, encoding="unicode")
 
 
-def checked_tree_text(tree_source: str, text: str | bytes, values: tuple[tuple[str, str], ...]) -> str:
+def checked_tree_text(
+    tree_source: str,
+    text: str | bytes,
+    values: tuple[tuple[str, str], ...],
+    registry: Any = None,
+    option: str = OPTION,
+) -> str:
     """Apply ``values`` and validate the result with the tree loader; problems located at ``--set``.
 
     Args:
         tree_source: The tree file's name, for messages.
         text: The tree file's (valid) XML.
         values: The run's settings.
+        registry: The behaviour nodes the tree may use (``--nodes``; default: the built-in ones).
     """
     from bt_linebot.agent.tree_loader import validate_tree_text
 
     modified = apply_settings(text, values)
     try:
-        validate_tree_text(modified, tree_source)
+        validate_tree_text(modified, tree_source, registry=registry)
     except TreeError as error:
         shown = ", ".join(f"{k}={v}" for k, v in values)
-        raise InputError([Diagnostic(OPTION, 0, 0, f"{shown}: {d.message} (in {tree_source})")
+        raise InputError([Diagnostic(option, 0, 0, f"{shown}: {d.message} (in {tree_source})")
                           for d in error.diagnostics]) from None
     return modified

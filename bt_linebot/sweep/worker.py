@@ -15,19 +15,12 @@ from collections import OrderedDict
 from typing import Any
 
 from bt_linebot.errors import InputError
+from bt_linebot.referee.referee import END_REASON_CRITERION
 from bt_linebot.scenario.world import World
 from bt_linebot.sweep.spec import NoiseScale, RunRecord, Task
 
 CACHE_SIZE = 32
 """Worlds (and agents) a worker keeps; a sweep rarely has more distinct ones than this."""
-
-END_REASON_CRITERION = {
-    "no progress": "progress",
-    "left the track": "stay_on_track",
-    "time limit": "time_limit",
-    "reversed": "direction",
-}
-"""The referee's end reasons that are failures, and the criterion each one fails."""
 
 # The agent's blackboard is py_trees' global one: one run at a time per process, even when a Dask
 # worker runs several threads.
@@ -67,30 +60,28 @@ def world_for(task: Task, base: World | None = None) -> World:
 def agent_for(task: Task, world: World) -> Any:
     """A behaviour-tree agent for the task's tree text and the world's published challenge; cached."""
     from bt_linebot.agent.bt_agent import BehaviourTreeAgent, challenge_inputs
+    from bt_linebot.agent.tree_file import TreeFile
 
-    ports = _main_ports(task)
-    inputs = {k: v for k, v in challenge_inputs(world).items() if k in ports}
-    key = (task.tree_digest, task.spec.settings, tuple(sorted(inputs.items())))
+    registry = _registry(task.nodes)
+    tree = TreeFile.from_string(task.tree_text, task.tree, registry)  # a Dask worker elsewhere has only the text
+    inputs = {k: v for k, v in challenge_inputs(world).items() if k in tree.ports}
+    key = (task.tree_digest, task.spec.settings, task.nodes, tuple(sorted(inputs.items())))
     if key in _AGENTS:
         _AGENTS.move_to_end(key)
         return _AGENTS[key]
-    return _remember(_AGENTS, key, BehaviourTreeAgent(task.tree, inputs, text=task.tree_text))
+    return _remember(_AGENTS, key, BehaviourTreeAgent(tree, inputs))
 
 
-def _main_ports(task: Task) -> frozenset[str]:
-    """The ports of the main ``<BehaviorTree>`` of the task's tree text (the inputs it accepts).
+_REGISTRIES: dict[tuple[str, ...], Any] = {}
 
-    Read from the text, not the file: a Dask worker on another machine has only the text.
-    """
-    import xml.etree.ElementTree as ET
 
-    root = ET.fromstring(task.tree_text)
-    trees = root.findall("BehaviorTree")
-    main = root.attrib.get("main_tree_to_execute") or (trees[0].attrib.get("ID") if trees else None)
-    for tree in trees:
-        if tree.attrib.get("ID") == main:
-            return frozenset(k for k in tree.attrib if k != "ID")
-    return frozenset()
+def _registry(nodes: tuple[str, ...]) -> Any:
+    """The node registry for ``--nodes`` (built in, entry points, the files), loaded once per worker."""
+    if nodes not in _REGISTRIES:
+        from bt_linebot.agent.node_registry import load_registry
+
+        _REGISTRIES[nodes] = load_registry(nodes)
+    return _REGISTRIES[nodes]
 
 
 def cause_of(result: Any) -> str | None:
@@ -112,15 +103,9 @@ def execute(task: Task, world: World | None = None) -> RunRecord:
     """
     with _LOCK:
         started = time.perf_counter()
-        spec = task.spec
-        record = RunRecord(
-            scenario=spec.scenario, scenario_digest=task.scenario_digest, tree=task.tree,
-            tree_digest=task.tree_digest, seed=task.seed, settings=dict(spec.settings),
-            noise_scale=spec.noise_scale, passed=False, failed=[], cause=None, metrics={},
-            trace_digest=None, wall=0.0, error=None, modifiers=[m.key for m in spec.modifiers],
-        )
+        record = error_record(task, None)  # filled in below, or its error set
         try:
-            from bt_linebot.referee.report import json_report
+            from bt_linebot.report import json_report
             from bt_linebot.runner import run_episode
 
             run_world = world_for(task, world)
@@ -159,8 +144,11 @@ def replay(task: Task, world: World | None = None) -> tuple[World, Any]:
         return run_world, run_episode(run_world, agent_for(task, run_world), task.seed)
 
 
-def error_record(task: Task, message: str) -> RunRecord:
-    """The record of a run that could not be run at all (its worker died, the scheduler lost it)."""
+def error_record(task: Task, message: str | None) -> RunRecord:
+    """The record of a run that could not be run at all (its worker died, the scheduler lost it).
+
+    With ``message`` None: the blank record of a run about to be run.
+    """
     spec = task.spec
     return RunRecord(
         scenario=spec.scenario, scenario_digest=task.scenario_digest, tree=task.tree,

@@ -77,6 +77,7 @@ def test_belief_is_the_agents_own_count():
     assert agent.belief() == {
         "laps": 0, "turned": 0, "done": False, "mode": "follow_line", "activity": "follow line", "faults": [],
         "fault_beliefs": [],
+        "fault_history": [],
     }
 
 

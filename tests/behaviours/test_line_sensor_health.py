@@ -83,6 +83,22 @@ def test_an_outer_element_stuck_at_0_is_convicted_by_a_bar_and_lit_for_the_lap(b
     assert feed(board, node, "00100") == bits("00100")
 
 
+def test_an_outer_element_dark_since_the_start_is_convicted_by_the_start_line(board, make_node):
+    node = make_node("LineSensorHealth", outer_dark_distance="0.3")
+    for _ in range(20):
+        feed(board, node, "00100")  # 8 cm: the robot starts just before the start line
+    feed(board, node, "11110")
+    assert feed(board, node, "00100") == bits("00101")
+    assert beliefs(board) == ["line_sensor[4] stuck 0"]
+
+
+def test_an_outer_element_lit_lately_is_not_convicted_by_a_bar_it_missed(board, make_node):
+    node = make_node("LineSensorHealth", outer_dark_distance="0.3")
+    for reading in ("00100", "00110", "00111", "00110") + ("00100",) * 20 + ("11110", "00100"):
+        feed(board, node, reading)
+    assert beliefs(board) == []  # it saw the line 8 cm ago: healthy, the bar was met at an angle
+
+
 def test_a_sharp_corner_does_not_convict_the_outer_element(board, make_node):
     node = make_node("LineSensorHealth")
     for reading in ("00100",) * 100 + ("00110", "00111", "01111", "01111", "00000", "00000"):
@@ -153,39 +169,18 @@ def test_reset_forgets_the_beliefs_of_the_node(board, make_node):
     assert feed(board, node, "00100") == bits("00100")
 
 
-def test_an_outer_element_dark_for_long_is_suspect_and_follows_the_line_out(board, make_node):
+def test_an_outer_element_dark_for_long_is_left_alone_until_convicted(board, make_node):
     node = make_node("LineSensorHealth", outer_dark_distance="0.3")
     for reading in ("00100",) * 100 + ("01100", "01100", "01000", "01000"):
         feed(board, node, reading)
     assert beliefs(board) == []  # not convicted: no bar yet
-    assert feed(board, node, "00000") == bits("10000")  # but the tight curve is not lost
+    assert feed(board, node, "00000") == bits("00000")  # a healthy robot's reading, untouched
 
 
-def test_an_outer_element_lit_lately_is_not_suspect(board, make_node):
+def test_a_masked_outer_element_follows_a_drift_through_one_flipped_reading(board, make_node):
     node = make_node("LineSensorHealth", outer_dark_distance="0.3")
-    for reading in ("10000", "11000") + ("00100",) * 10 + ("01100", "01000"):
-        feed(board, node, reading)
-    assert feed(board, node, "00000") == bits("00000")
-
-
-def test_a_suspect_outer_element_does_not_follow_a_line_that_vanishes_after_a_step(board, make_node):
-    node = make_node("LineSensorHealth", outer_dark_distance="0.3")
-    for reading in ("00100",) * 100 + ("00110",):  # a gap right after the line moved a step right
-        feed(board, node, reading)
-    assert feed(board, node, "00000") == bits("00000")
-
-
-def test_a_suspect_outer_element_ignores_a_single_flipped_bit_after_a_corner(board, make_node):
-    node = make_node("LineSensorHealth", outer_dark_distance="0.3")
-    # A sharp corner to the left, then noise lights the inner right once: not a drift to the right.
-    for reading in ("00100",) * 100 + ("11100", "00000", "00010"):
-        feed(board, node, reading)
-    assert feed(board, node, "00000") == bits("00000")
-
-
-def test_a_suspect_outer_element_follows_a_drift_through_one_flipped_reading(board, make_node):
-    node = make_node("LineSensorHealth", outer_dark_distance="0.3")
-    for reading in ("00100",) * 100 + ("01100",) * 5 + ("01000",) * 5 + ("01100",):
+    convict_outer_left(board, node)
+    for reading in ("00100",) * 10 + ("01100",) * 5 + ("01000",) * 5 + ("01100",):
         feed(board, node, reading)
     assert feed(board, node, "00000") == bits("10000")
 

@@ -79,6 +79,21 @@ def test_a_close_front_reading_that_was_never_approached_is_not_believed(board, 
     assert feed(board, node, (80, 9, 80)) == (80, 9, 80)  # it changes: a real reading after all
 
 
+def test_a_front_stuck_at_its_minimum_from_the_start_is_convicted_by_driving_on(board, make_node):
+    node = make_node("RangerHealth", sudden_range="15", stuck_travel="0.10")
+    for _ in range(12):  # not believed, so the robot drives on: 12 cm toward something 8 cm away
+        assert feed(board, node, (80, 8, 80)) == (80, 80, 80)
+        advance(board, 0.01)
+    assert beliefs(board) == ["ranger[1] stuck min"]
+
+
+def test_an_obstacle_entering_the_beam_close_on_a_curve_is_believed(board, make_node):
+    node = make_node("RangerHealth", sudden_range="15")
+    feed(board, node, (80, 80, 80))
+    advance(board, 0.01)
+    assert feed(board, node, (80, 9, 80)) == (80, 9, 80)  # from nothing to 9 cm: a box met on a curve
+
+
 def test_a_close_front_reading_during_the_obstacle_manoeuvre_is_believed(board, make_node):
     node = make_node("RangerHealth")
     board[keys.OBSTACLE_ACTIVE] = True

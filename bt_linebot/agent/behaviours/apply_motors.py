@@ -17,18 +17,16 @@ class ApplyMotors(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "max_command": port(float, 100.0, "Largest motor command magnitude (the robot's: 100)."),
+        "max_command": port(float, 100.0, "Largest motor command magnitude (the robot's: 100).",
+                            low=0.0, high=100.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"max_command": (0.0, 100.0)}
     READS = (keys.COMMAND,)
     WRITES = (keys.OUTPUT,)
     SERVICE = True
 
     def step(self) -> Status:
         """Publish the clipped command."""
-        bb = self.bb
-        left, right = getattr(bb, keys.COMMAND)
+        left, right = self.read(keys.COMMAND)
         limit = self.p.max_command
-        setattr(bb, keys.OUTPUT, (clip(left, -limit, limit), clip(right, -limit, limit)))
+        self.write(keys.OUTPUT, (clip(left, -limit, limit), clip(right, -limit, limit)))
         return Status.RUNNING

@@ -28,15 +28,18 @@ class LapCheck(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "window": port(float, 0.05, "Travel (m) within which all sensors must have seen the line."),
-        "start_tolerance": port(float, 0.125, "Distance (m) from the start line's position that counts."),
-        "start_line_behind": port(float, 0.10, "How far (m) behind the starting position the start line is."),
-        "min_lap_distance": port(float, 1.0, "Travel (m) needed between two laps."),
-        "snap_heading": port(float, 20.0, "Snap the heading on a lap when within this many degrees."),
-        "after_obstacle": port(float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts."),
+        "window": port(float, 0.05, "Travel (m) within which all sensors must have seen the line.",
+                       low=0.0, high=1.0),
+        "start_tolerance": port(float, 0.125, "Distance (m) from the start line's position that counts.",
+                                low=0.0, high=1.0),
+        "start_line_behind": port(float, 0.10, "How far (m) behind the starting position the start line is.",
+                                  low=-5.0, high=5.0),
+        "min_lap_distance": port(float, 1.0, "Travel (m) needed between two laps.", low=0.0, high=1000.0),
+        "snap_heading": port(float, 20.0, "Snap the heading on a lap when within this many degrees.",
+                             low=0.0, high=180.0),
+        "after_obstacle": port(float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts.",
+                               low=0.0, high=5.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"window": (0.0, None), "start_tolerance": (0.0, None), "min_lap_distance": (0.0, None), "snap_heading": (0.0, 180.0), "after_obstacle": (0.0, None)}
     READS = (keys.GROUND_HISTORY, keys.DISTANCE, keys.ROBOT, keys.TURNED, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.LAPS, keys.LAP_DISTANCE, keys.POSE)
     SERVICE = True
@@ -53,27 +56,26 @@ class LapCheck(LinebotBehaviour):
 
     def step(self) -> Status:
         """Count a lap when the start line passes under the sensors."""
-        bb = self.bb
-        distance = getattr(bb, keys.DISTANCE)
-        if getattr(bb, keys.OBSTACLE_ACTIVE):
+        distance = self.read(keys.DISTANCE)
+        if self.read(keys.OBSTACLE_ACTIVE):
             self._blocked_until = distance + self.p.after_obstacle
             return Status.SUCCESS
         if distance < self._blocked_until:
             return Status.SUCCESS
-        if distance - getattr(bb, keys.LAP_DISTANCE) < self.p.min_lap_distance:
+        if distance - self.read(keys.LAP_DISTANCE) < self.p.min_lap_distance:
             return Status.SUCCESS
-        history = getattr(bb, keys.GROUND_HISTORY)
+        history = self.read(keys.GROUND_HISTORY)
         if not history.all_seen_within(distance, self.p.window):
             return Status.SUCCESS
-        x, y, heading = getattr(bb, keys.POSE)
+        x, y, heading = self.read(keys.POSE)
         bar_x = x + self._ahead * math.cos(heading)
         bar_y = y + self._ahead * math.sin(heading)
         if math.hypot(bar_x - self._start[0], bar_y - self._start[1]) > self.p.start_tolerance:
             return Status.SUCCESS  # a cross somewhere else on the track
-        setattr(bb, keys.LAPS, getattr(bb, keys.LAPS) + 1)
-        setattr(bb, keys.LAP_DISTANCE, distance)
+        self.write(keys.LAPS, self.read(keys.LAPS) + 1)
+        self.write(keys.LAP_DISTANCE, distance)
         # Re-anchor: the sensor bar is on the start line now.
-        nominal = 0.0 if getattr(bb, keys.TURNED) % 2 == 0 else math.pi
+        nominal = 0.0 if self.read(keys.TURNED) % 2 == 0 else math.pi
         if abs(wrap_angle(heading - nominal)) <= self._snap:
             heading_new = nominal
         else:
@@ -84,5 +86,5 @@ class LapCheck(LinebotBehaviour):
             heading_new,
         )
         history.reanchor((x, y, heading), new)
-        setattr(bb, keys.POSE, new)
+        self.write(keys.POSE, new)
         return Status.SUCCESS

@@ -61,7 +61,7 @@ class Policy(LinebotBehaviour):
 
     def step(self) -> Status:
         """Ask the callable for this period's commands."""
-        observation = getattr(self.bb, keys.OBSERVATION)
+        observation = self.read(keys.OBSERVATION)
         if self._arrays is None:
             self._arrays = ObservationArrays(observation)
         answer = self._policy(self._arrays(observation))
@@ -73,7 +73,7 @@ class Policy(LinebotBehaviour):
             raise ValueError(f"{self.name}: {self.p.callable} must return (left, right) or None, got {answer!r}") from None
         if not (math.isfinite(left) and math.isfinite(right)):
             raise ValueError(f"{self.name}: {self.p.callable} returned non-finite commands ({left}, {right})")
-        setattr(self.bb, keys.COMMAND, (left, right))
+        self.write(keys.COMMAND, (left, right))
         return Status.RUNNING
 
 

@@ -19,13 +19,14 @@ class StopOnStartLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "laps_total": port(int, -1, "Laps after which to stop on the start line (-1: never)."),
-        "stop_offset": port(float, 0.08, "Travel (m) after the lap's detection before stopping."),
-        "rest_speed": port(float, 0.005, "Speed (m/s) below which the robot is at rest."),
-        "min_command": port(float, 30.0, "Least forward motor command while driving on to the line."),
+        "laps_total": port(int, -1, "Laps after which to stop on the start line (-1: never).",
+                           low=-1, high=1000),
+        "stop_offset": port(float, 0.08, "Travel (m) after the lap's detection before stopping.",
+                            low=0.0, high=2.0),
+        "rest_speed": port(float, 0.005, "Speed (m/s) below which the robot is at rest.", low=0.0, high=1.0),
+        "min_command": port(float, 30.0, "Least forward motor command while driving on to the line.",
+                            low=0.0, high=100.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"laps_total": (-1, None), "stop_offset": (0.0, None), "rest_speed": (0.0, None), "min_command": (0.0, 100.0)}
     READS = (keys.LAPS, keys.LAP_DISTANCE, keys.DISTANCE, keys.SPEED, keys.ROBOT, keys.COMMAND)
     WRITES = (keys.COMMAND, keys.DONE)
 
@@ -40,22 +41,21 @@ class StopOnStartLine(LinebotBehaviour):
 
     def step(self) -> Status:
         """Drive on to the line, then stop."""
-        bb = self.bb
         total = self.p.laps_total
-        if total < 0 or getattr(bb, keys.LAPS) < total:
+        if total < 0 or self.read(keys.LAPS) < total:
             return Status.FAILURE
-        v = getattr(bb, keys.SPEED)[0]
+        v = self.read(keys.SPEED)[0]
         if not self._braking:
-            travelled = getattr(bb, keys.DISTANCE) - getattr(bb, keys.LAP_DISTANCE)
+            travelled = self.read(keys.DISTANCE) - self.read(keys.LAP_DISTANCE)
             if travelled + max(v, 0.0) * self._tau < self.p.stop_offset:
                 # Keep going straight: the bar is on the start line, there is nothing to steer by.
-                left, right = getattr(bb, keys.COMMAND)
+                left, right = self.read(keys.COMMAND)
                 mean = max(0.5 * (left + right), self.p.min_command)
-                setattr(bb, keys.COMMAND, (mean, mean))
+                self.write(keys.COMMAND, (mean, mean))
                 return Status.RUNNING
             self._braking = True
-        setattr(bb, keys.COMMAND, (0.0, 0.0))
+        self.write(keys.COMMAND, (0.0, 0.0))
         if abs(v) < self.p.rest_speed:
-            setattr(bb, keys.DONE, True)
+            self.write(keys.DONE, True)
             return Status.SUCCESS
         return Status.RUNNING

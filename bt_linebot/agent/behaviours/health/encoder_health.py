@@ -28,11 +28,10 @@ class EncoderHealth(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "dead_distance": port(float, 0.02, "Model wheel travel (m) without a count that makes an encoder dead."),
-        "min_counts": port(int, 20, "Counts the other encoder must give meanwhile."),
+        "dead_distance": port(float, 0.02, "Model wheel travel (m) without a count that makes an encoder dead.", low=0.001, high=1.0),
+        "min_counts": port(int, 20, "Counts the other encoder must give meanwhile.", low=1, high=10000),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"dead_distance": (0.001, None), "min_counts": (1, None)}
     READS = (keys.OBSERVATION, keys.ROBOT, keys.OUTPUT, keys.HEALTH)
     WRITES = (keys.OBSERVATION,)
     SERVICE = True
@@ -72,8 +71,7 @@ class EncoderHealth(LinebotBehaviour):
 
     def step(self) -> Status:
         """Watch both encoders; report the dead one's count from the model."""
-        bb = self.bb
-        observation = getattr(bb, keys.OBSERVATION)
+        observation = self.read(keys.OBSERVATION)
         raw = observation.encoders
         now = observation.time
         if self._last_time is None:
@@ -82,8 +80,8 @@ class EncoderHealth(LinebotBehaviour):
             return Status.SUCCESS
         dt = now - self._last_time
         self._last_time = now
-        commands = getattr(bb, keys.OUTPUT)
-        health = getattr(bb, keys.HEALTH)
+        commands = self.read(keys.OUTPUT)
+        health = self.read(keys.HEALTH)
         out = [raw[0], raw[1]]
         deltas = (raw[0] - self._raw[0], raw[1] - self._raw[1])
         for k in (0, 1):
@@ -93,7 +91,7 @@ class EncoderHealth(LinebotBehaviour):
                 if self._dead[k]:
                     self._dead[k] = False
                     self._offset[k] = int(self._estimate[k]) - self._raw[k]
-                    health.clear(device)
+                    health.clear(device, now)
                 self._still_travel[k] = 0.0
                 self._other_counts[k] = 0
             else:
@@ -113,7 +111,7 @@ class EncoderHealth(LinebotBehaviour):
             out[k] = math.floor(self._estimate[k]) if self._dead[k] else raw[k] + self._offset[k]
         self._raw = [raw[0], raw[1]]
         if out[0] != raw[0] or out[1] != raw[1]:
-            setattr(bb, keys.OBSERVATION, observation._replace(encoders=(out[0], out[1])))
+            self.write(keys.OBSERVATION, observation._replace(encoders=(out[0], out[1])))
         return Status.SUCCESS
 
     def _still_travel_signed(self, side: int) -> float:

@@ -34,8 +34,10 @@ class LineSensorHealth(LinebotBehaviour):
 
     * **stuck at 1**: an element lit for at least ``min_lit_distance`` of travel that, for
       ``lit_readings`` readings in a row, is the one element too many: the reading is no single
-      line's (see :data:`ONE_LINE`), and would be without it (``10100`` with the line under the
-      centre: the outer left is the odd one).
+      line's (see :data:`ONE_LINE`), has a dark element between lit ones (paint wider than a line,
+      like the start line met at an angle, lights neighbours side by side), and would be one line's
+      without it (``10100`` with the line under the centre: the outer left is the odd one). Readings
+      count only while the robot moves and follows the line.
     * **stuck at 0, inner element**: ``dark_events`` times the line passed over it unseen: the
       elements on both sides of it lit at once (both lit for less than ``min_lit_distance``: a bar
       passing), or the line seen next to it on one side and then,
@@ -43,7 +45,8 @@ class LineSensorHealth(LinebotBehaviour):
     * **stuck at 0, outer element**: a full bar passed (the three inner elements lit at once, which
       no single line does, and the far outer element too) and the line went on under the middle —
       the start line or a cross, not a sharp corner's paint, after which the line is lost — while
-      this outer element stayed dark, as it had for ``outer_dark_distance`` of travel.
+      this outer element stayed dark, as it had for ``outer_dark_distance`` of travel or since the
+      run began (the start line, crossed square first, convicts an element dead from the start).
 
     A masked element reads what the others imply: lit under a bar across it (elements lit on
     both sides; for an outer element, on the reading that ends a full bar passing, so the lap check
@@ -53,8 +56,10 @@ class LineSensorHealth(LinebotBehaviour):
     to the neighbour alone, or sweeping onto it within ``cross_distance`` before it vanished, as
     at a sharp corner, or when the paint last seen was wider than a line, reached this side and not
     the far outer element (a sharp corner turning this way); a line that vanishes where it was,
-    in a gap, is not followed out). So line
-    following runs on four elements with the lost one's position re-weighted in, the ground history
+    in a gap, is not followed out). Only a convicted element is repaired: a healthy robot's
+    readings pass untouched, so a run without faults is bit for bit the run without this node (an
+    outer element dead from the start is convicted by the start line, which the robot crosses
+    first). So line following runs on four elements with the lost one's position re-weighted in, the ground history
     records the line where it went, and the start line still lights all five for the lap check.
 
     Runs after ``UpdateOdometry`` (it measures travel) and before ``ReadSensors``, writing the
@@ -62,22 +67,14 @@ class LineSensorHealth(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "lit_readings": port(int, 3, "Readings in a row an element must be the odd one lit (stuck at 1)."),
-        "min_lit_distance": port(float, 0.03, "Travel (m) an element must stay lit before it can be stuck at 1."),
-        "dark_events": port(int, 2, "Times the line must pass an inner element unseen (stuck at 0)."),
-        "cross_distance": port(float, 0.02, "Travel (m) within which the line passing an element counts."),
-        "outer_dark_distance": port(float, 0.3, "Travel (m) an outer element must be dark before a bar convicts it."),
-        "infer_distance": port(float, 0.03, "Travel (m) after its neighbour that a masked element reads the line."),
+        "lit_readings": port(int, 3, "Readings in a row an element must be the odd one lit (stuck at 1).", low=1, high=100),
+        "min_lit_distance": port(float, 0.03, "Travel (m) an element must stay lit before it can be stuck at 1.", low=0.0, high=1.0),
+        "dark_events": port(int, 2, "Times the line must pass an inner element unseen (stuck at 0).", low=1, high=20),
+        "cross_distance": port(float, 0.02, "Travel (m) within which the line passing an element counts.", low=0.0, high=0.2),
+        "outer_dark_distance": port(float, 0.3, "Travel (m) an outer element must be dark before a bar convicts it.", low=0.0, high=5.0),
+        "infer_distance": port(float, 0.03, "Travel (m) after its neighbour that a masked element reads the line.", low=0.0, high=0.2),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {
-        "lit_readings": (1, None),
-        "min_lit_distance": (0.0, None),
-        "dark_events": (1, None),
-        "cross_distance": (0.0, None),
-        "outer_dark_distance": (0.0, None),
-        "infer_distance": (0.0, None),
-    }
     READS = (keys.OBSERVATION, keys.DISTANCE, keys.HEALTH, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.OBSERVATION,)
     SERVICE = True
@@ -85,7 +82,9 @@ class LineSensorHealth(LinebotBehaviour):
     def reset_state(self) -> None:
         """Every element healthy, no history."""
         self._prev: tuple[bool, ...] | None = None
+        self._prev_distance = 0.0
         self._changed_at = [0.0] * SENSORS
+        self._ever_changed = [False] * SENSORS
         self._lit_evidence = [0] * SENSORS
         self._dark_evidence = [0] * SENSORS
         self._masked = [False] * SENSORS
@@ -107,40 +106,46 @@ class LineSensorHealth(LinebotBehaviour):
 
     def step(self) -> Status:
         """Update the evidence, then publish the repaired reading."""
-        bb = self.bb
-        observation = getattr(bb, keys.OBSERVATION)
+        observation = self.read(keys.OBSERVATION)
         raw = observation.line
-        d = getattr(bb, keys.DISTANCE)
-        health = getattr(bb, keys.HEALTH)
+        d = self.read(keys.DISTANCE)
+        health = self.read(keys.HEALTH)
         if self._prev is None:
             self._prev = raw
             self._changed_at = [d] * SENSORS
         for i in range(SENSORS):
             if raw[i] != self._prev[i]:
                 self._changed_at[i] = d
+                self._ever_changed[i] = True
                 self._lit_evidence[i] = 0
                 self._dark_evidence[i] = 0
                 if self._masked[i]:
                     self._masked[i] = False
-                    health.clear(f"line_sensor[{i}]")
+                    health.clear(f"line_sensor[{i}]", observation.time)
+        moved = d != self._prev_distance
         self._prev = raw
-        self._stuck_lit(raw, d, health, observation.time)
-        self._stuck_dark(raw, d, health, observation.time)
-        # Suspects are inferred only while following the line: going round an obstacle the robot
-        # meets lines at any angle, and a healthy outer element's silence there says nothing.
-        line = self._repaired(raw, d, suspect=not getattr(bb, keys.OBSTACLE_ACTIVE))
+        self._prev_distance = d
+        # Evidence is taken only while following the line: going round an obstacle the robot meets
+        # lines at any angle and turns on the spot across them, so a line can sweep past a healthy
+        # element between two readings, and its silence there says nothing.
+        following = not self.read(keys.OBSTACLE_ACTIVE)
+        self._stuck_lit(raw, d, health, observation.time, moved and following)
+        self._stuck_dark(raw, d, health, observation.time, following)
+        line = self._repaired(raw, d)
         if line != raw:
-            setattr(bb, keys.OBSERVATION, observation._replace(line=line))
+            self.write(keys.OBSERVATION, observation._replace(line=line))
         return Status.SUCCESS
 
     def _convict(self, i: int, value: int, health: object, time: float) -> None:
         self._masked[i] = True
         health.believe(f"line_sensor[{i}]", f"line_sensor[{i}] stuck {value}", time)  # type: ignore[attr-defined]
 
-    def _stuck_lit(self, raw: tuple[bool, ...], d: float, health: object, time: float) -> None:
+    def _stuck_lit(self, raw: tuple[bool, ...], d: float, health: object, time: float, counts: bool) -> None:
         lit = _lit(raw, self._masked)
         odd = -1
-        if lit not in ONE_LINE:
+        # Only a reading with a dark element between lit ones: paint wider than a line (the start
+        # line met at an angle, a corner) lights neighbours side by side and looks like one too many.
+        if lit not in ONE_LINE and max(lit) - min(lit) + 1 > len(lit):
             candidates = [
                 i for i in lit if lit - {i} in ONE_LINE and d - self._changed_at[i] >= self.p.min_lit_distance
             ]
@@ -149,19 +154,19 @@ class LineSensorHealth(LinebotBehaviour):
         for i in range(SENSORS):
             if i != odd:
                 self._lit_evidence[i] = 0
-        if odd >= 0:
+        if odd >= 0 and counts:  # readings at rest repeat one another: only a moving bar is evidence
             self._lit_evidence[odd] += 1
             if self._lit_evidence[odd] >= self.p.lit_readings:
                 self._convict(odd, 1, health, time)
 
-    def _stuck_dark(self, raw: tuple[bool, ...], d: float, health: object, time: float) -> None:
+    def _stuck_dark(self, raw: tuple[bool, ...], d: float, health: object, time: float, following: bool) -> None:
         masked = self._masked
         lit = _lit(raw, masked)
         for i in INNER:
             if raw[i] or masked[i]:
                 self._both_sides[i] = False
                 continue
-            # Both neighbours lit at once, freshly (a bar passing; one lit for long is itself suspect).
+            # Both neighbours lit at once, freshly (a bar passing; one lit for long may itself be stuck).
             both_sides = all(
                 j in lit and d - self._changed_at[j] < self.p.min_lit_distance for j in (i - 1, i + 1)
             )
@@ -172,7 +177,7 @@ class LineSensorHealth(LinebotBehaviour):
                 crossed = left_then_right or right_then_left
             arrived = both_sides and not self._both_sides[i]  # one event per bar passing
             self._both_sides[i] = both_sides
-            if arrived or crossed:
+            if (arrived or crossed) and following:
                 self._dark_evidence[i] += 1
                 if self._dark_evidence[i] >= self.p.dark_events:
                     self._convict(i, 0, health, time)
@@ -190,8 +195,11 @@ class LineSensorHealth(LinebotBehaviour):
             # the line goes on under the middle, it was a full bar (the start line, a cross), not
             # a corner's paint (after which the line is lost), and this element missed it.
             goes_on = lit in ONE_LINE and CENTRE in lit  # the line under the middle, not a flipped bit
-            if goes_on and self._bar_other[i] and not self._bar_self[i]:
-                if masked[i] or d - self._changed_at[i] >= self.p.outer_dark_distance:
+            if goes_on and following and self._bar_other[i] and not self._bar_self[i]:
+                # Dark for long, or since the run began: the robot starts on the line just before
+                # the start line and crosses it square, where a healthy outer element sees it.
+                dark_long = d - self._changed_at[i] >= self.p.outer_dark_distance or not self._ever_changed[i]
+                if masked[i] or (dark_long and not raw[i]):
                     if not masked[i]:
                         self._convict(i, 0, health, time)
                     self._bar_end[i] = True
@@ -207,22 +215,17 @@ class LineSensorHealth(LinebotBehaviour):
             if self._run == 2 and lit != self._stable:
                 self._stable_before, self._stable = self._stable, lit
 
-    def _repaired(self, raw: tuple[bool, ...], d: float, suspect: bool = True) -> tuple[bool, ...]:
+    def _repaired(self, raw: tuple[bool, ...], d: float) -> tuple[bool, ...]:
         masked = self._masked
-        # An outer element dark for long is a suspect: it may be dead and not yet convicted (that
-        # takes a full bar: the start line may be a lap away). It gets the outward inference too,
-        # so a tight curve is not lost on the way to the first bar; a healthy one lights itself.
-        suspects = [
-            suspect and i in (0, 4) and not raw[i] and d - self._changed_at[i] >= self.p.outer_dark_distance
-            for i in range(SENSORS)
-        ]
-        if True not in masked and True not in suspects:
+        # Only a convicted element is repaired: a healthy robot's readings pass untouched, so a run
+        # without faults is the run of a tree without this node, bit for bit.
+        if True not in masked:
             return raw
         lit = _lit(raw, masked)
         out = [raw[i] and not masked[i] for i in range(SENSORS)]
         recent = d - self._last_at <= self.p.infer_distance
         for i in range(SENSORS):
-            if not (masked[i] or suspects[i]):
+            if not masked[i]:
                 continue
             if i in INNER:
                 bar = any(j < i for j in lit) and any(j > i for j in lit)
@@ -245,14 +248,12 @@ class LineSensorHealth(LinebotBehaviour):
                 swept = self._last_at - self._last_since <= self.p.cross_distance
                 # ... on this element's side of the bar (a corner the other way lights the middle too).
                 near_side = max(last) <= CENTRE if i == 0 else min(last) >= CENTRE
-                # A sweep onto a corner looks like a line ending in a gap a reading after it moved:
-                # only a convicted element is followed out on a sweep, a suspect only on a drift.
                 # A drift: the line stepped from the neighbouring pair to the neighbour alone, in
                 # stable readings (each seen twice in a row: one reading may be a flipped bit).
                 drift = self._stable == {inner} and self._stable_before == {inner, CENTRE} and bool(
                     last & self._stable
                 )
-                sweep = masked[i] and swept and inner in last and moved and near_side and len(before) <= 2
+                sweep = swept and inner in last and moved and near_side and len(before) <= 2
                 # Paint wider than a line (three or more lit) that reached this side and not the far
                 # outer element: a sharp corner turning this way (one the other way lights the far one).
                 far = 4 if i == 0 else 0

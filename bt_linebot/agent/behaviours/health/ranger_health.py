@@ -23,10 +23,12 @@ class RangerHealth(LinebotBehaviour):
       saturates, so it proves nothing), or, for the front ranger, while it drove
       ``stuck_travel`` metres forward (it drove toward what it sees: the distance must shrink).
       The ranger then reads the maximum (nothing seen), so obstacle handling runs on the others.
-    * **a close reading that was never approached**: while line following, the front ranger
-      jumping from nothing straight to ``sudden_range`` cm or less (an obstacle ahead is seen coming
-      from far away) is not believed until it changes; a front ranger stuck at its minimum from the
-      start does not send the robot round an obstacle that is not there.
+    * **a close reading that was never approached**: while line following, a front ranger whose
+      very first reading is ``sudden_range`` cm or less (no scenario starts the robot against an
+      obstacle) is not believed until it changes, so a front ranger stuck at its minimum from the
+      start does not send the robot round an obstacle that is not there; driving ``stuck_travel``
+      forward with it unchanged then convicts it. (A jump to a close reading later is believed: an
+      obstacle met on a curve enters the beam from the side.)
     * **blind front**: the front ranger reading nothing (or masked) while both side rangers see
       something within ``blind_side`` cm (an obstacle square ahead), or — when the front is
       already believed stuck — while line following one side reads its minimum (an obstacle at the
@@ -39,13 +41,12 @@ class RangerHealth(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "stuck_turn": port(float, 45.0, "Degrees turned with an unchanged reading that make a ranger stuck."),
-        "stuck_travel": port(float, 0.10, "Forward travel (m) with an unchanged front reading that makes it stuck."),
-        "sudden_range": port(int, 15, "Front range (cm) not believed when it appears from nothing."),
-        "blind_side": port(int, 25, "Side range (cm) both sides must see for a silent front to be blind."),
+        "stuck_turn": port(float, 45.0, "Degrees turned with an unchanged reading that make a ranger stuck.", low=1.0, high=360.0),
+        "stuck_travel": port(float, 0.10, "Forward travel (m) with an unchanged front reading that makes it stuck.", low=0.0, high=2.0),
+        "sudden_range": port(int, 15, "Front range (cm) not believed when it appears from nothing.", low=0, high=100),
+        "blind_side": port(int, 25, "Side range (cm) both sides must see for a silent front to be blind.", low=0, high=100),
     }
     OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"stuck_turn": (1.0, 360.0), "stuck_travel": (0.0, None), "sudden_range": (0, None), "blind_side": (0, None)}
     READS = (keys.OBSERVATION, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.HEALTH, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.OBSERVATION,)
     SERVICE = True
@@ -73,12 +74,11 @@ class RangerHealth(LinebotBehaviour):
 
     def step(self) -> Status:
         """Update the evidence, then publish the repaired ranges."""
-        bb = self.bb
-        observation = getattr(bb, keys.OBSERVATION)
+        observation = self.read(keys.OBSERVATION)
         raw = observation.ranges
-        d = getattr(bb, keys.DISTANCE)
-        heading = getattr(bb, keys.POSE)[2]
-        health = getattr(bb, keys.HEALTH)
+        d = self.read(keys.DISTANCE)
+        heading = self.read(keys.POSE)[2]
+        health = self.read(keys.HEALTH)
         turn = 0.0 if self._heading is None else abs(wrap_angle(heading - self._heading))
         self._heading = heading
         max_cm = self._max_cm
@@ -87,14 +87,16 @@ class RangerHealth(LinebotBehaviour):
             if raw[k] != previous:
                 self._has_changed[k] = previous is not None
                 if k == FRONT:
-                    following = not getattr(bb, keys.OBSTACLE_ACTIVE)
-                    self._untrusted = following and raw[k] <= self.p.sudden_range and (previous in (None, max_cm))
+                    following = not self.read(keys.OBSTACLE_ACTIVE)
+                    # Only the first reading: an obstacle met on a curve enters the beam from the side
+                    # and may well appear close at once.
+                    self._untrusted = following and raw[k] <= self.p.sudden_range and previous is None
                 self._value[k] = raw[k]
                 self._since_distance[k] = d
                 self._turned[k] = 0.0
                 if self._masked[k]:
                     self._masked[k] = False
-                    health.clear(f"ranger[{k}]")
+                    health.clear(f"ranger[{k}]", observation.time)
                 continue
             self._turned[k] += turn
             if self._masked[k] or raw[k] >= max_cm:
@@ -115,7 +117,7 @@ class RangerHealth(LinebotBehaviour):
         # it (one that read its minimum from the start may itself be stuck).
         # Only for a front believed broken: a healthy front that reads nothing while a side is that
         # near is beside an obstacle already gone round (the end of the manoeuvre), not facing one.
-        touching = self._masked[FRONT] and not getattr(bb, keys.OBSTACLE_ACTIVE) and any(
+        touching = self._masked[FRONT] and not self.read(keys.OBSTACLE_ACTIVE) and any(
             out[k] <= self._min_cm and self._has_changed[k] for k in (0, 2)
         )
         if out[FRONT] >= max_cm and (both or touching):
@@ -125,5 +127,5 @@ class RangerHealth(LinebotBehaviour):
                 health.believe(f"ranger[{FRONT}]", f"ranger[{FRONT}] stuck max", observation.time)
         ranges = (out[0], out[1], out[2])
         if ranges != raw:
-            setattr(bb, keys.OBSERVATION, observation._replace(ranges=ranges))
+            self.write(keys.OBSERVATION, observation._replace(ranges=ranges))
         return Status.SUCCESS

@@ -35,13 +35,13 @@ class ApproachObstacle(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "close_range": port(int, 11, "Front range (cm) at which the obstacle is close."),
-        "confirm_time": port(float, 0.03, "Time (s) the obstacle must stay close."),
-        "curvature_window": port(float, 0.12, "Travel (m) before the meeting point over which the line's curvature is measured."),
-        "max_curvature": port(float, 8.0, "Largest curvature (1/m) believed: a tighter bend is a wiggle."),
+        "close_range": port(int, 11, "Front range (cm) at which the obstacle is close.", low=0, high=500),
+        "confirm_time": port(float, 0.03, "Time (s) the obstacle must stay close.", low=0.0, high=10.0),
+        "curvature_window": port(float, 0.12, "Travel (m) before the meeting point over which the line's curvature is measured.",
+                                 low=0.02, high=1.0),
+        "max_curvature": port(float, 8.0, "Largest curvature (1/m) believed: a tighter bend is a wiggle.",
+                              low=0.0, high=100.0),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {"close_range": (0, None), "confirm_time": (0.0, None), "curvature_window": (0.02, 1.0), "max_curvature": (0.0, None)}
     READS = (keys.RANGES, keys.TIME, keys.POSE, keys.DISTANCE)
     WRITES = (
         keys.COMMAND,
@@ -98,24 +98,23 @@ class ApproachObstacle(LinebotBehaviour):
 
     def step(self) -> Status:
         """Confirm the obstacle or let line following carry on."""
-        bb = self.bb
-        pose = getattr(bb, keys.POSE)
+        pose = self.read(keys.POSE)
         if self._close_since is None:
-            self._sample(getattr(bb, keys.DISTANCE), pose[2])
-        if getattr(bb, keys.RANGES)[1] > self.p.close_range:
+            self._sample(self.read(keys.DISTANCE), pose[2])
+        if self.read(keys.RANGES)[1] > self.p.close_range:
             self._close_since = None
             return Status.FAILURE
-        now = getattr(bb, keys.TIME)
+        now = self.read(keys.TIME)
         if self._close_since is None:
             self._close_since = now
-        setattr(bb, keys.COMMAND, (0.0, 0.0))
+        self.write(keys.COMMAND, (0.0, 0.0))
         if now - self._close_since + 1e-9 < self.p.confirm_time:
             return Status.RUNNING
-        setattr(bb, keys.OBSTACLE_MET, pose)
-        setattr(bb, keys.OBSTACLE_CURVATURE, self.curvature())
-        setattr(bb, keys.OBSTACLE_ACTIVE, True)
-        setattr(bb, keys.OBSTACLE_CORNERS, 0)
-        setattr(bb, keys.OBSTACLE_WALL_SEEN, False)
+        self.write(keys.OBSTACLE_MET, pose)
+        self.write(keys.OBSTACLE_CURVATURE, self.curvature())
+        self.write(keys.OBSTACLE_ACTIVE, True)
+        self.write(keys.OBSTACLE_CORNERS, 0)
+        self.write(keys.OBSTACLE_WALL_SEEN, False)
         # Going round the obstacle breaks the history; the next approach measures afresh.
         self._history.clear()
         return Status.SUCCESS

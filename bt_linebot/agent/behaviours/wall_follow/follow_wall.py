@@ -29,25 +29,16 @@ class FollowWall(LinebotBehaviour):
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
-        "min_distance": port(int, 17, "Near edge of the band (cm, left ranger)."),
-        "max_distance": port(int, 25, "Far edge of the band (cm, left ranger)."),
-        "kp": port(float, 3.0, "Motor command difference per cm outside the band."),
-        "speed": port(float, 40.0, "Forward motor command."),
-        "lost_range": port(int, 40, "Left range (cm) from which the wall counts as ended."),
-        "front_min": port(int, 12, "Front range (cm) under which to turn right on the spot."),
-        "back_off": port(int, 10, "Left range (cm) under which to turn right on the spot."),
-        "clear_turn": port(float, 18.0, "Degrees to turn right on the spot after losing a wall nearer than back_off."),
-    }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
-    PORT_RANGES = {
-        "min_distance": (0, None),
-        "max_distance": (0, None),
-        "kp": (0.0, None),
-        "speed": (-100.0, 100.0),
-        "lost_range": (0, None),
-        "front_min": (0, None),
-        "back_off": (0, None),
-        "clear_turn": (0.0, 180.0),
+        "min_distance": port(int, 17, "Near edge of the band (cm, left ranger).", low=0, high=500),
+        "max_distance": port(int, 25, "Far edge of the band (cm, left ranger).", low=0, high=500),
+        "kp": port(float, 3.0, "Motor command difference per cm outside the band.", low=0.0, high=100.0),
+        "speed": port(float, 40.0, "Forward motor command.", low=-100.0, high=100.0),
+        "lost_range": port(int, 40, "Left range (cm) from which the wall counts as ended.", low=0, high=500),
+        "front_min": port(int, 12, "Front range (cm) under which to turn right on the spot.",
+                          low=0, high=500),
+        "back_off": port(int, 10, "Left range (cm) under which to turn right on the spot.", low=0, high=500),
+        "clear_turn": port(float, 18.0, "Degrees to turn right on the spot after losing a wall nearer than back_off.",
+                           low=0.0, high=180.0),
     }
     READS = (keys.RANGES, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.OBSTACLE_WALL_SEEN)
@@ -75,18 +66,17 @@ class FollowWall(LinebotBehaviour):
 
     def step(self) -> Status:
         """Steer along the wall, or fail when it ended."""
-        bb = self.bb
-        left, front, _ = getattr(bb, keys.RANGES)
+        left, front, _ = self.read(keys.RANGES)
         speed = self.p.speed
         if left >= self.p.lost_range:
             if not self._too_close:
                 return Status.FAILURE
-            return self._clear(bb, speed)
+            return self._clear(speed)
         self._too_close = left < self.p.back_off
         self._clearing.reset()
-        setattr(bb, keys.OBSTACLE_WALL_SEEN, True)
+        self.write(keys.OBSTACLE_WALL_SEEN, True)
         if front < self.p.front_min or self._too_close:
-            setattr(bb, keys.COMMAND, (speed, -speed))
+            self.write(keys.COMMAND, (speed, -speed))
             return Status.RUNNING
         if left > self.p.max_distance:
             error = left - self.p.max_distance
@@ -95,19 +85,19 @@ class FollowWall(LinebotBehaviour):
         else:
             error = 0
         turn = self.p.kp * error
-        setattr(bb, keys.COMMAND, (speed - turn, speed + turn))
+        self.write(keys.COMMAND, (speed - turn, speed + turn))
         return Status.RUNNING
 
-    def _clear(self, bb: object, speed: float) -> Status:
+    def _clear(self, speed: float) -> Status:
         """A too-near wall was lost: turn right on the spot until its corner is beside the robot."""
-        heading = getattr(bb, keys.POSE)[2]
+        heading = self.read(keys.POSE)[2]
         if not self._clearing.started:
             self._clearing.start(heading)
         else:
             self._clearing.update(heading)
-        if self._clearing.reached(self._clear_turn, getattr(bb, keys.SPEED)[1], self._tau):
+        if self._clearing.reached(self._clear_turn, self.read(keys.SPEED)[1], self._tau):
             self._too_close = False
             self._clearing.reset()
             return Status.FAILURE
-        setattr(bb, keys.COMMAND, (speed, -speed))
+        self.write(keys.COMMAND, (speed, -speed))
         return Status.RUNNING
