@@ -46,7 +46,8 @@ class LineSensorHealth(LinebotBehaviour):
       no single line does, and the far outer element too) and the line went on under the middle —
       the start line or a cross, not a sharp corner's paint, after which the line is lost — while
       this outer element stayed dark, as it had for ``outer_dark_distance`` of travel or since the
-      run began (the start line, crossed square first, convicts an element dead from the start).
+      run began (a robot placed just before the start line crosses it square, where a healthy
+      outer element sees it).
 
     A masked element reads what the others imply: lit under a bar across it (elements lit on
     both sides; for an outer element, on the reading that ends a full bar passing, so the lap check
@@ -57,9 +58,9 @@ class LineSensorHealth(LinebotBehaviour):
     at a sharp corner, or when the paint last seen was wider than a line, reached this side and not
     the far outer element (a sharp corner turning this way); a line that vanishes where it was,
     in a gap, is not followed out). Only a convicted element is repaired: a healthy robot's
-    readings pass untouched, so a run without faults is bit for bit the run without this node (an
-    outer element dead from the start is convicted by the start line, which the robot crosses
-    first). So line following runs on four elements with the lost one's position re-weighted in, the ground history
+    readings pass untouched, so a run without faults is bit for bit the run without this node. (A
+    robot placed past the start line, as in the four challenges, drives up to a lap with a dead
+    outer element unconvicted, and may lose the line at a sharp curve its way.) So line following runs on four elements with the lost one's position re-weighted in, the ground history
     records the line where it went, and the start line still lights all five for the lap check.
 
     Runs after ``UpdateOdometry`` (it measures travel) and before ``ReadSensors``, writing the
@@ -196,8 +197,8 @@ class LineSensorHealth(LinebotBehaviour):
             # a corner's paint (after which the line is lost), and this element missed it.
             goes_on = lit in ONE_LINE and CENTRE in lit  # the line under the middle, not a flipped bit
             if goes_on and following and self._bar_other[i] and not self._bar_self[i]:
-                # Dark for long, or since the run began: the robot starts on the line just before
-                # the start line and crosses it square, where a healthy outer element sees it.
+                # Dark for long, or since the run began: a robot placed just before the start line
+                # crosses it square, where a healthy outer element sees it.
                 dark_long = d - self._changed_at[i] >= self.p.outer_dark_distance or not self._ever_changed[i]
                 if masked[i] or (dark_long and not raw[i]):
                     if not masked[i]:
