@@ -21,8 +21,8 @@ if TYPE_CHECKING:
     from bt_linebot.agent.node_registry import NodeRegistry
 
 
-def add_nodes_option(parser: argparse.ArgumentParser) -> None:
-    """Add ``--nodes FILE.py|MODULE`` (repeatable)."""
+def add_nodes_option(parser: argparse._ActionsContainer) -> None:
+    """Add ``--nodes FILE.py|MODULE`` (repeatable) to a parser or an argument group."""
     parser.add_argument(
         "--nodes", metavar="FILE.py|MODULE", action="append", default=[],
         help="load your own behaviour nodes from a Python file or module (repeatable); "

@@ -124,7 +124,9 @@ class LineFollowerEnv(gymnasium.Env[ObsType, ActType]):
         self.render_mode = render_mode
         self._first_seed = int(self.world.seed if seed is None else seed)
         robot = self.world.robot
-        self.observation_space = spaces.Dict(
+        # gymnasium types a Dict space by its sub-spaces (Space[dict[str, Space]]), not by the
+        # observations it holds, so it does not match Env[ObsType, ...]'s Space[ObsType].
+        self.observation_space = spaces.Dict(  # type: ignore[assignment]
             {
                 LINE: spaces.MultiBinary(5),
                 RANGES: spaces.Box(0.0, float(round(robot.ranger_max * 100)), shape=(3,), dtype=np.float32),
@@ -225,7 +227,7 @@ class LineFollowerEnv(gymnasium.Env[ObsType, ActType]):
             self._frames = None
 
 
-def _commands(action: object) -> tuple[float, float]:
+def _commands(action: Any) -> tuple[float, float]:
     """Two finite motor commands from *action* (clipped to the command range by the simulator).
 
     An array of shape (2,) or a pair of numbers; unpacked without building an array, since this
@@ -235,7 +237,7 @@ def _commands(action: object) -> tuple[float, float]:
     try:
         if shape is not None and tuple(shape) != (2,):
             raise ValueError
-        first, second = action  # type: ignore[misc]
+        first, second = action
         left, right = float(first), float(second)
     except (TypeError, ValueError):
         got = np.shape(action) if shape is None else tuple(shape)

@@ -48,7 +48,7 @@ class RewardWeights:
         Raises:
             ValueError: An unknown weight, or one that is not a finite number.
         """
-        if isinstance(weights, cls):
+        if isinstance(weights, RewardWeights):
             return weights
         given = dict(weights or {})
         known = [item.name for item in fields(cls)]

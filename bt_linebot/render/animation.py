@@ -15,10 +15,12 @@ import math
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
+from typing import cast
 
 import matplotlib
 import numpy as np
 from matplotlib.animation import FFMpegWriter
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection
 from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
@@ -140,6 +142,9 @@ class _Scene:
         self.clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, ha="left", va="top", fontsize=8, color="white",
                              family="monospace", fontweight="bold", zorder=15, animated=True,
                              bbox={"facecolor": "#000000", "edgecolor": "none", "pad": 2})
+        clock_box = self.clock.get_bbox_patch()
+        assert clock_box is not None  # made with bbox= just above
+        self.clock_box = clock_box
         ax.add_collection(self.path)
         ax.add_collection(self.rays)
         ax.add_patch(self.body)
@@ -152,7 +157,8 @@ class _Scene:
         self._lit, self._dark = _rgba(SENSOR_LIT), _rgba(SENSOR_DARK)
         self._ray_seen, self._ray_clear = _rgba(RAY_SEEN), _rgba(RAY_CLEAR, 0.45)
         # Lay out once, then freeze the layout so that blitting stays valid from frame to frame.
-        canvas = self.figure.canvas
+        # figure_for's figures are drawn on their own Agg canvas (render.figure.new_figure).
+        self.canvas = canvas = cast(FigureCanvasAgg, self.figure.canvas)
         canvas.draw()
         self.figure.set_layout_engine("none")
         self.background = canvas.copy_from_bbox(self.figure.bbox)
@@ -160,7 +166,7 @@ class _Scene:
 
     def frame(self, i: int) -> np.ndarray:
         """Draw the state at trace row *i* and return the RGB pixels (H, W, 3)."""
-        canvas = self.figure.canvas
+        canvas = self.canvas
         ax = self.ax
         canvas.restore_region(self.background)
         if i > self.drawn_until:
@@ -168,7 +174,7 @@ class _Scene:
             a, b = self.drawn_until, i
             start = np.column_stack([self.x[a:b], self.y[a:b]])
             end = np.column_stack([self.x[a + 1:b + 1], self.y[a + 1:b + 1]])
-            self.path.set_segments(np.stack([start, end], axis=1))
+            self.path.set_segments(list(np.stack([start, end], axis=1)))
             self.path.set_color(self.colour_table[self.label[a:b]])
             ax.draw_artist(self.path)
             self.background = canvas.copy_from_bbox(self.figure.bbox)
@@ -181,18 +187,19 @@ class _Scene:
         sy = y + self.ahead * s + self.lateral * c
         self.sensors.set_offsets(np.column_stack([sx, sy]))
         lit = self.line[i]
-        self.sensors.set_facecolors(np.where(lit[:, None], self._lit, self._dark))
+        # matplotlib's stubs leave out the (N, 4) RGBA array its colour setters take.
+        self.sensors.set_facecolor(np.where(lit[:, None], self._lit, self._dark))  # type: ignore[arg-type]
         angles = h + self.ranger_angles
         start = np.column_stack([x + self.radius * np.cos(angles), y + self.radius * np.sin(angles)])
         reach = self.ranges[i].astype(float) / 100.0  # whole cm to metres
         end = start + reach[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
-        self.rays.set_segments(np.stack([start, end], axis=1))
+        self.rays.set_segments(list(np.stack([start, end], axis=1)))
         seen = reach < self.ranger_max - 1e-6
-        self.rays.set_color(np.where(seen[:, None], self._ray_seen, self._ray_clear))
+        self.rays.set_color(np.where(seen[:, None], self._ray_seen, self._ray_clear))  # type: ignore[arg-type]
         label = self.labels[self.label[i]] if self.labels else ""
         self.clock.set_text(f"t = {self.t[i]:6.2f} s  {label}")
         # The box takes the behaviour's colour, as its stretch of path does.
-        self.clock.get_bbox_patch().set_facecolor(self.colour_table[self.label[i]] if self.labels else "black")
+        self.clock_box.set_facecolor(self.colour_table[self.label[i]] if self.labels else "black")
         for artist in (self.rays, self.body, self.nose, self.sensors, self.clock):
             ax.draw_artist(artist)
         rgba = np.asarray(canvas.buffer_rgba())

@@ -28,16 +28,25 @@ from bt_linebot.scenario.world import World
 
 
 class TraceLike(Protocol):
-    """The fields of :class:`bt_linebot.sim.trace.Trace` the renderers read."""
+    """The fields of :class:`bt_linebot.sim.trace.Trace` the renderers read (read-only: the arrays are
+    the trace's properties)."""
 
-    t: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    heading: np.ndarray
-    line: np.ndarray
-    ranges: np.ndarray
-    label: np.ndarray
-    labels: list[str]
+    @property
+    def t(self) -> np.ndarray: ...
+    @property
+    def x(self) -> np.ndarray: ...
+    @property
+    def y(self) -> np.ndarray: ...
+    @property
+    def heading(self) -> np.ndarray: ...
+    @property
+    def line(self) -> np.ndarray: ...
+    @property
+    def ranges(self) -> np.ndarray: ...
+    @property
+    def label(self) -> np.ndarray: ...
+    @property
+    def labels(self) -> list[str]: ...
 
 
 class CriterionLike(Protocol):

@@ -266,7 +266,7 @@ def _draw_ticks(ax: Axes, world: World, every: float) -> list[Artist]:
     normal = np.column_stack([-tangent[:, 1], tangent[:, 0]])  # to the left of the direction of travel
     half = max(world.line_width, 0.02) * 1.6
     segments = np.stack([xy - normal * half, xy + normal * half], axis=1)
-    ax.add_collection(LineCollection(segments, colors=STYLE.tick, linewidths=1.2, zorder=6))
+    ax.add_collection(LineCollection(list(segments), colors=STYLE.tick, linewidths=1.2, zorder=6))
     label_at = xy + normal * (half + 0.045)
     for (x, y), value in zip(label_at, s, strict=True):
         ax.text(x, y, f"{value:g}", color=STYLE.tick, fontsize=6.5, ha="center", va="center", zorder=7,

@@ -145,7 +145,7 @@ def tree_text(
         One line per node, pre-order, ending with a newline.
     """
     nodes = preorder(root)
-    visited = None
+    visited: dict[uuid.UUID, Status] | None = None
     if statuses is not None:
         visited = {node_id: status for node_id, status in statuses.items() if status != Status.INVALID}
     with _presented(nodes, statuses):
@@ -253,8 +253,11 @@ class TreeGraph:
                 info.node.name = name
         by_name = {node.get_name().strip('"'): node for node in self._graph.get_nodes()}
         self._dot_nodes = [by_name[node_id] for node_id in self.ids]
-        self._edges = [(int(e.get_source().strip('"')[1:]), int(e.get_destination().strip('"')[1:]), e)
-                       for e in self._graph.get_edges()]
+        # An endpoint may be typed int, float or a subgraph's dict in pydot; here it is always a name.
+        self._edges = [
+            (int(str(e.get_source()).strip('"')[1:]), int(str(e.get_destination()).strip('"')[1:]), e)
+            for e in self._graph.get_edges()
+        ]
         self._heading: list[str] = []
         self._extra: list[list[str]] = []
         self._base_style: list[tuple[str, str]] = []

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, clip, port
 
@@ -16,7 +14,7 @@ class ApplyMotors(LinebotBehaviour):
     that finishes.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "max_command": port(float, 100.0, "Largest motor command magnitude (the robot's: 100).",
                             low=0.0, high=100.0),
     }

@@ -111,7 +111,7 @@ class LinebotBehaviour(BehaviourWithPorts):
         **kwargs: Passed on to :class:`py_trees.ports.BehaviourWithPorts`.
     """
 
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    OUTPUT_PORTS: dict[str, PortInformation] = {}
     """Parameters are inputs; what a node produces goes to the blackboard keys in ``WRITES``."""
     READS: ClassVar[tuple[str, ...]] = ()
     WRITES: ClassVar[tuple[str, ...]] = ()

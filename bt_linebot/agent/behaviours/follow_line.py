@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 
@@ -20,7 +18,7 @@ class FollowLine(LinebotBehaviour):
     otherwise.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "kp": port(float, 19.0, "Proportional gain (the paper: 19).", low=0.0, high=200.0),
         "base_speed": port(float, 60.0, "Motor command at zero error (the paper: 60).",
                            low=-100.0, high=100.0),

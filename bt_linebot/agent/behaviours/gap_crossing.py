@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
@@ -22,7 +21,7 @@ class GapCrossing(LinebotBehaviour):
     Returns FAILURE when the line is seen, RUNNING while crossing.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "base_speed": port(float, 60.0, "Motor command while crossing.", low=-100.0, high=100.0),
         "kp_heading": port(float, 60.0, "Motor command difference per radian of heading error.",
                            low=0.0, high=1000.0),

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
@@ -27,7 +26,7 @@ class LapCheck(LinebotBehaviour):
     Always succeeds (it is a check, not an action).
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "window": port(float, 0.05, "Travel (m) within which all sensors must have seen the line.",
                        low=0.0, high=1.0),
         "start_tolerance": port(float, 0.125, "Distance (m) from the start line's position that counts.",

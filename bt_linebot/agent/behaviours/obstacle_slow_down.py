@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 
@@ -17,7 +15,7 @@ class ObstacleSlowDown(LinebotBehaviour):
     Always succeeds.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "slow_range": port(int, 40, "Front range (cm) under which to slow down.", low=0, high=500),
         "factor": port(float, 0.5, "Speed multiplier while slowed (the paper: half).", low=0.0, high=2.0),
     }

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status
@@ -18,7 +17,7 @@ class UpdateOdometry(LinebotBehaviour):
     Always succeeds.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    INPUT_PORTS: dict[str, PortInformation] = {}
     READS = (keys.OBSERVATION, keys.ROBOT)
     WRITES = (keys.POSE, keys.DISTANCE, keys.SPEED)
     SERVICE = True

@@ -8,7 +8,7 @@ import math
 import sys
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status
@@ -30,12 +30,12 @@ class Policy(LinebotBehaviour):
     Returns RUNNING while the callable drives, FAILURE when it returns None.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "callable": PortInformation(
             data_type=str, required=True, description="The controller, as module:function or file.py:function."
         ),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    OUTPUT_PORTS: dict[str, PortInformation] = {}
     READS = (keys.OBSERVATION,)
     WRITES = (keys.COMMAND,)
 

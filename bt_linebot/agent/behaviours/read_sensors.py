@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 from bt_linebot.agent.ground_history import GroundHistory
@@ -16,7 +14,7 @@ class ReadSensors(LinebotBehaviour):
     Always succeeds.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "history_size": port(int, 100, "Readings kept in the ground history (the paper: 100).",
                              low=1, high=10_000),
     }

@@ -17,13 +17,14 @@ class RotateInPlace(LinebotBehaviour):
     :mod:`~bt_linebot.agent.behaviours.rotation`). Each activation measures from where it starts.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "angle": port(float, -90.0, "Rotation in degrees, counter-clockwise positive (-90: right).",
                       low=-720.0, high=720.0),
         "speed": port(float, 50.0, "Motor command magnitude while rotating.", low=0.0, high=100.0),
     }
-    READS = (keys.POSE, keys.SPEED, keys.ROBOT)
-    WRITES = (keys.COMMAND,)
+    # Widened to any length: TurnAround extends both.
+    READS: ClassVar[tuple[str, ...]] = (keys.POSE, keys.SPEED, keys.ROBOT)
+    WRITES: ClassVar[tuple[str, ...]] = (keys.COMMAND,)
 
     def configure(self) -> None:
         """Constants of the rotation."""

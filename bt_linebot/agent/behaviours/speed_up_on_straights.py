@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 
@@ -16,7 +14,7 @@ class SpeedUpOnStraights(LinebotBehaviour):
     whose scale it multiplies, so a robot slowed for an obstacle stays slow. Always succeeds.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "straight_scale": port(float, 1.5, "Speed multiplier on straights.", low=0.0, high=3.0),
         "curve_scale": port(float, 0.9, "Speed multiplier in curves.", low=0.0, high=3.0),
         "straight_distance": port(float, 0.30, "Travel (m) without an outer detection that makes a straight.",

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 
@@ -18,7 +16,7 @@ class StopOnStartLine(LinebotBehaviour):
     Fails while laps remain; RUNNING while braking; SUCCESS once at rest (``/mission/done``).
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "laps_total": port(int, -1, "Laps after which to stop on the start line (-1: never).",
                            low=-1, high=1000),
         "stop_offset": port(float, 0.08, "Travel (m) after the lap's detection before stopping.",

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 
@@ -28,7 +26,7 @@ class TightCurveRecovery(LinebotBehaviour):
     RUNNING while turning.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "gain": port(float, 9.0, "Error multiplier toward the heavy side (the paper: 9).",
                      low=0.0, high=100.0),
         "kp": port(float, 19.0, "Proportional gain, as in follow line.", low=0.0, high=200.0),

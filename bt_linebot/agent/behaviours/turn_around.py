@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import PortInformation, Status, port
 from bt_linebot.agent.behaviours.rotate_in_place import RotateInPlace
@@ -20,7 +18,7 @@ class TurnAround(RotateInPlace):
     ``/mission/turned`` and succeeds; it fails whenever no turn is due.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "laps_before_turn": port(list[int], [], "Lap counts after which to turn around, in order (empty: never).",
                                  low=0, high=1000),
         "angle": port(float, 180.0, "Rotation in degrees, counter-clockwise positive.", low=-720.0, high=720.0),

@@ -41,7 +41,7 @@ def _belief_row(storage: dict[str, object]) -> tuple[float, ...]:
     if not (isinstance(pose, (tuple, list)) and len(pose) == 3):
         pose = _NAN3
     values = [storage.get(key) for key in _NUMBER_KEYS]
-    return (*pose, *[v if isinstance(v, (int, float)) else math.nan for v in values])  # type: ignore[misc]
+    return (*pose, *[v if isinstance(v, (int, float)) else math.nan for v in values])
 
 
 class ReplayRecorder(TickWatcher):

@@ -6,10 +6,8 @@ module under the entry-point group ``bt_linebot.nodes``) and use it in a tree as
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, Port, Status, port
+from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 
 
 class GentleStart(LinebotBehaviour):
@@ -20,7 +18,7 @@ class GentleStart(LinebotBehaviour):
     driving nodes and before ``ApplyMotors``. Always succeeds.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, Port]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "ramp_time": port(float, 1.0, "Seconds (sim time) to reach full commands.", low=0.0, high=10.0),
         "start_scale": port(float, 0.3, "Share of the commands at time 0.", low=0.0, high=1.0),
     }

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
@@ -34,7 +33,7 @@ class ApproachObstacle(LinebotBehaviour):
     While failing it samples the odometry heading every centimetre of travel for that estimate.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "close_range": port(int, 11, "Front range (cm) at which the obstacle is close.", low=0, high=500),
         "confirm_time": port(float, 0.03, "Time (s) the obstacle must stay close.", low=0.0, high=10.0),
         "curvature_window": port(float, 0.12, "Travel (m) before the meeting point over which the line's curvature is measured.",

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
@@ -98,7 +97,7 @@ class FindRememberedLine(LinebotBehaviour):
     direction of the line there, ``/obstacle/line_heading``, for the rejoin.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "tolerance": port(float, 0.10, "Largest distance (m) from the remembered line's continuation.",
                           low=0.0, high=1.0),
         "min_ahead": port(float, 0.25, "Distance (m) along the remembered line past the meeting point before a line counts.",

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
@@ -28,7 +27,7 @@ class FollowWall(LinebotBehaviour):
     fails for the corner step's forward stretch.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "min_distance": port(int, 17, "Near edge of the band (cm, left ranger).", low=0, high=500),
         "max_distance": port(int, 25, "Far edge of the band (cm, left ranger).", low=0, high=500),
         "kp": port(float, 3.0, "Motor command difference per cm outside the band.", low=0.0, high=100.0),

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
@@ -33,7 +32,7 @@ class RejoinLine(LinebotBehaviour):
     following, handed a line crossing the bar from the left, turned left onto it: backward.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "forward": port(float, 0.08, "Travel (m) before turning: the sensor bar's distance ahead of the axle.",
                         low=0.0, high=2.0),
         "speed": port(float, 40.0, "Motor command, forward and while rotating.", low=0.0, high=100.0),

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
@@ -21,7 +20,7 @@ class TurnCorner(LinebotBehaviour):
     corner in ``/obstacle/corners``. Always RUNNING (it ends by being pre-empted).
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "forward": port(float, 0.20, "Travel (m) past a wall's end before turning.", low=0.0, high=2.0),
         "blind_forward": port(float, 0.10, "Travel (m) before turning at a blind corner.", low=0.0, high=2.0),
         "speed": port(float, 40.0, "Motor command, forward and while rotating.", low=0.0, high=100.0),
