@@ -230,7 +230,7 @@ def import_nodes(spec: str) -> ModuleType:
         if loader_spec is None or loader_spec.loader is None:
             raise NodeFileError.single(spec, 0, 0, "--nodes: cannot import this file")
         module = importlib.util.module_from_spec(loader_spec)
-        module.__bt_linebot_mtime__ = stamp  # type: ignore[attr-defined]
+        setattr(module, "__bt_linebot_mtime__", stamp)  # our own mark on the module, read back above
         sys.modules[name] = module
         try:
             loader_spec.loader.exec_module(module)

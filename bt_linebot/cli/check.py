@@ -16,7 +16,7 @@ import json
 import sys
 from typing import Any
 
-from rich.console import Console
+from rich.console import Console, JustifyMethod
 from rich.table import Table
 from rich.text import Text
 
@@ -133,11 +133,12 @@ def _table(records: list[dict[str, Any]]) -> None:
         # Piped or captured: no terminal width to fit, so do not squeeze the table into 80 columns.
         console = Console(width=200)
     table = Table(title="bt-linebot check", title_justify="left")
-    for column, justify in (
+    columns: tuple[tuple[str, JustifyMethod], ...] = (
         ("file", "left"), ("name", "left"), ("valid", "center"), ("length (m)", "right"), ("crosses", "right"),
         ("gaps", "right"), ("marks", "right"), ("obstacles", "right"), ("bounds (m)", "left"),
-    ):
-        table.add_column(column, justify=justify)  # type: ignore[arg-type]  # rich wants a Literal; these are its names
+    )
+    for column, justify in columns:
+        table.add_column(column, justify=justify)
     for r in records:
         if r["valid"]:
             table.add_row(

@@ -163,13 +163,13 @@ def plan(args: argparse.Namespace) -> Plan:
 
 def check_outputs(args: argparse.Namespace, prepared: Prepared) -> dict[str, Path | None]:
     """Check every output path before the first run (no input is ever overwritten)."""
-    outputs: dict[str, Path | None] = {"results": check_results_file(args.results, prepared.inputs),
-                                       "json": None, "junit": None}
+    results = check_results_file(args.results, prepared.inputs)
+    outputs: dict[str, Path | None] = {"results": results, "json": None, "junit": None}
     for name in ("json", "junit"):
         value = getattr(args, name)
         if value is not None and value != "-":
             path = check_output_file(value, option=f"--{name}")
-            if path.resolve() in prepared.inputs or path.resolve() == outputs["results"].resolve():  # type: ignore[union-attr]
+            if path.resolve() in prepared.inputs or path.resolve() == results.resolve():
                 raise InputError.single(value, 0, 0, f"--{name}: this file is an input or the results file")
             outputs[name] = path
     if args.junit == "-":
@@ -264,12 +264,12 @@ def report(args: argparse.Namespace, the_plan: Plan, records: list[RunRecord]) -
                       markup=False)
     if to_stdout_json:
         sys.stdout.write(json.dumps(summary.to_dict(), indent=2) + "\n")
-    if the_plan.outputs.get("json") is not None:
-        write_text(the_plan.outputs["json"], json.dumps(summary.to_dict(), indent=2) + "\n")  # type: ignore[arg-type]
-        note(args, f"wrote {the_plan.outputs['json']}")
-    if the_plan.outputs.get("junit") is not None:
-        write_text(the_plan.outputs["junit"], junit_xml(records))  # type: ignore[arg-type]
-        note(args, f"wrote {the_plan.outputs['junit']}")
+    if (json_path := the_plan.outputs.get("json")) is not None:
+        write_text(json_path, json.dumps(summary.to_dict(), indent=2) + "\n")
+        note(args, f"wrote {json_path}")
+    if (junit_path := the_plan.outputs.get("junit")) is not None:
+        write_text(junit_path, junit_xml(records))
+        note(args, f"wrote {junit_path}")
     note(args, f"results: {the_plan.outputs['results']}")
     return summary
 
@@ -295,10 +295,10 @@ def sweep(args: argparse.Namespace) -> int:
     finally:
         backend.close()
     summary = report(args, the_plan, records)
-    if the_plan.outputs.get("html") is not None:
+    if (html_dir := the_plan.outputs.get("html")) is not None:
         from bt_linebot.render.replay.sweep_pages import write_sweep_pages
 
-        index = write_sweep_pages(the_plan.outputs["html"], summary, tasks, the_plan.prepared.worlds,  # type: ignore[arg-type]
+        index = write_sweep_pages(html_dir, summary, tasks, the_plan.prepared.worlds,
                                   all_runs=args.html_all, progress=lambda text: note(args, text))
         note(args, f"wrote {index}")
     return 0 if summary.all_passed else 1

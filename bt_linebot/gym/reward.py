@@ -98,6 +98,7 @@ class RewardMeter:
         if laps != self._laps or referee.direction != self._direction or referee.done:
             self._laps = laps
             self._direction = referee.direction
+            # metrics() types its values as JSON objects; this one is the referee's int count.
             done_steps = int(referee.metrics()["goal_steps_done"])  # type: ignore[call-overload]
             reward += w.goal_step * (done_steps - self.goal_steps)
             self.goal_steps = done_steps

@@ -195,6 +195,7 @@ class _Scene:
         end = start + reach[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
         self.rays.set_segments(list(np.stack([start, end], axis=1)))
         seen = reach < self.ranger_max - 1e-6
+        # The stubs again: an (N, 4) RGBA array.
         self.rays.set_color(np.where(seen[:, None], self._ray_seen, self._ray_clear))  # type: ignore[arg-type]
         label = self.labels[self.label[i]] if self.labels else ""
         self.clock.set_text(f"t = {self.t[i]:6.2f} s  {label}")
@@ -208,9 +209,12 @@ class _Scene:
     def palette_colours(self) -> list[tuple[int, int, int]]:
         """Every flat colour an animated artist can take (so the GIF palette has each of them exactly)."""
         colours = [SENSOR_LIT, SENSOR_DARK, RAY_SEEN, RAY_CLEAR, BODY, "#000000", "#ffffff"]
-        rgb = [tuple(int(round(v * 255)) for v in _rgba(c)[:3]) for c in colours]
-        rgb += [tuple(int(round(v * 255)) for v in row[:3]) for row in self.colour_table]
-        return rgb  # type: ignore[return-value]  # matplotlib's stubs type the RGBA buffer loosely
+        return [_rgb8(_rgba(c)) for c in colours] + [_rgb8(row) for row in self.colour_table]
+
+
+def _rgb8(rgba: np.ndarray) -> tuple[int, int, int]:
+    red, green, blue = (int(round(v * 255)) for v in rgba[:3])
+    return red, green, blue
 
 
 def _rgba(colour: str, alpha: float = 1.0) -> np.ndarray:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields, replace
+from typing import Any
 
 
 @dataclass(frozen=True)
@@ -56,10 +57,12 @@ class RobotConfig:
         d = self.line_sensor_spacing
         return (3 * d, d, 0.0, -d, -3 * d)
 
-    def with_overrides(self, **overrides: object) -> "RobotConfig":
-        """Return a copy with some fields replaced (names as in the scenario's ``robot:`` mapping)."""
-        # The scenario validator typed each value; mypy cannot match **dict[str, object] to each field.
-        return replace(self, **overrides)  # type: ignore[arg-type]
+    def with_overrides(self, **overrides: Any) -> "RobotConfig":
+        """Return a copy with some fields replaced (names as in the scenario's ``robot:`` mapping).
+
+        Each value has its field's type already: the scenario validator checked it.
+        """
+        return replace(self, **overrides)
 
     @classmethod
     def field_names(cls) -> tuple[str, ...]:

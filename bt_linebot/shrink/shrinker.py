@@ -54,6 +54,7 @@ class Outcome:
 
     @classmethod
     def of(cls, world: World, result: RunResult) -> Outcome:
+        # The metrics are typed as JSON objects; sim_time is the referee's number of seconds.
         return cls(cause_of(result), float(result.metrics["sim_time"]),  # type: ignore[arg-type]
                    str(result.metrics["end_reason"]), world.length, world, result)
 

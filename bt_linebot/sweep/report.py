@@ -5,6 +5,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+from rich.console import JustifyMethod
 from rich.table import Table
 from rich.text import Text
 
@@ -69,10 +70,12 @@ def summary_table(summary: Summary) -> Table:
 def leaderboard_table(summary: Summary) -> Table:
     """The trees over every scenario, best first (pass rate, then mean lap ratio)."""
     table = Table(title="leaderboard", title_justify="left")
-    for name, justify in (("#", "right"), ("tree", "left"), ("settings", "left"), ("runs", "right"),
-                          ("passed", "right"), ("pass rate", "right"), ("95% CI", "right"),
-                          ("mean lap ratio", "right")):
-        table.add_column(name, justify=justify)  # type: ignore[arg-type]
+    columns: tuple[tuple[str, JustifyMethod], ...] = (
+        ("#", "right"), ("tree", "left"), ("settings", "left"), ("runs", "right"), ("passed", "right"),
+        ("pass rate", "right"), ("95% CI", "right"), ("mean lap ratio", "right"),
+    )
+    for name, justify in columns:
+        table.add_column(name, justify=justify)
     tree_names = short_names(summary.trees)
     for row in summary.leaderboard():
         lo, hi = row["ci95"]

@@ -118,6 +118,7 @@ def execute(task: Task, world: World | None = None) -> RunRecord:
             record.passed = bool(result.passed)
             record.failed = [c.name for c in result.criteria if not c.passed]
             record.cause = cause_of(result)
+            # json_report types its values as JSON objects; "metrics" is the dict it built.
             record.metrics = dict(report["metrics"])  # type: ignore[call-overload]
             record.trace_digest = str(report["trace_digest"])
         except InputError as error:

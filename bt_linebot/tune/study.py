@@ -206,9 +206,11 @@ def baseline_values(raw: bytes, params: Sequence[Param]) -> dict[str, str]:
         if len(seen) != 1:
             return {}
         (text,) = seen
+        if text is None:
+            return {}  # a node type the registry does not know: no default to start from
         try:
-            number = float(text)  # type: ignore[arg-type]
-        except (TypeError, ValueError):
+            number = float(text)
+        except ValueError:
             return {}  # a {key} reference: no baseline
         if not param.low <= number <= param.high:
             return {}
