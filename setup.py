@@ -2,7 +2,7 @@
 
 Everything else is configured in pyproject.toml. The trees stay at the top of the repository, where
 users and the docs name them (``trees/seed_agent.xml``); an installed bt-linebot finds its default
-tree in the package instead (see ``bt_linebot.cli.run.default_tree``).
+tree in the package instead (see ``bt_linebot.api.default_tree``).
 """
 
 from pathlib import Path

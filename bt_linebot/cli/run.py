@@ -7,31 +7,46 @@ Runs one challenge headless and prints the referee's verdict: a table with one r
 test case per criterion. Exit status: 0 passed, 1 failed, 2 invalid input.
 
 The handler is a short pipeline of small functions (check outputs, load the world, pick the tree and
-agent, run, report) so that options can be added at the step they belong to.
+agent, run, report) so that options can be added at the step they belong to. The steps about the
+option values live in :mod:`bt_linebot.cli.run_options`, those about what the run writes besides
+its verdict (output targets, recorders, pictures) in :mod:`bt_linebot.cli.run_outputs`; both are
+importable from here too.
 """
 
 from __future__ import annotations
 
 import argparse
 import io
-import os
-import re
 import sys
 import time
 from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, cast
+from typing import TYPE_CHECKING, Any
 
 from bt_linebot.agent.protocol import Agent
 from bt_linebot.api import DEFAULT_TREE  # the seed agent's tree: no --tree, no agent.tree
 from bt_linebot.cli.agent_options import (
-    add_btlog_option, add_nodes_option, attach_btlog, check_btlog, node_registry, write_btlog,
+    add_btlog_option, add_nodes_option, attach_btlog, node_registry, write_btlog,
+)
+from bt_linebot.cli.run_options import parse_gif_width, parse_seed, seed_limit
+from bt_linebot.cli.run_outputs import (
+    attach_replay, attach_snapshots, check_outputs, check_picture_outputs, check_snapshot_dir, draw_pictures,
+    guard_outputs, make_snapshot_dir, note,
 )
 from bt_linebot.report import junit_xml, metrics_line, report_json, verdict_line, verdict_table
 from bt_linebot.errors import Diagnostic, InputError
-from bt_linebot.render.output import atomic_output, check_output_file, write_text
+from bt_linebot.render.output import write_text
 from bt_linebot.runner import RunResult, run_episode
 from bt_linebot.scenario import World, load_world
+
+__all__ = [
+    # the pipeline
+    "DEFAULT_TREE", "PROGRESS_AFTER", "REPORT_WIDTH", "execute", "make_agent", "progress_reporter", "register",
+    "report", "resolve_tree", "run", "warn", "warn_tree",
+    # its steps in run_options and run_outputs, re-exported
+    "attach_replay", "attach_snapshots", "check_outputs", "check_picture_outputs", "check_snapshot_dir",
+    "draw_pictures", "guard_outputs", "make_snapshot_dir", "note", "parse_gif_width", "parse_seed", "seed_limit",
+]
 
 if TYPE_CHECKING:
     from bt_linebot.agent.node_registry import NodeRegistry
@@ -80,198 +95,6 @@ def register(subparsers: Any) -> None:
 
 
 # ---------------------------------------------------------------------- the steps
-_SEED = re.compile(r"[0-9]+")
-
-
-def seed_limit() -> int:
-    """The exclusive upper bound of a seed: the scenario's ``seed`` field's, so both refuse alike."""
-    from annotated_types import Lt
-
-    from bt_linebot.scenario.models import Scenario
-
-    return next(int(cast(int, m.lt)) for m in Scenario.model_fields["seed"].metadata if isinstance(m, Lt))
-
-
-def parse_seed(text: str | None) -> int | None:
-    """The ``--seed`` value as a non-negative int (None when not given).
-
-    Only ASCII digits: ``int()`` would also take `` 7``, ``1_000`` and full-width or Arabic-Indic
-    digits, none of which a user means as a seed written on a command line.
-    """
-    if text is None:
-        return None
-    if text.startswith("-") and _SEED.fullmatch(text[1:]) is not None:
-        raise InputError.single("--seed", 0, 0, f"must be 0 or more, got {text}")
-    if _SEED.fullmatch(text) is None:
-        raise InputError.single("--seed", 0, 0, f"expected a whole number of digits 0-9, got {text!r}")
-    limit = seed_limit()
-    digits = text.lstrip("0") or "0"
-    # Compare lengths first: int() refuses strings of more than 4300 digits with its own error.
-    if len(digits) > len(str(limit)) or int(digits) >= limit:
-        shown = digits if len(digits) <= 40 else f"{digits[:20]}... ({len(digits)} digits)"
-        raise InputError.single("--seed", 0, 0, f"must be < {limit} (got {shown}), like the scenario's seed")
-    return int(digits)
-
-
-def check_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
-    """Check every output path before the run (a typo must not cost a whole run)."""
-    outputs: dict[str, Path | None] = {"json": None, "junit": None}
-    if args.json is not None and args.json != "-":
-        outputs["json"] = check_output_file(args.json, option="--json")
-    if args.junit is not None:
-        outputs["junit"] = check_output_file(args.junit, option="--junit")
-    outputs.update(check_picture_outputs(args))
-    outputs["btlog"] = check_btlog(getattr(args, "btlog", None))
-    return outputs
-
-
-def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
-    """Check the ``--plot``, ``--gif`` and ``--snapshots`` targets.
-
-    The snapshot directory is only checked here (see :func:`check_snapshot_dir`); it is created by
-    :func:`make_snapshot_dir` once every input is valid, so a refused run leaves nothing behind.
-    """
-    outputs: dict[str, Path | None] = {"plot": None, "gif": None, "snapshots": None}
-    plot, gif, snapshots = (getattr(args, name, None) for name in ("plot", "gif", "snapshots"))
-    if plot is not None:
-        outputs["plot"] = check_output_file(plot, (".png", ".svg", ".pdf"), option="--plot")
-    if gif is not None:
-        from bt_linebot.render.animation import check_animation_target
-
-        outputs["gif"] = check_animation_target(gif, option="--gif")
-    width = getattr(args, "gif_width", None)
-    if width is not None and gif is None:
-        raise InputError.single("--gif-width", 0, 0, "sets the width of the --gif animation: give --gif FILE too")
-    args.gif_width = parse_gif_width(width)
-    if getattr(args, "snapshots_max", 1) < 1:
-        raise InputError.single("--snapshots-max", 0, 0, f"must be 1 or more, got {args.snapshots_max}")
-    if snapshots is not None:
-        outputs["snapshots"] = check_snapshot_dir(snapshots)
-    if getattr(args, "html", None) is not None:
-        from bt_linebot.render.replay import check_replay_target
-
-        outputs["html"] = check_replay_target(args.html)
-    return outputs
-
-
-def parse_gif_width(text: str | int | None) -> int:
-    """The ``--gif-width`` value in pixels (the default when not given)."""
-    from bt_linebot.render.animation import DEFAULT_WIDTH_PX, WIDTH_RANGE_PX
-
-    if text is None:
-        return DEFAULT_WIDTH_PX
-    low, high = WIDTH_RANGE_PX
-    if isinstance(text, int) or (_SEED.fullmatch(text) is not None and len(text) <= 6):
-        if low <= int(text) <= high:
-            return int(text)
-    raise InputError.single("--gif-width", 0, 0, f"must be a whole number of pixels from {low} to {high}, got {text}")
-
-
-def check_snapshot_dir(path: str, option: str = "--snapshots") -> Path:
-    """Check, without creating anything, that ``--snapshots DIR`` (or *option*) can be used as a directory.
-
-    It must be an existing writable directory, or not exist and have a nearest existing ancestor
-    that is a writable directory (``mkdir -p`` will then succeed).
-    """
-    from bt_linebot.render.output import output_error
-
-    if not path.strip():
-        raise output_error(repr(path), f"{option}: the directory name is empty")
-    if "\0" in path:  # only from Python callers: a command line cannot carry a NUL byte
-        raise output_error(path.replace("\0", "\\0"), f"{option}: the directory name contains a NUL byte")
-    target = Path(path)
-    ancestor = target
-    try:
-        while not ancestor.exists():
-            if ancestor.parent == ancestor:
-                break
-            ancestor = ancestor.parent
-    except OSError as error:  # e.g. a component longer than the file system allows
-        raise output_error(target, f"{option}: cannot create directory: {error.strerror or error}") from None
-    if ancestor == target:
-        if not target.is_dir():
-            raise output_error(target, f"{option}: exists and is not a directory")
-        if not os.access(target, os.W_OK | os.X_OK):
-            raise output_error(target, f"{option}: directory is not writable")
-    elif not ancestor.is_dir():
-        raise output_error(target, f"{option}: cannot create directory: {ancestor} is not a directory")
-    elif not os.access(ancestor, os.W_OK | os.X_OK):
-        raise output_error(target, f"{option}: cannot create directory: {ancestor} is not writable")
-    return target
-
-
-def guard_outputs(args: argparse.Namespace, world: World, tree_path: Path) -> None:
-    """Refuse an output that names an input of the run or another output (see :mod:`bt_linebot.cli.outputs`)."""
-    from bt_linebot.cli.outputs import OutputPlan, snapshot_file
-
-    plan = OutputPlan()
-    for option in ("json", "junit", "plot", "gif", "btlog"):
-        plan.output(f"--{option}", getattr(args, option, None))
-    plan.output_dir("--snapshots", getattr(args, "snapshots", None), owns=snapshot_file)
-    plan.scenario_inputs(world)
-    plan.input(tree_path, "the behaviour tree")
-    for node_file in getattr(args, "nodes", None) or []:
-        plan.input(node_file, "a node file (--nodes)")
-    plan.check()
-
-
-def make_snapshot_dir(directory: Path | None) -> None:
-    """Create the ``--snapshots`` directory (checked earlier), right before the run."""
-    if directory is not None:
-        from bt_linebot.render.output import check_output_dir
-
-        check_output_dir(directory, option="--snapshots")
-
-
-def attach_snapshots(agent: Agent, directory: Path | None, limit: int) -> Any:
-    """Start recording tree snapshots on the agent's tree (None when ``--snapshots`` is not given)."""
-    if directory is None:
-        return None
-    tree = getattr(agent, "tree", None)
-    if tree is None:
-        raise InputError.single("--snapshots", 0, 0, "needs a behaviour-tree agent (this agent has no tree)")
-    import py_trees
-
-    from bt_linebot.agent import blackboard_keys as keys
-    from bt_linebot.render.snapshots import SnapshotRecorder
-
-    # The tick's sim time is the observation the agent put on the blackboard just before ticking.
-    return SnapshotRecorder(tree, clock=lambda: py_trees.blackboard.Blackboard.get(keys.OBSERVATION).time,
-                            max_snapshots=limit)
-
-
-def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, outputs: dict[str, Path | None],
-                  recorder: Any) -> None:
-    """Draw what was asked for, from the finished run (nothing is drawn during it)."""
-    plot_path = outputs.get("plot")
-    if plot_path is not None:
-        from bt_linebot.render.run_plot import plot_result
-
-        with atomic_output(plot_path) as temporary:
-            plot_result(world, result, temporary)
-        note(args, f"wrote {plot_path}")
-    gif_path = outputs.get("gif")
-    if gif_path is not None:
-        from bt_linebot.render.animation import animate_run
-
-        with atomic_output(gif_path) as temporary:
-            info = animate_run(world, result.trace, temporary, width_px=getattr(args, "gif_width", None))
-        note(args, f"wrote {gif_path} ({info.frames} frames, {info.speedup:.1f}x real time)")
-    snap_dir = outputs.get("snapshots")
-    if recorder is not None and snap_dir is not None:
-        recorder.detach()
-        rows = recorder.write(snap_dir)
-        dropped = f"; {recorder.dropped} later changes not kept (--snapshots-max)" if recorder.dropped else ""
-        note(args, f"wrote {len(rows)} snapshots to {snap_dir}{dropped}")
-
-
-def attach_replay(agent: Agent, path: Path | None) -> Any:
-    """Start recording for the ``--html`` replay (None, and nothing recorded or imported, without it)."""
-    if path is None:
-        return None
-    from bt_linebot.render.replay import Replay
-
-    return Replay(agent, path)
 
 
 def resolve_tree(cli_tree: str | None, world: World) -> Path:
@@ -408,12 +231,6 @@ def warn_tree(tree_path: Path, agent: Agent) -> None:
         from bt_linebot.agent.tree_warnings import tree_warnings
 
         warn(tree_warnings(tree_path, tree.root))
-
-
-def note(args: argparse.Namespace, message: str) -> None:
-    """A note on stderr, unless ``--quiet``."""
-    if not args.quiet:
-        print(message, file=sys.stderr)
 
 
 def run(args: argparse.Namespace) -> int:
