@@ -191,7 +191,8 @@ def main() -> None:
         if args.memory:
             for times in (1, 5, 20):
                 seconds, grown, frames = gif_peak_memory(times, out / "memory.gif")
-                print(f"GIF of a {seconds:5.0f} s run: peak RSS grew {grown:6.1f} MB while writing {frames} frames")
+                print(f"GIF of a {seconds:5.0f} s run: peak RSS grew {grown:6.1f} MB while writing "
+                      f"{frames} frames")
 
 
 if __name__ == "__main__":

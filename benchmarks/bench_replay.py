@@ -58,9 +58,9 @@ def measure(seconds: float, repeat: int, out: Path) -> None:
         writes.append(time.perf_counter() - started)
     steps = len(result.trace)
     extra = (statistics.median(recorded) - statistics.median(plain)) / steps * 1e6
-    print(f"{seconds:5g} s run ({steps} ticks, {len(recorder.changes)} status changes): "
-          f"run {statistics.median(plain):.2f} s CPU without recording, {statistics.median(recorded):.2f} s with "
-          f"({extra:+.1f} us per tick); page written in {statistics.median(writes):.2f} s, "
+    print(f"{seconds:5g} s run ({steps} ticks, {len(recorder.changes)} status changes): run "
+          f"{statistics.median(plain):.2f} s CPU without recording, {statistics.median(recorded):.2f} s "
+          f"with ({extra:+.1f} us per tick); page written in {statistics.median(writes):.2f} s, "
           f"{statistics.median(sizes) / 1e6:.2f} MB")
 
 

@@ -89,7 +89,8 @@ def main() -> int:
             f"{path.stem:<14}{best['steps']:>7.0f}{best['sim_time']:>8.1f}{best['steps_per_s']:>10.0f}"
             f"{best['median_us']:>11.1f}{best['p90_us']:>8.1f}{best['mean_us']:>9.1f}"
             f"{best['sim_median_us']:>8.1f}{best['referee_median_us']:>8.1f}"
-            f"{best['rtf_median']:>10.0f}{best['rtf_mean']:>10.0f}  {'passed' if best['passed'] else 'failed'}"
+            f"{best['rtf_median']:>10.0f}{best['rtf_mean']:>10.0f}"
+            f"  {'passed' if best['passed'] else 'failed'}"
         )
     return 0
 

@@ -79,8 +79,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"matrix: {len(scenarios)} scenarios x {len(seeds)} seeds = {runs} runs (medians of {args.repeat})")
     print(f"--workers 1: {one:.1f} s wall")
     print(f"--workers 2: {two:.1f} s wall  ({two / one:.2f}x the wall time of --workers 1)")
-    print(f"per-run overhead with 1 worker: {share:.1%} of the wall time ({share * one / runs * 1000:.0f} ms a run: "
-          "planning, worker start, compile, tree build, shipping, results line)")
+    print(f"per-run overhead with 1 worker: {share:.1%} of the wall time "
+          f"({share * one / runs * 1000:.0f} ms a run: planning, worker start, compile, tree build, "
+          "shipping, results line)")
     return 0
 
 

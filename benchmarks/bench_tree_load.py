@@ -40,7 +40,8 @@ def main() -> None:
         nodes = len(tree.nodes())
         print(f"{Path(path).name}: {nodes} nodes | read+check {statistics.median(reads) * 1e3:.1f} ms | "
               f"build {statistics.median(builds) * 1e3:.1f} ms | total "
-              f"{(statistics.median(reads) + statistics.median(builds)) * 1e3:.1f} ms (medians of {args.repeat})")
+              f"{(statistics.median(reads) + statistics.median(builds)) * 1e3:.1f} ms (medians of "
+              f"{args.repeat})")
 
 
 if __name__ == "__main__":

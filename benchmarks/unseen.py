@@ -118,9 +118,10 @@ def main() -> int:
     _table(records, features, trees)
     if done < args.tracks:
         print(f"budget of {args.budget:g} s reached: {done} of {args.tracks} tracks completed (all their runs)")
-    print(f"{len(tracks)} tracks (generate --seed {args.track_seed}, features {FEATURES}) x {len(trees)} trees x "
-          f"seeds {args.seeds} = {len(records)} runs via the {engine}, {args.workers} workers; "
-          f"generation {generated:.0f} s, total wall {wall:.0f} s (measured under load)")
+    print(f"{len(tracks)} tracks (generate --seed {args.track_seed}, features {FEATURES}) x "
+          f"{len(trees)} trees x seeds {args.seeds} = {len(records)} runs via the {engine}, "
+          f"{args.workers} workers; generation {generated:.0f} s, total wall {wall:.0f} s (measured "
+          "under load)")
     counts = {name: sum(f[name] for f in features.values()) for name, _ in COLUMNS}
     print("tracks with each feature: " + ", ".join(f"{h} {counts[n]}" for n, h in COLUMNS))
     return 0

@@ -81,7 +81,7 @@ def verdict_table(result: RunResult) -> Table:
 
 
 def failure_reasons(criteria: Sequence[Any]) -> list[str]:
-    """``goal1_laps: 1 of 2 (expected 2 laps ...)`` per failed criterion; unreached goal steps counted once."""
+    """``goal1_laps: 1 of 2 (expected 2 laps ...)`` per failed criterion; unreached goal steps once."""
     failed = [c for c in criteria if not c.passed]
     # Goal steps after the first unmet one all read "not reached": one count says it better.
     unreached = [c for c in failed if c.actual.strip().lower() == "not reached"]

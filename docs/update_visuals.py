@@ -60,8 +60,8 @@ def story(rows: list[dict[str, object]]) -> str:
     lines += [
         "",
         "(`active_path` in the file gives the whole branch.) Short flickers show up too: on the second lap",
-        (f"`approach` and `follow line` alternate for a few ticks at {float(rows[flicker]['time']):.2f} s, the "
-         "confirmation of a close"),
+        ("`approach` and `follow line` alternate for a few ticks at "
+         f"{float(rows[flicker]['time']):.2f} s, the confirmation of a close"),
         "reading (`confirm_time = 0.03`) doing its job.",
     ]
     return "\n".join(lines)

@@ -396,7 +396,7 @@ challenge:
 
 
 def write_one_lap_oval(directory: Path, name: str = "oval", time_limit: float = 30) -> Path:
-    """Write :data:`ONE_LAP_OVAL` as ``directory/NAME.yaml``; a time limit under 8 s makes every run fail on time."""
+    """Write :data:`ONE_LAP_OVAL` as ``directory/NAME.yaml``; a time limit under 8 s fails every run."""
     path = directory / f"{name}.yaml"
     path.write_text(ONE_LAP_OVAL.format(name=name, time_limit=time_limit), encoding="utf-8")
     return path

@@ -218,7 +218,7 @@ class GroundHistory:
 
     @staticmethod
     def _swept(entries: list[tuple[bool, ...]], dists: list[float], newest: int, oldest: int, inner: int) -> bool:
-        """Whether the ``inner`` sensor saw the line within :data:`SWEEP_DISTANCE` of readings ``newest..oldest``.
+        """Whether the ``inner`` sensor saw the line within :data:`SWEEP_DISTANCE` of ``newest..oldest``.
 
         Odometry distance only grows (it sums the travel's magnitude), so the readings within that
         distance are the run and its neighbours on either side: the search walks out from the run and
@@ -244,7 +244,7 @@ class GroundHistory:
 
     @staticmethod
     def _joined(entries: list[tuple[bool, ...]], dists: list[float], newest: int, oldest: int) -> bool:
-        """Whether readings ``newest..oldest`` connect back to a centre detection without a long dark stretch."""
+        """Whether readings ``newest..oldest`` lead back to a centre detection without a long dark stretch."""
         last_lit = dists[oldest]
         for k in range(newest, len(entries)):
             entry = entries[k]

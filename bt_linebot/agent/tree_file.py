@@ -135,8 +135,8 @@ class TreeFile:
             if key not in self.ports:
                 ports = sorted(self.ports)
                 problems.append(self.document.diagnostic(
-                    main, f"the mission input '{key}' is not a port of tree '{self.main_id}' (declare it in the "
-                    f"<SubTree ID=\"{self.main_id}\"> model of <TreeNodesModel>"
+                    main, f"the mission input '{key}' is not a port of tree '{self.main_id}' (declare "
+                          f"it in the <SubTree ID=\"{self.main_id}\"> model of <TreeNodesModel>"
                     + (f"; its ports are: {', '.join(ports)}" if ports else "") + ")" + did_you_mean(key, ports)))
         if problems:
             raise TreeError(problems)

@@ -150,9 +150,11 @@ def _shadowed(fallback: py_trees.composites.Selector, shown: dict[int, str]) -> 
             first = claimed_by[min(claims)]
             others = sorted({shown[id(claimed_by[c])] for c in claims})
             out.append((child, (
-                f"`{shown[id(child)]}` ({type(child).__name__}) can never run: in fallback `{shown[id(fallback)]}`, "
-                f"{_listing(others)} before it already answer{'s' * (len(others) == 1)} every tick it would "
-                f"({', '.join(sorted(claims))}); move it before `{shown[id(first)]}` (see docs/agent.md, Safe orders)")))
+                f"`{shown[id(child)]}` ({type(child).__name__}) can never run: in fallback "
+                f"`{shown[id(fallback)]}`, {_listing(others)} before it already "
+                f"answer{'s' * (len(others) == 1)} every tick it would "
+                f"({', '.join(sorted(claims))}); move it before `{shown[id(first)]}` (see "
+                "docs/agent.md, Safe orders)")))
             continue
         for claim in claims - covered:
             claimed_by[claim] = child

@@ -219,8 +219,8 @@ UNSUPPORTED: dict[str, str] = {
        f"<{tag[5:]}>" for tag in ("AsyncSequence", "AsyncFallback")},
     **{tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: it needs a queue on the blackboard"
        for tag in ("LoopInt", "LoopDouble", "LoopString", "LoopBool")},
-    **{tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: blackboard entries here are written every "
-       "tick" for tag in ("SkipUnlessUpdated", "WaitValueUpdate", "WasEntryUpdated", "EntryUpdatedAction")},
+    **{tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: blackboard entries here are "
+       "written every tick" for tag in ("SkipUnlessUpdated", "WaitValueUpdate", "WasEntryUpdated", "EntryUpdatedAction")},
     "sleep": "<Sleep> (BehaviorTree.CPP) waits on the wall clock, which is not supported: use "
     "<Delay delay_msec=...> around <AlwaysSuccess/>, which waits on the sim clock",
     "parallelall": "<ParallelAll> (BehaviorTree.CPP) is not supported: use <Parallel success_count=\"-1\">",

@@ -3,7 +3,8 @@
 Each subcommand module exposes ``register(subparsers)``, which adds its parser and sets
 ``handler=`` to a function ``(args) -> int`` returning the exit status. Only the module of the
 subcommand being run is imported (the others are listed in ``--help`` from :data:`SUBCOMMANDS`
-alone), so ``bt-linebot --help`` or ``schema`` does not pay for numpy, shapely or py_trees. Bad input anywhere is raised
+alone), so ``bt-linebot --help`` or ``schema`` does not pay for numpy, shapely or py_trees. Bad input
+anywhere is raised
 as :class:`bt_linebot.errors.InputError` and printed here as located diagnostics, with exit status 2.
 """
 
@@ -85,7 +86,7 @@ class Parser(argparse.ArgumentParser):
 
 
 def chosen_subcommand(argv: Sequence[str]) -> str | None:
-    """The subcommand *argv* runs: its first word not starting with ``-`` (top-level options take no value)."""
+    """The subcommand *argv* runs: its first word not starting with ``-`` (top-level options take none)."""
     for word in argv:
         if word == "--":
             continue
@@ -103,7 +104,8 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     """
     parser = Parser(
         prog="bt-linebot",
-        description="Behaviour-tree line-following robots: validate challenges, run and judge them, draw them.",
+        description="Behaviour-tree line-following robots: validate challenges, run and judge them, draw "
+                    "them.",
     )
     parser.add_argument("--version", action="version", version=f"bt-linebot {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)

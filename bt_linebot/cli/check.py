@@ -79,7 +79,7 @@ def summary(file: str, world: World | None, error: InputError | None) -> dict[st
 
 
 def check_trees(args: argparse.Namespace) -> bool:
-    """Check the ``--tree`` files (and the ``--nodes`` files); print their problems; True when all are valid."""
+    """Check the ``--tree`` (and ``--nodes``) files; print their problems; True when all are valid."""
     registry = node_registry(args) if args.nodes or args.trees else None
     valid = True
     for path in args.trees:

@@ -32,9 +32,10 @@ def register(subparsers: Any) -> None:
     parser: argparse.ArgumentParser = subparsers.add_parser(
         "generate",
         help="write K valid competition-style challenges drawn from a seed",
-        description="Generate closed competition-style challenges (rounded rectangles, L-shapes, polygons, ovals, "
-        "figure-eights; tight curves, sharp 90-degree corners, S-bends, gaps, marks, obstacles; goals with laps, "
-        "turn-around and stop) as readable scenario files. Track i of seed N is the same whatever --count is.",
+        description="Generate closed competition-style challenges (rounded rectangles, L-shapes, "
+                    "polygons, ovals, figure-eights; tight curves, sharp 90-degree corners, S-bends, "
+                    "gaps, marks, obstacles; goals with laps, turn-around and stop) as readable scenario "
+                    "files. Track i of seed N is the same whatever --count is.",
     )
     parser.add_argument("--seed", metavar="N", required=True, help="the seed the tracks are drawn from")
     parser.add_argument("--count", metavar="K", required=True, help="how many tracks to write (1 or more)")

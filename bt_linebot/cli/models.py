@@ -1,4 +1,4 @@
-"""``bt-linebot models [TREE...] [--nodes F] [-o FILE]``: the node palette as BehaviorTree.CPP's ``<TreeNodesModel>``.
+"""``bt-linebot models [TREE...] [--nodes F] [-o FILE]``: the node palette as a ``<TreeNodesModel>``.
 
 Every registered behaviour (Action / Condition, each port with its type, default and description),
 the py_trees decorators BehaviorTree.CPP lacks, and the subtrees of each TREE given (their ports):
@@ -20,8 +20,8 @@ def register(subparsers: Any) -> None:
     parser: argparse.ArgumentParser = subparsers.add_parser(
         "models",
         help="write the node palette (BehaviorTree.CPP <TreeNodesModel>) for Groot2",
-        description="Write a <TreeNodesModel> of every registered node and of the subtrees of the trees given, "
-        "for Groot2's Import Models.",
+        description="Write a <TreeNodesModel> of every registered node and of the subtrees of the trees "
+                    "given, for Groot2's Import Models.",
     )
     parser.add_argument("trees", metavar="TREE", nargs="*", help="tree files whose subtrees (and ports) to include")
     parser.add_argument("-o", "--output", dest="output", default=None, metavar="FILE", help="write here, not stdout")

@@ -40,8 +40,9 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument(
         "--tick-every", dest="tick_every", type=float, default=None, metavar="M",
-        help=f"arc-length tick spacing along the path in metres (default {DEFAULT_TICK_EVERY:g}, "
-        f"coarser on a path longer than {DEFAULT_TICK_EVERY * _DEFAULT_MAX_TICKS:g} m; at most {MAX_TICKS} ticks)",
+        help=f"arc-length tick spacing along the path in metres (default {DEFAULT_TICK_EVERY:g}, coarser "
+             f"on a path longer than {DEFAULT_TICK_EVERY * _DEFAULT_MAX_TICKS:g} m; at most {MAX_TICKS} "
+             "ticks)",
     )
     parser.set_defaults(handler=run)
 

@@ -2,7 +2,8 @@
 [--plot FILE] [--gif FILE [--gif-width PX]] [--snapshots DIR [--snapshots-max N]] [--html FILE]``.
 
 Runs one challenge headless and prints the referee's verdict: a table with one row per criterion
-(expected, actual, PASS/FAIL) and a line of metrics (``--quiet``: the one-line verdict only). ``--json`` writes the report of SPEC section 2
+(expected, actual, PASS/FAIL) and a line of metrics (``--quiet``: the one-line verdict only). ``--json``
+writes the report of SPEC section 2
 (``-`` for stdout, in which case the table goes to stderr), ``--junit`` a JUnit XML file with one
 test case per criterion. Exit status: 0 passed, 1 failed, 2 invalid input.
 

@@ -100,7 +100,7 @@ def check_snapshot_dir(path: str, option: str = "--snapshots") -> Path:
 
 
 def guard_outputs(args: argparse.Namespace, world: World, tree_path: Path) -> None:
-    """Refuse an output that names an input of the run or another output (see :mod:`bt_linebot.cli.outputs`)."""
+    """Refuse an output naming an input of the run or another output (:mod:`bt_linebot.cli.outputs`)."""
     from bt_linebot.cli.outputs import OutputPlan, snapshot_file
 
     plan = OutputPlan()

@@ -24,9 +24,10 @@ def register(subparsers: Any) -> None:
     parser: argparse.ArgumentParser = subparsers.add_parser(
         "shrink",
         help="shrink a failing challenge to a smaller one that fails the same way",
-        description="Search for a smaller challenge that still fails with the same run-ending criterion: a simpler "
-        "goal, a short open track round the failing spot, fewer obstacles, gaps and marks, the shortest time limit. "
-        "Exit 0 written, 1 the scenario does not fail (nothing written), 2 invalid input.",
+        description="Search for a smaller challenge that still fails with the same run-ending criterion: "
+                    "a simpler goal, a short open track round the failing spot, fewer obstacles, gaps and "
+                    "marks, the shortest time limit. Exit 0 written, 1 the scenario does not fail "
+                    "(nothing written), 2 invalid input.",
     )
     parser.add_argument("scenario", metavar="SCENARIO", help="the failing challenge (YAML)")
     parser.add_argument("--seed", metavar="N", required=True, help="the seed it fails with")
@@ -83,7 +84,8 @@ def run(args: argparse.Namespace) -> int:
         shrunk = shrinker.run()
     shrunk.runs = judge.runs
     write_text(out, shrunk_text(shrunk, source=args.scenario, seed=seed, tree=tree, out=out))
-    note(f"wrote {out}: {len(shrunk.removed)} simplification(s), still fails `{shrunk.cause}` ({judge.runs} runs)")
+    note(f"wrote {out}: {len(shrunk.removed)} simplification(s), still fails `{shrunk.cause}` "
+         f"({judge.runs} runs)")
     return 0
 
 

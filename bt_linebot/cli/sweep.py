@@ -214,7 +214,7 @@ def make_backend(args: argparse.Namespace, the_plan: Plan) -> Backend:
 
 
 def execute(args: argparse.Namespace, the_plan: Plan, backend: Backend) -> list[RunRecord]:
-    """Run the tasks, writing each record as it arrives; returns every record of the matrix, in matrix order."""
+    """Run the tasks, writing each record as it arrives; returns every record of the matrix, in order."""
     from rich.console import Console
     from rich.progress import (
         BarColumn,

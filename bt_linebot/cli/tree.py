@@ -61,8 +61,8 @@ def resolve_format(fmt: str | None, output: str | None) -> str:
                 output,
                 0,
                 0,
-                f"-o: cannot tell the format from {suffix or 'a name without an ending'}; "
-                f"give --format ({', '.join((*FORMATS, BTCPP))}) or end the name in {', '.join(_SUFFIX_FORMATS)}",
+                f"-o: cannot tell the format from {suffix or 'a name without an ending'}; give --format "
+                f"({', '.join((*FORMATS, BTCPP))}) or end the name in {', '.join(_SUFFIX_FORMATS)}",
             )
         return _SUFFIX_FORMATS[suffix]
     return "unicode"

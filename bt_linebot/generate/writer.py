@@ -67,7 +67,8 @@ def scenario_text(*, name: str, header: list[str], description: str, seed: int, 
         lines.append("obstacles:")
         for o in obstacles:
             if o.kind == "box":
-                code = f"  - box: {{at: {_n(o.at)}, offset: 0, size: [{_n(o.size[0])}, {_n(o.size[1])}], angle: 0}}"
+                size = f"[{_n(o.size[0])}, {_n(o.size[1])}]"
+                code = f"  - box: {{at: {_n(o.at)}, offset: 0, size: {size}, angle: 0}}"
             else:
                 code = f"  - circle: {{at: {_n(o.at)}, offset: 0, radius: {_n(o.size[0])}}}"
             lines.append(f"{code}  # on the line, {'on a ' if o.where != 'after an arc' else ''}{o.where}")

@@ -79,7 +79,7 @@ def noise_for(world: World, noise: object) -> NoiseConfig:
 
 
 def _probability_checked(levels: NoiseConfig, given: object) -> NoiseConfig:
-    """*levels*, unless its line-flip probability exceeds 1 (as a scenario's may not; ``sweep`` refuses it too)."""
+    """*levels*, unless its line-flip probability exceeds 1 (a scenario's may not; ``sweep`` refuses it)."""
     if levels.line_flip > 1.0:
         raise ValueError(f"noise: {given!r} makes the line-flip probability {levels.line_flip:g}, more than 1")
     return levels

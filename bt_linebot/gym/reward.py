@@ -43,7 +43,7 @@ class RewardWeights:
 
     @classmethod
     def of(cls, weights: RewardWeights | Mapping[str, float] | None) -> RewardWeights:
-        """The weights given as a :class:`RewardWeights`, a mapping of some of its fields, or None (the defaults).
+        """The weights given as a :class:`RewardWeights`, a mapping of some of its fields, or None (defaults).
 
         Raises:
             ValueError: An unknown weight, or one that is not a finite number.

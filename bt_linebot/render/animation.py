@@ -6,7 +6,8 @@ memory whatever the run's length. Each frame is drawn by blitting on one reused 
 drawn once as the background; the path so far is added to that background a piece at a time; the
 robot, its sensors and the texts are the only artists drawn per frame. GIF frames are quantised to one
 palette (built from the track and every colour an animated artist can take) and streamed to the file
-one at a time (:mod:`bt_linebot.render.gif`), so memory does not grow with the number of frames. MP4 frames are piped to ``ffmpeg`` (the program matplotlib's FFMpegWriter uses) when it is on PATH.
+one at a time (:mod:`bt_linebot.render.gif`), so memory does not grow with the number of frames. MP4 frames
+are piped to ``ffmpeg`` (the program matplotlib's FFMpegWriter uses) when it is on PATH.
 """
 
 from __future__ import annotations
@@ -78,7 +79,8 @@ def check_animation_target(path: str | Path, option: str = "--gif") -> Path:
     target = check_output_file(path, ANIMATION_SUFFIXES, option=option)
     if target.suffix.lower() == ".mp4" and not FFMpegWriter.isAvailable():
         raise output_error(
-            target, f"{option}: cannot write .mp4: matplotlib's FFMpegWriter needs ffmpeg on PATH; write a .gif instead"
+            target, f"{option}: cannot write .mp4: matplotlib's FFMpegWriter needs ffmpeg on PATH; write a "
+                    ".gif instead"
         )
     return target
 

@@ -37,7 +37,7 @@ class PortView:
     text: str
 
     def label(self) -> str:
-        """``kp = 19.0``, ``base = 60.0 (default)``, ``error → {/err}``; the arrow says which way data goes."""
+        """``kp = 19.0``, ``base = 60.0 (default)``, ``error → {/err}``; the arrow says which way data go."""
         if self.kind == "key":
             arrow = "←" if self.direction == "in" else "→"
             return f"{self.name} {arrow} {self.text}"

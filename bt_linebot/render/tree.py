@@ -212,7 +212,7 @@ def _without_fontconfig_warnings() -> Iterator[None]:
 
 
 def kind_words(node: py_trees.behaviour.Behaviour) -> str:
-    """What a composite or decorator does, in words: ``fallback``, ``sequence, memory``, ``parallel: SuccessOnOne``."""
+    """What a composite or decorator does: ``fallback``, ``sequence, memory``, ``parallel: SuccessOnOne``."""
     if isinstance(node, py_trees.composites.Parallel):
         return f"parallel: {type(node.policy).__name__}"
     if isinstance(node, py_trees.composites.Selector):

@@ -155,10 +155,10 @@ def _check_closure(layout: Layout, start: Pose, errors: _Errors) -> bool:
         errors.add(
             ("track", "path"),
             f"the path does not close: it ends at ({end.x:.3f}, {end.y:.3f}) heading "
-            f"{math.degrees(end.heading) % 360:.1f} deg, {miss * 1000:.0f} mm and {turn:.1f} deg from its start "
-            f"({start.x:.3f}, {start.y:.3f}) heading {math.degrees(start.heading) % 360:.1f} deg "
-            f"(`closed: true` allows {CLOSE_DISTANCE * 1000:.0f} mm and {CLOSE_ANGLE:.0f} deg; "
-            "fix the segments or say `closed: false`)",
+            f"{math.degrees(end.heading) % 360:.1f} deg, {miss * 1000:.0f} mm and {turn:.1f} deg from its "
+            f"start ({start.x:.3f}, {start.y:.3f}) heading {math.degrees(start.heading) % 360:.1f} deg "
+            f"(`closed: true` allows {CLOSE_DISTANCE * 1000:.0f} mm and {CLOSE_ANGLE:.0f} deg; fix the "
+            "segments or say `closed: false`)",
             key=True,
         )
         return False
@@ -176,7 +176,8 @@ def _check_gaps(track: m.Track, length: float, errors: _Errors) -> list[tuple[fl
         if gap.at + gap.length > length + 1e-9:
             errors.add(
                 ("track", "gaps", k),
-                f"gap from s = {gap.at:g} to {gap.at + gap.length:g} runs off the path (length {length:.3f} m)",
+                f"gap from s = {gap.at:g} to {gap.at + gap.length:g} runs off the path (length "
+                f"{length:.3f} m)",
             )
             continue
         if previous is not None:

@@ -130,7 +130,7 @@ def tree_given_as_scenario(text: str) -> bool:
 
 
 def scenario_given_as_tree(text: str | bytes) -> str | None:
-    """:data:`SCENARIO_AS_TREE` when a file read as a tree is a scenario (starts with no ``<``, has its keys)."""
+    """:data:`SCENARIO_AS_TREE` when a file read as a tree is a scenario (no leading ``<``, has its keys)."""
     if isinstance(text, bytes):
         text = text.decode("utf-8", errors="replace")
     if text.lstrip("\ufeff \t\r\n").startswith("<") or _SCENARIO_KEY.search(text) is None:

@@ -1,4 +1,4 @@
-"""Read, validate and compile a scenario: the entry points :func:`load_world` and :func:`load_world_from_string`."""
+"""Read, validate and compile a scenario: :func:`load_world` and :func:`load_world_from_string`."""
 
 from __future__ import annotations
 

@@ -79,9 +79,9 @@ def _time_limit(world: World, located: Located) -> list[Diagnostic]:
         return []
     where: Path_ = ("challenge", "time_limit") if ("challenge", "time_limit") in located.values else ("challenge",)
     return [_at(located, where, (
-        f"challenge.time_limit is {limit:g} s, less than the ideal time of {_seconds(ideal)} s ({laps} lap"
-        f"{'s' * (laps != 1)} of the {world.length:.2f} m path at full speed, {world.robot.speed_at_100:g} m/s): "
-        "no robot can finish in time"))]
+        f"challenge.time_limit is {limit:g} s, less than the ideal time of {_seconds(ideal)} s "
+        f"({laps} lap{'s' * (laps != 1)} of the {world.length:.2f} m path at full speed, "
+        f"{world.robot.speed_at_100:g} m/s): no robot can finish in time"))]
 
 
 def _seconds(value: float) -> str:
@@ -109,7 +109,8 @@ def _obstacles_on_arcs(world: World, located: Located) -> list[Diagnostic]:
         if arc is None:
             continue
         out.append(_at(located, ("obstacles", k), (
-            f"obstacle {k + 1} is on an arc of radius {arc.radius:.2f} m (track.path[{arc.index}]), tighter than "
-            f"the {tightest:.2f} m the robot needs to go round it ({WALL_DISTANCE * 100:.0f} cm from the wall, "
-            f"a {world.robot.body_radius * 100:.0f} cm body): the challenge is likely infeasible")))
+            f"obstacle {k + 1} is on an arc of radius {arc.radius:.2f} m "
+            f"(track.path[{arc.index}]), tighter than the {tightest:.2f} m the robot needs to go "
+            f"round it ({WALL_DISTANCE * 100:.0f} cm from the wall, a "
+            f"{world.robot.body_radius * 100:.0f} cm body): the challenge is likely infeasible")))
     return out

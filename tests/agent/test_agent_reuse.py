@@ -15,7 +15,8 @@ def test_a_run_cut_short_mid_bypass_leaves_nothing_behind() -> None:
     # Cut at 10 s, the robot is going round the box: the wall-follow sequence (memory="true") is
     # running at its corner step when the run ends.
     world = load_world_from_string(
-        f"version: 1\nextends: {REPO / 'scenarios' / 'challenge2.yaml'}\nname: cut\nchallenge: {{time_limit: 10}}\n",
+        f"version: 1\nextends: {REPO / 'scenarios' / 'challenge2.yaml'}\nname: cut\nchallenge: "
+        "{time_limit: 10}\n",
         source="<cut>", base_dir=REPO / "scenarios",
     )
 

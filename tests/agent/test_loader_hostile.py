@@ -76,7 +76,8 @@ def test_depth_through_subtrees_is_bounded_too() -> None:
 
 
 def test_a_subtree_fan_out_that_explodes_is_refused_quickly() -> None:
-    # Each tree uses the next ten times: 10**6 leaves once expanded, from a 2 kB file (py_trees alone would take minutes).
+    # Each tree uses the next ten times: 10**6 leaves once expanded, from a 2 kB file (py_trees alone would
+    # take minutes).
     trees = "".join(
         f'<BehaviorTree ID="T{k}"><Sequence name="s">'
         + "".join(f'<SubTree ID="T{k + 1}" name="u{i}"/>' for i in range(10))
@@ -229,7 +230,8 @@ def test_port_descriptions_in_the_groot_model_are_text_and_allowed() -> None:
 # ------------------------------------------------------------------------------------ DTDs
 def test_a_doctype_is_refused_even_without_entities() -> None:
     assert diagnostics('<?xml version="1.0"?>\n<!DOCTYPE root>\n' + tree('<FollowLine name="f"/>')) == [
-        "t.xml:2:1: error: <!DOCTYPE> is not allowed in a tree file (nor are entity declarations): a tree needs no DTD"
+        "t.xml:2:1: error: <!DOCTYPE> is not allowed in a tree file (nor are entity declarations): a tree "
+        "needs no DTD"
     ]
 
 

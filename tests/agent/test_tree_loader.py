@@ -101,7 +101,8 @@ def test_the_shipped_trees_load(name):
 
 # ------------------------------------------------------------------ located errors
 def test_an_unclosed_element_is_reported_where_it_was_opened_and_where_its_parent_closed():
-    text = '<root BTCPP_format="4">\n  <BehaviorTree ID="Main">\n    <FollowLine name="x">\n  </BehaviorTree>\n</root>\n'
+    text = ('<root BTCPP_format="4">\n  <BehaviorTree ID="Main">\n    <FollowLine name="x">\n'
+            '  </BehaviorTree>\n</root>\n')
     (message,) = errors(text)
     assert message == (
         't.xml:3:5: error: <FollowLine name="x"> is never closed: the </BehaviorTree> at 4:3 closes '
@@ -111,7 +112,8 @@ def test_an_unclosed_element_is_reported_where_it_was_opened_and_where_its_paren
 
 def test_an_element_open_at_the_end_of_the_file_is_reported_where_it_was_opened():
     (message,) = errors('<root BTCPP_format="4">\n  <BehaviorTree ID="Main">\n    <FollowLine name="x"/>\n')
-    assert message == 't.xml:2:3: error: <BehaviorTree ID="Main"> is never closed: the file ends at 4:1 before its </BehaviorTree>'
+    assert message == ('t.xml:2:3: error: <BehaviorTree ID="Main"> is never closed: the file ends at 4:1 '
+                       'before its </BehaviorTree>')
 
 
 def test_a_closing_tag_that_matches_nothing_open_is_malformed_xml():
@@ -168,7 +170,8 @@ def test_a_subtree_that_includes_itself():
         ('<tree BTCPP_format="4"/>', "t.xml:1:1: error: the document element must be <root BTCPP_format=\"4\">, not <tree>"),
         ('<root><BehaviorTree ID="M"><FollowLine/></BehaviorTree></root>', "t.xml:1:1: error: <root> needs BTCPP_format=\"4\""),
         ('<root BTCPP_format="3"><BehaviorTree ID="M"><FollowLine/></BehaviorTree></root>', "t.xml:1:1: error: BTCPP_format=\"3\" is not supported"),
-        ('<root BTCPP_format="4" main_tree_to_execute="Mian"><BehaviorTree ID="Main"><FollowLine/></BehaviorTree></root>',
+        ('<root BTCPP_format="4" main_tree_to_execute="Mian"><BehaviorTree '
+         'ID="Main"><FollowLine/></BehaviorTree></root>',
          "t.xml:1:1: error: main_tree_to_execute=\"Mian\" names no <BehaviorTree> (did you mean 'Main'?)"),
     ],
 )
@@ -214,7 +217,8 @@ def test_composite_and_decorator_attributes_are_checked():
 
 
 def test_several_problems_are_reported_at_once_each_at_its_line():
-    text = tree('<Sequence name="s" memory="false">\n      <FolowLine name="a"/>\n      <FollowLine name="b" kp="x"/>\n    </Sequence>')
+    text = tree('<Sequence name="s" memory="false">\n      <FolowLine name="a"/>\n      <FollowLine '
+                'name="b" kp="x"/>\n    </Sequence>')
     messages = errors(text)
     assert [m.split(": error")[0] for m in messages] == ["t.xml:4:7", "t.xml:5:7"]
 

@@ -35,8 +35,8 @@ def test_a_motor_command_written_as_a_fraction_is_a_warning(tmp_path: Path) -> N
     path = tree(tmp_path, SEED.replace('kp="19" base_speed="60"/>', 'kp="19" base_speed="0.6"/>'))
     line = next(n for n, text in enumerate(path.read_text().splitlines(), 1) if 'base_speed="0.6"' in text)
     assert warnings_of(path) == [
-        f't.xml:{line}:11: warning: base_speed="0.6" is a motor command out of 100, so 0.6 is 0.6 % of full power '
-        'and the robot will hardly move; for 60 % write base_speed="60" (the default is 60)'
+        f't.xml:{line}:11: warning: base_speed="0.6" is a motor command out of 100, so 0.6 is 0.6 % of '
+        'full power and the robot will hardly move; for 60 % write base_speed="60" (the default is 60)'
     ]
 
 
@@ -45,9 +45,9 @@ def test_gap_crossing_above_tight_curve_recovery_shadows_it(tmp_path: Path) -> N
     path = tree(tmp_path, SEED.replace(GAP, "").replace(CURVE, GAP + CURVE))
     line = next(n for n, text in enumerate(path.read_text().splitlines(), 1) if CURVE.strip() in text)
     assert warnings_of(path) == [
-        f"t.xml:{line}:11: warning: `tight-curve recovery` (TightCurveRecovery) can never run: in fallback `drive`, "
-        "`gap crossing` before it already answers every tick it would (line lost in a curve); move it before "
-        "`gap crossing` (see docs/agent.md, Safe orders)"
+        f"t.xml:{line}:11: warning: `tight-curve recovery` (TightCurveRecovery) can never run: in fallback "
+        "`drive`, `gap crossing` before it already answers every tick it would (line lost in a curve); "
+        "move it before `gap crossing` (see docs/agent.md, Safe orders)"
     ]
 
 
@@ -62,8 +62,9 @@ def test_a_node_that_never_fails_shadows_every_node_after_it(tmp_path: Path) -> 
 </root>
 """
     assert warnings_of(tree(tmp_path, text)) == [
-        "t.xml:5:7: warning: `follow` (FollowLine) can never run: in fallback `drive`, `spin` before it already "
-        "answers every tick it would (line seen); move it before `spin` (see docs/agent.md, Safe orders)"
+        "t.xml:5:7: warning: `follow` (FollowLine) can never run: in fallback `drive`, `spin` before it "
+        "already answers every tick it would (line seen); move it before `spin` (see docs/agent.md, Safe "
+        "orders)"
     ]
 
 

@@ -124,11 +124,12 @@ class NoStep(LinebotBehaviour):
     INPUT_PORTS = {}
 ''')
     assert messages == [
-        "bad_nodes.py:8:1: error: NoName.__init__ must take name= and pass it on (super().__init__(name=name)): "
-        "every node in a tree is named",
-        "bad_nodes.py:17:1: error: Undeclared.READS names the blackboard key '/sensors/lines', which is not declared "
-        "in bt_linebot.agent.blackboard_keys (did you mean '/sensors/line'?)",
-        "bad_nodes.py:25:1: error: port 'gain' of Untyped has no type: declare it with port(type, default, description)",
+        "bad_nodes.py:8:1: error: NoName.__init__ must take name= and pass it on "
+        "(super().__init__(name=name)): every node in a tree is named",
+        "bad_nodes.py:17:1: error: Undeclared.READS names the blackboard key '/sensors/lines', which is "
+        "not declared in bt_linebot.agent.blackboard_keys (did you mean '/sensors/line'?)",
+        "bad_nodes.py:25:1: error: port 'gain' of Untyped has no type: declare it with port(type, "
+        "default, description)",
         "bad_nodes.py:26:1: error: port 'speed' of Untyped is a number without a range: declare "
         "port(..., low=..., high=...) with what the robot can use",
         "bad_nodes.py:33:1: error: NoStep does not implement step() (one tick: return a Status)",

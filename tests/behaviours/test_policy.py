@@ -87,6 +87,7 @@ def test_a_callable_that_cannot_be_found_is_a_located_error(spec, message):
 
 
 def test_the_callable_port_is_required():
-    xml = '<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T"><Policy name="p"/></BehaviorTree></root>'
+    xml = ('<root BTCPP_format="4" main_tree_to_execute="T">'
+           '<BehaviorTree ID="T"><Policy name="p"/></BehaviorTree></root>')
     with pytest.raises(TreeError, match="<Policy> needs its port 'callable' \\(text\\)"):
         load_tree_from_string(xml, source="t.xml")

@@ -1,4 +1,4 @@
-"""RejoinLine: axle over the line found, then turn onto it (the way the remembered line runs) until the centre sensor sees it."""
+"""RejoinLine: axle over the line found, then turn onto it (the remembered way) until the centre sees it."""
 
 from __future__ import annotations
 
@@ -104,7 +104,7 @@ def test_a_line_met_at_a_shallow_angle_is_left_to_line_following(board, make_nod
 
 
 def slanted(theta_deg: float, start: float = -0.056):
-    """The bits over a 2 cm line running ``theta_deg`` clockwise of the heading (-90..90), met at lateral ``start``."""
+    """The bits over a 2 cm line ``theta_deg`` clockwise of the heading (-90..90), met at lateral *start*."""
     offsets = DEFAULT_ROBOT.line_sensor_offsets
     slope = math.tan(math.radians(theta_deg))
 

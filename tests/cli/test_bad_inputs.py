@@ -302,7 +302,8 @@ def test_an_option_given_twice(argv: list[str], message: str, capsys: pytest.Cap
 def test_plot_of_a_very_long_track(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     # A 300 m track made matplotlib generate thousands of grid ticks (warnings on stderr, ~10 s), and
     # the default 0.5 m spacing drew 600 overlapping labels.
-    text = "version: 1\ntrack:\n  closed: false\n  path: [{straight: 100}, {turn: 90}, {straight: 100}, {straight: 100}]\n"
+    text = ("version: 1\ntrack:\n  closed: false\n"
+            "  path: [{straight: 100}, {turn: 90}, {straight: 100}, {straight: 100}]\n")
     out = tmp_path / "long.png"
     assert main(["plot", scenario(tmp_path, text), "-o", str(out)]) == 0
     assert capsys.readouterr().err == f"wrote {out}\n"
@@ -414,8 +415,8 @@ def test_a_snapshot_directory_that_cannot_be_created(
 
 # ------------------------------------------------------------------------------ swapped arguments
 TREE_AS_SCENARIO = (
-    "this is a behaviour tree (XML), not a scenario (YAML): a scenario is a YAML file like scenarios/challenge1.yaml, "
-    "and a tree goes after --tree, as in `bt-linebot run SCENARIO --tree TREE`"
+    "this is a behaviour tree (XML), not a scenario (YAML): a scenario is a YAML file like "
+    "scenarios/challenge1.yaml, and a tree goes after --tree, as in `bt-linebot run SCENARIO --tree TREE`"
 )
 SCENARIO_AS_TREE = (
     "this is a scenario (YAML), not a behaviour tree (XML): a tree is an XML file like trees/seed_agent.xml, "

@@ -84,7 +84,8 @@ def test_two_outputs_onto_one_file_are_refused(files: Path, capsys) -> None:  # 
 def test_an_output_inside_the_snapshot_directory_is_refused(files: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     (files / "snaps").mkdir()
     assert refused(["run", "s.yaml", "--snapshots", "snaps", "--json", "snaps/index.json"], capsys) == [
-        "snaps/index.json:0:0: error: --json: --snapshots snaps writes a file of this name; give another file name"
+        "snaps/index.json:0:0: error: --json: --snapshots snaps writes a file of this name; give another "
+        "file name"
     ]
     (files / "0001.txt").write_text("notes")
     assert refused(["run", "s.yaml", "--snapshots", ".", "--tree", "0001.txt"], capsys)[-1] == (

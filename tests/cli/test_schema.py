@@ -21,7 +21,8 @@ def schema(capsys: pytest.CaptureFixture[str]) -> dict[str, Any]:
 def test_the_shipped_schema_file_is_what_the_models_generate_now(capsys: pytest.CaptureFixture[str]) -> None:
     """``schema`` prints a file generated ahead of time; regenerate it when the models change:
     ``python -c "import json; from bt_linebot.scenario.models import json_schema;
-    open('bt_linebot/scenario/scenario.schema.json', 'w').write(json.dumps(json_schema(), indent=2) + '\\n')"``
+    open('bt_linebot/scenario/scenario.schema.json', 'w').write(
+    json.dumps(json_schema(), indent=2) + '\\n')"``
     """
     from bt_linebot.scenario.models import json_schema
 

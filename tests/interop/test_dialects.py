@@ -66,7 +66,8 @@ def test_mission_inputs_are_the_ports_of_the_main_tree_s_subtree_model():
 
 def test_a_main_port_without_a_default_must_be_given():
     text = tree('<StopOnStartLine name="stop" laps_total="{laps}"/>',
-                '<TreeNodesModel><SubTree ID="Main"><input_port name="laps" type="int"/></SubTree></TreeNodesModel>\n')
+                '<TreeNodesModel><SubTree ID="Main"><input_port name="laps" '
+                'type="int"/></SubTree></TreeNodesModel>\n')
     tree_file = TreeFile.from_string(text, "t.xml")
     with pytest.raises(TreeError) as caught:
         tree_file.build()
@@ -179,11 +180,11 @@ def test_bt_cpp_metadata_attributes_are_accepted_anywhere():
 def test_what_bt_cpp_has_and_we_do_not_is_a_located_error():
     assert errors(tree('<Script name="s" code="x:=1"/>\n<FollowLine name="f" _skipIf="x==1"/>'.replace(
         "\n", "</BehaviorTree><BehaviorTree ID=\"Other\">"))) == [
-        "t.xml:3:1: error: <Script> is a BehaviorTree.CPP script node, which is not supported: this project has no "
-        "script language (write a behaviour node in Python instead)"]
+        "t.xml:3:1: error: <Script> is a BehaviorTree.CPP script node, which is not supported: this "
+        "project has no script language (write a behaviour node in Python instead)"]
     assert errors(tree('<FollowLine name="f" _skipIf="x==1"/>')) == [
-        "t.xml:3:1: error: _skipIf (a BehaviorTree.CPP script condition) is not supported: this project has no "
-        "script language (guard with a behaviour node instead)"]
+        "t.xml:3:1: error: _skipIf (a BehaviorTree.CPP script condition) is not supported: this project "
+        "has no script language (guard with a behaviour node instead)"]
     assert errors(tree('<Sleep name="s" msec="10"/>')) == [
         "t.xml:3:1: error: <Sleep> (BehaviorTree.CPP) waits on the wall clock, which is not supported: use "
         "<Delay delay_msec=...> around <AlwaysSuccess/>, which waits on the sim clock"]

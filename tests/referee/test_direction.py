@@ -1,4 +1,4 @@
-"""The direction of travel: reversals only where the goal says ``turn_around``, laps only in the step's direction.
+"""The direction of travel: reversals only where the goal says ``turn_around``, laps only the step's way.
 
 Ground-truth drivers play the runs (test code may steer from the true pose): one that turns around
 when the goal did not ask for it, one that takes the other line after an obstacle lying over two

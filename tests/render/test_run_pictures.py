@@ -115,11 +115,9 @@ def test_mp4_frames_are_piped_to_ffmpeg(tmp_path: Path, monkeypatch: pytest.Monk
 
     fake = tmp_path / "ffmpeg"
     fake.write_text(
-        "#!/usr/bin/env python3\n"
-        "import sys\n"
-        "data = sys.stdin.buffer.read()\n"
-        "args = sys.argv[1:]\n"
-        "open(args[-1], 'w').write(f\"{len(data)} {args[args.index('-s') + 1]} {args[args.index('-r') + 1]}\")\n"
+        "#!/usr/bin/env python3\nimport sys\ndata = sys.stdin.buffer.read()\nargs = "
+        "sys.argv[1:]\nopen(args[-1], 'w').write(f\"{len(data)} {args[args.index('-s') + 1]} "
+        "{args[args.index('-r') + 1]}\")\n"
     )
     fake.chmod(0o755)
     monkeypatch.setitem(matplotlib.rcParams, "animation.ffmpeg_path", str(fake))

@@ -188,7 +188,8 @@ def test_paint_has_line_width_and_flat_ends() -> None:
 
 
 def test_sharp_turn_has_mitred_corner() -> None:
-    w = world("track: {path: [{straight: 1.0}, {turn: 90}, {straight: 1.0}], closed: false, start_line: null}")
+    w = world("track: {path: [{straight: 1.0}, {turn: 90}, {straight: 1.0}], closed: false, "
+              "start_line: null}")
     # The outer corner of a square (mitred) join; a round join would leave it unpainted.
     assert painted(w, 1.0099, -0.0099)
     assert w.length == pytest.approx(2.0, abs=1e-12)
@@ -287,7 +288,8 @@ obstacles:
 
 
 def test_robot_start_along_the_path_and_absolute() -> None:
-    w = world("track: {path: [{straight: 1.0}, {turn: 90}, {straight: 1.0}], closed: false}\nrobot: {start: {at: 1.5}}")
+    w = world("track: {path: [{straight: 1.0}, {turn: 90}, {straight: 1.0}], closed: false}\nrobot: "
+              "{start: {at: 1.5}}")
     assert w.robot_start == pytest.approx((1.0, 0.5, math.pi / 2))
     default = world("track: {path: [{straight: 1.0}], closed: false}")
     assert default.robot_start == pytest.approx((0.10, 0.0, 0.0))

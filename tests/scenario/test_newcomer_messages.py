@@ -41,10 +41,10 @@ def test_angles_that_look_like_radians_are_named_where_they_are(tmp_path: Path) 
     assert got[1:] == [
         "r.yaml:5:33: error: track.path[1].arc.angle is 3.14: angles are in degrees, and 3.14 looks like pi "
         "radians; for 180 degrees write `angle: 180`",
-        "r.yaml:6:13: error: track.path[2].turn is -1.5708: angles are in degrees, and -1.5708 looks like -pi/2 "
-        "radians; for -90 degrees write `turn: -90`",
-        "r.yaml:8:33: error: track.path[4].arc.angle is 6.28: angles are in degrees, and 6.28 looks like 2 pi "
-        "radians; for 360 degrees write `angle: 360`",
+        "r.yaml:6:13: error: track.path[2].turn is -1.5708: angles are in degrees, and -1.5708 looks like "
+        "-pi/2 radians; for -90 degrees write `turn: -90`",
+        "r.yaml:8:33: error: track.path[4].arc.angle is 6.28: angles are in degrees, and 6.28 looks like "
+        "2 pi radians; for 360 degrees write `angle: 360`",
     ]
     assert got[0].startswith("r.yaml:3:3: error: the path does not close")
 
@@ -59,10 +59,10 @@ def test_degrees_that_do_not_look_like_radians_get_no_hint(tmp_path: Path) -> No
 def test_keys_level_with_their_parent_are_told_to_go_under_it(tmp_path: Path) -> None:
     text = "version: 1\ntrack:\n  path:\n    - straight: 1\n    - arc:\n      radius: 0.4\n      angle: 180\n"
     assert messages(write(tmp_path / "i.yaml", text)) == [
-        "i.yaml:6:7: error: unknown key `radius` in track.path[1]: `arc:` is empty, and `radius` is a key of `arc`: "
-        "indent it under `arc:` (further right than `arc` itself), or write `arc: {radius: ...}`",
-        "i.yaml:7:7: error: unknown key `angle` in track.path[1]: `arc:` is empty, and `angle` is a key of `arc`: "
-        "indent it under `arc:` (further right than `arc` itself), or write `arc: {angle: ...}`",
+        "i.yaml:6:7: error: unknown key `radius` in track.path[1]: `arc:` is empty, and `radius` is a key "
+        "of `arc`: indent it under `arc:` (further right than `arc` itself), or write `arc: {radius: ...}`",
+        "i.yaml:7:7: error: unknown key `angle` in track.path[1]: `arc:` is empty, and `angle` is a key "
+        "of `arc`: indent it under `arc:` (further right than `arc` itself), or write `arc: {angle: ...}`",
     ]
 
 
@@ -78,8 +78,8 @@ def test_an_obstacle_key_level_with_box_is_told_the_same(tmp_path: Path) -> None
 def test_a_tab_in_the_indentation_says_indent_with_spaces(tmp_path: Path) -> None:
     text = "version: 1\ntrack:\n\tpath: []\n"
     assert messages(write(tmp_path / "t.yaml", text)) == [
-        "t.yaml:3:1: error: YAML syntax: while scanning for the next token: found character '\\t' that cannot "
-        "start any token; YAML does not allow tabs in indentation: indent with spaces"
+        "t.yaml:3:1: error: YAML syntax: while scanning for the next token: found character '\\t' that "
+        "cannot start any token; YAML does not allow tabs in indentation: indent with spaces"
     ]
 
 

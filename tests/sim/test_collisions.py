@@ -116,7 +116,8 @@ def test_the_broad_phase_grid_never_misses_a_nearby_obstacle(world, field: Obsta
 def test_a_robot_pinched_between_obstacles_does_not_move_into_them() -> None:
     # A corridor narrower than the body: pushing out of one wall would push into the other.
     world = oval_world(
-        obstacles="[{box: {center: [0.5, -0.40], size: [1.0, 0.1]}}, {box: {center: [0.5, -0.62], size: [1.0, 0.1]}}]"
+        obstacles="[{box: {center: [0.5, -0.40], size: [1.0, 0.1]}}, {box: {center: [0.5, -0.62], size: "
+                  "[1.0, 0.1]}}]"
     )
     sim = Simulation(world)
     sim.reset(Pose(-0.2, -0.51, 0.0))

@@ -1,4 +1,4 @@
-"""bt-linebot sweep end to end: the table, exit status, results lines, --json, --junit, --resume, leaderboard."""
+"""bt-linebot sweep end to end: table, exit status, results lines, --json, --junit, --resume, leaderboard."""
 
 from __future__ import annotations
 

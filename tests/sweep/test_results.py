@@ -1,4 +1,4 @@
-"""The results file: each record is on disk as soon as it is written; identities match across tasks and lines."""
+"""The results file: each record is on disk once written; identities match across tasks and lines."""
 
 from __future__ import annotations
 

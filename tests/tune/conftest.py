@@ -1,4 +1,4 @@
-"""A short oval for tuning tests (`drivers.ONE_LAP_OVAL`, one lap of about 3 m: a trial of one seed takes a second or two)."""
+"""A short oval for tuning tests (`drivers.ONE_LAP_OVAL`, a lap of about 3 m: a trial of one seed, 1-2 s)."""
 
 from __future__ import annotations
 

@@ -200,7 +200,7 @@ class LinebotBehaviour(BehaviourWithPorts):
         """Entered (again) from a non-running status: subclasses reset their per-activation state."""
 
     def setup(self, **kwargs: Any) -> None:
-        """Read the ports once and prepare the blackboard path (py_trees calls this from ``BehaviourTree.setup``).
+        """Read the ports once and prepare the blackboard path (``BehaviourTree.setup`` calls this).
 
         The direct path unless an activity stream is on (the agent switches later as needed).
         """

@@ -14,8 +14,8 @@ class TightCurveRecovery(LinebotBehaviour):
     (``ignore_isolated``) only those a line leaving the bar explains (one line lit the reading, and
     the inner neighbour saw it too, or the outer sensor kept seeing it for several readings; see
     :meth:`~bt_linebot.agent.ground_history.GroundHistory.outer_weights`), so sensor noise does not
-    fake a curve before or inside a track interruption. Readings with both outer sensors on the line (a line across
-    the bar: the start line, a cross) are skipped. If the heavier side weighs at least
+    fake a curve before or inside a track interruption. Readings with both outer sensors on the line (a line
+    across the bar: the start line, a cross) are skipped. If the heavier side weighs at least
     ``min_weight`` and ``dominance`` times the other, the line left on that side: steer with the
     error of that outer sensor (``-3`` left, ``+3`` right) multiplied by ``gain`` (the paper: 9),
     which saturates the motors

@@ -168,7 +168,8 @@ INDEX_TEMPLATE = """<!DOCTYPE html>
 <style>
 body {{ font: 14px/1.4 system-ui, sans-serif; margin: 16px; color: #1d2329; }}
 h1 {{ font-size: 19px; }} .passed {{ color: #1a7f1a; }} .failed {{ color: #b00020; }}
-table {{ border-collapse: collapse; }} th, td {{ border: 1px solid #d5d9de; padding: 4px 8px; vertical-align: top; text-align: left; }}
+table {{ border-collapse: collapse; }}
+th, td {{ border: 1px solid #d5d9de; padding: 4px 8px; vertical-align: top; text-align: left; }}
 th {{ background: #f0f2f5; }} ul {{ margin: 0; padding-left: 18px; }} li.fail a {{ color: #b00020; }}
 .none {{ color: #66707a; }}
 </style>

@@ -44,7 +44,7 @@ def along_and_off(point: tuple[float, float], met: tuple[float, float, float], c
 def match_line(
     point: tuple[float, float], met: tuple[float, float, float], curvature: float, bend: float = 0.0
 ) -> tuple[float, float, float]:
-    """How well ``point`` continues the line met at ``met``, bending by anything from 0 to ``curvature``, or ``bend`` either way.
+    """How well ``point`` continues the line met at ``met``, bending 0 to ``curvature``, or ``bend`` each way.
 
     Measured just before an obstacle, the curvature says how the line bent there, not how it goes
     on under the obstacle: a curve may end there (the line straightens) or a straight may give way
@@ -82,7 +82,8 @@ class FindRememberedLine(LinebotBehaviour):
     geometric: the line is expected to continue from the remembered pose along its heading, bending
     by up to the curvature measured just before (``/obstacle/curvature``: on a curve the line beyond
     the obstacle is not on the tangent; see :func:`match_line`). The sensor bar must be within
-    ``tolerance`` metres of that fan of arcs and more than ``min_ahead`` metres along it past the remembered pose — past the obstacle, never
+    ``tolerance`` metres of that fan of arcs and more than ``min_ahead`` metres along it past the remembered
+    pose — past the obstacle, never
     the line the robot came on (behind, or between the meeting point and the obstacle). Only armed
     after ``min_corners`` corners. The line must stay seen over ``confirm_distance`` metres of
     travel: a single flipped sensor bit is not a line. Fails otherwise (a condition).
@@ -105,7 +106,8 @@ class FindRememberedLine(LinebotBehaviour):
         "min_corners": port(int, 1, "Corners to turn before a line may be accepted.", low=0, high=8),
         "confirm_distance": port(float, 0.004, "Travel (m) over which the line must stay seen.",
                                  low=0.0, high=0.5),
-        "bend": port(float, 0.0, "Largest curvature (1/m) the line may take either way under the obstacle (0: only the one measured).",
+        "bend": port(float, 0.0, "Largest curvature (1/m) the line may take either way under the "
+                                 "obstacle (0: only the one measured).",
                      low=0.0, high=20.0),
         "min_crossing": port(float, -45.0, "Least clockwise angle (degrees) from the heading to the expected line direction.",
                              low=-180.0, high=180.0),

@@ -17,7 +17,8 @@ class RejoinLine(LinebotBehaviour):
     drives ``forward`` metres (the sensor bar's distance ahead of the axle, so the axle ends over
     where the bar found the line and turning on the spot sweeps the bar back onto it) and watches
     the line cross the bar. A line still under the bar at the end, moving across it no faster than
-    one at ``aligned_turn`` degrees would, runs along the heading (met at a shallow angle, as beyond an obstacle on a curve): line following takes over. Otherwise the
+    one at ``aligned_turn`` degrees would, runs along the heading (met at a shallow angle, as beyond an
+    obstacle on a curve): line following takes over. Otherwise the
     travel over which the line moved across the bar gives its axis (a line square across passes
     under every sensor at once; one at a slant moves across the bar as the robot advances), and the
     line found (``/obstacle/line_heading``, written by "choose the right line") says which way
@@ -36,7 +37,8 @@ class RejoinLine(LinebotBehaviour):
         "forward": port(float, 0.08, "Travel (m) before turning: the sensor bar's distance ahead of the axle.",
                         low=0.0, high=2.0),
         "speed": port(float, 40.0, "Motor command, forward and while rotating.", low=0.0, high=100.0),
-        "aligned_turn": port(float, 45.0, "Angle (degrees) to the heading under which a line still under the bar is left to line following.",
+        "aligned_turn": port(float, 45.0, "Angle (degrees) to the heading under which a line still "
+                                          "under the bar is left to line following.",
                              low=0.0, high=89.0),
         "min_turn": port(float, 20.0, "Degrees to turn before the centre sensor counts (at most half the expected turn).",
                          low=0.0, high=360.0),
@@ -45,7 +47,8 @@ class RejoinLine(LinebotBehaviour):
         "max_turn": port(float, 200.0, "Degrees to turn at most.", low=0.0, high=720.0),
         "confirm_turn": port(float, 2.0, "Degrees over which the centre sensor must keep seeing the line.",
                              low=0.0, high=90.0),
-        "still_seen": port(float, 0.02, "Travel (m) at the end of the forward stretch over which a line still seen runs along the heading.",
+        "still_seen": port(float, 0.02, "Travel (m) at the end of the forward stretch over which a "
+                                        "line still seen runs along the heading.",
                            low=0.0, high=0.5),
     }
     READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.OBSTACLE_LINE_HEADING)
@@ -84,7 +87,7 @@ class RejoinLine(LinebotBehaviour):
         self._recent: list[float] = []
 
     def expected_turn(self) -> float:
-        """The signed turn (radians, CCW positive) from the heading onto the line found (its expected direction)."""
+        """The signed turn (radians, CCW positive) from the heading onto the line found (its expected way)."""
         return wrap_angle(self.read(keys.OBSTACLE_LINE_HEADING) - self.read(keys.POSE)[2])
 
     def _watch(self, distance: float, line: tuple[bool, ...]) -> None:
