@@ -34,7 +34,15 @@ def run(args: argparse.Namespace) -> int:
     target = check_output_file(args.output, option="-o") if args.output is not None else None
     from bt_linebot.agent.btcpp_export import models_xml
     from bt_linebot.agent.tree_file import TreeFile
+    from bt_linebot.cli.outputs import OutputPlan
 
+    plan = OutputPlan()
+    plan.output("-o", args.output)
+    for tree in args.trees:
+        plan.input(tree, "a behaviour tree (TREE)")
+    for node_file in getattr(args, "nodes", None) or []:
+        plan.input(node_file, "a node file (--nodes)")
+    plan.check()
     registry = node_registry(args)
     trees = [TreeFile.read(path, registry) for path in args.trees]
     text = models_xml(registry, trees)

@@ -23,6 +23,7 @@ call each, before any work is done::
     plan.scenario_inputs(world)                            # the scenario and every file it extends
     plan.input(tree_path, "the behaviour tree")            # any other input, with what it is
     plan.input(node_file, "a node file (--nodes)")
+    plan.prepared_inputs(prepared)                         # a sweep's (or tune's) scenarios, bases, trees
     plan.check()                                           # raises InputError listing every clash
 
 and write the file with ``with atomic_output(path) as temporary: draw(temporary)`` (or
@@ -76,6 +77,14 @@ class _Directory:
     keys: set[tuple[object, ...]]
     owns: Callable[[str], bool]
 
+    def existing(self) -> list[set[tuple[object, ...]]]:
+        """The identities of the files already in the directory that it would write over (links too)."""
+        try:
+            names = os.listdir(self.shown)
+        except OSError:  # not created yet: nothing in it to overwrite
+            return []
+        return [_identity(Path(self.shown) / name) for name in names if self.owns(name)]
+
 
 @dataclass
 class OutputPlan:
@@ -114,6 +123,15 @@ class OutputPlan:
         for k, path in enumerate(files):
             self.input(path, "the scenario" if k == 0 else "a file the scenario extends")
 
+    def prepared_inputs(self, prepared: object) -> None:
+        """Every input of a sweep or of a tune's trials: scenarios, the files they extend, trees, node files.
+
+        *prepared* is a :class:`bt_linebot.sweep.Prepared` (its ``roles``: what each input file is).
+        """
+        roles: dict[Path, str] = getattr(prepared, "roles", {})
+        for path, role in sorted(roles.items()):
+            self.input(path, role)
+
     def _inside(self, item: _File) -> _Directory | None:
         name = item.shown.replace("\\", "/").rstrip("/").rsplit("/", 1)[-1]
         return next((d for d in self.directories if item.folder & d.keys and d.owns(name)), None)
@@ -137,11 +155,12 @@ class OutputPlan:
                 if directory is not None and directory.option != out.role:
                     found.append(Diagnostic(out.shown, 0, 0, f"{out.role}: {directory.option} {directory.shown} "
                                                              "writes a file of this name; give another file name"))
-        for source in self.inputs:
-            directory = self._inside(source)
-            if directory is not None:
-                found.append(Diagnostic(directory.shown, 0, 0, f"{directory.option}: would overwrite {source.role} "
-                                                                f"({source.shown}); give another directory"))
+        for directory in self.directories:
+            for source in self.inputs:
+                if self._inside(source) is directory or any(keys & source.keys for keys in directory.existing()):
+                    found.append(Diagnostic(directory.shown, 0, 0, f"{directory.option}: would overwrite "
+                                                                    f"{source.role} ({source.shown}); give another "
+                                                                    "directory"))
         return found
 
     def check(self) -> None:

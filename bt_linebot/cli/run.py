@@ -205,7 +205,7 @@ def guard_outputs(args: argparse.Namespace, world: World, tree_path: Path) -> No
     from bt_linebot.cli.outputs import OutputPlan, snapshot_file
 
     plan = OutputPlan()
-    for option in ("json", "junit", "plot", "gif", "btlog"):
+    for option in ("json", "junit", "plot", "gif", "html", "btlog"):
         plan.output(f"--{option}", getattr(args, option, None))
     plan.output_dir("--snapshots", getattr(args, "snapshots", None), owns=snapshot_file)
     plan.scenario_inputs(world)

@@ -42,6 +42,7 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Handle ``bt-linebot shrink``; returns the exit status."""
+    from bt_linebot.cli.outputs import OutputPlan
     from bt_linebot.cli.run import parse_seed, resolve_tree
     from bt_linebot.render.output import check_output_file, output_error, write_text
     from bt_linebot.scenario import load_world
@@ -51,10 +52,15 @@ def run(args: argparse.Namespace) -> int:
     assert seed is not None
     _workers(args.workers)
     out = check_output_file(args.output, (".yaml", ".yml"), option="-o")
-    if out.exists() and not args.force:
-        raise output_error(out, "-o: the file exists; give --force to replace it")
     world = load_world(args.scenario)
     tree = resolve_tree(args.tree, world)
+    plan = OutputPlan()  # even with --force, -o never replaces the scenario, a file it extends or the tree
+    plan.output("-o", out)
+    plan.scenario_inputs(world)
+    plan.input(tree, "the behaviour tree")
+    plan.check()
+    if out.exists() and not args.force:
+        raise output_error(out, "-o: the file exists; give --force to replace it")
     from bt_linebot.cli.run import make_agent
 
     make_agent(world, tree)  # a bad tree is a located error before any run

@@ -27,6 +27,7 @@ from bt_linebot.sweep import (
     DaskBackend,
     InProcessBackend,
     LocalBackend,
+    Prepared,
     default_workers,
     discover,
     parse_seeds,
@@ -50,6 +51,9 @@ SHOWN_TRIALS = 5
 """Rows of the best-trials table."""
 
 MAX_TRIALS = 100_000
+
+SQLITE_URL = "sqlite:///"
+"""How ``--storage`` names a SQLite database by URL rather than by file (``sqlite:///study.db``)."""
 
 
 def register(subparsers: Any) -> None:
@@ -129,18 +133,13 @@ def plan(args: argparse.Namespace) -> Plan:
     prepared = prepare(sweep_matrix(files, trees=[args.tree], seeds=[parsed["seeds"][0]]))
     raw = Path(args.tree).read_bytes()
     params = check_params(args.tree, raw, args.params)
+    guard_outputs(args, prepared)
     output = check_output_file(args.output, option="-o")
-    inputs = set(prepared.inputs)
-    if output.resolve() in inputs:
-        raise InputError.single(args.output, 0, 0, "-o: this file is an input (the tree or a scenario); "
-                                "write the tuned tree to a new file")
     if output.suffix.lower() != ".xml":
         raise InputError.single(args.output, 0, 0, "-o: the tuned tree is XML; give a file name ending in .xml")
     storage_path = args.storage
-    if storage_path is not None and not storage_path.startswith("sqlite:///"):
+    if storage_path is not None and not storage_path.startswith(SQLITE_URL):
         checked = check_output_file(storage_path, option="--storage")
-        if checked.resolve() in inputs or checked.resolve() == output.resolve():
-            raise InputError.single(storage_path, 0, 0, "--storage: this file is an input or the -o file")
         if checked.exists() and checked.suffix.lower() in (".xml", ".yaml", ".yml"):
             raise InputError.single(storage_path, 0, 0, "--storage: this is not a study's storage (a tree or "
                                     "a scenario?); give a .db file or a journal file")
@@ -148,6 +147,21 @@ def plan(args: argparse.Namespace) -> Plan:
     problem.baseline = baseline_values(raw, params)
     return Plan(problem=problem, raw=raw, trials=parsed["trials"], sampler_seed=parsed["sampler_seed"],
                 workers=parsed["workers"], storage=storage_path, output=output)
+
+
+def guard_outputs(args: argparse.Namespace, prepared: Prepared) -> None:
+    """Refuse a ``-o`` or ``--storage`` that names an input (the tree, a scenario, a file it extends, a
+    node file) or each other (see :mod:`bt_linebot.cli.outputs`)."""
+    from bt_linebot.cli.outputs import OutputPlan
+
+    plan = OutputPlan()
+    plan.output("-o", args.output)
+    storage = args.storage
+    if storage is not None and storage.startswith(SQLITE_URL):
+        storage = storage.removeprefix(SQLITE_URL) or None  # sqlite:///study.db is the file study.db
+    plan.output("--storage", storage)
+    plan.prepared_inputs(prepared)
+    plan.check()
 
 
 def open_study(the_plan: Plan) -> Any:

@@ -246,6 +246,8 @@ class Prepared:
     worlds: dict[str, World]
     inputs: set[Path] = field(default_factory=set)
     """Every input file (scenarios, their bases, trees), resolved: outputs must not overwrite them."""
+    roles: dict[Path, str] = field(default_factory=dict)
+    """What each input is, for messages (``a scenario``, ``a behaviour tree``, ...), by resolved path."""
 
     def task_for(self, record: RunRecord) -> Task | None:
         """The task a record came from (to replay it, see :func:`bt_linebot.sweep.worker.replay`)."""
@@ -282,7 +284,8 @@ def prepare(specs: Iterable[RunSpec], nodes: Sequence[str] = ()) -> Prepared:
     trees: dict[str, tuple[str, bytes] | None] = {}
     texts: dict[tuple[str, tuple[tuple[str, str], ...]], str | None] = {}
     tasks: list[Task] = []
-    inputs: set[Path] = {Path(s).resolve() for s in worlds} | {Path(n).resolve() for n in nodes if n.endswith(".py")}
+    roles: dict[Path, str] = {Path(n).resolve(): "a node file (--nodes)" for n in nodes if n.endswith(".py")}
+    roles.update({Path(s).resolve(): "a scenario" for s in worlds})
     for spec in specs:
         loaded = worlds[spec.scenario]
         if loaded is None:
@@ -305,7 +308,7 @@ def prepare(specs: Iterable[RunSpec], nodes: Sequence[str] = ()) -> Prepared:
                 main_tree_ports(tree_path, registry)  # the file itself is valid: its own located errors
                 raw = Path(tree_path).read_bytes()
                 trees[tree_path] = (file_digest(tree_path), raw)
-                inputs.add(Path(tree_path).resolve())
+                roles.setdefault(Path(tree_path).resolve(), "a behaviour tree")
             except InputError as error:
                 trees[tree_path] = None
                 problems.extend(error.diagnostics)
@@ -333,9 +336,10 @@ def prepare(specs: Iterable[RunSpec], nodes: Sequence[str] = ()) -> Prepared:
     if problems:
         raise InputError(problems)
     for world, _ in (w for w in worlds.values() if w is not None):
-        inputs.update(_chain(world.source))
+        for base in _chain(world.source):
+            roles.setdefault(base, "a file a scenario extends")
     return Prepared(tasks=tasks, worlds={d: w for w, d in (v for v in worlds.values() if v is not None)},
-                    inputs=inputs)
+                    inputs=set(roles), roles=roles)
 
 
 def _settings_of(spec: RunSpec) -> list[Setting]:

@@ -20,23 +20,22 @@ OPTION = "--results"
 DEFAULT_RESULTS = "sweep-results.jsonl"
 
 
-def check_results_file(path: str, inputs: set[Path]) -> Path:
-    """Refuse a results path that is an input, not a file, or a file that is not a results file.
+def check_results_file(path: str) -> Path:
+    """Refuse a results path that is not a file, or a file that is not a results file.
+
+    That it is no input of the sweep (a scenario, a tree) is checked with the sweep's other outputs,
+    by :class:`bt_linebot.cli.outputs.OutputPlan`.
 
     Args:
         path: ``--results`` as given.
-        inputs: Every input file of the sweep, resolved.
     """
     if not path.strip():
         raise InputError.single(repr(path), 0, 0, f"{OPTION}: the file name is empty")
     target = Path(path)
     try:
-        resolved = target.resolve()
+        target.resolve()
     except (OSError, ValueError) as error:
         raise InputError.single(path, 0, 0, f"{OPTION}: cannot use this name: {error}") from None
-    if resolved in inputs:
-        raise InputError.single(path, 0, 0, f"{OPTION}: this is an input of the sweep (a scenario or tree "
-                                "file); give another file for the results")
     if target.exists():
         if not target.is_file():
             raise InputError.single(path, 0, 0, f"{OPTION}: exists and is not a regular file")

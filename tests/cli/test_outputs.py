@@ -74,6 +74,22 @@ def test_a_link_to_an_input_is_the_input(files: Path, capsys) -> None:  # type: 
     ]
 
 
+@pytest.mark.parametrize(
+    ("option", "name"),
+    [("--plot", "s.png"), ("--gif", "s.gif"), ("--html", "s.html"), ("--btlog", "s.btlog")],
+)
+def test_every_picture_and_log_of_run_is_refused_onto_an_input(files: Path, capsys, option: str, name: str) -> None:  # type: ignore[no-untyped-def]
+    os.link(files / "s.yaml", files / name)  # the scenario under a name the option accepts
+    assert refused(["run", "s.yaml", option, name], capsys) == [f"{name}:0:0: error: {option}: this is the scenario{DESTROY}"]
+    assert (files / "s.yaml").read_text() == "extends: base.yaml\nseed: 2\n"
+
+
+def test_the_replay_and_a_report_onto_one_file_are_refused(files: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    assert refused(["run", "s.yaml", "--json", "run.html", "--html", "run.html"], capsys) == [
+        "run.html:0:0: error: --html: --json writes this file too; give each output its own file"
+    ]
+
+
 def test_two_outputs_onto_one_file_are_refused(files: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     assert refused(["run", "s.yaml", "--json", "out.xml", "--junit", "./out.xml"], capsys) == [
         "./out.xml:0:0: error: --junit: --json writes this file too; give each output its own file"
@@ -120,6 +136,8 @@ OUTPUTS = [
     (["run", "s.yaml", "--quiet", "--plot", "{out}"], "run.png"),
     (["run", "s.yaml", "--quiet", "--gif", "{out}"], "run.gif"),
     (["run", "s.yaml", "--quiet", "--snapshots", "{out}"], "snaps/index.json"),
+    (["run", "s.yaml", "--quiet", "--html", "{out}"], "replay.html"),
+    (["run", "s.yaml", "--quiet", "--btlog", "{out}"], "run.btlog"),
     (["tree", "tree.xml", "-o", "{out}"], "tree.svg"),
     (["plot", "s.yaml", "-o", "{out}"], "track.png"),
     (["schema", "-o", "{out}"], "schema.json"),

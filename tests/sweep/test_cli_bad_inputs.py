@@ -87,7 +87,9 @@ def test_results_never_clobber_an_input(tmp_path: Path, capsys: pytest.CaptureFi
     before = path.read_bytes()
     scenario = child if target == "base" else oval
     lines = refused(["sweep", str(scenario), "--tree", str(tree), "--results", str(path)], capsys)
-    assert "is an input of the sweep" in lines[0]
+    what = {"scenario": "a scenario", "tree": "a behaviour tree", "base": "a file a scenario extends"}[target]
+    assert lines == [f"{path}:0:0: error: --results: this is {what}; writing there would destroy it: give another "
+                     "file name"]
     assert path.read_bytes() == before
 
 

@@ -94,10 +94,11 @@ def refused(argv: list[str], capsys: pytest.CaptureFixture[str]) -> list[str]:
     ({"--trials": "0"}, "--trials", "whole number from 1"),
     ({"--seeds": "5-1"}, "--seeds", "runs backwards"),
     ({"--workers": "0"}, "--workers", "must be 1 or more"),
-    ({"-o": "TREE"}, "TREE", "this file is an input"),
-    ({"-o": "SCENARIO"}, "SCENARIO", "this file is an input"),
+    ({"-o": "TREE"}, "TREE", "-o: this is a behaviour tree; writing there would destroy it: give another file name"),
+    ({"-o": "SCENARIO"}, "SCENARIO", "-o: this is a scenario; writing there would destroy it: give another file name"),
     ({"-o": "tuned.txt"}, "tuned.txt", ".xml"),
-    ({"--storage": "TREE"}, "TREE", "--storage: this file is an input"),
+    ({"--storage": "TREE"}, "TREE", "--storage: this is a behaviour tree; writing there would destroy it: give "
+     "another file name"),
     ({"--storage": "garbage.db"}, "garbage.db", "--storage: cannot open it as an Optuna study"),
     ({"--storage": "garbage.journal"}, "garbage.journal", "--storage: cannot open it as an Optuna study"),
 ])

@@ -26,6 +26,9 @@ from bt_linebot.render.replay import ReplayRecorder, write_replay
 RUNS = "runs"
 """The sub-directory of the replays."""
 
+INDEX = "index.html"
+"""The summary page."""
+
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 
 
@@ -109,7 +112,7 @@ def write_sweep_pages(
             entries.append(ReplayLink(record.seed, record.passed, text, f"{RUNS}/{name}"))
             if progress is not None:
                 progress(f"wrote {out / RUNS / name}")
-    index = out / "index.html"
+    index = out / INDEX
     write_text(index, index_page(summary, links, all_runs))
     return index
 
