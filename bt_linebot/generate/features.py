@@ -6,12 +6,12 @@ track is built so that a feature drawn *yes* is really there and one drawn *no* 
 
 from __future__ import annotations
 
-import difflib
 import math
 import re
 from dataclasses import dataclass
 
 from bt_linebot.errors import Diagnostic, InputError
+from bt_linebot.textio import closest
 
 
 @dataclass(frozen=True)
@@ -73,8 +73,8 @@ def parse_features(spec: str | None, option: str = "--features") -> dict[str, fl
         name = name.strip()
         value = value.strip().lower() if "=" in item else "on"
         if name not in chances:
-            close = difflib.get_close_matches(name, NAMES, n=1)
-            hint = f"; did you mean `{close[0]}`?" if close else f" (known: {', '.join(NAMES)})"
+            close = closest(name, NAMES)
+            hint = f"; did you mean `{close}`?" if close else f" (known: {', '.join(NAMES)})"
             problems.append(f"unknown feature `{name}`{hint}")
             continue
         if name in seen:

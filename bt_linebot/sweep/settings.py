@@ -8,13 +8,13 @@ attribute written in the file; its problems are reported against the ``--set`` o
 
 from __future__ import annotations
 
-import difflib
 import xml.etree.ElementTree as ET
 from typing import Any
 from collections.abc import Iterable
 from dataclasses import dataclass
 
 from bt_linebot.errors import Diagnostic, InputError, TreeError
+from bt_linebot.textio import closest
 
 OPTION = "--set"
 
@@ -90,8 +90,8 @@ def check_targets(tree_source: str, text: str | bytes, settings: Iterable[Settin
     for setting in settings:
         if setting.target in names or setting.target in types:
             continue
-        close = difflib.get_close_matches(setting.target, sorted(names | types), n=1)
-        hint = f"; did you mean `{close[0]}`?" if close else ""
+        close = closest(setting.target, sorted(names | types))
+        hint = f"; did you mean `{close}`?" if close else ""
         problems.append(Diagnostic(option, 0, 0, f"{setting.name}: no node named or of type `{setting.target}` "
                                    f"in {tree_source}{hint}"))
     if problems:

@@ -80,6 +80,7 @@ def test_existing_files_need_force(tmp_path: Path, capsys: pytest.CaptureFixture
         (["--count", "2", "--length", "5-50"], "--length:0:0: error: must lie within"),
         (["--count", "2", "--length", "five"], "--length:0:0: error: expected A-B"),
         (["--count", "2", "--features", "gapz=on"], "--features:0:0: error: unknown feature `gapz`; did you mean `gap`?"),
+        (["--count", "2", "--features", "GAP=on"], "--features:0:0: error: unknown feature `GAP`; did you mean `gap`?"),
         (["--count", "2", "--features", "gap=2"], "--features:0:0: error: feature `gap`: expected on, off or a probability"),
         (["--count", "2", "--seed", "x"], "--seed"),
     ],

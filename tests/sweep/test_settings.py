@@ -42,6 +42,8 @@ def test_the_run_gets_the_value(oval: Path) -> None:
 @pytest.mark.parametrize(("setting", "message"), [
     (("nosuch.kp", "1"), "no node named or of type `nosuch`"),
     (("FolowLine.kp", "1"), "did you mean `FollowLine`"),
+    (("FOLLOW LINE.kp", "1"), "FOLLOW LINE.kp: no node named or of type `FOLLOW LINE` in {tree}; did you mean "
+     "`follow line`?"),  # the case first, as every did-you-mean of bt_linebot.textio
     (("FollowLine.kp", "fast"), "port 'kp' of <FollowLine> expects a number, got 'fast'"),
     (("FollowLine.nosuch", "1"), "<FollowLine> has no port 'nosuch'"),
 ])
@@ -49,4 +51,4 @@ def test_bad_settings_are_located_at_the_option(oval: Path, setting: tuple[str, 
     with pytest.raises(InputError) as caught:
         prepare([RunSpec(str(oval), seed=1, settings=(setting,))])
     (problem,) = caught.value.diagnostics
-    assert problem.file == "--set" and message in problem.message
+    assert problem.file == "--set" and message.format(tree=SEED_TREE) in problem.message
