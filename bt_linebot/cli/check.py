@@ -129,9 +129,11 @@ def _plain(text: str) -> Text:
 
 def _table(records: list[dict[str, Any]]) -> None:
     console = Console()
-    if not console.is_terminal:
-        # Piped or captured: no terminal width to fit, so do not squeeze the table into 80 columns.
-        console = Console(width=200)
+    piped = not console.is_terminal
+    if piped:
+        # Piped or captured: no terminal width to fit, so do not squeeze the table into 80 columns
+        # (and, below, do not pad its lines to that width).
+        console = Console(width=200, color_system=None)
     table = Table(title="bt-linebot check", title_justify="left")
     for column, justify in (
         ("file", "left"), ("name", "left"), ("valid", "center"), ("length (m)", "right"), ("crosses", "right"),
@@ -147,4 +149,9 @@ def _table(records: list[dict[str, Any]]) -> None:
         else:
             count = len(r["errors"])
             table.add_row(_plain(r["file"]), "", "[red]no[/red]", "", "", "", "", "", f"{count} error{'s' * (count != 1)}")
-    console.print(table)
+    if not piped:
+        console.print(table)
+        return
+    with console.capture() as captured:
+        console.print(table)
+    sys.stdout.write("".join(line.rstrip() + "\n" for line in captured.get().splitlines()))

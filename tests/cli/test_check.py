@@ -26,6 +26,13 @@ def test_all_shipped_scenarios_are_valid(capsys: pytest.CaptureFixture[str]) -> 
     assert out.err == ""
 
 
+def test_the_table_is_not_padded_when_stdout_is_not_a_terminal(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["check", str(CHALLENGES[0])]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "bt-linebot check"  # the title, not the title and 80 spaces
+    assert lines and all(line == line.rstrip() for line in lines)
+
+
 def test_json_summary(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["check", "--json", *map(str, CHALLENGES)]) == 0
     records = json.loads(capsys.readouterr().out)
