@@ -1,5 +1,6 @@
-"""The documentation still tells the truth: every documented command runs, every ``bt_linebot.x.Y``
-it names exists, and the snapshot story of docs/visuals.md is the one the code writes."""
+"""The documentation still tells the truth: every documented command of every page runs (on a small
+budget: one seed, two trials; the few that cannot run here are listed in NOT_RUN with why), every
+``bt_linebot.x.Y`` it names exists, and the snapshot story of docs/visuals.md is the one the code writes."""
 
 from __future__ import annotations
 
@@ -8,58 +9,160 @@ import importlib
 import re
 import shlex
 import shutil
+import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from drivers import write_one_lap_oval
 
 from bt_linebot.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
-#: The pages checked here. docs/sweeps.md, docs/gym.md and later pages document commands that run
-#: whole sweeps or trainings (minutes each); their own tests run them at a small size.
-PAGES = [REPO / "README.md", *(REPO / "docs" / f"{name}.md" for name in ("architecture", "scenarios", "agent",
-                                                                           "visuals"))]
+#: Every page: the README and all of docs/ (a new page is checked the day it is written).
+PAGES = [REPO / "README.md", *sorted((REPO / "docs").glob("*.md"))]
 sys.path.insert(0, str(REPO / "docs"))
 import update_visuals  # noqa: E402  (docs/update_visuals.py, on the path just above: the snapshot story)
 
+#: The documented commands this test does not run, each with why (every other command runs).
+NOT_RUN: dict[str, str] = {
+    "python3 -m venv .venv": "makes the reader's virtualenv: tests/test_install.py installs into a fresh one",
+    ". .venv/bin/activate": "the reader's shell; this test runs in the suite's own environment",
+    "pip install -e .": "installs the package: tests/test_install.py installs the wheel in a fresh venv",
+    "pip install -e '.[test]'": "the environment this suite runs in was made by it",
+    "pip install -e '.[gym]'": "the [test] extra includes [gym]: it is installed here",
+    "pip install 'bt-linebot[dask]'": "the [test] extra includes [dask]: it is installed here",
+    "python -m pytest": "the suite this test is part of",
+    "dask scheduler": "a server that runs until it is stopped; the documented --dask sweep runs on a LocalCluster",
+    "dask worker tcp://10.0.0.5:8786 --nworkers 4 --nthreads 1": "a server that runs until it is stopped (as above)",
+}
+
+#: Option values that make a documented command small: the same command on one seed, two trials, ...
+SMALL_VALUES = {"--seeds": "1", "--trials": "2", "--count": "8"}
+#: Options added to the documented scripts (their own budget options) to make them small.
+SMALL_SCRIPTS = {
+    "docs/examples/gym_cem.py": ["--iterations", "2", "--population", "4", "--elite", "2", "--episode-time", "3"],
+    "benchmarks/unseen.py": ["--tracks", "1", "--seeds", "1"],
+}
+#: Documented commands whose documented outcome is exit status 1 (a failing verdict), with why.
+FAILS = {"bt-linebot run small.yaml": "the shrunk challenge fails the way the original did: that is its point"}
+
 
 def documented_commands() -> list[tuple[str, str]]:
-    """``(page, command)`` for every line of a ``bash`` block that is a ``bt-linebot`` or ``cp`` command."""
+    """``(page, command)`` for every command of every ``bash`` block (``a && b`` is two commands)."""
     found: list[tuple[str, str]] = []
     for page in PAGES:
         for block in re.findall(r"```bash\n(.*?)```", page.read_text(encoding="utf-8"), flags=re.DOTALL):
             for line in block.replace("\\\n", " ").splitlines():
-                command = line.split("&&")[-1].strip()  # the README's set-up lines end with the command
-                if command.startswith(("bt-linebot ", "cp ")):
-                    found.append((page.name, command))
+                for command in line.split("&&"):
+                    if command.strip():
+                        found.append((page.name, re.sub(r"\s+", " ", command.strip())))
     return found
+
+
+def shell_words(command: str) -> list[str]:
+    """The words of *command* as bash reads them: quotes, globs, ``$(...)`` and a trailing comment."""
+    done = subprocess.run(["bash", "-c", f"printf '%s\\0' {command}"], capture_output=True, text=True, check=True)
+    return done.stdout.split("\0")[:-1]
+
+
+def small(argv: list[str]) -> list[str]:
+    """The command on a small budget: see :data:`SMALL_VALUES` and :data:`SMALL_SCRIPTS`."""
+    argv = list(argv)
+    for option, value in SMALL_VALUES.items():
+        if option in argv:
+            argv[argv.index(option) + 1] = value
+    if "--dask" in argv:
+        argv[argv.index("--dask") + 1] = "local"  # a LocalCluster, not the reader's scheduler at tcp://10.0.0.5
+    for script, budget in SMALL_SCRIPTS.items():
+        if script in argv:
+            argv += budget
+    return argv
 
 
 def test_the_docs_have_commands() -> None:
     pages = {page for page, _ in documented_commands()}
-    assert {"README.md", "visuals.md", "scenarios.md"} <= pages
+    assert {"README.md", "visuals.md", "scenarios.md", "sweeps.md", "gym.md", "generate.md"} <= pages
+    commands = {command.split(" #")[0] for _, command in documented_commands()}
+    assert set(NOT_RUN) <= commands, f"not documented any more: {set(NOT_RUN) - commands}"
+
+
+def readers_files(tmp_path: Path) -> None:
+    """What the docs' commands read, in *tmp_path*: copies of the repository's inputs, and the
+    reader's own folders the sweep guide names (hidden tracks and students' trees)."""
+    for folder in ("scenarios", "trees", "benchmarks", "docs/examples"):
+        shutil.copytree(REPO / folder, tmp_path / folder)
+    (tmp_path / "docs" / "img").mkdir(parents=True)
+    (tmp_path / "tests" / "shrink").mkdir(parents=True)
+    shutil.copy(REPO / "tests" / "shrink" / "s_bend_box.yaml", tmp_path / "tests" / "shrink")
+    (tmp_path / "hidden-tracks").mkdir()
+    write_one_lap_oval(tmp_path / "hidden-tracks")
+    (tmp_path / "students").mkdir()
+    for tree in ("seed_agent.xml", "fast_straights.xml"):
+        shutil.copy(REPO / "trees" / tree, tmp_path / "students" / tree)
 
 
 def test_every_documented_command_runs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     # In a copy of the repository's inputs, so the commands that write docs/img/ write there instead.
-    for folder in ("scenarios", "trees"):
-        shutil.copytree(REPO / folder, tmp_path / folder)
-    (tmp_path / "docs" / "img").mkdir(parents=True)
+    readers_files(tmp_path)
     monkeypatch.chdir(tmp_path)
+    ran = 0
     for page, command in documented_commands():
-        argv = shlex.split(command, comments=True)  # a shell comment after the command, as a shell reads it
+        if command.split(" #")[0] in NOT_RUN:
+            continue
+        argv = shell_words(command)
+        shown = " ".join(shlex.quote(word) for word in argv)
+        ran += 1
         if argv[0] == "cp":
             assert Path(argv[1]).is_file(), f"{page}: {command}: {argv[1]} was not written"
             shutil.copy(argv[1], argv[2])
             continue
-        assert main(argv[1:]) == 0, f"{page}: {command}"
+        if argv[:3] == ["nice", "-n", "10"]:
+            argv = argv[3:]
+        expected = 1 if command in FAILS else 0
+        if argv[0] == "bt-linebot":
+            assert main(small(argv)[1:]) == expected, f"{page}: {shown}"
+        else:
+            assert argv[0] in ("python", "python3"), f"{page}: {command}: neither run here nor in NOT_RUN"
+            done = subprocess.run([sys.executable, *small(argv)[1:]], capture_output=True, text=True, timeout=600)
+            assert done.returncode == expected, f"{page}: {shown}\n{done.stderr}"
+    assert ran >= 25
     # The snapshot story of docs/visuals.md is the one the documented run wrote.
     with (tmp_path / "snaps" / "index.csv").open(encoding="utf-8") as handle:
         rows = list(csv.DictReader(handle))
     page = update_visuals.PAGE.read_text(encoding="utf-8")
     assert update_visuals.rewritten(page, update_visuals.story(rows)) == page, (
         "docs/visuals.md's snapshot table is out of date: run python docs/update_visuals.py")
+
+
+#: Python examples made small, as the commands are: (the text in the page, what this test runs instead).
+SMALL_CODE = [("seeds=range(1, 11)", "seeds=range(1, 3)")]
+
+
+def python_examples() -> list[tuple[str, str]]:
+    """``(page, code)`` for every ``python`` block, except those that are example files shown whole
+    (docs/examples/, whose own tests run them: tests/agent/test_user_nodes.py)."""
+    shown = [path.read_text(encoding="utf-8").strip() for path in (REPO / "docs" / "examples").rglob("*.py")]
+    found = []
+    for page in PAGES:
+        for code in re.findall(r"```python\n(.*?)```", page.read_text(encoding="utf-8"), flags=re.DOTALL):
+            if code.strip() not in shown:
+                found.append((page.name, code))
+    return found
+
+
+def test_every_python_example_runs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                   capsys: pytest.CaptureFixture[str]) -> None:
+    readers_files(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    examples = python_examples()
+    assert {page for page, _ in examples} >= {"README.md", "gym.md", "scenarios.md", "sweeps.md"}
+    assert all(any(written in code for _, code in examples) for written, _ in SMALL_CODE), "SMALL_CODE is stale"
+    for page, code in examples:
+        for written, small_code in SMALL_CODE:
+            code = code.replace(written, small_code)
+        exec(compile(code, page, "exec"), {"__name__": "__docs__"})
+        assert "Traceback" not in capsys.readouterr().err, page
 
 
 def test_every_python_name_the_docs_give_exists() -> None:
