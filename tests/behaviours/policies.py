@@ -27,4 +27,9 @@ def broken(observation: dict[str, np.ndarray]) -> str:
     return "fast"
 
 
+def runaway(observation: dict[str, np.ndarray]) -> tuple[float, float]:
+    """One wheel's command blew up (a diverging learned policy); the other is fine."""
+    return 30.0, float("inf")
+
+
 NOT_CALLABLE = 3

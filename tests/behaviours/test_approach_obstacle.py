@@ -107,3 +107,31 @@ def test_a_turn_on_the_spot_is_not_a_curve(board, make_node):
     follow_arc(board, node, 0.0, 0.02)
     confirm(board, node)
     assert board[keys.OBSTACLE_CURVATURE] == 0.0  # too little history since: taken as straight
+
+
+def test_an_obstacle_met_with_no_path_behind_is_on_a_straight(board, make_node):
+    node = make_node("ApproachObstacle")
+    board[keys.POSE] = (0.0, 0.0, 1.0)
+    confirm(board, node)  # met on the very first tick: one heading sample, no path to measure
+    assert board[keys.OBSTACLE_CURVATURE] == 0.0
+
+
+# Steps and windows in powers of two, so that travel adds up exactly and the window's ends are
+# where the test puts them.
+STEP = 1.0 / 64
+
+
+def test_a_curve_that_began_exactly_one_window_back_counts_in_full(board, make_node):
+    node = make_node("ApproachObstacle", curvature_window="0.125")
+    follow_arc(board, node, 0.0, 0.25, step=STEP)
+    follow_arc(board, node, 2.5, 0.125, step=STEP)  # the window holds the curve and nothing else
+    confirm(board, node)
+    assert board[keys.OBSTACLE_CURVATURE] == pytest.approx(2.5, rel=1e-6)
+
+
+def test_half_a_window_of_path_is_enough_to_measure(board, make_node):
+    """The shortest path that counts is half the window: here two samples, one step apart."""
+    node = make_node("ApproachObstacle", curvature_window="0.03125")
+    follow_arc(board, node, 2.5, 2 * STEP, step=STEP)
+    confirm(board, node)
+    assert board[keys.OBSTACLE_CURVATURE] == pytest.approx(2.5, rel=1e-6)

@@ -191,3 +191,114 @@ def test_on_the_measured_arc_the_line_heading_is_the_arcs(board, make_node):
     x, y = on_the_curve(1.4)
     assert confirm(board, node, x, y, math.pi) is Status.SUCCESS
     assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(1.4, abs=0.05)
+
+
+def turned_by(angle: float, point: tuple[float, float]) -> tuple[float, float]:
+    """``point`` rotated by ``angle`` about the origin, then moved to (1, -0.5)."""
+    c, s = math.cos(angle), math.sin(angle)
+    return 1.0 + c * point[0] - s * point[1], -0.5 + s * point[0] + c * point[1]
+
+
+@pytest.mark.parametrize("angle", [0.9, 2.0, -2.5])
+def test_the_match_does_not_depend_on_which_way_the_map_is_drawn(board, make_node, angle):
+    # The left-curve scenario, turned and moved: the same line is accepted, the others refused.
+    def met_turned():
+        met_on_a_left_curve(board)
+        board[keys.OBSTACLE_MET] = (*turned_by(angle, (0.0, 0.0)), angle)
+
+    met_turned()
+    node = make_node("FindRememberedLine", bend="5")
+    assert confirm(board, node, *turned_by(angle, on_the_curve(1.4)), math.pi + angle) is Status.SUCCESS
+    assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(1.4 + angle, abs=0.05)
+    for point, heading in (((0.50, -0.20), math.pi / 2), ((-0.20, 0.0), math.pi / 2), ((0.15, 0.0), math.pi / 2)):
+        met_turned()  # right of the tangent, behind the meeting point, short of min_ahead
+        node = make_node("FindRememberedLine")
+        assert confirm(board, node, *turned_by(angle, point), heading + angle) is Status.FAILURE
+
+
+def test_a_curve_the_other_way_is_looked_for_on_its_own_side(board, make_node):
+    # The left-curve scenario mirrored: met heading east on a right-hand curve of radius 0.4.
+    node = make_node("FindRememberedLine")
+    met_on_a_left_curve(board)
+    board[keys.OBSTACLE_CURVATURE] = -2.5
+    x, y = on_the_curve(1.4)
+    # Going round with the obstacle on its left, the robot crosses this line heading north-east.
+    assert confirm(board, node, x, -y, math.radians(10)) is Status.SUCCESS
+    assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(-1.4, abs=0.05)
+
+
+def test_on_a_straight_a_line_left_of_the_tangent_is_not_the_one(board, make_node):
+    # 15 cm left: the arcs a curve beginning under the obstacle could take reach it, the tangent does not.
+    met_on_a_straight(board)
+    assert confirm(board, make_node("FindRememberedLine"), 0.60, 0.15, math.pi / 2) is Status.FAILURE
+    met_on_a_straight(board)
+    assert confirm(board, make_node("FindRememberedLine", bend="5"), 0.60, 0.15, math.pi / 2) is Status.SUCCESS
+    assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(0.0)  # admitted by bend only: square across
+
+
+def test_the_bar_right_over_the_meeting_point_is_not_the_line(board, make_node):
+    met_on_a_straight(board)
+    assert confirm(board, make_node("FindRememberedLine", min_ahead="0"), 0.0, 0.0, -math.pi / 2) is Status.FAILURE
+
+
+def test_armed_from_the_min_corners_th_corner(board, make_node):
+    met_heading_west(board)
+    board[keys.OBSTACLE_CORNERS] = 1
+    assert confirm(board, make_node("FindRememberedLine", min_corners="1"), -0.20, 1.21, -math.pi / 2) is Status.SUCCESS
+
+
+def test_a_line_on_the_measured_arc_may_be_crossed_up_to_max_crossing(board, make_node):
+    # 125 degrees clockwise of the robot: past bend_max_crossing (120), which only binds lines the
+    # bend alone places.
+    met_heading_west(board)
+    node = make_node("FindRememberedLine", bend="5")
+    assert confirm(board, node, -0.20, 1.21, math.pi + math.radians(125)) is Status.SUCCESS
+
+
+def test_a_reading_off_the_line_then_the_line_confirms(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_heading_west(board)
+    place_bar(board, -0.20, 1.45, -math.pi / 2, 2.995)  # another line first
+    assert tick(node) is Status.FAILURE
+    assert confirm(board, node, -0.20, 1.21, -math.pi / 2) is Status.SUCCESS
+
+
+def test_after_a_success_the_next_line_is_confirmed_afresh(board, make_node):
+    node = make_node("FindRememberedLine")
+    met_heading_west(board)
+    assert confirm(board, node, -0.20, 1.21, -math.pi / 2) is Status.SUCCESS
+    place_bar(board, -0.20, 1.21, -math.pi / 2, 3.010)
+    assert tick(node) is Status.FAILURE
+
+
+# Boundaries, placed exactly: the bar at (x, 0) with the robot heading north, or at (x, -0.1)
+# heading east, is computed without rounding; travel in powers of two adds up exactly.
+def exactly(board, x: float, y: float, heading: float, distance: float) -> None:
+    board[keys.POSE] = (x, y - AHEAD, heading) if heading else (x - AHEAD, y, heading)
+    board[keys.DISTANCE] = distance
+
+
+def test_exactly_min_ahead_along_is_not_past_the_obstacle(board, make_node):
+    met_on_a_straight(board)
+    node = make_node("FindRememberedLine", min_ahead="0.25", confirm_distance="0")
+    exactly(board, 0.25, 0.0, math.pi / 2, 3.0)
+    assert tick(node) is Status.FAILURE
+    exactly(board, 0.2500001, 0.0, math.pi / 2, 3.0)
+    assert tick(node) is Status.SUCCESS
+
+
+def test_exactly_tolerance_off_the_measured_line_is_on_it(board, make_node):
+    met_on_a_straight(board)
+    node = make_node("FindRememberedLine", tolerance="0.1", confirm_distance="0")
+    exactly(board, 0.5, -0.1, 0.0, 3.0)
+    assert tick(node) is Status.SUCCESS
+    assert board[keys.OBSTACLE_LINE_HEADING] == 0.0  # on the measured line: its direction
+
+
+def test_confirmed_after_exactly_confirm_distance(board, make_node):
+    node = make_node("FindRememberedLine", confirm_distance="0.0078125")
+    met_heading_west(board)
+    place_bar(board, -0.20, 1.21, -math.pi / 2, 3.0)
+    assert tick(node) is Status.FAILURE
+    place_bar(board, -0.20, 1.21, -math.pi / 2, 3.0 + 0.0078125)
+    assert tick(node) is Status.SUCCESS

@@ -108,3 +108,28 @@ def test_a_too_near_wall_from_before_a_pre_emption_is_forgotten(board, make_node
     node.stop(Status.INVALID)
     board[keys.RANGES] = (80, 80, 80)
     assert tick(node) is Status.FAILURE
+
+
+def test_a_wall_at_exactly_lost_range_has_ended(board, make_node):
+    node = make_node("FollowWall", lost_range="40")
+    board[keys.RANGES] = (39, 80, 80)
+    assert tick(node) is Status.RUNNING
+    board[keys.RANGES] = (40, 80, 80)
+    assert tick(node) is Status.FAILURE
+
+
+def test_a_wall_at_exactly_back_off_is_followed(board, make_node):
+    node = make_node("FollowWall", back_off="10", min_distance="17", kp="3")
+    board[keys.RANGES] = (10, 80, 80)
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND] == (40.0 + 3.0 * 7, 40.0 - 3.0 * 7)  # steering right, still going forward
+
+
+def test_a_wall_ahead_at_exactly_front_min_is_not_in_the_way(board, make_node):
+    node = make_node("FollowWall", front_min="12")
+    board[keys.RANGES] = (20, 12, 80)
+    tick(node)
+    assert board[keys.COMMAND] == (40.0, 40.0)
+    board[keys.RANGES] = (20, 11, 80)
+    tick(node)
+    assert board[keys.COMMAND] == (40.0, -40.0)

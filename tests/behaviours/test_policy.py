@@ -9,8 +9,15 @@ from py_trees.common import Status
 from behaviours import policies
 from behaviours.helpers import bits, observation, tick
 from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.behaviours import policy
 from bt_linebot.agent.tree_loader import load_tree_from_string
 from bt_linebot.errors import TreeError
+
+
+@pytest.fixture(autouse=True)
+def cold_callable_cache(monkeypatch):
+    """Each test resolves its callables afresh, not from what an earlier test left imported."""
+    monkeypatch.setattr(policy, "_loaded", {})
 
 
 def test_the_callable_answers_with_the_commands(board, make_node):
@@ -72,6 +79,8 @@ def test_a_bad_answer_is_named(board, make_node):
         ("behaviours.policies:missing", "port 'callable': 'behaviours.policies' has no 'missing'"),
         ("behaviours.policies:NOT_CALLABLE", "port 'callable': behaviours.policies:NOT_CALLABLE is not callable"),
         ("nowhere/p.py:f", "port 'callable': no such file 'nowhere/p.py'"),
+        (":proportional", "port 'callable': expected module:function or file.py:function, got ':proportional'"),
+        ("behaviours.policies:", "port 'callable': expected module:function or file.py:function, got 'behaviours.policies:'"),
     ],
 )
 def test_a_callable_that_cannot_be_found_is_a_located_error(spec, message):
@@ -90,3 +99,51 @@ def test_the_callable_port_is_required():
     xml = '<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T"><Policy name="p"/></BehaviorTree></root>'
     with pytest.raises(TreeError, match="<Policy> needs its port 'callable' \\(text\\)"):
         load_tree_from_string(xml, source="t.xml")
+
+
+def test_a_non_finite_command_is_refused(board, make_node):
+    node = make_node("Policy", callable="behaviours.policies:runaway")
+    board[keys.OBSERVATION] = observation()
+    with pytest.raises(ValueError, match=r"behaviours.policies:runaway returned non-finite commands \(30.0, inf\)"):
+        tick(node)
+
+
+def test_the_function_name_follows_the_last_colon(board, make_node, tmp_path, monkeypatch):
+    """A file in a directory whose name has a colon (a drive letter, a timestamped run folder)."""
+    folder = tmp_path / "run:1"
+    folder.mkdir()
+    (folder / "mine.py").write_text("def spin(observation):\n    return (-40, 40)\n")
+    monkeypatch.chdir(tmp_path)
+    node = make_node("Policy", callable="run:1/mine.py:spin")
+    board[keys.OBSERVATION] = observation()
+    tick(node)
+    assert board[keys.COMMAND] == (-40.0, 40.0)
+
+
+def test_a_policy_file_is_a_real_module(board, make_node, tmp_path, monkeypatch):
+    """A learned policy's file may use what needs its module registered, like a dataclass."""
+    (tmp_path / "learned.py").write_text(
+        "from dataclasses import dataclass\n\n"
+        "@dataclass\nclass Gains:\n    base: float = 50.0\n\n"
+        "GAINS = Gains()\n\n"
+        "def drive(observation):\n    return (GAINS.base, GAINS.base)\n"
+    )
+    monkeypatch.chdir(tmp_path)
+    node = make_node("Policy", callable="learned.py:drive")
+    board[keys.OBSERVATION] = observation()
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND] == (50.0, 50.0)
+
+
+def test_a_policy_file_that_fails_to_import_is_a_located_error(tmp_path, monkeypatch):
+    (tmp_path / "bad.py").write_text("GAIN = 1 / 0\n")
+    monkeypatch.chdir(tmp_path)
+    xml = (
+        '<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T">\n'
+        '  <Policy name="learned" callable="bad.py:drive"/></BehaviorTree></root>'
+    )
+    with pytest.raises(TreeError) as caught:
+        load_tree_from_string(xml, source="t.xml")
+    text = caught.value.diagnostics[0].format()
+    assert text.startswith("t.xml:2:3: error: <Policy>: ")
+    assert "port 'callable': importing 'bad.py' failed: ZeroDivisionError: division by zero" in text

@@ -170,3 +170,14 @@ def test_on_a_curve_the_turn_follows_the_bend(board, make_node):
     assert node.status is Status.RUNNING
     spin(board, node, -3.0, 5)  # 77 degrees: past 67 + 10
     assert node.status is Status.SUCCESS
+
+
+@pytest.mark.parametrize(("line_turn", "command"), [(math.pi / 2, (-40.0, 40.0)), (-math.pi / 2, (40.0, -40.0))])
+def test_the_way_to_turn_is_the_line_heading_seen_from_the_robots(board, make_node, line_turn, command):
+    # Heading north-west (2 rad): a line found running 90 degrees anticlockwise of that turns it left.
+    node = make_node("RejoinLine", forward="0")
+    board[keys.POSE] = (0.0, 0.0, 2.0)
+    board[keys.OBSTACLE_LINE_HEADING] = 2.0 + line_turn
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    assert board[keys.COMMAND] == command

@@ -49,3 +49,22 @@ def test_interrupted_it_scales_the_next_period_alone(board, make_node):
     record(board, ["00001"])
     tick(node)
     assert board[keys.SPEED_SCALE] == pytest.approx(0.9)
+
+
+@pytest.mark.parametrize("outer", ["10000", "00001"])
+def test_either_outer_sensor_marks_a_curve(board, make_node, outer):
+    node = make_node("SpeedUpOnStraights")
+    record(board, ["00100"] * 40 + [outer] + ["00100"] * 5)
+    tick(node)
+    assert board[keys.SPEED_SCALE] == pytest.approx(0.9)
+
+
+def test_quiet_for_exactly_the_straight_distance_is_a_straight(board, make_node):
+    node = make_node("SpeedUpOnStraights", straight_distance="0.25")
+    record(board, ["00100", "10000", "00100", "00100"], step=0.125)  # exact in binary
+    tick(node)
+    assert board[keys.SPEED_SCALE] == pytest.approx(1.5)
+    board[keys.SPEED_SCALE] = 1.0
+    record(board, ["10000", "00100"], step=0.125)  # quiet for half of it
+    tick(node)
+    assert board[keys.SPEED_SCALE] == pytest.approx(0.9)

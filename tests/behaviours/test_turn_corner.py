@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 from py_trees.common import Status
 
@@ -58,3 +60,18 @@ def test_interrupted_it_starts_with_the_forward_stretch(board, make_node):
     assert tick(node) is Status.RUNNING
     assert board[keys.COMMAND] == (40.0, 40.0)
     assert DEFAULT_ROBOT.motor_time_constant == pytest.approx(0.07)
+
+
+def test_the_turn_is_measured_from_where_it_began(board, make_node):
+    node = make_node("TurnCorner", forward="0.0", max_turn="90")
+    board[keys.OBSTACLE_WALL_SEEN] = True
+    board[keys.POSE] = (0.0, 0.0, 0.5)
+    tick(node)  # no forward stretch: the turn starts at heading 0.5 rad
+    assert board[keys.COMMAND] == (-40.0, 40.0)
+    board[keys.POSE] = (0.0, 0.0, 0.5 + math.radians(85))  # odometry one period later, not turning now
+    tick(node)
+    assert board[keys.COMMAND] == (-40.0, 40.0)
+    board[keys.POSE] = (0.0, 0.0, 0.5 + math.radians(91))
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND] == (40.0, 40.0)  # a whole turn without a wall: forward again
+    assert board[keys.OBSTACLE_CORNERS] == 1
