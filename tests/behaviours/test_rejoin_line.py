@@ -172,7 +172,7 @@ def test_on_a_curve_the_turn_follows_the_bend(board, make_node):
     assert node.status is Status.SUCCESS
 
 
-@pytest.mark.parametrize(("line_turn", "command"), [(math.pi / 2, (-40.0, 40.0)), (-math.pi / 2, (40.0, -40.0))])
+@pytest.mark.parametrize(("line_turn", "command"), [(math.pi / 2, (-40.0, 40.0)), (-math.pi / 2, (40.0, -40.0)), (math.radians(45), (-40.0, 40.0))])
 def test_the_way_to_turn_is_the_line_heading_seen_from_the_robots(board, make_node, line_turn, command):
     # Heading north-west (2 rad): a line found running 90 degrees anticlockwise of that turns it left.
     node = make_node("RejoinLine", forward="0")
@@ -181,3 +181,120 @@ def test_the_way_to_turn_is_the_line_heading_seen_from_the_robots(board, make_no
     board[keys.LINE] = bits("00000")
     tick(node)
     assert board[keys.COMMAND] == command
+
+
+# Travel in powers of two (2 cm forward stretch of 20 steps, 0.78 cm still_seen), so that where
+# the stretch ends and which readings are recent is exact.
+STEP = 1.0 / 256
+EXACT = {"forward": repr(20 * STEP), "still_seen": repr(2 * STEP), "overshoot": "0"}
+
+
+def forward_over(board, node, readings: list[str]) -> None:
+    """The forward stretch at a crawl (no coast), the bits of each reading given, blank before them."""
+    readings = ["00000"] * (21 - len(readings)) + readings
+    for i, text in enumerate(readings):
+        board[keys.LINE] = bits(text)
+        tick(node)
+        if i < 20:
+            assert board[keys.COMMAND] == (40.0, 40.0)
+            advance(board, STEP, v=0.0)
+
+
+def turn_until_given_up(board, node, omega: float) -> float:
+    """Rotate (no line seen) until the node gives up; the degrees turned (overshoot 0: the turn it read)."""
+    board[keys.LINE] = bits("00000")
+    turned = 0.0
+    for _ in range(2000):
+        if node.status is not Status.RUNNING:
+            return math.degrees(turned)
+        spin(board, node, omega, 1)
+        turned += abs(omega) * 0.01
+    raise AssertionError("the turn never ended")
+
+
+def test_a_line_still_under_the_bar_over_still_seen_is_left_to_line_following(board, make_node):
+    # Seen on the last three readings only (over exactly still_seen metres), not moving across.
+    node = make_node("RejoinLine", **EXACT)
+    board[keys.OBSTACLE_ACTIVE] = True
+    forward_over(board, node, ["00100", "00100", "00100"])
+    assert node.status is Status.SUCCESS
+    assert board[keys.OBSTACLE_ACTIVE] is False
+
+
+def test_a_line_still_under_the_bar_but_moving_fast_across_it_is_turned_onto(board, make_node):
+    # Moving right across the bar, 4.8 cm in 1.2 cm of travel (76 degrees clockwise of the heading),
+    # at the end of the stretch.
+    node = make_node("RejoinLine", **EXACT)
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-30)
+    forward_over(board, node, ["10000", "01000", "00100", "00010"])
+    assert node.status is Status.RUNNING
+    assert 72.0 <= turn_until_given_up(board, node, -1.0) <= 80.0
+
+
+@pytest.mark.parametrize(("line_heading", "right", "low", "high"), [(-30.0, True, 58.0, 80.0), (120.0, False, 100.0, 122.0)])
+def test_a_slanted_line_is_turned_onto_by_its_slant(board, make_node, line_heading, right, low, high):
+    # A line 75 degrees clockwise of the heading, crossing the bar from left to right: it runs
+    # forward-right (a right turn of about its slant) or backward-left (a left turn of the rest of
+    # a half turn); the line found says which.
+    node = make_node("RejoinLine", overshoot="0")
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(line_heading)
+    drive_over(board, node, slanted(75.0), 0.08)
+    assert node.status is Status.RUNNING
+    board[keys.LINE] = bits("00000")
+    spin(board, node, -1.0 if right else 1.0, 1)
+    assert board[keys.COMMAND] == ((40.0, -40.0) if right else (-40.0, 40.0))
+    assert low <= turn_until_given_up(board, node, -1.0 if right else 1.0) <= high
+
+
+def test_a_line_moving_left_runs_back_right_by_the_rest_of_a_half_turn(board, make_node):
+    node = make_node("RejoinLine", overshoot="0")
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-100)
+    drive_over(board, node, slanted(-75.0, start=0.056), 0.08)
+    assert 100.0 <= turn_until_given_up(board, node, -1.0) <= 122.0
+
+
+@pytest.mark.parametrize("line_heading", [-80.0, 80.0])
+def test_a_line_square_across_the_bar_is_a_quarter_turn_the_found_way(board, make_node, line_heading):
+    # Under every sensor at once, then gone: it runs square to the heading.
+    node = make_node("RejoinLine", **EXACT)
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(line_heading)
+    readings = ["00000"] * 10 + ["11111", "11111"] + ["00000"] * 9
+    for i, text in enumerate(readings):
+        board[keys.LINE] = bits(text)
+        tick(node)
+        if i < 20:
+            advance(board, STEP, v=0.0)
+    omega = 1.0 if line_heading > 0 else -1.0
+    assert 89.0 <= turn_until_given_up(board, node, omega) <= 91.5
+
+
+def test_a_line_that_moved_one_sensor_across_is_slanted_not_square(board, make_node):
+    # From under sensors 2-3 to under 3-4 in two readings: steeper than 45 degrees, not square.
+    node = make_node("RejoinLine", **EXACT)
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-30)
+    forward_over(board, node, ["01100", "01100", "00110", "00000", "00000", "00000"])
+    assert 45.0 <= turn_until_given_up(board, node, -1.0) <= 60.0
+
+
+def test_the_forward_stretch_ends_early_by_the_coast(board, make_node):
+    node = make_node("RejoinLine", forward="0.08")
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    advance(board, 0.065, v=0.25)  # 0.065 + 0.25 m/s x 70 ms coast > 0.08
+    tick(node)
+    assert board[keys.COMMAND] == (40.0, -40.0)
+
+
+def test_for_a_small_turn_the_centre_sensor_counts_from_half_of_it(board, make_node):
+    # The line found runs 30 degrees right of the heading: min_turn (20) would be past most of it.
+    node = make_node("RejoinLine", forward="0", min_turn="20", confirm_turn="1")
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-30)
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    turned = 0.0
+    while math.degrees(turned) < 16.0:
+        spin(board, node, -1.0, 1)
+        turned += 0.01
+    board[keys.LINE] = bits("00100")
+    spin(board, node, -1.0, 3)  # 1.7 degrees more, all seen
+    assert node.status is Status.SUCCESS

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import pytest
 from py_trees.common import Status
 
 from behaviours.helpers import spin, spin_until_done, tick
@@ -44,3 +45,31 @@ def test_interrupted_it_measures_afresh(board, make_node):
     node.stop(Status.INVALID)
     spin(board, node, 2.0, 50)
     assert node.status is Status.RUNNING  # 57 more, not 114 in total
+
+
+def test_an_eighth_of_a_turn_left_turns_left_until_done(board, make_node):
+    node = make_node("RotateInPlace", angle="45", speed="50")
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND] == (-50.0, 50.0)
+    turned = spin_until_done(board, node, 2.0)
+    assert node.status is Status.SUCCESS
+    assert math.radians(45) - 2.0 * 0.07 - 0.03 <= turned <= math.radians(45)
+
+
+@pytest.mark.parametrize("angle", [90.0, -90.0])
+def test_reaching_the_angle_exactly_is_done(board, make_node, angle):
+    node = make_node("RotateInPlace", angle=str(angle))
+    tick(node)  # starts at heading 0
+    board[keys.POSE] = (0.0, 0.0, math.radians(angle))  # a period later, and no longer turning
+    board[keys.SPEED] = (0.0, 0.0)
+    assert tick(node) is Status.SUCCESS
+
+
+def test_a_coast_away_from_the_target_does_not_delay_the_end(board, make_node):
+    # Still turning left (from before) when a right turn's angle is reached: only a coast toward
+    # the target ends a rotation early, one away from it is not waited out.
+    node = make_node("RotateInPlace", angle="-90")
+    tick(node)
+    board[keys.POSE] = (0.0, 0.0, -math.pi / 2)
+    board[keys.SPEED] = (0.0, 2.0)
+    assert tick(node) is Status.SUCCESS
