@@ -29,6 +29,9 @@ def test_max_command_port(board, make_node):
     board[keys.COMMAND] = (80.0, -80.0)
     tick(node)
     assert board[keys.OUTPUT] == (50.0, -50.0)
+    board[keys.COMMAND] = (-80.0, 80.0)
+    tick(node)
+    assert board[keys.OUTPUT] == (-50.0, 50.0)
 
 
 def test_interrupted_it_applies_the_next_command(board, make_node):

@@ -135,3 +135,12 @@ def test_half_a_window_of_path_is_enough_to_measure(board, make_node):
     follow_arc(board, node, 2.5, 2 * STEP, step=STEP)
     confirm(board, node)
     assert board[keys.OBSTACLE_CURVATURE] == pytest.approx(2.5, rel=1e-6)
+
+
+def test_a_curve_across_the_heading_wrap_just_before_the_obstacle(board, make_node):
+    # Heading through +-pi 5 cm before the meeting point: the wrap is not a turn on the spot.
+    node = make_node("ApproachObstacle")
+    board[keys.POSE] = (0.0, 0.0, math.pi - 2.5 * 0.25)
+    follow_arc(board, node, 2.5, 0.3)
+    confirm(board, node)
+    assert board[keys.OBSTACLE_CURVATURE] == pytest.approx(2.5, abs=0.05)

@@ -87,3 +87,15 @@ def test_a_mirrored_line_mirrors_the_command(line):
     tick(node)
     assert board[keys.COMMAND] == pytest.approx((right, left))
     assert left + right == pytest.approx(120.0)
+
+
+def test_ticked_without_setup_it_reads_its_ports_on_the_first_tick(board):
+    # A tree ticked without BehaviourTree.setup(): the ports are read on the first tick instead.
+    xml = (
+        '<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T">'
+        '<FollowLine name="f" kp="25" base_speed="50"/></BehaviorTree></root>'
+    )
+    node = load_tree_from_string(xml, source="t.xml")
+    board[keys.LINE] = bits("00001")
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND] == pytest.approx((50.0 + 25.0 * 3.0, 50.0 - 25.0 * 3.0))

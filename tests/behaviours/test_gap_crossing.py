@@ -78,3 +78,32 @@ def test_the_remembered_direction_is_the_lines_not_the_current_heading(board, ma
     assert tick(node) is Status.RUNNING
     left, right = board[keys.COMMAND]
     assert right - left == pytest.approx(2 * 60.0 * 0.2)
+
+
+def test_heading_north_it_holds_the_direction_the_line_had(board, make_node):
+    # Travel along y only: the displacement over the lookback is as good as along x.
+    node = make_node("GapCrossing")
+    drive_along(board, heading=math.pi / 2)
+    x, y, _ = board[keys.POSE]
+    board[keys.POSE] = (x, y, math.pi / 2 + 0.1)  # the controller's wobble at the gap
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    left, right = board[keys.COMMAND]
+    assert left - right == pytest.approx(2 * 60.0 * 0.1, rel=1e-6)  # back toward north
+
+
+def test_with_no_history_it_holds_the_current_heading(board, make_node):
+    node = make_node("GapCrossing")
+    board[keys.POSE] = (0.0, 0.0, 1.0)
+    board[keys.LINE] = bits("00000")
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND] == pytest.approx((60.0, 60.0))
+
+
+def test_it_crosses_at_the_obstacle_slow_downs_speed(board, make_node):
+    node = make_node("GapCrossing", base_speed="60")
+    drive_along(board, heading=0.0)
+    board[keys.LINE] = bits("00000")
+    board[keys.SPEED_SCALE] = 0.5
+    tick(node)
+    assert board[keys.COMMAND] == pytest.approx((30.0, 30.0), abs=1e-6)

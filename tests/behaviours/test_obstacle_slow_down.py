@@ -38,3 +38,13 @@ def test_interrupted_it_judges_the_next_reading_alone(board, make_node):
     board[keys.RANGES] = (80, 80, 80)
     tick(node)
     assert board[keys.SPEED_SCALE] == 1.0
+
+
+def test_at_exactly_slow_range_it_is_not_yet_slowed(board, make_node):
+    node = make_node("ObstacleSlowDown", slow_range="40", factor="0.5")
+    board[keys.RANGES] = (80, 40, 80)
+    tick(node)
+    assert board[keys.SPEED_SCALE] == 1.0
+    board[keys.RANGES] = (80, 39, 80)
+    tick(node)
+    assert board[keys.SPEED_SCALE] == 0.5

@@ -35,7 +35,8 @@ def test_line_lost_to_the_right_spins_right(board, make_node):
     record(board, ["00100"] * 20 + ["00110", "00011", "00001", "00001", "00000"])
     assert tick(node) is Status.RUNNING
     left, right = board[keys.COMMAND]
-    assert left > 100 and right < -100
+    assert left == pytest.approx(60.0 + 19.0 * 27.0)
+    assert right == pytest.approx(60.0 - 19.0 * 27.0)
 
 
 def test_no_recent_outer_detection_is_not_a_curve(board, make_node):
@@ -87,4 +88,25 @@ def test_a_line_across_the_bar_says_nothing_about_a_side(board, make_node):
 def test_no_clear_side_is_not_a_curve(board, make_node):
     node = make_node("TightCurveRecovery", dominance="2")
     record(board, ["00100"] * 10 + ["11000", "11000", "00100", "00011", "00011", "00000"])
+    assert tick(node) is Status.FAILURE
+
+
+def test_a_start_line_crossed_just_before_a_curve_does_not_hide_it(board, make_node):
+    # Both outer sensors saw the start line: that weighs on neither side, so the curve just after counts.
+    node = make_node("TightCurveRecovery")
+    record(board, ["00100"] * 5 + ["11111"] * 6 + ["00100"] * 5 + ["01100", "11000", "10000", "10000", "00000"])
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND][0] < board[keys.COMMAND][1]  # turning left
+
+
+def test_min_weight_is_the_least_weight_that_counts(board, make_node):
+    # Newest reading weighs 100 (the history's size), one older 99...: the left outer sensor saw the
+    # line 1, 2 and 3 readings ago, 99 + 98 + 97 = 294.
+    readings = ["00100"] * 20 + ["01100", "11000", "10000", "10000", "00000"]
+    node = make_node("TightCurveRecovery", min_weight="294")
+    record(board, readings)
+    assert tick(node) is Status.RUNNING
+    board[keys.GROUND_HISTORY].clear()
+    node = make_node("TightCurveRecovery", min_weight="295")
+    record(board, readings)
     assert tick(node) is Status.FAILURE

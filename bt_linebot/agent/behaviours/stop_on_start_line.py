@@ -37,7 +37,6 @@ class StopOnStartLine(LinebotBehaviour):
     def reset_state(self) -> None:
         """Not braking."""
         self._braking = False
-        self._drive: tuple[float, float] = (0.0, 0.0)
 
     def step(self) -> Status:
         """Drive on to the line, then stop."""
