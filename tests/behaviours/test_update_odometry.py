@@ -84,3 +84,46 @@ def test_reset_state_forgets_the_previous_run(board, make_node):
     node.reset_state()
     feed(board, node, (5000, 5000), 0.01)  # a new run's first reading: only a reference
     assert board[keys.POSE] == (0.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("omega_sign", [1, -1])
+def test_the_heading_stays_within_a_half_turn_either_side(board, make_node, omega_sign):
+    # Spinning past +-pi (anticlockwise and clockwise): the heading wraps into (-pi, pi].
+    node = make_node("UpdateOdometry")
+    board[keys.POSE] = (0.0, 0.0, omega_sign * (math.pi - 0.05))
+    feed(board, node, (0, 0), 0.0)
+    counts = round(DEFAULT_ROBOT.wheel_base * 0.05 * COUNTS_PER_METRE)  # 0.1 rad a period
+    feed(board, node, (-omega_sign * counts, omega_sign * counts), 0.01)
+    heading = board[keys.POSE][2]
+    assert -math.pi < heading <= math.pi
+    assert heading == pytest.approx(-omega_sign * (math.pi - 0.05), abs=0.01)
+
+
+@pytest.mark.parametrize("start", [math.pi, -math.pi])
+def test_a_heading_of_a_half_turn_is_pi_not_minus_pi(board, make_node, start):
+    node = make_node("UpdateOdometry")
+    board[keys.POSE] = (0.0, 0.0, start)
+    feed(board, node, (0, 0), 0.0)
+    feed(board, node, (10, 10), 0.01)  # straight on: no change of heading
+    assert board[keys.POSE][2] == math.pi
+
+
+def test_the_speeds_are_per_second_of_the_period(board, make_node):
+    # A run whose clock does not start at zero; a quarter turn in half a second.
+    node = make_node("UpdateOdometry")
+    feed(board, node, (0, 0), 3.0)
+    arc = DEFAULT_ROBOT.wheel_base * math.pi / 4
+    counts = round(arc * COUNTS_PER_METRE)
+    feed(board, node, (-counts, counts), 3.5)
+    v, omega = board[keys.SPEED]
+    assert v == pytest.approx(0.0, abs=1e-9)
+    assert omega == pytest.approx((math.pi / 2) / 0.5, rel=0.01)
+
+
+def test_a_repeated_time_stamp_leaves_the_speeds(board, make_node):
+    node = make_node("UpdateOdometry")
+    feed(board, node, (0, 0), 0.0)
+    feed(board, node, (100, 100), 0.01)
+    speeds = board[keys.SPEED]
+    feed(board, node, (100, 100), 0.01)
+    assert board[keys.SPEED] == speeds
