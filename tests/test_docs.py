@@ -33,8 +33,10 @@ NOT_RUN: dict[str, str] = {
     "pip install -e '.[gym]'": "the [test] extra includes [gym]: it is installed here",
     "pip install 'bt-linebot[dask]'": "the [test] extra includes [dask]: it is installed here",
     "python -m pytest": "the suite this test is part of",
-    "dask scheduler": "a server that runs until it is stopped; the documented --dask sweep runs on a LocalCluster",
-    "dask worker tcp://10.0.0.5:8786 --nworkers 4 --nthreads 1": "a server that runs until it is stopped (as above)",
+    "dask scheduler": ("a server that runs until it is stopped; the documented --dask sweep runs on a "
+                       "LocalCluster"),
+    "dask worker tcp://10.0.0.5:8786 --nworkers 4 --nthreads 1": (
+        "a server that runs until it is stopped (as above)"),
 }
 
 #: Option values that make a documented command small: the same command on one seed, two trials, ...

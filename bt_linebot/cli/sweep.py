@@ -181,7 +181,7 @@ def check_outputs(args: argparse.Namespace, prepared: Prepared) -> dict[str, Pat
 
 
 def guard_outputs(args: argparse.Namespace, prepared: Prepared) -> None:
-    """Refuse an output that names an input of the sweep or another output (see :mod:`bt_linebot.cli.outputs`)."""
+    """Refuse an output naming an input of the sweep or another output (:mod:`bt_linebot.cli.outputs`)."""
     from bt_linebot.cli.outputs import OutputPlan
 
     plan = OutputPlan()

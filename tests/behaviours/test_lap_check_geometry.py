@@ -17,7 +17,7 @@ START = (-0.10, 0.0)  # the start line, start_line_behind = 0.10 behind the star
 
 
 def bar_over(board, bar: tuple[float, float], heading: float, travelled: float) -> None:
-    """The robot's sensor bar at ``bar`` after ``travelled`` metres, just after driving over a perpendicular line."""
+    """The sensor bar at ``bar`` after ``travelled`` metres, just after driving over a perpendicular line."""
     history = board[keys.GROUND_HISTORY]
     x, y = bar[0] - AHEAD * math.cos(heading), bar[1] - AHEAD * math.sin(heading)
     for i, text in enumerate(["00100", "11111", "11111", "01110"]):

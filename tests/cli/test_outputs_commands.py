@@ -25,7 +25,7 @@ TUNE = ["--param", "FollowLine.kp=12:24", "--trials", "1", "--seeds", "1", "--wo
 
 @pytest.fixture
 def files(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
-    """In the cwd: ``oval.yaml`` (one lap, passes), ``s.yaml`` extending ``base.yaml`` (fails on time), ``tree.xml``.
+    """In the cwd: ``oval.yaml`` (one lap, passes), ``s.yaml`` on ``base.yaml`` (fails on time), ``tree.xml``.
 
     Sweeps run their tasks in this process (no worker pool to start for a run or two).
     """
@@ -59,9 +59,11 @@ def refused(argv: list[str], capsys: pytest.CaptureFixture[str]) -> list[str]:
         (["--results", "r.jsonl", "--json", "r.jsonl"], f"r.jsonl:0:0: error: --json: --results {TWICE}"),
         (["--json", "out.xml", "--junit", "./out.xml"], f"./out.xml:0:0: error: --junit: --json {TWICE}"),
         (["--html", "pages", "--json", "pages/index.html"],
-         "pages/index.html:0:0: error: --json: --html pages writes a file of this name; give another file name"),
+         "pages/index.html:0:0: error: --json: --html pages writes a file of this name; give another "
+         "file name"),
         (["--html", "pages", "--junit", "pages/runs/a.html"],
-         "pages/runs/a.html:0:0: error: --junit: --html pages/runs writes a file of this name; give another file name"),
+         "pages/runs/a.html:0:0: error: --junit: --html pages/runs writes a file of this name; give "
+         "another file name"),
     ],
     ids=["results-scenario", "json-base", "junit-tree", "json-results", "json-junit", "html-index", "html-replay"],
 )
