@@ -12,6 +12,7 @@ from behaviours.helpers import Board, bits, tick
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.blackboard_keys import seed_blackboard
 from bt_linebot.agent.tree_loader import load_tree_from_string
+from bt_linebot.errors import TreeError
 from bt_linebot.robot.config import DEFAULT_ROBOT
 
 
@@ -99,3 +100,11 @@ def test_ticked_without_setup_it_reads_its_ports_on_the_first_tick(board):
     board[keys.LINE] = bits("00001")
     assert tick(node) is Status.RUNNING
     assert board[keys.COMMAND] == pytest.approx((50.0 + 25.0 * 3.0, 50.0 - 25.0 * 3.0))
+
+
+@pytest.mark.parametrize("weights", ["-3;-1;0;1", "-3;-1;0;1;3;5"])
+def test_one_weight_per_sensor_or_a_located_error(make_node, weights):
+    with pytest.raises(TreeError) as caught:
+        make_node("FollowLine", weights=weights)
+    count = len(weights.split(";"))
+    assert f"port 'weights' needs 5 values (one per sensor, leftmost first), got {count}" in str(caught.value)

@@ -9,6 +9,7 @@ from py_trees.common import Status
 
 from behaviours.helpers import spin, spin_until_done, tick
 from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.errors import TreeError
 
 
 def test_not_due_before_the_laps(board, make_node):
@@ -64,3 +65,18 @@ def test_interrupted_it_restarts_the_half_turn(board, make_node):
     spin(board, node, 4.0, 40)
     assert node.status is Status.RUNNING
     assert board[keys.TURNED] == 0
+
+
+def test_lap_counts_out_of_order_are_a_located_error(make_node):
+    with pytest.raises(TreeError) as caught:
+        make_node("TurnAround", laps_before_turn="3;1")
+    assert "port 'laps_before_turn' must list lap counts in order, got [3, 1]" in str(caught.value)
+
+
+def test_a_lap_count_out_of_range_is_reported_alone(make_node):
+    # The order is only checked on counts that are valid: one message, the range's.
+    with pytest.raises(TreeError) as caught:
+        make_node("TurnAround", laps_before_turn="2000;3")
+    text = str(caught.value)
+    assert "port 'laps_before_turn' must be at most 1000, got 2000" in text
+    assert "in order" not in text
