@@ -87,3 +87,18 @@ def test_a_visitor_switches_the_agent_to_the_checked_path() -> None:
 
     agent.act(Simulation(world, 1).reset())
     assert node.read.func is getattr  # functools.partial(getattr, client)
+
+
+def test_a_node_set_up_under_an_activity_stream_is_tracked_under_its_own_name(board, make_node) -> None:
+    py_trees.blackboard.Blackboard.enable_activity_stream(maximum_size=1000)
+    try:
+        node = make_node("FollowLine")
+        board[keys.LINE] = (False, False, True, False, False)
+        node.tick_once()
+        stream = py_trees.blackboard.Blackboard.activity_stream
+        assert stream is not None
+        mine = {(item.key, item.activity_type) for item in stream.data if item.client_name == "node under test/keys"}
+    finally:
+        py_trees.blackboard.Blackboard.disable_activity_stream()
+    assert (keys.LINE, "READ") in mine
+    assert (keys.COMMAND, "WRITE") in mine

@@ -6,6 +6,7 @@ class is defined — its ports built, its class registered — happens under the
 
 from __future__ import annotations
 
+import sys
 import textwrap
 import warnings
 
@@ -70,6 +71,50 @@ def test_a_port_given_is_used(board, make_node, node_file):
 def test_a_value_outside_the_ports_range_is_refused(make_node, node_file, ports, message):
     with pytest.raises(TreeError, match=message):
         make_node("Cruise", nodes=[node_file], **ports)
+
+
+def test_the_ends_of_a_ports_range_are_usable(board, make_node, node_file):
+    for share, speed in (("0.0", 0.0), ("1.0", 100.0)):
+        node = make_node("Cruise", nodes=[node_file], share=share, wheels="0;1")
+        tick(node)
+        assert board[keys.COMMAND] == (0.0, speed)
+
+
+def test_a_step_that_returns_no_status_leaves_the_node_invalid(tmp_path, make_node):
+    path = tmp_path / "broken.py"
+    path.write_text(textwrap.dedent('''
+        from bt_linebot.agent.behaviours.base import LinebotBehaviour, Status
+
+        class Forgetful(LinebotBehaviour):
+            INPUT_PORTS = {}
+
+            def step(self) -> Status:
+                return None  # forgot to return a status
+    '''))
+    node = make_node("Forgetful", nodes=[str(path)])
+    assert tick(node) is Status.INVALID
+
+
+def test_a_node_that_cleans_up_is_told_how_it_ended(tmp_path, make_node):
+    path = tmp_path / "tidy.py"
+    path.write_text(textwrap.dedent('''
+        from bt_linebot.agent.behaviours.base import LinebotBehaviour, Status
+
+        ENDINGS = []
+
+        class Tidy(LinebotBehaviour):
+            INPUT_PORTS = {}
+
+            def step(self) -> Status:
+                return Status.SUCCESS
+
+            def terminate(self, new_status: Status) -> None:
+                ENDINGS.append(new_status)
+    '''))
+    node = make_node("Tidy", nodes=[str(path)])
+    tick(node)
+    node.stop(Status.INVALID)
+    assert sys.modules[type(node).__module__].ENDINGS == [Status.SUCCESS, Status.INVALID]
 
 
 def test_the_ports_describe_themselves(node_file):
