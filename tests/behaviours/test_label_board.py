@@ -18,7 +18,7 @@ from bt_linebot.agent.behaviours.base import LabelBoard
 def leaves(make_node):
     """Three driving leaves, in tree order: follow the line, rotate 90 left, follow the line again."""
     follow = make_node("FollowLine")
-    follow.name = "line.follow"  # a subtree's node: the label is the last part of the name
+    follow.name = "obstacle.rejoin.follow"  # a subtree's node: the label is the last part of the name
     rotate = make_node("RotateInPlace", angle="90")
     rotate.name = "rotate"
     again = make_node("FollowLine")
