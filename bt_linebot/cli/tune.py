@@ -14,6 +14,8 @@ study, backend, optimise, report, write.
 from __future__ import annotations
 
 import argparse
+import os
+import stat
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,6 +36,7 @@ from bt_linebot.sweep import (
     prepare,
 )
 from bt_linebot.sweep import build_matrix as sweep_matrix
+from bt_linebot.textio import file_kind
 from bt_linebot.tune.params import check_params, tuned_text
 from bt_linebot.tune.study import (
     Evaluation,
@@ -138,6 +141,8 @@ def plan(args: argparse.Namespace) -> Plan:
     if output.suffix.lower() != ".xml":
         raise InputError.single(args.output, 0, 0, "-o: the tuned tree is XML; give a file name ending in .xml")
     storage_path = args.storage
+    if storage_path is not None:
+        check_storage_file(storage_path)
     if storage_path is not None and not storage_path.startswith(SQLITE_URL):
         checked = check_output_file(storage_path, option="--storage")
         if checked.exists() and checked.suffix.lower() in (".xml", ".yaml", ".yml"):
@@ -147,6 +152,19 @@ def plan(args: argparse.Namespace) -> Plan:
     problem.baseline = baseline_values(raw, params)
     return Plan(problem=problem, raw=raw, trials=parsed["trials"], sampler_seed=parsed["sampler_seed"],
                 workers=parsed["workers"], storage=storage_path, output=output)
+
+
+def check_storage_file(storage: str) -> None:
+    """Refuse a ``--storage`` that exists and is not a regular file: Optuna would wait forever on a
+    pipe with no writer (a journal is read first), or fail on a device."""
+    path = storage.removeprefix(SQLITE_URL)
+    try:
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):
+        return  # not there yet (the study is created), or a name check_output_file reports
+    if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+        raise InputError.single(path, 0, 0, f"--storage: is not a regular file ({file_kind(mode)}), not a "
+                                "study's storage; give a .db file or a journal file")
 
 
 def guard_outputs(args: argparse.Namespace, prepared: Prepared) -> None:

@@ -40,12 +40,12 @@ def files(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
 
 def refused(argv: list[str], capsys: pytest.CaptureFixture[str]) -> list[str]:
     """Exit 2, no traceback, every input file unchanged; the error lines (warnings are about the input)."""
-    before = {p.name: p.read_bytes() for p in Path.cwd().glob("*.*")}
+    before = {p.name: p.read_bytes() for p in Path.cwd().glob("*.*") if p.is_file()}
     status = main(argv)
     err = capsys.readouterr().err
     assert status == 2, err
     assert "Traceback" not in err
-    assert {p.name: p.read_bytes() for p in Path.cwd().glob("*.*")} == before
+    assert {p.name: p.read_bytes() for p in Path.cwd().glob("*.*") if p.is_file()} == before
     return [line for line in err.splitlines() if ": warning: " not in line]
 
 
@@ -99,6 +99,18 @@ def test_tune_outputs_are_refused_onto_inputs_and_each_other(files: Path, capsys
 def test_tune_storage_is_refused_onto_a_file_the_scenario_extends(files: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     assert refused(["tune", "s.yaml", "--tree", "tree.xml", *TUNE, "-o", "t.xml", "--storage", "base.yaml"], capsys) == [
         f"base.yaml:0:0: error: --storage: this is a file a scenario extends{DESTROY}"
+    ]
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
+@pytest.mark.parametrize("storage", ["study.journal", "sqlite:///study.db"])
+def test_a_storage_that_is_a_pipe_is_refused_not_waited_on(files: Path, capsys, storage: str) -> None:  # type: ignore[no-untyped-def]
+    # Optuna read the journal first: a FIFO with no writer blocked `tune` forever (issue 14, point 14).
+    name = storage.removeprefix("sqlite:///")
+    os.mkfifo(files / name)
+    assert refused(["tune", "oval.yaml", "--tree", "tree.xml", *TUNE, "-o", "t.xml", "--storage", storage], capsys) == [
+        f"{name}:0:0: error: --storage: is not a regular file (a pipe), not a study's storage; give a .db file or "
+        "a journal file"
     ]
 
 
