@@ -1,5 +1,5 @@
 """``bt-linebot sweep SCENARIO_OR_DIR... [--tree FILE]... [--seeds SPEC] [--set TARGET.PORT=V1,V2,...]...
-[--noise-scale K1,K2,...] [--workers N] [--dask ADDRESS|local] [--results FILE.jsonl] [--resume]
+[--noise-scale K1,SOURCE=K2,...] [--workers N] [--dask ADDRESS|local] [--results FILE.jsonl] [--resume]
 [--json FILE|-] [--junit FILE] [--html DIR [--html-all]] [--quiet]``.
 
 Runs the matrix scenarios × trees × seeds × settings × noise scales on local worker processes or a
@@ -81,7 +81,8 @@ def register(subparsers: Any) -> None:
                         help="sweep a port: TARGET is a node's name or a node type (every node of it); "
                         "repeat for a grid")
     matrix.add_argument("--noise-scale", metavar="K1,K2,...", default="1",
-                        help="multiply every noise source by each K (default 1; 0 is noise off)")
+                        help="multiply every noise source by each K (default 1; 0 is noise off); SOURCE=K "
+                        "multiplies one source (motor, slip, line_flip, range_sigma): 1,slip=5,line_flip=5")
     add_nodes_option(matrix)
     execution = parser.add_argument_group("execution")
     execution.add_argument("--workers", metavar="N", default=None,

@@ -35,7 +35,15 @@ from bt_linebot.sweep.matrix import (
     prepare,
 )
 from bt_linebot.sweep.settings import Setting, parse_settings
-from bt_linebot.sweep.spec import NoiseScale, RunRecord, RunSpec, Task, WorldModifier
+from bt_linebot.sweep.spec import (
+    NoiseScale,
+    NoiseSetting,
+    NoiseSourceScale,
+    RunRecord,
+    RunSpec,
+    Task,
+    WorldModifier,
+)
 from bt_linebot.sweep.summary import Summary, summarize, wilson_interval
 from bt_linebot.sweep.worker import replay
 
@@ -55,8 +63,8 @@ def run_specs(specs: Iterable[RunSpec] | Prepared, backend: Backend | None = Non
 
 
 __all__ = [
-    "Backend", "DaskBackend", "InProcessBackend", "LocalBackend", "NoiseScale", "Prepared", "RunRecord",
-    "RunSpec", "Setting", "Summary", "Task", "WorldModifier", "build_matrix", "default_workers", "discover",
+    "Backend", "DaskBackend", "InProcessBackend", "LocalBackend", "NoiseScale", "NoiseSetting", "NoiseSourceScale",
+    "Prepared", "RunRecord", "RunSpec", "Setting", "Summary", "Task", "WorldModifier", "build_matrix", "default_workers", "discover",
     "parse_noise_scales", "parse_seeds", "parse_settings", "prepare", "replay", "run_specs", "summarize",
     "wilson_interval",
 ]

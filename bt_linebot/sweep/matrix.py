@@ -9,6 +9,8 @@ once before anything runs.
 
 from __future__ import annotations
 
+import dataclasses
+import difflib
 import hashlib
 import itertools
 import json
@@ -20,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from bt_linebot.errors import Diagnostic, InputError
+from bt_linebot.robot.config import NoiseConfig
 from bt_linebot.scenario.world import World
 from bt_linebot.sweep.settings import (
     Setting,
@@ -27,7 +30,7 @@ from bt_linebot.sweep.settings import (
     check_targets,
     checked_tree_text,
 )
-from bt_linebot.sweep.spec import RunRecord, RunSpec, Task, WorldModifier
+from bt_linebot.sweep.spec import NoiseSetting, NoiseSourceScale, RunRecord, RunSpec, Task, WorldModifier
 
 MAX_RUNS = 1_000_000
 """Most runs one sweep may plan (a typo like ``--seeds 1-10000000000`` must not hang the planner)."""
@@ -70,18 +73,43 @@ def parse_seeds(text: str, option: str = "--seeds") -> list[int]:
     return seeds
 
 
-def parse_noise_scales(text: str, option: str = "--noise-scale") -> list[float]:
-    """``1`` or ``0,1,2.5``: non-negative finite multipliers of every noise source."""
-    scales: list[float] = []
+def noise_sources() -> list[str]:
+    """The noise sources a scenario's ``noise:`` mapping names (``NoiseConfig`` fields), in order."""
+    return [f.name for f in dataclasses.fields(NoiseConfig)]
+
+
+def parse_noise_scales(text: str, option: str = "--noise-scale") -> list[NoiseSetting]:
+    """``1``, ``0,1,2.5`` or ``slip=5,line_flip=2,1``: the noise axis of the matrix.
+
+    A bare number multiplies every noise source; ``SOURCE=K`` multiplies that one source (a
+    :class:`~bt_linebot.sweep.spec.NoiseSourceScale`) and leaves the others at the scenario's levels.
+    Each comma-separated item is one point of the axis (the runs are repeated for each).
+
+    Raises:
+        InputError: Located at ``option``: not a number, negative, an unknown source, an item twice.
+    """
+    sources = noise_sources()
+    settings: list[NoiseSetting] = []
     for part in (p.strip() for p in text.split(",")):
-        if part.startswith("-") and _FLOAT.fullmatch(part[1:]):
-            raise InputError.single(option, 0, 0, f"a noise scale must be 0 or more, got {part}")
-        if not _FLOAT.fullmatch(part) or not math.isfinite(float(part)):
-            raise InputError.single(option, 0, 0, f"expected numbers like 0.5,1,2, got {part!r} in {text!r}")
-        if float(part) in scales:
+        source, equals, number = part.rpartition("=")
+        source = source.strip()
+        number = number.strip()
+        if equals and source not in sources:
+            close = difflib.get_close_matches(source, sources, n=1)
+            hint = f"; did you mean `{close[0]}`?" if close else ""
+            raise InputError.single(option, 0, 0, f"unknown noise source {source!r} in {part!r}{hint} "
+                                    f"(the sources: {', '.join(sources)})")
+        what = f"the {source} scale" if equals else "a noise scale"
+        if number.startswith("-") and _FLOAT.fullmatch(number[1:]):
+            raise InputError.single(option, 0, 0, f"{what} must be 0 or more, got {number}")
+        if not _FLOAT.fullmatch(number) or not math.isfinite(float(number)):
+            raise InputError.single(option, 0, 0, f"expected numbers like 0.5,1,2 or SOURCE=K like slip=5, "
+                                    f"got {part!r} in {text!r}")
+        setting: NoiseSetting = NoiseSourceScale(source, float(number)) if equals else float(number)
+        if setting in settings:
             raise InputError.single(option, 0, 0, f"the noise scale {part} is given twice")
-        scales.append(float(part))
-    return scales
+        settings.append(setting)
+    return settings
 
 
 # ---------------------------------------------------------------------- scenarios
@@ -202,7 +230,7 @@ def build_matrix(
     trees: Sequence[str | None] = (None,),
     seeds: Sequence[int | None] = (None,),
     settings: Sequence[Setting] = (),
-    noise_scales: Sequence[float] = (1.0,),
+    noise_scales: Sequence[NoiseSetting] = (1.0,),
     modifiers: Sequence[WorldModifier] = (),
 ) -> list[RunSpec]:
     """Every combination, scenario-major (the order the summary lists them in).
@@ -212,16 +240,21 @@ def build_matrix(
         trees: Tree files; None is the scenario's own tree.
         seeds: Seeds; None is each scenario's own.
         settings: ``--set`` options; every combination of their values is swept.
-        noise_scales: Multipliers of every noise source.
+        noise_scales: Multipliers of every noise source, or one source scaled (a
+            :class:`~bt_linebot.sweep.spec.NoiseSourceScale`, the run's first modifier).
         modifiers: Added to every run (e.g. faults), in order.
     """
     combos = list(itertools.product(*[[(s.name, v) for v in s.values] for s in settings]))
     total = len(scenarios) * len(trees) * len(seeds) * len(combos) * len(noise_scales)
     if total > MAX_RUNS:
         raise InputError.single("bt-linebot sweep", 0, 0, f"the matrix has {total} runs; at most {MAX_RUNS}")
+    noise: list[tuple[float, tuple[WorldModifier, ...]]] = [
+        (1.0, (scale, *modifiers)) if isinstance(scale, NoiseSourceScale) else (float(scale), tuple(modifiers))
+        for scale in noise_scales
+    ]
     return [
-        RunSpec(scenario=scenario, tree=tree, seed=seed, settings=combo, noise_scale=scale, modifiers=tuple(modifiers))
-        for scenario in scenarios for tree in trees for combo in combos for scale in noise_scales for seed in seeds
+        RunSpec(scenario=scenario, tree=tree, seed=seed, settings=combo, noise_scale=scale, modifiers=extra)
+        for scenario in scenarios for tree in trees for combo in combos for scale, extra in noise for seed in seeds
     ]
 
 
@@ -289,8 +322,13 @@ def prepare(specs: Iterable[RunSpec], nodes: Sequence[str] = ()) -> Prepared:
             continue
         world, digest = loaded
         flip = world.noise.line_flip * spec.noise_scale
+        said = f"{spec.noise_scale:g}"
+        for modifier in spec.modifiers:
+            if isinstance(modifier, NoiseSourceScale) and modifier.source == "line_flip":
+                flip *= modifier.factor
+                said = f"line_flip={modifier.factor:g}"
         if flip > 1.0:
-            problem = Diagnostic("--noise-scale", 0, 0, f"{spec.noise_scale:g} makes the line-flip probability of "
+            problem = Diagnostic("--noise-scale", 0, 0, f"{said} makes the line-flip probability of "
                                  f"{spec.scenario} {flip:g}, more than 1")
             if problem not in problems:
                 problems.append(problem)

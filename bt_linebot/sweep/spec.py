@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
+from bt_linebot.robot.config import NoiseConfig
 from bt_linebot.scenario.world import World
 
 IDEAL_SPEED = 0.633
@@ -57,6 +58,38 @@ class NoiseScale:
         noise = world.noise
         scaled = {f.name: getattr(noise, f.name) * self.factor for f in dataclasses.fields(noise)}
         return dataclasses.replace(world, noise=dataclasses.replace(noise, **scaled))
+
+
+@dataclass(frozen=True)
+class NoiseSourceScale:
+    """One noise source of the world's ``NoiseConfig`` (``slip``, ``line_flip``...) multiplied by ``factor``.
+
+    ``--noise-scale slip=5`` makes one of these; the other sources keep the scenario's levels.
+    """
+
+    source: str
+    factor: float
+
+    def __post_init__(self) -> None:
+        names = [f.name for f in dataclasses.fields(NoiseConfig)]
+        if self.source not in names:
+            raise ValueError(f"no noise source {self.source!r}; the sources are {', '.join(names)}")
+        object.__setattr__(self, "factor", float(self.factor))
+
+    @property
+    def key(self) -> str:
+        return f"{self.source} x{self.factor:g}"
+
+    def apply(self, world: World) -> World:
+        if self.factor == 1.0:
+            return world
+        noise = world.noise
+        scaled = getattr(noise, self.source) * self.factor
+        return dataclasses.replace(world, noise=dataclasses.replace(noise, **{self.source: scaled}))
+
+
+NoiseSetting = float | NoiseSourceScale
+"""One value of the noise axis of a matrix: every source times a float, or one source scaled."""
 
 
 @dataclass(frozen=True)

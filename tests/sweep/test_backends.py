@@ -89,6 +89,22 @@ def test_noise_scale_multiplies_every_noise_source(oval: Path) -> None:
     assert quiet.trace_digest != loud.trace_digest and quiet.noise_scale == 0.0
 
 
+def test_a_noise_source_scale_multiplies_that_source_only(oval: Path) -> None:
+    from bt_linebot.sweep import NoiseSourceScale
+
+    world = load_world(oval)
+    scaled = NoiseSourceScale("slip", 5).apply(world).noise
+    assert scaled.slip == pytest.approx(5 * world.noise.slip) and scaled.slip > 0
+    for name in ("motor", "line_flip", "range_sigma"):
+        assert getattr(scaled, name) == getattr(world.noise, name)
+    with pytest.raises(ValueError, match="no noise source 'grip'"):
+        NoiseSourceScale("grip", 2)
+    plain, slippery = run_specs([RunSpec(str(oval), seed=1), RunSpec(str(oval), seed=1,
+                                                                     modifiers=(NoiseSourceScale("slip", 5),))])
+    assert plain.trace_digest != slippery.trace_digest
+    assert slippery.noise_scale == 1.0 and slippery.modifiers == ["slip x5"]
+
+
 def test_replay_gives_the_recorded_run_with_its_trace(oval: Path) -> None:
     from bt_linebot.sweep import prepare, replay
 

@@ -36,6 +36,8 @@ def refused(argv: list[str], capsys: pytest.CaptureFixture[str]) -> list[str]:
     (["--workers", "0"], "--workers", "must be 1 or more"),
     (["--workers", "two"], "--workers", "whole number"),
     (["--noise-scale", "-1"], "--noise-scale", "0 or more"),
+    (["--noise-scale", "1,grip=2"], "--noise-scale", "unknown noise source 'grip'"),
+    (["--noise-scale", "slip=x"], "--noise-scale", "expected numbers like 0.5,1,2 or SOURCE=K"),
     (["--dask", "tcp://127.0.0.1:9"], "--dask", "cannot reach the Dask scheduler at tcp://127.0.0.1:9"),
     (["--dask", "tcp://127.0.0.1:9", "--workers", "2"], "--workers", "applies to local workers"),
     (["--tree", "nosuch.xml"], "nosuch.xml", "--tree: file not found"),
@@ -109,6 +111,10 @@ def test_a_noise_scale_that_makes_a_probability_over_1(tmp_path: Path, capsys: p
     oval = write_oval(tmp_path)
     lines = refused(["sweep", str(oval), "--noise-scale", "1,600", "--results", str(tmp_path / "r.jsonl")], capsys)
     assert lines == [f"--noise-scale:0:0: error: 600 makes the line-flip probability of {oval} 1.2, more than 1"]
+    lines = refused(["sweep", str(oval), "--noise-scale", "slip=5,line_flip=600", "--results",
+                     str(tmp_path / "r.jsonl")], capsys)
+    assert lines == [f"--noise-scale:0:0: error: line_flip=600 makes the line-flip probability of {oval} 1.2, "
+                     "more than 1"]
 
 
 def test_a_scenario_or_tree_given_twice(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

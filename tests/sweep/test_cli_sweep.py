@@ -106,3 +106,21 @@ def test_the_progress_bar_shows_runs_and_eta_on_stderr_unless_quiet(
     assert "ETA" in shown.err and "1/1" in shown.err
     assert main(["sweep", str(oval), "--workers", "1", "--results", str(tmp_path / "r.jsonl"), "--quiet"]) == 0
     assert capsys.readouterr().err == ""
+
+
+def test_one_noise_source_scaled_from_the_command_line(oval: Path, tmp_path: Path,
+                                                       capsys: pytest.CaptureFixture[str]) -> None:
+    results = tmp_path / "r.jsonl"
+    argv = ["sweep", str(oval), "--noise-scale", "1,slip=5,line_flip=0", "--results", str(results), "--workers", "1"]
+    assert main([*argv, "--json", "-", "--quiet"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert [(g["noise_scale"], g.get("modifiers")) for g in summary["groups"]] == [
+        (1.0, None), (1.0, ["slip x5"]), (1.0, ["line_flip x0"])]
+    lines = [json.loads(line) for line in results.read_text().splitlines()]
+    assert [line["modifiers"] for line in lines] == [[], ["slip x5"], ["line_flip x0"]]
+    assert len({line["trace_digest"] for line in lines}) == 3  # three different runs
+    # The table names each group's noise; a resumed sweep knows the runs by their noise too.
+    assert main([*argv, "--resume"]) == 0
+    captured = capsys.readouterr()
+    assert "slip x5" in captured.out and "line_flip x0" in captured.out
+    assert "resuming: 3 of 3 runs already in" in captured.err

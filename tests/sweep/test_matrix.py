@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -34,6 +35,29 @@ def test_noise_scales() -> None:
     for bad, message in (("-1", "0 or more"), ("fast", "expected numbers"), ("1,1", "twice"), ("inf", "expected")):
         with pytest.raises(InputError, match=message):
             parse_noise_scales(bad)
+
+
+def test_noise_scales_of_one_source() -> None:
+    from bt_linebot.sweep import NoiseSourceScale
+
+    assert parse_noise_scales("1, slip=5,line_flip=2.5") == [1.0, NoiseSourceScale("slip", 5.0),
+                                                             NoiseSourceScale("line_flip", 2.5)]
+    assert parse_noise_scales("slip=0")[0].key == "slip x0"
+    for bad, message in (("slp=5", "unknown noise source 'slp' in 'slp=5'; did you mean `slip`?"),
+                         ("=5", "unknown noise source ''"), ("slip=-2", "the slip scale must be 0 or more"),
+                         ("slip=fast", "expected numbers like 0.5,1,2 or SOURCE=K"), ("slip=", "expected numbers"),
+                         ("slip=5,slip=5.0", "slip=5.0 is given twice")):
+        with pytest.raises(InputError, match=re.escape(message)):
+            parse_noise_scales(bad)
+
+
+def test_a_noise_source_scale_is_the_first_modifier_of_its_runs(oval: Path) -> None:
+    from bt_linebot.sweep import NoiseSourceScale
+
+    fault = NoiseSourceScale("motor", 0.0)  # any modifier given to the whole matrix
+    specs = build_matrix([str(oval)], seeds=[1, 2], noise_scales=parse_noise_scales("2,slip=5"), modifiers=[fault])
+    assert [(s.noise_scale, [m.key for m in s.modifiers]) for s in specs] == [
+        (2.0, ["motor x0"]), (2.0, ["motor x0"]), (1.0, ["slip x5", "motor x0"]), (1.0, ["slip x5", "motor x0"])]
 
 
 def test_settings_are_parsed_at_the_last_dot() -> None:
