@@ -114,7 +114,10 @@
       <input_port name="start_tolerance" type="double" default="0.125">Distance (m) from the start line's position that counts.</input_port>
       <input_port name="start_line_behind" type="double" default="0.1">How far (m) behind the starting position the start line is.</input_port>
       <input_port name="min_lap_distance" type="double" default="1.0">Travel (m) needed between two laps.</input_port>
-      <input_port name="snap_heading" type="double" default="20.0">Snap the heading on a lap when within this many degrees.</input_port>
+      <input_port name="snap_heading" type="double" default="45.0">Snap the heading on a lap when within this many degrees.</input_port>
+      <input_port name="heading_tolerance" type="double" default="45.0">Largest angle (degrees) between the heading and the start line's normal for a line to count.</input_port>
+      <input_port name="drift_per_metre" type="double" default="0.05">Growth (m per m travelled since the last lap) of the distance from the start line's position that counts.</input_port>
+      <input_port name="max_tolerance" type="double" default="0.5">Largest distance (m) from the start line's position that counts.</input_port>
       <input_port name="after_obstacle" type="double" default="0.15">Travel (m) after an obstacle manoeuvre before a line counts.</input_port>
     </Action>
     <Action ID="ObstacleSlowDown">

@@ -43,14 +43,68 @@ def test_a_cross_elsewhere_is_not_a_lap(board, make_node):
     assert board[keys.POSE] == (1.5, 0.8, 0.0)
 
 
-def test_the_tolerance_is_the_papers_12_5_cm(board, make_node):
-    node = make_node("LapCheck")
+def test_without_drift_the_tolerance_is_the_papers_12_5_cm(board, make_node):
+    node = make_node("LapCheck", drift_per_metre="0")
     cross_bar(board, x=-0.10 - AHEAD + 0.13, y=0.0, heading=0.0, travelled=6.5)
     tick(node)
     assert board[keys.LAPS] == 0
-    node = make_node("LapCheck", start_tolerance="0.20")
+    node = make_node("LapCheck", start_tolerance="0.20", drift_per_metre="0")
     tick(node)
     assert board[keys.LAPS] == 1
+
+
+def test_a_lap_counts_with_the_odometry_drifted_by_wheel_slip(board, make_node):
+    """At 5x wheel slip the odometry heading turns about 10 degrees in a lap of 8 m, and the position
+    it reports on the start line is 0.2-0.3 m off: the tolerance grows with the travel since the last
+    anchor (0.125 m + 0.05 m per metre, at most 0.5 m)."""
+    node = make_node("LapCheck")
+    cross_bar(board, x=-0.10 - AHEAD + 0.05, y=0.28, heading=math.radians(-10), travelled=7.9)
+    tick(node)
+    assert board[keys.LAPS] == 1
+    assert board[keys.POSE] == pytest.approx((-0.10 - AHEAD, 0.0, 0.0))  # re-anchored, heading snapped
+
+
+def test_the_tolerance_grows_with_the_travel_since_the_last_lap(board, make_node):
+    node = make_node("LapCheck")
+    board[keys.LAP_DISTANCE] = 5.0
+    # 0.25 m off: beyond the 0.175 m that 1.0 m of travel allows ...
+    cross_bar(board, x=-0.10 - AHEAD + 0.25, y=0.0, heading=0.0, travelled=6.0)
+    tick(node)
+    assert board[keys.LAPS] == 0
+    # ... within the 0.30 m of 3.5 m.
+    cross_bar(board, x=-0.10 - AHEAD + 0.25, y=0.0, heading=0.0, travelled=8.5)
+    tick(node)
+    assert board[keys.LAPS] == 1
+
+
+def test_a_missed_lap_is_not_the_last_one_counted(board, make_node):
+    """The start line missed once (odometry 0.55 m off after 8 m, beyond the 0.525 m allowed), the next
+    pass still counts: the tolerance keeps growing until the next anchor."""
+    node = make_node("LapCheck", max_tolerance="0.6")
+    cross_bar(board, x=-0.10 - AHEAD + 0.55, y=0.0, heading=0.0, travelled=8.0)
+    tick(node)
+    assert board[keys.LAPS] == 0
+    cross_bar(board, x=-0.10 - AHEAD, y=0.55, heading=0.2, travelled=16.0)
+    tick(node)
+    assert board[keys.LAPS] == 1
+
+
+def test_the_tolerance_stops_growing_at_max_tolerance(board, make_node):
+    node = make_node("LapCheck")
+    cross_bar(board, x=-0.10 - AHEAD + 0.55, y=0.0, heading=0.0, travelled=40.0)
+    tick(node)
+    assert board[keys.LAPS] == 0
+
+
+@pytest.mark.parametrize("heading", [math.radians(50), math.radians(-90), math.radians(135), math.pi])
+def test_a_line_crossed_another_way_is_a_cross_not_the_start_line(board, make_node, heading):
+    """A diagonal crossing (45/135 degrees), a bar on a side of the track or the start line crossed the
+    wrong way: not a lap, however close the odometry puts it to the start line."""
+    node = make_node("LapCheck")
+    cross_bar(board, x=-0.10 - AHEAD * math.cos(heading), y=-AHEAD * math.sin(heading), heading=heading,
+              travelled=7.0)
+    tick(node)
+    assert board[keys.LAPS] == 0
 
 
 def test_not_all_sensors_is_not_a_perpendicular_line(board, make_node):

@@ -17,9 +17,17 @@ class LapCheck(LinebotBehaviour):
     same, so odometry tells them apart: it is the start line when the sensor bar is within
     ``start_tolerance`` (the paper: 12.5 cm, half the distance to the next possible cross) of where
     the start line is — ``start_line_behind`` metres behind the robot's starting position, since
-    the robot is placed just after it. On a lap the odometry is re-anchored on the start line (the
-    paper resets it "to RESET the error"), and the heading is snapped to the start line's normal
-    when it is close to it. ``min_lap_distance`` of travel must separate two laps, so the start
+    the robot is placed just after it — and the robot crosses it within ``heading_tolerance``
+    degrees of the start line's normal (the way it is going round: forward, or back after an odd
+    number of turns). Odometry is only a hint: wheel slip turns its heading a few degrees a lap,
+    which moves the position it reports at the end of a lap by tens of centimetres. So the distance
+    that still counts grows by ``drift_per_metre`` for every metre travelled since the odometry was
+    last anchored, up to ``max_tolerance``; the heading test keeps a cross that is crossed another
+    way (a diagonal, a side of the track) from passing for the start line. Once a lap is missed
+    the next one is searched for with the larger tolerance, so one miss does not lose every lap
+    after it. On a lap the odometry is re-anchored on the start line (the paper resets it "to
+    RESET the error"), and the heading is snapped to the start line's normal when it is within
+    ``snap_heading`` of it. ``min_lap_distance`` of travel must separate two laps, so the start
     line is counted once, even after turning around on it. While the robot goes round an obstacle,
     and for ``after_obstacle`` metres after, nothing counts: rejoining the line means crossing it
     and sweeping the sensors over it, which looks like a perpendicular line.
@@ -35,8 +43,14 @@ class LapCheck(LinebotBehaviour):
         "start_line_behind": port(float, 0.10, "How far (m) behind the starting position the start line is.",
                                   low=-5.0, high=5.0),
         "min_lap_distance": port(float, 1.0, "Travel (m) needed between two laps.", low=0.0, high=1000.0),
-        "snap_heading": port(float, 20.0, "Snap the heading on a lap when within this many degrees.",
+        "snap_heading": port(float, 45.0, "Snap the heading on a lap when within this many degrees.",
                              low=0.0, high=180.0),
+        "heading_tolerance": port(float, 45.0, "Largest angle (degrees) between the heading and the start line's "
+                                  "normal for a line to count.", low=0.0, high=180.0),
+        "drift_per_metre": port(float, 0.05, "Growth (m per m travelled since the last lap) of the distance "
+                                "from the start line's position that counts.", low=0.0, high=1.0),
+        "max_tolerance": port(float, 0.5, "Largest distance (m) from the start line's position that counts.",
+                              low=0.0, high=5.0),
         "after_obstacle": port(float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts.",
                                low=0.0, high=5.0),
     }
@@ -49,6 +63,8 @@ class LapCheck(LinebotBehaviour):
         self._ahead = self.read(keys.ROBOT).line_sensor_ahead
         self._start = (-self.p.start_line_behind, 0.0)
         self._snap = math.radians(self.p.snap_heading)
+        self._heading_tolerance = math.radians(self.p.heading_tolerance)
+        self._max_tolerance = max(self.p.max_tolerance, self.p.start_tolerance)
 
     def reset_state(self) -> None:
         """No obstacle manoeuvre to wait out."""
@@ -68,14 +84,18 @@ class LapCheck(LinebotBehaviour):
         if not history.all_seen_within(distance, self.p.window):
             return Status.SUCCESS
         x, y, heading = self.read(keys.POSE)
+        nominal = 0.0 if self.read(keys.TURNED) % 2 == 0 else math.pi
+        if abs(wrap_angle(heading - nominal)) > self._heading_tolerance:
+            return Status.SUCCESS  # a line crossed another way than the start line is
         bar_x = x + self._ahead * math.cos(heading)
         bar_y = y + self._ahead * math.sin(heading)
-        if math.hypot(bar_x - self._start[0], bar_y - self._start[1]) > self.p.start_tolerance:
+        since_anchor = distance - self.read(keys.LAP_DISTANCE)
+        tolerance = min(self.p.start_tolerance + self.p.drift_per_metre * since_anchor, self._max_tolerance)
+        if math.hypot(bar_x - self._start[0], bar_y - self._start[1]) > tolerance:
             return Status.SUCCESS  # a cross somewhere else on the track
         self.write(keys.LAPS, self.read(keys.LAPS) + 1)
         self.write(keys.LAP_DISTANCE, distance)
         # Re-anchor: the sensor bar is on the start line now.
-        nominal = 0.0 if self.read(keys.TURNED) % 2 == 0 else math.pi
         if abs(wrap_angle(heading - nominal)) <= self._snap:
             heading_new = nominal
         else:
