@@ -47,7 +47,7 @@
       <RotateInPlace name="rotate right 90" angle="-90" speed="50"/>
       <ReactiveFallback name="round the obstacle">
         <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
-                            confirm_distance="0.004"/>
+                            confirm_distance="0.012"/>
         <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
                     speed="40" lost_range="40"/>
         <TurnCorner name="corner" forward="0.20" blind_forward="0.10" speed="40"/>
@@ -110,9 +110,10 @@
       <input_port name="start_line_behind" type="double" default="0.1">How far (m) behind the starting position the start line is.</input_port>
       <input_port name="min_lap_distance" type="double" default="1.0">Travel (m) needed between two laps.</input_port>
       <input_port name="snap_heading" type="double" default="45.0">Snap the heading on a lap when within this many degrees.</input_port>
-      <input_port name="heading_tolerance" type="double" default="45.0">Largest angle (degrees) between the heading and the start line's normal for a line to count.</input_port>
+      <input_port name="heading_tolerance" type="double" default="30.0">Largest angle (degrees) between the heading and the start line's normal for a line to count.</input_port>
       <input_port name="drift_per_metre" type="double" default="0.05">Growth (m per m travelled since the last lap) of the distance from the start line's position that counts.</input_port>
       <input_port name="max_tolerance" type="double" default="0.5">Largest distance (m) from the start line's position that counts.</input_port>
+      <input_port name="min_lit" type="int" default="4">Sensors that must see the line in one reading of the window.</input_port>
       <input_port name="after_obstacle" type="double" default="0.15">Travel (m) after an obstacle manoeuvre before a line counts.</input_port>
     </Action>
     <Action ID="ObstacleSlowDown">

@@ -268,6 +268,27 @@ class GroundHistory:
                 return False
         return True
 
+    def most_lit_within(self, distance: float, window: float) -> int:
+        """The most sensors on the line at once in one reading of the last ``window`` metres travelled.
+
+        A line across the bar lights all five sensors together while the bar is on it; a sweep over a
+        sharp corner lights them one or two at a time, and flipped bits fill in the rest only
+        spread over several readings.
+        """
+        limit = distance - window
+        most = 0
+        index = self._head
+        for _ in range(self.count):
+            if self._distance[index] < limit:
+                break
+            lit = sum(self._bits[index])
+            if lit > most:
+                most = lit
+            index -= 1
+            if index < 0:
+                index = self.size - 1
+        return most
+
     def position_back(self, distance_back: float) -> tuple[float, float] | None:
         """The odometry position recorded ``distance_back`` metres of travel ago, if still held.
 

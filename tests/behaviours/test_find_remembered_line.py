@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
 from py_trees.common import Status
@@ -12,6 +14,7 @@ from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.robot.config import DEFAULT_ROBOT
 
 AHEAD = DEFAULT_ROBOT.line_sensor_ahead
+REPO = Path(__file__).resolve().parents[2]
 
 
 def place_bar(board, bar_x: float, bar_y: float, heading: float, distance: float) -> None:
@@ -71,6 +74,34 @@ def test_a_flipped_bit_is_not_a_line(board, make_node):
     board[keys.LINE] = bits("00100")
     place_bar(board, -0.20, 1.20, -math.pi / 2, 3.006)
     assert tick(node) is Status.FAILURE  # the confirmation started again
+
+
+def shipped_confirm_distance(tree: str) -> str:
+    """The ``confirm_distance`` the shipped tree gives its FindRememberedLine."""
+    root = ET.parse(REPO / "trees" / tree).getroot()
+    (node,) = root.iter("FindRememberedLine")
+    return node.attrib["confirm_distance"]
+
+
+@pytest.mark.parametrize("tree", ["seed_agent.xml", "fast_straights.xml"])
+def test_the_shipped_trees_do_not_take_three_flipped_bits_for_a_line(board, make_node, tree):
+    """Challenge 2 at 5x line flips (1% a bit a period): going round the box at 0.25 m/s (2.5 mm a
+    period), three readings in a row each with some bit flipped on happen about once an obstacle
+    pass; with 4 mm to confirm they were taken for the line 20 cm beyond the real one, and the
+    rejoin turned the robot round. A real line under the bar stays seen for 2 cm of travel or more."""
+    node = make_node("FindRememberedLine", confirm_distance=shipped_confirm_distance(tree))
+    met_heading_west(board)
+    for i, reading in enumerate(["00100", "10000", "00010", "00000"]):
+        board[keys.LINE] = bits(reading)
+        place_bar(board, -0.20, 1.20, -math.pi / 2, 3.0 + 0.0025 * i)
+        assert tick(node) is Status.FAILURE
+    for i, reading in enumerate(["00100", "00110", "00100", "01100", "00100", "00100", "01000", "00100"]):
+        board[keys.LINE] = bits(reading)  # the line itself, crossed square on: 2 cm under the bar
+        place_bar(board, -0.20, 1.20, -math.pi / 2, 3.1 + 0.0025 * i)
+        if tick(node) is Status.SUCCESS:
+            break
+    else:
+        pytest.fail("the line itself was never confirmed")
 
 
 def test_interrupted_it_confirms_afresh(board, make_node):

@@ -180,3 +180,34 @@ def test_the_ground_history_moves_with_the_re_anchored_pose(board, make_node):
     expected = (new_x + rx * math.cos(turn) - ry * math.sin(turn), new_y + rx * math.sin(turn) + ry * math.cos(turn))
     assert history.position_back(0.10) == pytest.approx(expected, abs=1e-9)
     assert expected != pytest.approx(before, abs=1e-3)  # the frame did move
+
+
+def test_a_sharp_corner_swept_with_flipped_bits_is_not_a_perpendicular_line(board, make_node):
+    """Challenge 3 at 5x line flips: coming down the last side, the bar meets the corner's leg
+    (``11110``), turns onto it seeing one sensor at a time, and a flipped bit lights the last one;
+    every sensor saw the line within the window, never more than four... here three at once."""
+    node = make_node("LapCheck", min_lit="4")
+    history = board[keys.GROUND_HISTORY]
+    x, y = -0.10 - AHEAD + 0.30, 0.0  # within the tolerance that 8 m of travel allows
+    for i, text in enumerate(["00100", "11100", "11100", "00000", "10000", "10001", "11000"]):
+        history.push(bits(text), x, y, 7.96 + 0.005 * i)
+    board[keys.DISTANCE] = 7.99
+    board[keys.POSE] = (x, y, 0.0)
+    tick(node)
+    assert board[keys.LAPS] == 0
+    history.push(bits("11110"), x, y, 7.995)  # four at once: the start line, one bit flipped off
+    board[keys.DISTANCE] = 7.995
+    tick(node)
+    assert board[keys.LAPS] == 1
+
+
+def test_the_heading_must_be_within_30_degrees_of_the_start_lines_normal(board, make_node):
+    node = make_node("LapCheck")
+    heading = math.radians(40)  # mid-turn out of a corner: not how the start line is crossed
+    cross_bar(board, x=-0.10 - AHEAD * math.cos(heading), y=-AHEAD * math.sin(heading), heading=heading,
+              travelled=7.0)
+    tick(node)
+    assert board[keys.LAPS] == 0
+    node = make_node("LapCheck", heading_tolerance="45")
+    tick(node)
+    assert board[keys.LAPS] == 1

@@ -13,7 +13,10 @@ class LapCheck(LinebotBehaviour):
     """The paper's lap verification, checked every period whatever the robot is doing.
 
     A perpendicular line (the start line, or a cross) is when every sensor saw the line within the
-    last ``window`` metres travelled (the paper: within the last 30 readings). Crosses look the
+    last ``window`` metres travelled (the paper: within the last 30 readings) and at least
+    ``min_lit`` of them saw it in one reading: a line square across the bar lights them together,
+    while the bar sweeping over a sharp corner lights one or two at a time, and flipped bits can
+    make up the others of "every sensor within the window" but not of one reading. Crosses look the
     same, so odometry tells them apart: it is the start line when the sensor bar is within
     ``start_tolerance`` (the paper: 12.5 cm, half the distance to the next possible cross) of where
     the start line is — ``start_line_behind`` metres behind the robot's starting position, since
@@ -45,12 +48,13 @@ class LapCheck(LinebotBehaviour):
         "min_lap_distance": port(float, 1.0, "Travel (m) needed between two laps.", low=0.0, high=1000.0),
         "snap_heading": port(float, 45.0, "Snap the heading on a lap when within this many degrees.",
                              low=0.0, high=180.0),
-        "heading_tolerance": port(float, 45.0, "Largest angle (degrees) between the heading and the start line's "
+        "heading_tolerance": port(float, 30.0, "Largest angle (degrees) between the heading and the start line's "
                                   "normal for a line to count.", low=0.0, high=180.0),
         "drift_per_metre": port(float, 0.05, "Growth (m per m travelled since the last lap) of the distance "
                                 "from the start line's position that counts.", low=0.0, high=1.0),
         "max_tolerance": port(float, 0.5, "Largest distance (m) from the start line's position that counts.",
                               low=0.0, high=5.0),
+        "min_lit": port(int, 4, "Sensors that must see the line in one reading of the window.", low=1, high=5),
         "after_obstacle": port(float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts.",
                                low=0.0, high=5.0),
     }
@@ -83,6 +87,8 @@ class LapCheck(LinebotBehaviour):
         history = self.read(keys.GROUND_HISTORY)
         if not history.all_seen_within(distance, self.p.window):
             return Status.SUCCESS
+        if history.most_lit_within(distance, self.p.window) < self.p.min_lit:
+            return Status.SUCCESS  # the sensors saw the line one by one: a corner swept, or noise
         x, y, heading = self.read(keys.POSE)
         nominal = 0.0 if self.read(keys.TURNED) % 2 == 0 else math.pi
         if abs(wrap_angle(heading - nominal)) > self._heading_tolerance:
