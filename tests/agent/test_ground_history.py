@@ -147,3 +147,12 @@ def test_the_local_sweep_search_agrees_with_a_scan_of_the_whole_history() -> Non
         low, high = dists[oldest] - SWEEP_DISTANCE, dists[newest] + SWEEP_DISTANCE
         full = any(e[inner] and low <= d <= high for e, d in zip(entries, dists, strict=True))
         assert GroundHistory._swept(entries, dists, newest, oldest, inner) == full
+
+
+def test_most_lit_within_counts_one_reading_at_a_time() -> None:
+    history = GroundHistory(10)
+    for i, text in enumerate(["11111", "00100", "11000", "00011", "10001"]):
+        history.push(tuple(c == "1" for c in text), 0.0, 0.0, 0.01 * i)
+    assert history.all_seen_within(0.04, 0.035)  # every sensor, spread over several readings ...
+    assert history.most_lit_within(0.04, 0.035) == 2  # ... never more than two at once
+    assert history.most_lit_within(0.04, 0.05) == 5  # the window reaches the full bar
