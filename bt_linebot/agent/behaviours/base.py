@@ -111,7 +111,7 @@ class LinebotBehaviour(BehaviourWithPorts):
         **kwargs: Passed on to :class:`py_trees.ports.BehaviourWithPorts`.
     """
 
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
+    OUTPUT_PORTS: dict[str, PortInformation] = {}
     """Parameters are inputs; what a node produces goes to the blackboard keys in ``WRITES``."""
     READS: ClassVar[tuple[str, ...]] = ()
     WRITES: ClassVar[tuple[str, ...]] = ()
@@ -200,7 +200,7 @@ class LinebotBehaviour(BehaviourWithPorts):
         """Entered (again) from a non-running status: subclasses reset their per-activation state."""
 
     def setup(self, **kwargs: Any) -> None:
-        """Read the ports once and prepare the blackboard path (py_trees calls this from ``BehaviourTree.setup``).
+        """Read the ports once and prepare the blackboard path (``BehaviourTree.setup`` calls this).
 
         The direct path unless an activity stream is on (the agent switches later as needed).
         """
