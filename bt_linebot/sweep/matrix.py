@@ -10,7 +10,6 @@ once before anything runs.
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import hashlib
 import itertools
 import json
@@ -24,6 +23,7 @@ from pathlib import Path
 from bt_linebot.errors import Diagnostic, InputError
 from bt_linebot.robot.config import NoiseConfig
 from bt_linebot.scenario.world import World
+from bt_linebot.textio import closest
 from bt_linebot.sweep.settings import (
     Setting,
     apply_settings,
@@ -95,8 +95,8 @@ def parse_noise_scales(text: str, option: str = "--noise-scale") -> list[NoiseSe
         source = source.strip()
         number = number.strip()
         if equals and source not in sources:
-            close = difflib.get_close_matches(source, sources, n=1)
-            hint = f"; did you mean `{close[0]}`?" if close else ""
+            close = closest(source, sources)
+            hint = f"; did you mean `{close}`?" if close else ""
             raise InputError.single(option, 0, 0, f"unknown noise source {source!r} in {part!r}{hint} "
                                     f"(the sources: {', '.join(sources)})")
         what = f"the {source} scale" if equals else "a noise scale"

@@ -27,8 +27,10 @@ def bar_over(board, bar: tuple[float, float], heading: float, travelled: float) 
 
 
 def test_a_lap_at_a_heading_off_the_start_direction_places_the_bar_by_that_heading(board, make_node):
-    # Heading 1 rad (more than snap_heading off): the bar, 8 cm ahead along it, is on the start line.
-    node = make_node("LapCheck", start_tolerance="0.05")
+    # Heading 1 rad (more than snap_heading off; heading_tolerance widened to let it count): the
+    # bar, 8 cm ahead along it, is on the start line.
+    node = make_node("LapCheck", start_tolerance="0.05", drift_per_metre="0", heading_tolerance="90",
+                     snap_heading="20")
     bar_over(board, START, 1.0, 6.5)
     assert tick(node) is Status.SUCCESS
     assert board[keys.LAPS] == 1
@@ -37,8 +39,14 @@ def test_a_lap_at_a_heading_off_the_start_direction_places_the_bar_by_that_headi
 
 
 def test_a_cross_beside_the_start_line_is_not_it(board, make_node):
-    node = make_node("LapCheck")
+    # With the paper's fixed tolerance (no allowance for odometry drift) 30 cm to the side is a cross.
+    node = make_node("LapCheck", drift_per_metre="0")
     bar_over(board, (START[0], 0.30), 0.0, 6.5)  # level with the start line, 30 cm to the side
+    tick(node)
+    assert board[keys.LAPS] == 0
+    # With the default allowance (0.45 m after 6.5 m of travel): beyond max_tolerance, 0.6 m.
+    node = make_node("LapCheck")
+    bar_over(board, (START[0], 0.60), 0.0, 6.5)
     tick(node)
     assert board[keys.LAPS] == 0
 
