@@ -19,7 +19,10 @@ from pathlib import Path
 
 import pytest
 
-from bt_linebot.sweep import NoiseSourceScale, RunSpec, run_specs
+from bt_linebot.cli.run import make_agent
+from bt_linebot.runner import run_episode
+from bt_linebot.scenario import load_world
+from bt_linebot.sweep import NoiseSourceScale
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -27,9 +30,9 @@ REPO = Path(__file__).resolve().parents[2]
 @pytest.mark.parametrize(("challenge", "seed", "source"), [(3, 2, "slip"), (2, 2, "line_flip"), (3, 19, "line_flip")])
 @pytest.mark.parametrize("tree", ["seed_agent.xml", "fast_straights.xml"])
 def test_the_run_passes_at_five_times_the_noise(challenge: int, seed: int, source: str, tree: str) -> None:
-    spec = RunSpec(str(REPO / "scenarios" / f"challenge{challenge}.yaml"), tree=str(REPO / "trees" / tree),
-                   seed=seed, modifiers=(NoiseSourceScale(source, 5.0),))
-    (record,) = run_specs([spec])
-    assert record.error is None
-    assert record.passed, (record.cause, record.failed)
-    assert record.metrics["agent_laps"] == record.metrics["laps"]  # every lap seen, none made up
+    # The world as `bt-linebot sweep --noise-scale SOURCE=5` runs it; a fresh agent, as `bt-linebot run` builds it.
+    world = NoiseSourceScale(source, 5.0).apply(load_world(REPO / "scenarios" / f"challenge{challenge}.yaml"))
+    result = run_episode(world, make_agent(world, REPO / "trees" / tree), seed)
+    failed = [c.name for c in result.criteria if not c.passed]
+    assert result.passed, failed
+    assert result.belief["laps"] == result.metrics["laps"]  # every lap seen, none made up
