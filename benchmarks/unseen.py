@@ -12,6 +12,7 @@ Pass rates are deterministic; wall times measured on a shared machine are not.
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import sys
 import tempfile
@@ -51,7 +52,7 @@ def _run_one(job: tuple[str, str, str, int]) -> dict[str, Any]:
 
 
 def _through_sweep(files: list[Path], trees: list[Path], seeds: list[int], workers: int,
-                   deadline: float | None) -> list[dict[str, Any]]:
+                   deadline: float | None, emit: Any) -> list[dict[str, Any]]:
     from bt_linebot import sweep
 
     specs = sweep.build_matrix([str(f) for f in files], [str(t) for t in trees], seeds)
@@ -61,6 +62,7 @@ def _through_sweep(files: list[Path], trees: list[Path], seeds: list[int], worke
             out.append({"name": Path(r.scenario).stem, "tree": r.tree, "seed": r.seed, "passed": r.passed,
                         "failed": r.failed, "cause": r.cause, "lap_times": list(r.metrics.get("lap_times") or []),
                         "length": r.track_length, "error": r.error})
+            emit(out[-1])
             if deadline is not None and time.perf_counter() > deadline:
                 break
     return out
@@ -74,11 +76,15 @@ def main() -> int:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--budget", type=float, default=None, metavar="SECONDS",
                         help="stop after this much wall time and report the tracks whose runs all finished")
+    parser.add_argument("--tree", action="append", type=Path, default=None, metavar="FILE",
+                        help="measure only this tree (repeatable; default: every tree in trees/)")
+    parser.add_argument("--records", type=Path, default=None, metavar="FILE.jsonl",
+                        help="also write one JSON line per run (track, features, tree, seed, passed, cause)")
     args = parser.parse_args()
     from bt_linebot.generate import generate_track, parse_features
 
     seeds = [int(s) for s in args.seeds.split(",")]
-    trees = sorted((REPO / "trees").glob("*.xml"))
+    trees = [t.resolve() for t in args.tree] if args.tree else sorted((REPO / "trees").glob("*.xml"))
     chances = parse_features(FEATURES)
     started = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="unseen-") as tmp:
@@ -89,12 +95,22 @@ def main() -> int:
             path.write_text(track.text, encoding="utf-8")
             files.append(path)
         generated = time.perf_counter() - started
+        all_features = {t.name: t.features for t in tracks}
+        sink = args.records.open("w", encoding="utf-8") if args.records is not None else None
+
+        def emit(r: dict[str, Any]) -> None:
+            # Written as each run ends, so that an interrupted measurement still leaves its records.
+            if sink is not None:
+                sink.write(json.dumps({**r, "tree": Path(r["tree"]).name, "features": all_features[r["name"]]},
+                                      sort_keys=True) + "\n")
+                sink.flush()
+
         deadline = started + args.budget if args.budget is not None else None
         try:
             import bt_linebot.sweep  # noqa: F401
 
             engine = "sweep engine (LocalBackend)"
-            records = _through_sweep(files, trees, seeds, args.workers, deadline)
+            records = _through_sweep(files, trees, seeds, args.workers, deadline, emit)
         except ImportError:
             engine = "multiprocessing pool"
             jobs = [(str(f), str(t), f.stem, s) for f in files for t in trees for s in seeds]
@@ -102,6 +118,7 @@ def main() -> int:
             with get_context("spawn").Pool(args.workers) as pool:
                 for record in pool.imap(_run_one, jobs):
                     records.append(record)
+                    emit(record)
                     if deadline is not None and time.perf_counter() > deadline:
                         break
                 pool.terminate()
@@ -116,6 +133,8 @@ def main() -> int:
     wall = time.perf_counter() - started
     features = {t.name: t.features for t in tracks}
     _table(records, features, trees)
+    if sink is not None:
+        sink.close()
     if done < args.tracks:
         print(f"budget of {args.budget:g} s reached: {done} of {args.tracks} tracks completed (all their runs)")
     print(f"{len(tracks)} tracks (generate --seed {args.track_seed}, features {FEATURES}) x {len(trees)} trees x "

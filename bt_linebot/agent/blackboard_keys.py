@@ -73,6 +73,9 @@ the line beyond it is expected to continue on that arc."""
 OBSTACLE_LINE_HEADING: Final = "/obstacle/line_heading"
 """Odometry direction (radians) the line found beyond the obstacle is expected to run where the
 sensor bar found it: which way, and how far, to turn onto it."""
+OBSTACLE_GAP: Final = "/obstacle/gap"
+"""Whether the line beyond the obstacle was found as a gap (bool): the bar crossed where the line was
+expected with no line there, so the rejoin turns onto the expected direction and looks no further."""
 OBSTACLE_CORNERS: Final = "/obstacle/corners"
 """Corners turned since the obstacle was met (int)."""
 OBSTACLE_ACTIVE: Final = "/obstacle/active"
@@ -101,6 +104,7 @@ ALL_KEYS: Final[tuple[str, ...]] = (
     OBSTACLE_MET,
     OBSTACLE_CURVATURE,
     OBSTACLE_LINE_HEADING,
+    OBSTACLE_GAP,
     OBSTACLE_CORNERS,
     OBSTACLE_ACTIVE,
     OBSTACLE_WALL_SEEN,
@@ -137,6 +141,7 @@ def initial_values(robot: object) -> dict[str, object]:
         OBSTACLE_MET: (0.0, 0.0, 0.0),
         OBSTACLE_CURVATURE: 0.0,
         OBSTACLE_LINE_HEADING: 0.0,
+        OBSTACLE_GAP: False,
         OBSTACLE_CORNERS: 0,
         OBSTACLE_ACTIVE: False,
         OBSTACLE_WALL_SEEN: False,

@@ -164,3 +164,74 @@ def test_boxes_and_circles_at_the_start_and_end_of_curves_are_gone_round(case: s
                                   "box 0.2 at the end of a counter-clockwise curve of radius 0.3"])
 def test_the_fast_tree_goes_round_at_the_start_and_end_of_curves(case: str) -> None:
     assert_gone_round(run(curve_case(*ANYWHERE[case]), 2, FAST_TREE))
+
+
+# ---------------------------------------------------------------- within 0.5 m of a gap: before the
+# obstacle, the robot meets it in line following as on any straight; after it, the line it comes
+# back to may be short (the gap begins a few centimetres on, with the sweep onto the line still in
+# the ground history: taken for a tight curve, it spun the robot round onto the line it came on),
+# met where the bar's sweep circle finds it only in the gap (the rejoin turned 90 degrees past the
+# line and drove off), or not there at all (a gap just beyond: the robot went on round the obstacle
+# and back along the line it came on). On a 1.5 m straight, obstacle at 0.9 m, gap 0.20 m long.
+GAP_STRAIGHT = 1.5
+GAP_OBSTACLE_AT = 0.9
+GAP_LENGTH = 0.20
+
+GAP_OVAL = """
+version: 1
+name: {name}
+track:
+  path:
+    - straight: {straight}
+    - arc: {{radius: 0.4, angle: 180}}
+    - straight: {straight}
+    - arc: {{radius: 0.4, angle: 180}}
+  start_line: {{length: 0.30}}
+  gaps:
+    - {{at: {gap_at:.3f}, length: {gap_length}}}
+obstacles:
+  - {obstacle}
+challenge:
+  time_limit: 60
+  goal: [{{laps: 1}}, stop_at_start]
+"""
+
+
+def gap_case(kind: str, size: float, where: str, clearance: float) -> str:
+    """An obstacle with a gap ending ``clearance`` metres before its near edge or starting that far after its far edge."""
+    if where == "before":
+        gap_at = GAP_OBSTACLE_AT - size / 2 - clearance - GAP_LENGTH
+    else:
+        gap_at = GAP_OBSTACLE_AT + size / 2 + clearance
+    return GAP_OVAL.format(name=f"{kind} gap {where}", straight=GAP_STRAIGHT, gap_at=gap_at, gap_length=GAP_LENGTH,
+                           obstacle=shape(kind, size, GAP_OBSTACLE_AT))
+
+
+NEAR_A_GAP = {
+    f"{kind} {size} with a gap {clearance} m {where} it": (kind, size, where, clearance)
+    for kind, size, where, clearance in [
+        ("box", 0.20, "before", 0.05),
+        ("circle", 0.15, "before", 0.25),
+        ("box", 0.25, "before", 0.45),
+        ("circle", 0.25, "before", 0.05),
+        ("box", 0.15, "after", 0.05),
+        ("circle", 0.25, "after", 0.05),
+        ("circle", 0.15, "after", 0.25),
+        ("box", 0.15, "after", 0.25),
+        ("box", 0.25, "after", 0.45),
+        ("circle", 0.20, "after", 0.45),
+    ]
+}
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", list(NEAR_A_GAP))
+def test_an_obstacle_within_half_a_metre_of_a_gap_is_gone_round(case: str, seed: int) -> None:
+    assert_gone_round(run(gap_case(*NEAR_A_GAP[case]), seed))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", ["box 0.15 with a gap 0.05 m after it", "circle 0.15 with a gap 0.25 m after it",
+                                  "box 0.25 with a gap 0.45 m before it"])
+def test_the_fast_tree_goes_round_an_obstacle_near_a_gap(case: str, seed: int) -> None:
+    assert_gone_round(run(gap_case(*NEAR_A_GAP[case]), seed, FAST_TREE))

@@ -191,3 +191,58 @@ def test_on_the_measured_arc_the_line_heading_is_the_arcs(board, make_node):
     x, y = on_the_curve(1.4)
     assert confirm(board, node, x, y, math.pi) is Status.SUCCESS
     assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(1.4, abs=0.05)
+
+
+# ------------------------------------------------------------------ a gap just beyond the obstacle
+def cross_southward(board, node, x: float, lit=lambda y: False, heading: float = -math.pi / 2) -> list[Status]:
+    """Move the bar south across y = 1.20 (the remembered line, met heading west) at ``x``, a reading every 5 mm."""
+    statuses = []
+    for i in range(31):
+        y = 1.30 - 0.005 * i
+        board[keys.LINE] = bits("00100") if lit(y) else bits("00000")
+        place_bar(board, x, y, heading, 3.0 + 0.005 * i)
+        statuses.append(tick(node))
+        if statuses[-1] is Status.SUCCESS:
+            break
+    return statuses
+
+
+def test_the_expected_line_crossed_with_no_line_there_is_a_gap(board, make_node):
+    # Where a gap begins just beyond the obstacle the robot crossed the line's expected place with
+    # nothing to see, went on round the obstacle and came back along the line it came on.
+    node = make_node("FindRememberedLine", gap_margin="0.03")
+    met_heading_west(board)
+    board[keys.OBSTACLE_LINE_HEADING] = 0.0
+    statuses = cross_southward(board, node, -0.20)
+    assert statuses[-1] is Status.SUCCESS
+    assert len(statuses) == 27  # at y = 1.17: 3 cm past the line
+    assert board[keys.OBSTACLE_GAP] is True
+    assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(math.pi)
+
+
+def test_a_line_found_is_not_a_gap(board, make_node):
+    node = make_node("FindRememberedLine", gap_margin="0.03")
+    met_heading_west(board)
+    board[keys.OBSTACLE_GAP] = True
+    statuses = cross_southward(board, node, -0.20, lit=lambda y: abs(y - 1.20) < 0.01)
+    assert statuses[-1] is Status.SUCCESS
+    assert board[keys.OBSTACLE_GAP] is False
+
+
+@pytest.mark.parametrize("case", ["off", "behind the meeting point", "crossed the wrong way", "on a curve",
+                                  "a line seen near"])
+def test_no_gap_where_the_line_cannot_be_one(board, make_node, case: str):
+    ports = {"gap_margin": "0.0" if case == "off" else "0.03"}
+    if case == "a line seen near":
+        ports["confirm_distance"] = "0.05"  # seen, not yet confirmed
+    node = make_node("FindRememberedLine", **ports)
+    met_heading_west(board)
+    x, heading = (0.45 if case == "behind the meeting point" else -0.20), -math.pi / 2
+    if case == "crossed the wrong way":
+        heading = math.pi / 2
+    if case == "on a curve":
+        board[keys.OBSTACLE_CURVATURE] = 2.5
+    lit = (lambda y: 1.205 <= y <= 1.215) if case == "a line seen near" else (lambda y: False)
+    statuses = cross_southward(board, node, x, lit, heading)
+    assert Status.SUCCESS not in statuses
+    assert board[keys.OBSTACLE_GAP] is False

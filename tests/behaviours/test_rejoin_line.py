@@ -168,5 +168,67 @@ def test_on_a_curve_the_turn_follows_the_bend(board, make_node):
     assert board[keys.COMMAND] == (40.0, -40.0)
     spin(board, node, -3.0, 40)  # 69 degrees, nothing seen
     assert node.status is Status.RUNNING
-    spin(board, node, -3.0, 5)  # 77 degrees: past 67 + 10
+    spin(board, node, -3.0, 5)  # 77 degrees: past 67 + 10, the search is over
+    assert board[keys.COMMAND] == (-40.0, 40.0)  # turning back to the direction chosen
+    spin(board, node, 3.0, 5)  # back to 68.8 degrees
+    assert node.status is Status.RUNNING
+    spin(board, node, 3.0, 2)  # 65.3 degrees
     assert node.status is Status.SUCCESS
+
+
+def test_not_found_by_the_end_of_the_search_it_turns_back_to_the_direction_chosen(board, make_node):
+    # Met at a slant a few centimetres before a gap, the axle stopped beside the line: the centre
+    # sensor's circle meets it only in the gap. Turning on past the line's direction and handing
+    # over there, gap crossing drove the robot off the track at right angles to the line.
+    node = make_node("RejoinLine", forward="0", overshoot="90")
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    spin(board, node, -3.0, 106)  # 182 degrees: past 90 + 90
+    assert node.status is Status.RUNNING
+    assert board[keys.COMMAND] == (-40.0, 40.0)
+    spin(board, node, 3.0, 53)  # back to 91 degrees
+    assert node.status is Status.RUNNING
+    spin(board, node, 3.0, 1)  # 89.4 degrees, heading south along the line
+    assert node.status is Status.SUCCESS
+    assert abs(math.degrees(board[keys.POSE][2]) + 90.0) < 3.0
+
+
+def test_a_gap_found_beyond_the_obstacle_is_turned_onto_and_no_further(board, make_node):
+    # "Choose the right line" found a gap where the line was expected: nothing to search for.
+    node = make_node("RejoinLine", forward="0", overshoot="90")
+    board[keys.OBSTACLE_GAP] = True
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    spin(board, node, -3.0, 52)  # 89 degrees
+    assert node.status is Status.RUNNING
+    spin(board, node, -3.0, 1)  # 91 degrees
+    assert node.status is Status.SUCCESS
+    assert board[keys.OBSTACLE_ACTIVE] is False
+
+
+def test_a_gap_with_a_line_under_the_bar_after_all_is_searched_for_as_any_line(board, make_node):
+    node = make_node("RejoinLine", overshoot="90")
+    board[keys.OBSTACLE_GAP] = True
+    drive_over(board, node, slanted(80.0), 0.08)
+    board[keys.LINE] = bits("00000")
+    spin(board, node, -3.0, 60)  # 103 degrees: past 90, still searching
+    assert node.status is Status.RUNNING
+    assert board[keys.COMMAND] == (40.0, -40.0)
+
+
+def test_the_sweep_onto_the_line_is_forgotten_by_the_ground_history(board, make_node):
+    # The outer sensors swept over the line while turning onto it: kept, a gap met a few
+    # centimetres on looked like a tight curve to that side, and tight-curve recovery spun the
+    # robot round onto the line it came on.
+    history = board[keys.GROUND_HISTORY]
+    for k in range(30):
+        history.push(bits("10000") if k % 2 else bits("00001"), 0.0, 0.0, 0.001 * k)
+    node = make_node("RejoinLine", forward="0")
+    board[keys.LINE] = bits("00000")
+    tick(node)
+    spin(board, node, -3.0, 20)
+    board[keys.LINE] = bits("00100")
+    spin(board, node, -3.0, 3)
+    assert node.status is Status.SUCCESS
+    assert history.count == 0
+    assert history.outer_weights(0.2) == (0, 0)

@@ -96,6 +96,15 @@ class FindRememberedLine(LinebotBehaviour):
     predicts nearly opposite to the robot's heading runs toward the obstacle (the other line of an
     obstacle over two lines, met on the obstacle's far side). On success it writes the expected
     direction of the line there, ``/obstacle/line_heading``, for the rejoin.
+
+    A gap (track interruption) may begin just beyond the obstacle, so that the line is not there to
+    be seen where the robot comes back to it; going on round, the robot would come back to the
+    line it came on. So when the remembered line is straight (the measured curvature at most
+    ``gap_curvature``: interruptions are on straights) it also succeeds when the bar crosses the
+    line's expected position — from its right to its left, past ``min_ahead``, at an allowed
+    crossing angle — and gets ``gap_margin`` metres beyond it without a line seen on the way (over
+    two readings or more, not one flipped bit) from ``tolerance`` before it. The rejoin then turns
+    onto the expected direction and gap crossing holds it.
     """
 
     INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
@@ -114,9 +123,13 @@ class FindRememberedLine(LinebotBehaviour):
                              low=-180.0, high=180.0),
         "bend_max_crossing": port(float, 120.0, "The same, for a line that only the bend either way places where it is.",
                                   low=-180.0, high=180.0),
+        "gap_margin": port(float, 0.0, "Distance (m) past a straight line's expected position, with no line seen, that makes it a gap (0: never).",
+                           low=0.0, high=0.5),
+        "gap_curvature": port(float, 1.0, "Largest measured curvature (1/m) of a line that may have a gap beyond the obstacle.",
+                              low=0.0, high=20.0),
     }
     READS = (keys.LINE, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CURVATURE, keys.OBSTACLE_CORNERS)
-    WRITES = (keys.OBSTACLE_LINE_HEADING,)
+    WRITES = (keys.OBSTACLE_LINE_HEADING, keys.OBSTACLE_GAP)
 
     def configure(self) -> None:
         """The bar's offset from the axle."""
@@ -125,17 +138,52 @@ class FindRememberedLine(LinebotBehaviour):
         self._bend_crossing = math.radians(self.p.bend_max_crossing)
 
     def reset_state(self) -> None:
-        """No line being confirmed."""
+        """No line being confirmed, no crossing of the expected line watched."""
         self._seen_since: float | None = None
+        # For gaps: the bar's last signed offset from the expected straight line, whether a line was
+        # seen near it since the bar came within ``tolerance``, and the run of readings seeing one.
+        self._last_left: float | None = None
+        self._seen_near = False
+        self._run = 0
+        self._watching: tuple[float, float, float] | None = None
+
+    def _gap_crossed(self, bar: tuple[float, float], heading: float, lit: bool) -> bool:
+        """Whether the bar just went ``gap_margin`` past the expected straight line with no line seen near it."""
+        margin = self.p.gap_margin
+        met, curvature = self.read(keys.OBSTACLE_MET), self.read(keys.OBSTACLE_CURVATURE)
+        if margin <= 0.0 or abs(curvature) > self.p.gap_curvature:
+            return False
+        if met != self._watching:  # a new obstacle: nothing watched yet
+            self._watching, self._last_left, self._seen_near, self._run = met, None, False, 0
+        # The straight line's continuation (the measured curvature is small: a straight's wobble).
+        along, left = _local(bar, met)
+        last, self._last_left = self._last_left, left
+        self._run = self._run + 1 if lit else 0
+        if left < -self.p.tolerance or last is None:
+            self._seen_near = False
+            return False
+        if self._run >= 2:
+            self._seen_near = True
+        if self._seen_near or not last <= margin < left or along <= self.p.min_ahead:
+            return False
+        clockwise = wrap_angle(heading - met[2])
+        return self.read(keys.OBSTACLE_CORNERS) >= self.p.min_corners and self._crossing[0] <= clockwise <= self._crossing[1]
 
     def step(self) -> Status:
         """Check the line under the sensors against the remembered one."""
-        if self.read(keys.OBSTACLE_CORNERS) < self.p.min_corners or True not in self.read(keys.LINE):
+        x, y, heading = self.read(keys.POSE)
+        bar = (x + self._ahead * math.cos(heading), y + self._ahead * math.sin(heading))
+        lit = True in self.read(keys.LINE)
+        if self._gap_crossed(bar, heading, lit):
+            self._seen_since = None
+            self._last_left = None
+            self.write(keys.OBSTACLE_LINE_HEADING, self.read(keys.OBSTACLE_MET)[2])
+            self.write(keys.OBSTACLE_GAP, True)
+            return Status.SUCCESS
+        if self.read(keys.OBSTACLE_CORNERS) < self.p.min_corners or not lit:
             # Kept across ticks (not in initialise: a failing condition is re-initialised every tick).
             self._seen_since = None
             return Status.FAILURE
-        x, y, heading = self.read(keys.POSE)
-        bar = (x + self._ahead * math.cos(heading), y + self._ahead * math.sin(heading))
         met, curvature = self.read(keys.OBSTACLE_MET), self.read(keys.OBSTACLE_CURVATURE)
         along, off, direction = match_line(bar, met, curvature, self.p.bend)
         _, measured_off, measured = match_line(bar, met, curvature)
@@ -158,5 +206,6 @@ class FindRememberedLine(LinebotBehaviour):
             # or one that began there, running anywhere between: take it as crossed square on, so
             # the rejoin turns right onto it and finds it with the centre sensor.
             self.write(keys.OBSTACLE_LINE_HEADING, measured if measured_off <= self.p.tolerance else heading - 0.5 * math.pi)
+            self.write(keys.OBSTACLE_GAP, False)
             return Status.SUCCESS
         return Status.FAILURE

@@ -25,8 +25,18 @@ class RejoinLine(LinebotBehaviour):
     along that axis it runs: the robot turns that way, on the spot, until the centre sensor sees
     the line — steadily, over ``confirm_turn`` degrees of rotation, so one flipped bit does not stop
     it off the line — not before ``min_turn`` degrees (at most half the expected turn) and at most
-    ``overshoot`` degrees past the expected turn (and never over ``max_turn``). It then clears
-    ``/obstacle/active`` and succeeds, handing back to line following.
+    ``overshoot`` degrees past the expected turn (and never over ``max_turn``). Not found by then
+    (the axle stopped beside the line and the centre sensor's circle meets it only in a gap), it
+    turns back to the direction it chose. For a gap found by "choose the right line"
+    (``/obstacle/gap``) with no line under the bar on the way, it turns onto the expected direction
+    and no further. It
+    then clears ``/obstacle/active`` and the ground history, and succeeds, handing back to line
+    following (or to gap crossing, which holds that heading).
+
+    The ground history is forgotten because what the sensors saw while going round and turning on
+    the spot says nothing of where the line goes: the bar swept its outer sensors over the line,
+    and a gap just beyond the obstacle, met a few centimetres later, looked like a tight curve to
+    that side; tight-curve recovery spun the robot round onto the line it came on.
 
     The expected direction alone was not enough: beyond an obstacle where a curve ends (or begins)
     the remembered arc says the line runs 20-40 degrees off the heading where it runs 70, and line
@@ -49,7 +59,8 @@ class RejoinLine(LinebotBehaviour):
         "still_seen": port(float, 0.02, "Travel (m) at the end of the forward stretch over which a line still seen runs along the heading.",
                            low=0.0, high=0.5),
     }
-    READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.OBSTACLE_LINE_HEADING)
+    READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.OBSTACLE_LINE_HEADING,
+             keys.OBSTACLE_GAP, keys.GROUND_HISTORY)
     WRITES = (keys.COMMAND, keys.OBSTACLE_ACTIVE)
 
     def configure(self) -> None:
@@ -77,6 +88,8 @@ class RejoinLine(LinebotBehaviour):
         """Start with the forward stretch."""
         self._goal: float | None = None
         self._turning = False
+        self._returning = False
+        self._back_to = 0.0
         self._seen_at: float | None = None
         # (distance, lateral offset) of the first and the last reading that saw the line, and the
         # readings that saw it in the last ``still_seen`` metres.
@@ -107,8 +120,10 @@ class RejoinLine(LinebotBehaviour):
         shift = self._last[1] - self._first[1]
         travel = max(self._last[0] - self._first[0], 1e-6)
         recent = [d for d in self._recent if d >= distance - self.p.still_seen]
-        if len(recent) >= 3 and abs(shift) <= self._aligned * travel:
-            return None  # still under the bar, less than aligned_turn off the heading
+        # Still under the bar at the end (not only in the last ``still_seen``: a gap may have cut
+        # off a line met at a slant just before it), less than aligned_turn off the heading.
+        if len(recent) >= 3 and recent[-1] >= distance - 0.25 * self.p.still_seen and abs(shift) <= self._aligned * travel:
+            return None
         # A line at a clockwise angle a from the heading moves tan(a) to the right across the bar per
         # metre advanced (square across, it is under every sensor at once). One gone, or moving
         # faster than at ``aligned_turn``, is steeper; it runs forward on the side it moved to or
@@ -124,6 +139,7 @@ class RejoinLine(LinebotBehaviour):
     def _done(self) -> Status:
         self.write(keys.COMMAND, (0.0, 0.0))
         self.write(keys.OBSTACLE_ACTIVE, False)
+        self.read(keys.GROUND_HISTORY).clear()
         return Status.SUCCESS
 
     def step(self) -> Status:
@@ -143,19 +159,35 @@ class RejoinLine(LinebotBehaviour):
                 return self._done()
             self._sign = 1.0 if turn > 0.0 else -1.0
             self._least = min(self._min_turn, 0.5 * abs(turn))
-            self._most = min(self._max_turn, abs(turn) + self._overshoot)
+            # A gap found by "choose the right line", and no line under the bar on the way: nothing
+            # to look for past the expected direction.
+            gap = self.read(keys.OBSTACLE_GAP) and self._first is None
+            self._most = min(self._max_turn, abs(turn) + (0.0 if gap else self._overshoot))
+            self._back_to = abs(turn)
             self._turning = True
             self._rotation.start(self.read(keys.POSE)[2])
         else:
             self._rotation.update(self.read(keys.POSE)[2])
         turned = self._sign * self._rotation.turned
-        if turned >= self._least and self.read(keys.LINE)[2]:
+        if (self._returning or turned >= self._least) and self.read(keys.LINE)[2]:
             if self._seen_at is None:
                 self._seen_at = turned
         else:
             self._seen_at = None
-        found = self._seen_at is not None and turned - self._seen_at >= self._confirm
-        if found or turned >= self._most:
+        if self._seen_at is not None and abs(turned - self._seen_at) >= self._confirm:
             return self._done()
+        if not self._returning and turned >= self._most:
+            if self._most <= self._back_to + 1e-9:
+                return self._done()
+            # Not found by the end of the search (the axle stopped beside the line, its centre
+            # sensor's circle meeting it only in a gap): turn back to the direction the line was
+            # expected to run, and let line following or gap crossing go on from there.
+            self._returning = True
+            self._seen_at = None
+        if self._returning:
+            if turned <= self._back_to:
+                return self._done()
+            self.write(keys.COMMAND, (self._sign * speed, -self._sign * speed))
+            return Status.RUNNING
         self.write(keys.COMMAND, (-self._sign * speed, self._sign * speed))
         return Status.RUNNING
