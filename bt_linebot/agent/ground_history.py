@@ -92,6 +92,17 @@ class GroundHistory:
         """Forget every reading."""
         self.__init__(self.size)  # type: ignore[misc]  # re-running __init__ is the one definition of empty
 
+    def forget_readings(self) -> None:
+        """Forget the readings (the paper's buffer) but not where each sensor last saw the line.
+
+        After a manoeuvre whose readings say nothing of the line's shape (the sweep onto the line
+        after an obstacle), recovery must not weigh them; the straight detector and the lap check
+        go on by ``last_seen`` as before.
+        """
+        last_seen = self.last_seen
+        self.clear()
+        self.last_seen = last_seen
+
     def push(self, bits: tuple[bool, ...], x: float, y: float, distance: float) -> None:
         """Record one reading.
 

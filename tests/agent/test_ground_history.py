@@ -147,3 +147,16 @@ def test_the_local_sweep_search_agrees_with_a_scan_of_the_whole_history() -> Non
         low, high = dists[oldest] - SWEEP_DISTANCE, dists[newest] + SWEEP_DISTANCE
         full = any(e[inner] and low <= d <= high for e, d in zip(entries, dists, strict=True))
         assert GroundHistory._swept(entries, dists, newest, oldest, inner) == full
+
+
+def test_forgetting_the_readings_keeps_where_each_sensor_last_saw_the_line():
+    history = GroundHistory(10)
+    history.push((True, False, False, False, True), 0.1, 0.0, 0.5)
+    history.push((False, False, True, False, False), 0.2, 0.0, 0.6)
+    history.forget_readings()
+    assert history.count == 0
+    assert history.outer_weights() == (0, 0)
+    assert history.position_back(0.0) is None
+    assert history.last_seen == [0.5, -math.inf, 0.6, -math.inf, 0.5]
+    history.push((False, True, False, False, False), 0.3, 0.0, 0.7)
+    assert history.count == 1 and history.newest() == (False, True, False, False, False)

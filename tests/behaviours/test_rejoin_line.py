@@ -232,3 +232,4 @@ def test_the_sweep_onto_the_line_is_forgotten_by_the_ground_history(board, make_
     assert node.status is Status.SUCCESS
     assert history.count == 0
     assert history.outer_weights(0.2) == (0, 0)
+    assert history.last_seen[0] == pytest.approx(0.029)  # the straight detector's memory is kept

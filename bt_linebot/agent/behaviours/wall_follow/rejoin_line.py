@@ -29,12 +29,11 @@ class RejoinLine(LinebotBehaviour):
     (the axle stopped beside the line and the centre sensor's circle meets it only in a gap), it
     turns back to the direction it chose. For a gap found by "choose the right line"
     (``/obstacle/gap``) with no line under the bar on the way, it turns onto the expected direction
-    and no further. It
-    then clears ``/obstacle/active`` and the ground history, and succeeds, handing back to line
-    following (or to gap crossing, which holds that heading).
+    and no further. It then clears ``/obstacle/active``, forgets the ground history's readings, and
+    succeeds, handing back to line following (or to gap crossing, which holds that heading).
 
-    The ground history is forgotten because what the sensors saw while going round and turning on
-    the spot says nothing of where the line goes: the bar swept its outer sensors over the line,
+    The readings are forgotten because what the sensors saw while going round and turning on the
+    spot says nothing of where the line goes: the bar swept its outer sensors over the line,
     and a gap just beyond the obstacle, met a few centimetres later, looked like a tight curve to
     that side; tight-curve recovery spun the robot round onto the line it came on.
 
@@ -139,7 +138,7 @@ class RejoinLine(LinebotBehaviour):
     def _done(self) -> Status:
         self.write(keys.COMMAND, (0.0, 0.0))
         self.write(keys.OBSTACLE_ACTIVE, False)
-        self.read(keys.GROUND_HISTORY).clear()
+        self.read(keys.GROUND_HISTORY).forget_readings()
         return Status.SUCCESS
 
     def step(self) -> Status:
