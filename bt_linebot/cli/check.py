@@ -16,7 +16,7 @@ import json
 import sys
 from typing import Any
 
-from rich.console import Console
+from rich.console import Console, JustifyMethod
 from rich.table import Table
 from rich.text import Text
 
@@ -79,7 +79,7 @@ def summary(file: str, world: World | None, error: InputError | None) -> dict[st
 
 
 def check_trees(args: argparse.Namespace) -> bool:
-    """Check the ``--tree`` files (and the ``--nodes`` files); print their problems; True when all are valid."""
+    """Check the ``--tree`` (and ``--nodes``) files; print their problems; True when all are valid."""
     registry = node_registry(args) if args.nodes or args.trees else None
     valid = True
     for path in args.trees:
@@ -129,15 +129,18 @@ def _plain(text: str) -> Text:
 
 def _table(records: list[dict[str, Any]]) -> None:
     console = Console()
-    if not console.is_terminal:
-        # Piped or captured: no terminal width to fit, so do not squeeze the table into 80 columns.
-        console = Console(width=200)
+    piped = not console.is_terminal
+    if piped:
+        # Piped or captured: no terminal width to fit, so do not squeeze the table into 80 columns
+        # (and, below, do not pad its lines to that width).
+        console = Console(width=200, color_system=None)
     table = Table(title="bt-linebot check", title_justify="left")
-    for column, justify in (
+    columns: tuple[tuple[str, JustifyMethod], ...] = (
         ("file", "left"), ("name", "left"), ("valid", "center"), ("length (m)", "right"), ("crosses", "right"),
         ("gaps", "right"), ("marks", "right"), ("obstacles", "right"), ("bounds (m)", "left"),
-    ):
-        table.add_column(column, justify=justify)  # type: ignore[arg-type]  # rich wants a Literal; these are its names
+    )
+    for column, justify in columns:
+        table.add_column(column, justify=justify)
     for r in records:
         if r["valid"]:
             table.add_row(
@@ -147,4 +150,9 @@ def _table(records: list[dict[str, Any]]) -> None:
         else:
             count = len(r["errors"])
             table.add_row(_plain(r["file"]), "", "[red]no[/red]", "", "", "", "", "", f"{count} error{'s' * (count != 1)}")
-    console.print(table)
+    if not piped:
+        console.print(table)
+        return
+    with console.capture() as captured:
+        console.print(table)
+    sys.stdout.write("".join(line.rstrip() + "\n" for line in captured.get().splitlines()))

@@ -198,7 +198,7 @@ challenge:
 
 
 def gap_case(kind: str, size: float, where: str, clearance: float) -> str:
-    """An obstacle with a gap ending ``clearance`` metres before its near edge or starting that far after its far edge."""
+    """An obstacle and a gap ending ``clearance`` m before its near edge or starting that far past its far one."""
     if where == "before":
         gap_at = GAP_OBSTACLE_AT - size / 2 - clearance - GAP_LENGTH
     else:
