@@ -235,3 +235,48 @@ def test_an_obstacle_within_half_a_metre_of_a_gap_is_gone_round(case: str, seed:
                                   "box 0.25 with a gap 0.45 m before it"])
 def test_the_fast_tree_goes_round_an_obstacle_near_a_gap(case: str, seed: int) -> None:
     assert_gone_round(run(gap_case(*NEAR_A_GAP[case]), seed, FAST_TREE))
+
+
+# ------------------------------------------------------- circles at the end of clockwise curves, the
+# middle of curves both ways, and boxes and circles of 0.15 and 0.25 m on a straight.
+MORE_PLACES = {
+    f"{kind} {size} at the {where} of a {'counter-' if turn > 0 else ''}clockwise curve of radius {radius}": (
+        kind, size, where, radius, turn)
+    for kind, size, where, radius, turn in [
+        ("circle", 0.15, "end", 0.3, -1),
+        ("circle", 0.20, "end", 0.4, -1),
+        ("circle", 0.25, "end", 0.3, -1),
+        ("box", 0.25, "end", 0.4, -1),
+        ("circle", 0.20, "middle", 0.4, 1),
+        ("box", 0.15, "middle", 0.3, -1),
+    ]
+}
+ON_A_STRAIGHT = {f"{kind} {size} on a straight": (kind, size) for kind, size in
+                 [("circle", 0.15), ("circle", 0.25), ("box", 0.15), ("box", 0.25)]}
+
+
+def more_text(case: str) -> str:
+    if case in ON_A_STRAIGHT:
+        kind, size = ON_A_STRAIGHT[case]
+        return oval(case, shape(kind, size, 0.6))
+    return curve_case(*MORE_PLACES[case])
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", [*MORE_PLACES, *ON_A_STRAIGHT])
+def test_circles_at_curve_ends_and_obstacles_on_straights_are_gone_round(case: str, seed: int) -> None:
+    assert_gone_round(run(more_text(case), seed))
+
+
+@pytest.mark.parametrize("case", [c for c in [*MORE_PLACES, *ON_A_STRAIGHT]
+                                  if c != "circle 0.15 at the end of a clockwise curve of radius 0.3"])
+def test_the_fast_tree_goes_round_circles_at_curve_ends_and_obstacles_on_straights(case: str) -> None:
+    assert_gone_round(run(more_text(case), 3, FAST_TREE))
+
+
+@pytest.mark.xfail(strict=True, reason="not solved: met coming off the curve, the small circle stays out of the "
+                   "front ranger's single ray until it reads its minimum (8 cm), and the fast tree, not slowed "
+                   "down (nothing seen under slow_range), touches it while stopping")
+@pytest.mark.parametrize("seed", [1, 2])
+def test_the_fast_tree_and_a_small_circle_at_the_end_of_a_tight_clockwise_curve(seed: int) -> None:
+    assert_gone_round(run(more_text("circle 0.15 at the end of a clockwise curve of radius 0.3"), seed, FAST_TREE))
