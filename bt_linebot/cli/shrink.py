@@ -24,9 +24,10 @@ def register(subparsers: Any) -> None:
     parser: argparse.ArgumentParser = subparsers.add_parser(
         "shrink",
         help="shrink a failing challenge to a smaller one that fails the same way",
-        description="Search for a smaller challenge that still fails with the same run-ending criterion: a simpler "
-        "goal, a short open track round the failing spot, fewer obstacles, gaps and marks, the shortest time limit. "
-        "Exit 0 written, 1 the scenario does not fail (nothing written), 2 invalid input.",
+        description="Search for a smaller challenge that still fails with the same run-ending criterion: "
+                    "a simpler goal, a short open track round the failing spot, fewer obstacles, gaps and "
+                    "marks, the shortest time limit. Exit 0 written, 1 the scenario does not fail "
+                    "(nothing written), 2 invalid input.",
     )
     parser.add_argument("scenario", metavar="SCENARIO", help="the failing challenge (YAML)")
     parser.add_argument("--seed", metavar="N", required=True, help="the seed it fails with")
@@ -42,6 +43,7 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Handle ``bt-linebot shrink``; returns the exit status."""
+    from bt_linebot.cli.outputs import OutputPlan
     from bt_linebot.cli.run import parse_seed, resolve_tree
     from bt_linebot.render.output import check_output_file, output_error, write_text
     from bt_linebot.scenario import load_world
@@ -51,10 +53,15 @@ def run(args: argparse.Namespace) -> int:
     assert seed is not None
     _workers(args.workers)
     out = check_output_file(args.output, (".yaml", ".yml"), option="-o")
-    if out.exists() and not args.force:
-        raise output_error(out, "-o: the file exists; give --force to replace it")
     world = load_world(args.scenario)
     tree = resolve_tree(args.tree, world)
+    plan = OutputPlan()  # even with --force, -o never replaces the scenario, a file it extends or the tree
+    plan.output("-o", out)
+    plan.scenario_inputs(world)
+    plan.input(tree, "the behaviour tree")
+    plan.check()
+    if out.exists() and not args.force:
+        raise output_error(out, "-o: the file exists; give --force to replace it")
     from bt_linebot.cli.run import make_agent
 
     make_agent(world, tree)  # a bad tree is a located error before any run
@@ -83,7 +90,8 @@ def run(args: argparse.Namespace) -> int:
         shrunk = shrinker.run()
     shrunk.runs = judge.runs
     write_text(out, shrunk_text(shrunk, source=args.scenario, seed=seed, tree=tree, out=out))
-    note(f"wrote {out}: {len(shrunk.removed)} simplification(s), still fails `{shrunk.cause}` ({judge.runs} runs)")
+    note(f"wrote {out}: {len(shrunk.removed)} simplification(s), still fails `{shrunk.cause}` "
+         f"({judge.runs} runs)")
     return 0
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
@@ -27,11 +26,10 @@ class EncoderHealth(LinebotBehaviour):
     period's commands, and writes the repaired observation back. Always succeeds.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "dead_distance": port(float, 0.02, "Model wheel travel (m) without a count that makes an encoder dead.", low=0.001, high=1.0),
         "min_counts": port(int, 20, "Counts the other encoder must give meanwhile.", low=1, high=10000),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
     READS = (keys.OBSERVATION, keys.ROBOT, keys.OUTPUT, keys.HEALTH)
     WRITES = (keys.OBSERVATION,)
     SERVICE = True

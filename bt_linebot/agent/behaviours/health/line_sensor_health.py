@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
@@ -67,7 +66,7 @@ class LineSensorHealth(LinebotBehaviour):
     repaired observation back. Always succeeds.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "lit_readings": port(int, 3, "Readings in a row an element must be the odd one lit (stuck at 1).", low=1, high=100),
         "min_lit_distance": port(float, 0.03, "Travel (m) an element must stay lit before it can be stuck at 1.", low=0.0, high=1.0),
         "dark_events": port(int, 2, "Times the line must pass an inner element unseen (stuck at 0).", low=1, high=20),
@@ -75,7 +74,6 @@ class LineSensorHealth(LinebotBehaviour):
         "outer_dark_distance": port(float, 0.3, "Travel (m) an outer element must be dark before a bar convicts it.", low=0.0, high=5.0),
         "infer_distance": port(float, 0.03, "Travel (m) after its neighbour that a masked element reads the line.", low=0.0, high=0.2),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
     READS = (keys.OBSERVATION, keys.DISTANCE, keys.HEALTH, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.OBSERVATION,)
     SERVICE = True

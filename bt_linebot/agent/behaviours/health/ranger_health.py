@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
@@ -40,13 +39,12 @@ class RangerHealth(LinebotBehaviour):
     Always succeeds.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "stuck_turn": port(float, 45.0, "Degrees turned with an unchanged reading that make a ranger stuck.", low=1.0, high=360.0),
         "stuck_travel": port(float, 0.10, "Forward travel (m) with an unchanged front reading that makes it stuck.", low=0.0, high=2.0),
         "sudden_range": port(int, 15, "Front range (cm) not believed when it appears from nothing.", low=0, high=100),
         "blind_side": port(int, 25, "Side range (cm) both sides must see for a silent front to be blind.", low=0, high=100),
     }
-    OUTPUT_PORTS: ClassVar[dict[str, PortInformation]] = {}
     READS = (keys.OBSERVATION, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.HEALTH, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.OBSERVATION,)
     SERVICE = True
