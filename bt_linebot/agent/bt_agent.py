@@ -225,7 +225,7 @@ class BehaviourTreeAgent:
         return self._label
 
     def belief(self) -> dict[str, object]:
-        """What the agent believes: its lap count, turn-arounds, whether it is done, its mode, what is broken."""
+        """What the agent believes: its lap count, turn-arounds, whether done, its mode, what is broken."""
         read = self._read
         health = read(keys.HEALTH)
         return {

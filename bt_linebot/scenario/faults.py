@@ -213,7 +213,7 @@ class Fault:
         return self.start <= time < self.end
 
     def to_dict(self) -> dict[str, object]:
-        """The fault as a scenario item (``{"line_sensor": {...}, "from": ..., "until": ...}``) plus its label."""
+        """The fault as a scenario item (``{"line_sensor": {...}, "from": t0, "until": t1}``) and label."""
         key = "index" if isinstance(self.target, int) else "side"
         return {
             self.device: {key: self.target, self.mode: self.value},

@@ -198,7 +198,7 @@ challenge:
 
 
 def gap_case(kind: str, size: float, where: str, clearance: float) -> str:
-    """An obstacle and a gap ending ``clearance`` m before its near edge or starting that far past its far one."""
+    """An obstacle, and a gap ending ``clearance`` m before its near edge or starting as far past its far."""
     if where == "before":
         gap_at = GAP_OBSTACLE_AT - size / 2 - clearance - GAP_LENGTH
     else:

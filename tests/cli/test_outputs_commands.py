@@ -111,8 +111,8 @@ def test_a_storage_that_is_a_pipe_is_refused_not_waited_on(files: Path, capsys, 
     name = storage.removeprefix("sqlite:///")
     os.mkfifo(files / name)
     assert refused(["tune", "oval.yaml", "--tree", "tree.xml", *TUNE, "-o", "t.xml", "--storage", storage], capsys) == [
-        f"{name}:0:0: error: --storage: is not a regular file (a pipe), not a study's storage; give a .db file or "
-        "a journal file"
+        f"{name}:0:0: error: --storage: is not a regular file (a pipe), not a study's storage; give a "
+        ".db file or a journal file"
     ]
 
 

@@ -48,7 +48,8 @@ def test_a_scenario_without_faults_has_none() -> None:
 def test_extends_the_same_track_with_a_dead_sensor(tmp_path: Path) -> None:
     mine = tmp_path / "broken.yaml"
     mine.write_text(
-        f"version: 1\nextends: {REPO / 'scenarios' / 'challenge3.yaml'}\nfaults:\n  - line_sensor: {{index: 4, stuck: 0}}\n"
+        f"version: 1\nextends: {REPO / 'scenarios' / 'challenge3.yaml'}\nfaults:\n  - line_sensor: "
+        "{index: 4, stuck: 0}\n"
     )
     world = load_world(mine)
     assert world.challenge == load_world(REPO / "scenarios" / "challenge3.yaml").challenge

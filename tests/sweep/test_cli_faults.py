@@ -1,4 +1,4 @@
-"""bt-linebot sweep --fault: a fault added to every run, validated like a scenario's, part of the run's identity."""
+"""bt-linebot sweep --fault: a fault added to every run, validated like a scenario's, part of its identity."""
 
 from __future__ import annotations
 

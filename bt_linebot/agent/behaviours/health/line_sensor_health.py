@@ -58,8 +58,8 @@ class LineSensorHealth(LinebotBehaviour):
     in a gap, is not followed out). Only a convicted element is repaired: a healthy robot's
     readings pass untouched, so a run without faults is bit for bit the run without this node (an
     outer element dead from the start is convicted by the start line, which the robot crosses
-    first). So line following runs on four elements with the lost one's position re-weighted in, the ground history
-    records the line where it went, and the start line still lights all five for the lap check.
+    first). So line following runs on four elements with the lost one's position re-weighted in, the ground
+    history records the line where it went, and the start line still lights all five for the lap check.
 
     Runs after ``UpdateOdometry`` (it measures travel) and before ``ReadSensors``, writing the
     repaired observation back. Always succeeds.
