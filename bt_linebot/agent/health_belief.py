@@ -55,14 +55,16 @@ class HealthBelief:
             ``{"device", "fault", "active": [t0, t1]}`` per belief held, in the order they began.
         """
         out: list[dict[str, object]] = []
-        open_: dict[str, dict[str, object]] = {}
+        open_: dict[str, tuple[float, dict[str, object]]] = {}  # device -> (since, its record)
         for time, device, label in self.history:
             held = open_.pop(device, None)
             if held is not None:
-                held["active"] = [held["active"][0], time]  # type: ignore[index]
+                since, record = held
+                record["active"] = [since, time]
             if label:
-                open_[device] = {"device": device, "fault": label, "active": [time, end]}
-                out.append(open_[device])
+                record = {"device": device, "fault": label, "active": [time, end]}
+                open_[device] = (time, record)
+                out.append(record)
         return out
 
     def to_list(self) -> list[dict[str, object]]:

@@ -3,9 +3,13 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+
+if TYPE_CHECKING:
+    from bt_linebot.agent.health_belief import HealthBelief
 
 SENSORS = 5
 CENTRE = 2
@@ -134,11 +138,11 @@ class LineSensorHealth(LinebotBehaviour):
             self.write(keys.OBSERVATION, observation._replace(line=line))
         return Status.SUCCESS
 
-    def _convict(self, i: int, value: int, health: object, time: float) -> None:
+    def _convict(self, i: int, value: int, health: HealthBelief, time: float) -> None:
         self._masked[i] = True
-        health.believe(f"line_sensor[{i}]", f"line_sensor[{i}] stuck {value}", time)  # type: ignore[attr-defined]
+        health.believe(f"line_sensor[{i}]", f"line_sensor[{i}] stuck {value}", time)
 
-    def _stuck_lit(self, raw: tuple[bool, ...], d: float, health: object, time: float, counts: bool) -> None:
+    def _stuck_lit(self, raw: tuple[bool, ...], d: float, health: HealthBelief, time: float, counts: bool) -> None:
         lit = _lit(raw, self._masked)
         odd = -1
         # Only a reading with a dark element between lit ones: paint wider than a line (the start
@@ -157,7 +161,9 @@ class LineSensorHealth(LinebotBehaviour):
             if self._lit_evidence[odd] >= self.p.lit_readings:
                 self._convict(odd, 1, health, time)
 
-    def _stuck_dark(self, raw: tuple[bool, ...], d: float, health: object, time: float, following: bool) -> None:
+    def _stuck_dark(
+        self, raw: tuple[bool, ...], d: float, health: HealthBelief, time: float, following: bool
+    ) -> None:
         masked = self._masked
         lit = _lit(raw, masked)
         for i in INNER:
