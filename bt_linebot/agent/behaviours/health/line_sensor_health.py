@@ -3,9 +3,13 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+
+if TYPE_CHECKING:
+    from bt_linebot.agent.health_belief import HealthBelief
 
 SENSORS = 5
 CENTRE = 2
@@ -59,8 +63,9 @@ class LineSensorHealth(LinebotBehaviour):
     in a gap, is not followed out). Only a convicted element is repaired: a healthy robot's
     readings pass untouched, so a run without faults is bit for bit the run without this node. (A
     robot placed past the start line, as in the four challenges, drives up to a lap with a dead
-    outer element unconvicted, and may lose the line at a sharp curve its way.) So line following runs on four elements with the lost one's position re-weighted in, the ground history
-    records the line where it went, and the start line still lights all five for the lap check.
+    outer element unconvicted, and may lose the line at a sharp curve its way.) So line following
+    runs on four elements with the lost one's position re-weighted in, the ground history records
+    the line where it went, and the start line still lights all five for the lap check.
 
     Runs after ``UpdateOdometry`` (it measures travel) and before ``ReadSensors``, writing the
     repaired observation back. Always succeeds.
@@ -135,11 +140,11 @@ class LineSensorHealth(LinebotBehaviour):
             self.write(keys.OBSERVATION, observation._replace(line=line))
         return Status.SUCCESS
 
-    def _convict(self, i: int, value: int, health: object, time: float) -> None:
+    def _convict(self, i: int, value: int, health: HealthBelief, time: float) -> None:
         self._masked[i] = True
-        health.believe(f"line_sensor[{i}]", f"line_sensor[{i}] stuck {value}", time)  # type: ignore[attr-defined]
+        health.believe(f"line_sensor[{i}]", f"line_sensor[{i}] stuck {value}", time)
 
-    def _stuck_lit(self, raw: tuple[bool, ...], d: float, health: object, time: float, counts: bool) -> None:
+    def _stuck_lit(self, raw: tuple[bool, ...], d: float, health: HealthBelief, time: float, counts: bool) -> None:
         lit = _lit(raw, self._masked)
         odd = -1
         # Only a reading with a dark element between lit ones: paint wider than a line (the start
@@ -158,7 +163,9 @@ class LineSensorHealth(LinebotBehaviour):
             if self._lit_evidence[odd] >= self.p.lit_readings:
                 self._convict(odd, 1, health, time)
 
-    def _stuck_dark(self, raw: tuple[bool, ...], d: float, health: object, time: float, following: bool) -> None:
+    def _stuck_dark(
+        self, raw: tuple[bool, ...], d: float, health: HealthBelief, time: float, following: bool
+    ) -> None:
         masked = self._masked
         lit = _lit(raw, masked)
         for i in INNER:
