@@ -144,3 +144,22 @@ def test_a_curve_across_the_heading_wrap_just_before_the_obstacle(board, make_no
     follow_arc(board, node, 2.5, 0.3)
     confirm(board, node)
     assert board[keys.OBSTACLE_CURVATURE] == pytest.approx(2.5, abs=0.05)
+
+
+def test_a_stretch_driven_by_another_behaviour_breaks_the_history(board, make_node):
+    # 5.5 cm and half a radian went by between two ticks (a recovery turn drove): not the line's curve.
+    node = make_node("ApproachObstacle")
+    follow_arc(board, node, 0.0, 0.2)
+    x, y, heading = board[keys.POSE]
+    board[keys.POSE] = (x, y, heading + 0.5)
+    board[keys.DISTANCE] = board[keys.DISTANCE] + 0.055
+    follow_arc(board, node, 0.0, 0.02)
+    confirm(board, node)
+    assert board[keys.OBSTACLE_CURVATURE] == 0.0
+
+
+def test_confirming_starts_a_manoeuvre_with_no_wall_seen_yet(board, make_node):
+    node = make_node("ApproachObstacle")
+    board[keys.OBSTACLE_WALL_SEEN] = True  # left over from the last obstacle
+    confirm(board, node)
+    assert board[keys.OBSTACLE_WALL_SEEN] is False
