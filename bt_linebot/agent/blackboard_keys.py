@@ -15,6 +15,8 @@ Writers, by key (a key with several writers says so):
   ``ApplyMotors`` writes ``OUTPUT`` which the wrapper returns.
 - ``/mission/*`` — ``LapCheck``, ``TurnAround``, ``StopOnStartLine``.
 - ``/obstacle/*`` — the wall-follow subtree's steps.
+- ``/health/faults`` — the health nodes (``EncoderHealth``, ``LineSensorHealth``, ``RangerHealth``),
+  which also rewrite ``/sensors/observation`` with the broken sensors masked.
 """
 
 from __future__ import annotations
@@ -73,6 +75,9 @@ the line beyond it is expected to continue on that arc."""
 OBSTACLE_LINE_HEADING: Final = "/obstacle/line_heading"
 """Odometry direction (radians) the line found beyond the obstacle is expected to run where the
 sensor bar found it: which way, and how far, to turn onto it."""
+OBSTACLE_GAP: Final = "/obstacle/gap"
+"""Whether the line beyond the obstacle was found as a gap (bool): the bar crossed where the line was
+expected with no line there, so the rejoin turns onto the expected direction and looks no further."""
 OBSTACLE_CORNERS: Final = "/obstacle/corners"
 """Corners turned since the obstacle was met (int)."""
 OBSTACLE_ACTIVE: Final = "/obstacle/active"
@@ -80,6 +85,10 @@ OBSTACLE_ACTIVE: Final = "/obstacle/active"
 OBSTACLE_WALL_SEEN: Final = "/obstacle/wall_seen"
 """Whether the wall follower has seen the wall since the last corner (bool): a corner met before
 any wall was seen is the paper's "blind corner", where the robot goes forward less."""
+
+# --- health: what the agent believes is broken ---------------------------------------------------
+HEALTH: Final = "/health/faults"
+"""A :class:`~bt_linebot.agent.health_belief.HealthBelief`: the sensors believed broken (mutable)."""
 
 ALL_KEYS: Final[tuple[str, ...]] = (
     OBSERVATION,
@@ -101,9 +110,11 @@ ALL_KEYS: Final[tuple[str, ...]] = (
     OBSTACLE_MET,
     OBSTACLE_CURVATURE,
     OBSTACLE_LINE_HEADING,
+    OBSTACLE_GAP,
     OBSTACLE_CORNERS,
     OBSTACLE_ACTIVE,
     OBSTACLE_WALL_SEEN,
+    HEALTH,
 )
 """Every key, so tests and the agent can check that nothing outside this list is used."""
 
@@ -117,6 +128,7 @@ def initial_values(robot: object) -> dict[str, object]:
     # Imported here: the history module is a leaf, but keeping this module import-free lets
     # anything import the key names cheaply.
     from bt_linebot.agent.ground_history import GroundHistory
+    from bt_linebot.agent.health_belief import HealthBelief
 
     return {
         ROBOT: robot,
@@ -137,9 +149,11 @@ def initial_values(robot: object) -> dict[str, object]:
         OBSTACLE_MET: (0.0, 0.0, 0.0),
         OBSTACLE_CURVATURE: 0.0,
         OBSTACLE_LINE_HEADING: 0.0,
+        OBSTACLE_GAP: False,
         OBSTACLE_CORNERS: 0,
         OBSTACLE_ACTIVE: False,
         OBSTACLE_WALL_SEEN: False,
+        HEALTH: HealthBelief(),
     }
 
 

@@ -1,5 +1,5 @@
 """``bt-linebot sweep SCENARIO_OR_DIR... [--tree FILE]... [--seeds SPEC] [--set TARGET.PORT=V1,V2,...]...
-[--noise-scale K1,K2,...] [--workers N] [--dask ADDRESS|local] [--results FILE.jsonl] [--resume]
+[--noise-scale K1,SOURCE=K2,...] [--workers N] [--dask ADDRESS|local] [--results FILE.jsonl] [--resume]
 [--json FILE|-] [--junit FILE] [--html DIR [--html-all]] [--quiet]``.
 
 Runs the matrix scenarios × trees × seeds × settings × noise scales on local worker processes or a
@@ -41,6 +41,7 @@ from bt_linebot.sweep import (
     prepare,
     summarize,
 )
+from bt_linebot.sweep.faults import parse_fault_options
 from bt_linebot.sweep.matrix import check_trees
 from bt_linebot.sweep.report import junit_xml, leaderboard_table, summary_table
 from bt_linebot.sweep.results import (
@@ -81,7 +82,11 @@ def register(subparsers: Any) -> None:
                         help="sweep a port: TARGET is a node's name or a node type (every node of it); "
                         "repeat for a grid")
     matrix.add_argument("--noise-scale", metavar="K1,K2,...", default="1",
-                        help="multiply every noise source by each K (default 1; 0 is noise off)")
+                        help="multiply every noise source by each K (default 1; 0 is noise off); SOURCE=K "
+                        "multiplies one source (motor, slip, line_flip, range_sigma): 1,slip=5,line_flip=5")
+    matrix.add_argument("--fault", metavar="YAML", action="append", default=[], dest="faults",
+                        help="add this fault to every run, written as a scenario's faults: item, e.g. "
+                        "'line_sensor: {index: 4, stuck: 0}'; repeat for several at once")
     add_nodes_option(matrix)
     execution = parser.add_argument_group("execution")
     execution.add_argument("--workers", metavar="N", default=None,
@@ -139,6 +144,7 @@ def plan(args: argparse.Namespace) -> Plan:
     parsed: dict[str, Any] = {}
     for name, parse in (("seeds", lambda: parse_seeds(args.seeds) if args.seeds is not None else [None]),
                         ("noise", lambda: parse_noise_scales(args.noise_scale)),
+                        ("faults", lambda: parse_fault_options(args.faults)),
                         ("settings", lambda: parse_settings(args.settings)),
                         ("workers", lambda: parse_workers(args.workers)),
                         ("found", lambda: discover(args.scenarios)),
@@ -153,7 +159,7 @@ def plan(args: argparse.Namespace) -> Plan:
     if problems:
         raise InputError(problems)
     specs = build_matrix(parsed["found"].files, trees=args.tree or [None], seeds=parsed["seeds"],
-                         settings=parsed["settings"], noise_scales=parsed["noise"])
+                         settings=parsed["settings"], noise_scales=parsed["noise"], modifiers=parsed["faults"])
     prepared = prepare(specs, args.nodes)
     result = Plan(prepared=prepared, skipped=parsed["found"].skipped, workers=parsed["workers"],
                   order={task.key: index for index, task in enumerate(prepared.tasks)})
@@ -163,24 +169,37 @@ def plan(args: argparse.Namespace) -> Plan:
 
 def check_outputs(args: argparse.Namespace, prepared: Prepared) -> dict[str, Path | None]:
     """Check every output path before the first run (no input is ever overwritten)."""
-    outputs: dict[str, Path | None] = {"results": check_results_file(args.results, prepared.inputs),
-                                       "json": None, "junit": None}
-    for name in ("json", "junit"):
-        value = getattr(args, name)
-        if value is not None and value != "-":
-            path = check_output_file(value, option=f"--{name}")
-            if path.resolve() in prepared.inputs or path.resolve() == outputs["results"].resolve():  # type: ignore[union-attr]
-                raise InputError.single(value, 0, 0, f"--{name}: this file is an input or the results file")
-            outputs[name] = path
     if args.junit == "-":
         raise InputError.single("--junit", 0, 0, "give a file name (only --json may write to stdout)")
     if args.html_all and args.html is None:
         raise InputError.single("--html-all", 0, 0, "needs --html DIR (where the replays go)")
+    guard_outputs(args, prepared)
+    outputs: dict[str, Path | None] = {"results": check_results_file(args.results), "json": None, "junit": None}
+    for name in ("json", "junit"):
+        value = getattr(args, name)
+        if value is not None and value != "-":
+            outputs[name] = check_output_file(value, option=f"--{name}")
     if args.html is not None:
         from bt_linebot.cli.run import check_snapshot_dir
 
         outputs["html"] = check_snapshot_dir(args.html, option="--html")
     return outputs
+
+
+def guard_outputs(args: argparse.Namespace, prepared: Prepared) -> None:
+    """Refuse an output naming an input of the sweep or another output (:mod:`bt_linebot.cli.outputs`)."""
+    from bt_linebot.cli.outputs import OutputPlan
+
+    plan = OutputPlan()
+    for option in ("results", "json", "junit"):
+        plan.output(f"--{option}", getattr(args, option))
+    if args.html is not None:
+        from bt_linebot.render.replay.sweep_pages import INDEX, RUNS
+
+        plan.output_dir("--html", args.html, owns=lambda name: name in (INDEX, RUNS))
+        plan.output_dir("--html", Path(args.html) / RUNS, owns=lambda name: name.lower().endswith(".html"))
+    plan.prepared_inputs(prepared)
+    plan.check()
 
 
 def resume(args: argparse.Namespace, the_plan: Plan) -> None:
@@ -214,7 +233,7 @@ def make_backend(args: argparse.Namespace, the_plan: Plan) -> Backend:
 
 
 def execute(args: argparse.Namespace, the_plan: Plan, backend: Backend) -> list[RunRecord]:
-    """Run the tasks, writing each record as it arrives; returns every record of the matrix, in matrix order."""
+    """Run the tasks, writing each record as it arrives; returns every record of the matrix, in order."""
     from rich.console import Console
     from rich.progress import (
         BarColumn,
@@ -264,12 +283,12 @@ def report(args: argparse.Namespace, the_plan: Plan, records: list[RunRecord]) -
                       markup=False)
     if to_stdout_json:
         sys.stdout.write(json.dumps(summary.to_dict(), indent=2) + "\n")
-    if the_plan.outputs.get("json") is not None:
-        write_text(the_plan.outputs["json"], json.dumps(summary.to_dict(), indent=2) + "\n")  # type: ignore[arg-type]
-        note(args, f"wrote {the_plan.outputs['json']}")
-    if the_plan.outputs.get("junit") is not None:
-        write_text(the_plan.outputs["junit"], junit_xml(records))  # type: ignore[arg-type]
-        note(args, f"wrote {the_plan.outputs['junit']}")
+    if (json_path := the_plan.outputs.get("json")) is not None:
+        write_text(json_path, json.dumps(summary.to_dict(), indent=2) + "\n")
+        note(args, f"wrote {json_path}")
+    if (junit_path := the_plan.outputs.get("junit")) is not None:
+        write_text(junit_path, junit_xml(records))
+        note(args, f"wrote {junit_path}")
     note(args, f"results: {the_plan.outputs['results']}")
     return summary
 
@@ -295,10 +314,10 @@ def sweep(args: argparse.Namespace) -> int:
     finally:
         backend.close()
     summary = report(args, the_plan, records)
-    if the_plan.outputs.get("html") is not None:
+    if (html_dir := the_plan.outputs.get("html")) is not None:
         from bt_linebot.render.replay.sweep_pages import write_sweep_pages
 
-        index = write_sweep_pages(the_plan.outputs["html"], summary, tasks, the_plan.prepared.worlds,  # type: ignore[arg-type]
+        index = write_sweep_pages(html_dir, summary, tasks, the_plan.prepared.worlds,
                                   all_runs=args.html_all, progress=lambda text: note(args, text))
         note(args, f"wrote {index}")
     return 0 if summary.all_passed else 1

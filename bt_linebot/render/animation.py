@@ -6,7 +6,8 @@ memory whatever the run's length. Each frame is drawn by blitting on one reused 
 drawn once as the background; the path so far is added to that background a piece at a time; the
 robot, its sensors and the texts are the only artists drawn per frame. GIF frames are quantised to one
 palette (built from the track and every colour an animated artist can take) and streamed to the file
-one at a time (:mod:`bt_linebot.render.gif`), so memory does not grow with the number of frames. MP4 frames are piped to ``ffmpeg`` (the program matplotlib's FFMpegWriter uses) when it is on PATH.
+one at a time (:mod:`bt_linebot.render.gif`), so memory does not grow with the number of frames. MP4 frames
+are piped to ``ffmpeg`` (the program matplotlib's FFMpegWriter uses) when it is on PATH.
 """
 
 from __future__ import annotations
@@ -15,10 +16,12 @@ import math
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
+from typing import cast
 
 import matplotlib
 import numpy as np
 from matplotlib.animation import FFMpegWriter
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection
 from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
@@ -76,7 +79,8 @@ def check_animation_target(path: str | Path, option: str = "--gif") -> Path:
     target = check_output_file(path, ANIMATION_SUFFIXES, option=option)
     if target.suffix.lower() == ".mp4" and not FFMpegWriter.isAvailable():
         raise output_error(
-            target, f"{option}: cannot write .mp4: matplotlib's FFMpegWriter needs ffmpeg on PATH; write a .gif instead"
+            target, f"{option}: cannot write .mp4: matplotlib's FFMpegWriter needs ffmpeg on PATH; write a "
+                    ".gif instead"
         )
     return target
 
@@ -140,6 +144,9 @@ class _Scene:
         self.clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, ha="left", va="top", fontsize=8, color="white",
                              family="monospace", fontweight="bold", zorder=15, animated=True,
                              bbox={"facecolor": "#000000", "edgecolor": "none", "pad": 2})
+        clock_box = self.clock.get_bbox_patch()
+        assert clock_box is not None  # made with bbox= just above
+        self.clock_box = clock_box
         ax.add_collection(self.path)
         ax.add_collection(self.rays)
         ax.add_patch(self.body)
@@ -152,7 +159,8 @@ class _Scene:
         self._lit, self._dark = _rgba(SENSOR_LIT), _rgba(SENSOR_DARK)
         self._ray_seen, self._ray_clear = _rgba(RAY_SEEN), _rgba(RAY_CLEAR, 0.45)
         # Lay out once, then freeze the layout so that blitting stays valid from frame to frame.
-        canvas = self.figure.canvas
+        # figure_for's figures are drawn on their own Agg canvas (render.figure.new_figure).
+        self.canvas = canvas = cast(FigureCanvasAgg, self.figure.canvas)
         canvas.draw()
         self.figure.set_layout_engine("none")
         self.background = canvas.copy_from_bbox(self.figure.bbox)
@@ -160,7 +168,7 @@ class _Scene:
 
     def frame(self, i: int) -> np.ndarray:
         """Draw the state at trace row *i* and return the RGB pixels (H, W, 3)."""
-        canvas = self.figure.canvas
+        canvas = self.canvas
         ax = self.ax
         canvas.restore_region(self.background)
         if i > self.drawn_until:
@@ -168,7 +176,7 @@ class _Scene:
             a, b = self.drawn_until, i
             start = np.column_stack([self.x[a:b], self.y[a:b]])
             end = np.column_stack([self.x[a + 1:b + 1], self.y[a + 1:b + 1]])
-            self.path.set_segments(np.stack([start, end], axis=1))
+            self.path.set_segments(list(np.stack([start, end], axis=1)))
             self.path.set_color(self.colour_table[self.label[a:b]])
             ax.draw_artist(self.path)
             self.background = canvas.copy_from_bbox(self.figure.bbox)
@@ -181,18 +189,20 @@ class _Scene:
         sy = y + self.ahead * s + self.lateral * c
         self.sensors.set_offsets(np.column_stack([sx, sy]))
         lit = self.line[i]
-        self.sensors.set_facecolors(np.where(lit[:, None], self._lit, self._dark))
+        # matplotlib's stubs leave out the (N, 4) RGBA array its colour setters take.
+        self.sensors.set_facecolor(np.where(lit[:, None], self._lit, self._dark))  # type: ignore[arg-type]
         angles = h + self.ranger_angles
         start = np.column_stack([x + self.radius * np.cos(angles), y + self.radius * np.sin(angles)])
         reach = self.ranges[i].astype(float) / 100.0  # whole cm to metres
         end = start + reach[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
-        self.rays.set_segments(np.stack([start, end], axis=1))
+        self.rays.set_segments(list(np.stack([start, end], axis=1)))
         seen = reach < self.ranger_max - 1e-6
-        self.rays.set_color(np.where(seen[:, None], self._ray_seen, self._ray_clear))
+        # The stubs again: an (N, 4) RGBA array.
+        self.rays.set_color(np.where(seen[:, None], self._ray_seen, self._ray_clear))  # type: ignore[arg-type]
         label = self.labels[self.label[i]] if self.labels else ""
         self.clock.set_text(f"t = {self.t[i]:6.2f} s  {label}")
         # The box takes the behaviour's colour, as its stretch of path does.
-        self.clock.get_bbox_patch().set_facecolor(self.colour_table[self.label[i]] if self.labels else "black")
+        self.clock_box.set_facecolor(self.colour_table[self.label[i]] if self.labels else "black")
         for artist in (self.rays, self.body, self.nose, self.sensors, self.clock):
             ax.draw_artist(artist)
         rgba = np.asarray(canvas.buffer_rgba())
@@ -201,9 +211,12 @@ class _Scene:
     def palette_colours(self) -> list[tuple[int, int, int]]:
         """Every flat colour an animated artist can take (so the GIF palette has each of them exactly)."""
         colours = [SENSOR_LIT, SENSOR_DARK, RAY_SEEN, RAY_CLEAR, BODY, "#000000", "#ffffff"]
-        rgb = [tuple(int(round(v * 255)) for v in _rgba(c)[:3]) for c in colours]
-        rgb += [tuple(int(round(v * 255)) for v in row[:3]) for row in self.colour_table]
-        return rgb  # type: ignore[return-value]  # matplotlib's stubs type the RGBA buffer loosely
+        return [_rgb8(_rgba(c)) for c in colours] + [_rgb8(row) for row in self.colour_table]
+
+
+def _rgb8(rgba: np.ndarray) -> tuple[int, int, int]:
+    red, green, blue = (int(round(v * 255)) for v in rgba[:3])
+    return red, green, blue
 
 
 def _rgba(colour: str, alpha: float = 1.0) -> np.ndarray:

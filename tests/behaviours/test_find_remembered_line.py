@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
 from py_trees.common import Status
@@ -12,6 +14,7 @@ from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.robot.config import DEFAULT_ROBOT
 
 AHEAD = DEFAULT_ROBOT.line_sensor_ahead
+REPO = Path(__file__).resolve().parents[2]
 
 
 def place_bar(board, bar_x: float, bar_y: float, heading: float, distance: float) -> None:
@@ -71,6 +74,34 @@ def test_a_flipped_bit_is_not_a_line(board, make_node):
     board[keys.LINE] = bits("00100")
     place_bar(board, -0.20, 1.20, -math.pi / 2, 3.006)
     assert tick(node) is Status.FAILURE  # the confirmation started again
+
+
+def shipped_confirm_distance(tree: str) -> str:
+    """The ``confirm_distance`` the shipped tree gives its FindRememberedLine."""
+    root = ET.parse(REPO / "trees" / tree).getroot()
+    (node,) = root.iter("FindRememberedLine")
+    return node.attrib["confirm_distance"]
+
+
+@pytest.mark.parametrize("tree", ["seed_agent.xml", "fast_straights.xml"])
+def test_the_shipped_trees_do_not_take_three_flipped_bits_for_a_line(board, make_node, tree):
+    """Challenge 2 at 5x line flips (1% a bit a period): going round the box at 0.25 m/s (2.5 mm a
+    period), three readings in a row each with some bit flipped on happen about once an obstacle
+    pass; with 4 mm to confirm they were taken for the line 20 cm beyond the real one, and the
+    rejoin turned the robot round. A real line under the bar stays seen for 2 cm of travel or more."""
+    node = make_node("FindRememberedLine", confirm_distance=shipped_confirm_distance(tree))
+    met_heading_west(board)
+    for i, reading in enumerate(["00100", "10000", "00010", "00000"]):
+        board[keys.LINE] = bits(reading)
+        place_bar(board, -0.20, 1.20, -math.pi / 2, 3.0 + 0.0025 * i)
+        assert tick(node) is Status.FAILURE
+    for i, reading in enumerate(["00100", "00110", "00100", "01100", "00100", "00100", "01000", "00100"]):
+        board[keys.LINE] = bits(reading)  # the line itself, crossed square on: 2 cm under the bar
+        place_bar(board, -0.20, 1.20, -math.pi / 2, 3.1 + 0.0025 * i)
+        if tick(node) is Status.SUCCESS:
+            break
+    else:
+        pytest.fail("the line itself was never confirmed")
 
 
 def test_interrupted_it_confirms_afresh(board, make_node):
@@ -302,3 +333,58 @@ def test_confirmed_after_exactly_confirm_distance(board, make_node):
     assert tick(node) is Status.FAILURE
     place_bar(board, -0.20, 1.21, -math.pi / 2, 3.0 + 0.0078125)
     assert tick(node) is Status.SUCCESS
+
+
+# ------------------------------------------------------------------ a gap just beyond the obstacle
+def cross_southward(board, node, x: float, lit=lambda y: False, heading: float = -math.pi / 2) -> list[Status]:
+    """Move the bar south across y = 1.20 (the remembered line, met heading west) at ``x``, every 5 mm."""
+    statuses = []
+    for i in range(31):
+        y = 1.30 - 0.005 * i
+        board[keys.LINE] = bits("00100") if lit(y) else bits("00000")
+        place_bar(board, x, y, heading, 3.0 + 0.005 * i)
+        statuses.append(tick(node))
+        if statuses[-1] is Status.SUCCESS:
+            break
+    return statuses
+
+
+def test_the_expected_line_crossed_with_no_line_there_is_a_gap(board, make_node):
+    # Where a gap begins just beyond the obstacle the robot crossed the line's expected place with
+    # nothing to see, went on round the obstacle and came back along the line it came on.
+    node = make_node("FindRememberedLine", gap_margin="0.03")
+    met_heading_west(board)
+    board[keys.OBSTACLE_LINE_HEADING] = 0.0
+    statuses = cross_southward(board, node, -0.20)
+    assert statuses[-1] is Status.SUCCESS
+    assert len(statuses) == 27  # at y = 1.17: 3 cm past the line
+    assert board[keys.OBSTACLE_GAP] is True
+    assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(math.pi)
+
+
+def test_a_line_found_is_not_a_gap(board, make_node):
+    node = make_node("FindRememberedLine", gap_margin="0.03")
+    met_heading_west(board)
+    board[keys.OBSTACLE_GAP] = True
+    statuses = cross_southward(board, node, -0.20, lit=lambda y: abs(y - 1.20) < 0.01)
+    assert statuses[-1] is Status.SUCCESS
+    assert board[keys.OBSTACLE_GAP] is False
+
+
+@pytest.mark.parametrize("case", ["off", "behind the meeting point", "crossed the wrong way", "on a curve",
+                                  "a line seen near"])
+def test_no_gap_where_the_line_cannot_be_one(board, make_node, case: str):
+    ports = {"gap_margin": "0.0" if case == "off" else "0.03"}
+    if case == "a line seen near":
+        ports["confirm_distance"] = "0.05"  # seen, not yet confirmed
+    node = make_node("FindRememberedLine", **ports)
+    met_heading_west(board)
+    x, heading = (0.45 if case == "behind the meeting point" else -0.20), -math.pi / 2
+    if case == "crossed the wrong way":
+        heading = math.pi / 2
+    if case == "on a curve":
+        board[keys.OBSTACLE_CURVATURE] = 2.5
+    lit = (lambda y: 1.205 <= y <= 1.215) if case == "a line seen near" else (lambda y: False)
+    statuses = cross_southward(board, node, x, lit, heading)
+    assert Status.SUCCESS not in statuses
+    assert board[keys.OBSTACLE_GAP] is False

@@ -17,7 +17,14 @@ const BLACKBOARD_ROWS = [
   ["turned", "turn-arounds done (/mission/turned); done: the mission is over (/mission/done)"],
   ["speed scale", "obstacle slow-down factor (/motors/speed_scale)"],
   ["motors", "the commands the agent answered with, left and right (-100..100)"],
+  ["faults", "the scenario's faults acting at this tick (the referee's view: the agent never sees this)"],
+  ["believed broken", "what the agent's health nodes believe is broken at this tick (/health/faults)"],
 ];
+
+// The labels of the faults whose spans ([[t0, t1], ...]) contain sim time t.
+function faultsAt(faults, t) {
+  return faults.filter((f) => f.active.some(([t0, t1]) => t0 <= t && t <= t1)).map((f) => f.label);
+}
 
 function setupBlackboard() {
   for (const [name, help] of BLACKBOARD_ROWS) {
@@ -71,6 +78,11 @@ function drawBlackboard(tick) {
   cell.turned.textContent = `${fmt(belief("turned", tick), 0)}` + (done > 0 ? ", done" : "");
   cell["speed scale"].textContent = fmt(belief("speed_scale", tick), 2);
   cell.motors.textContent = `${fmt(RUN.cmdLeft[tick], 1)} / ${fmt(RUN.cmdRight[tick], 1)}`;
+  const acting = faultsAt(DATA.faults.referee, RUN.t[tick]);
+  const believed = faultsAt(DATA.faults.agent, RUN.t[tick]);
+  cell.faults.textContent = acting.length ? acting.join(", ") : "none";
+  cell["believed broken"].textContent = believed.length ? believed.join(", ") : "none";
+  cell["believed broken"].classList.toggle("disagree", acting.join() !== believed.join());
 }
 
 function setupEvents() {
@@ -98,6 +110,7 @@ function drawEvents(tick) {
 }
 
 function setupLegend() {
+  document.getElementById("fault-legend").hidden = !(DATA.faults.referee.length || DATA.faults.agent.length);
   const legend = document.getElementById("behaviour-legend");
   const counts = new Array(RUN.labels.length).fill(0);
   for (let i = 0; i < RUN.steps; i++) counts[RUN.label[i]]++;

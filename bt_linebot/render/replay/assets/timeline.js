@@ -35,6 +35,24 @@ function drawStrip() {
     g.fillRect(x0, 0, Math.max(x1 - x0, 1), rect.height);
     i = j;
   }
+  // When faults acted (a dark red band at the bottom) and when the agent believed something broken
+  // (an orange band at the top): the two views side by side.
+  const band = Math.max(3, rect.height / 5);
+  const span = (faults, colour, y) => {
+    g.fillStyle = colour;
+    for (const fault of faults) {
+      for (const [t0, t1] of fault.active) {
+        const x0 = duration > 0 ? (t0 - RUN.t[0]) / duration * rect.width : 0;
+        const x1 = duration > 0 ? (t1 - RUN.t[0]) / duration * rect.width : rect.width;
+        g.fillRect(x0, y, Math.max(x1 - x0, 1), band);
+      }
+    }
+  };
+  span(DATA.faults.referee, "#8b0000", rect.height - band);
+  span(DATA.faults.agent, "#ff8c00", 0);
+  const titles = [...DATA.faults.referee.map((f) => `fault: ${f.label}`),
+    ...DATA.faults.agent.map((f) => `believed: ${f.label} from ${fmt(f.active[0][0], 2)} s`)];
+  strip.title = titles.join("\n");
 }
 
 function setupMarkers() {
