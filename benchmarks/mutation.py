@@ -9,8 +9,10 @@ the counts and the killed share of the mutants that were tested.
     pip install -e '.[mutation]'
     python benchmarks/mutation.py [--jobs N] [--report-only]
 
-Then ``mutmut results`` lists the survivors and ``mutmut show NAME`` shows one. Takes about an
-hour on two cores (1293 mutants). Target (issue 13): at least 90 % killed.
+Then ``mutmut results`` lists the survivors and ``mutmut show NAME`` shows one; ``mutmut run NAME...``
+re-tests just those (names may be globs), which is how to check that a new test kills its mutant.
+A full run takes about an hour on two shared cores (1539 mutants before the health nodes landed).
+Target (issue 13): at least 90 % killed.
 """
 
 from __future__ import annotations
