@@ -4,7 +4,8 @@
   University of Aveiro), as a behaviour tree in the BehaviorTree.CPP v4 format.
 
   Every control period the parallel ticks "sense and drive" and then "apply motors":
-    sense: odometry, line bits and ground history, lap check, obstacle slow-down;
+    sense: sensor health (a broken encoder, line element or ranger noticed and masked), odometry,
+           line bits and ground history, lap check, obstacle slow-down;
     drive: a ReactiveFallback tried in priority order, every period.
   The mission is a set of ports of the main tree, declared where BehaviorTree.CPP declares them:
   in the main tree's <SubTree> model in <TreeNodesModel> at the end, with challenge 1's values as
@@ -21,7 +22,10 @@
   <BehaviorTree ID="SeedAgent">
     <Parallel name="control step" success_count="1" failure_count="1">
       <ReactiveSequence name="sense and drive">
+        <EncoderHealth name="encoder health" dead_distance="0.02" min_counts="20"/>
         <UpdateOdometry name="odometry"/>
+        <LineSensorHealth name="line sensor health" lit_readings="3" dark_events="2"/>
+        <RangerHealth name="ranger health" stuck_turn="45" stuck_travel="0.10"/>
         <ReadSensors name="read sensors" history_size="100"/>
         <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>
@@ -74,6 +78,10 @@
       <input_port name="curvature_window" type="double" default="0.12">Travel (m) before the meeting point over which the line's curvature is measured.</input_port>
       <input_port name="max_curvature" type="double" default="8.0">Largest curvature (1/m) believed: a tighter bend is a wiggle.</input_port>
     </Action>
+    <Action ID="EncoderHealth">
+      <input_port name="dead_distance" type="double" default="0.02">Model wheel travel (m) without a count that makes an encoder dead.</input_port>
+      <input_port name="min_counts" type="int" default="20">Counts the other encoder must give meanwhile.</input_port>
+    </Action>
     <Action ID="FindRememberedLine">
         <input_port name="tolerance" type="double" default="0.1">Largest distance (m) from the remembered line's continuation.</input_port>
         <input_port name="min_ahead" type="double" default="0.25">Distance (m) along the remembered line past the meeting point before a line counts.</input_port>
@@ -116,9 +124,23 @@
       <input_port name="min_lit" type="int" default="4">Sensors that must see the line in one reading of the window.</input_port>
       <input_port name="after_obstacle" type="double" default="0.15">Travel (m) after an obstacle manoeuvre before a line counts.</input_port>
     </Action>
+    <Action ID="LineSensorHealth">
+      <input_port name="lit_readings" type="int" default="3">Readings in a row an element must be the odd one lit (stuck at 1).</input_port>
+      <input_port name="min_lit_distance" type="double" default="0.03">Travel (m) an element must stay lit before it can be stuck at 1.</input_port>
+      <input_port name="dark_events" type="int" default="2">Times the line must pass an inner element unseen (stuck at 0).</input_port>
+      <input_port name="cross_distance" type="double" default="0.02">Travel (m) within which the line passing an element counts.</input_port>
+      <input_port name="outer_dark_distance" type="double" default="0.3">Travel (m) an outer element must be dark before a bar convicts it.</input_port>
+      <input_port name="infer_distance" type="double" default="0.03">Travel (m) after its neighbour that a masked element reads the line.</input_port>
+    </Action>
     <Action ID="ObstacleSlowDown">
       <input_port name="slow_range" type="int" default="40">Front range (cm) under which to slow down.</input_port>
       <input_port name="factor" type="double" default="0.5">Speed multiplier while slowed (the paper: half).</input_port>
+    </Action>
+    <Action ID="RangerHealth">
+      <input_port name="stuck_turn" type="double" default="45.0">Degrees turned with an unchanged reading that make a ranger stuck.</input_port>
+      <input_port name="stuck_travel" type="double" default="0.1">Forward travel (m) with an unchanged front reading that makes it stuck.</input_port>
+      <input_port name="sudden_range" type="int" default="15">Front range (cm) not believed when it appears from nothing.</input_port>
+      <input_port name="blind_side" type="int" default="25">Side range (cm) both sides must see for a silent front to be blind.</input_port>
     </Action>
     <Action ID="ReadSensors">
       <input_port name="history_size" type="int" default="100">Readings kept in the ground history (the paper: 100).</input_port>

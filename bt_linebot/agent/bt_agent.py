@@ -225,12 +225,16 @@ class BehaviourTreeAgent:
         return self._label
 
     def belief(self) -> dict[str, object]:
-        """What the agent believes: its lap count, turn-arounds, whether it is done, its mode."""
+        """What the agent believes: its lap count, turn-arounds, whether it is done, its mode, what is broken."""
         read = self._read
+        health = read(keys.HEALTH)
         return {
             "laps": int(read(keys.LAPS)),
             "turned": int(read(keys.TURNED)),
             "done": bool(read(keys.DONE)),
             "mode": "obstacle" if read(keys.OBSTACLE_ACTIVE) else "follow_line",
             "activity": self._label,
+            "faults": health.labels(),
+            "fault_beliefs": health.to_list(),
+            "fault_history": health.spans(),
         }

@@ -4,7 +4,8 @@ Each ranger casts a segment of ``ranger_max`` from the body's edge along its ang
 ``segment_query_first`` through :meth:`ObstacleField.cast`), only when the obstacle grid says an
 obstacle is within reach of the robot; otherwise every ranger reads its maximum without a cast.
 Noise is additive (one normal per ranger, drawn by the simulation's generator) and the reading is
-clipped to ``ranger_min..ranger_max``.
+clipped to ``ranger_min..ranger_max``. A broken ranger (a scenario's ``faults``) then reports what
+:meth:`bt_linebot.sim.faults.FaultSchedule.ranges` says it would.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import math
 
 from bt_linebot.robot.config import RobotConfig
+from bt_linebot.sim.faults import FaultSchedule
 from bt_linebot.sim.obstacles import NEAR_RANGER, ObstacleField
 
 
@@ -21,10 +23,12 @@ class Rangers:
     Args:
         config: The robot (body radius, ranger angles and limits).
         field: The world's obstacles.
+        faults: The simulation's broken devices, if any (only its ranger faults act here).
     """
 
-    def __init__(self, config: RobotConfig, field: ObstacleField) -> None:
+    def __init__(self, config: RobotConfig, field: ObstacleField, faults: FaultSchedule | None = None) -> None:
         self.field = field
+        self.faults = faults
         self._body_radius = float(config.body_radius)
         self._min_cm = round(config.ranger_min * 100)
         self._max_cm = round(config.ranger_max * 100)
@@ -37,8 +41,17 @@ class Rangers:
         self.nothing = (self._max_cm, self._max_cm, self._max_cm)
         """The reading with no obstacle within reach."""
 
-    def read(self, x: float, y: float, c: float, s: float, normals: list[float]) -> tuple[int, int, int]:
-        """The readings at (x, y) heading (cos c, sin s); ``normals[4:7]`` are this step's ranger noise."""
+    def read(
+        self, x: float, y: float, c: float, s: float, normals: list[float], t: float = 0.0
+    ) -> tuple[int, int, int]:
+        """The readings at (x, y) heading (cos c, sin s) and sim time *t*; ``normals[4:7]`` are this
+        step's ranger noise."""
+        faults = self.faults
+        ranges = self._cast(x, y, c, s, normals)
+        return ranges if faults is None else faults.ranges(t, ranges)
+
+    def _cast(self, x: float, y: float, c: float, s: float, normals: list[float]) -> tuple[int, int, int]:
+        """The healthy rangers' readings."""
         field = self.field
         if not field.grid or not field.flags(x, y) & NEAR_RANGER:
             return self.nothing
