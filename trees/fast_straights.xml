@@ -51,7 +51,7 @@
       <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12"/>
       <RotateInPlace name="rotate right 90" angle="-90" speed="50"/>
       <ReactiveFallback name="round the obstacle">
-        <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0" gap_margin="0.03"
+        <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
                             confirm_distance="0.004"/>
         <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
                     speed="40" lost_range="40"/>
