@@ -135,6 +135,7 @@
         <input_port name="max_turn" type="double" default="200.0">Degrees to turn at most.</input_port>
         <input_port name="confirm_turn" type="double" default="2.0">Degrees over which the centre sensor must keep seeing the line.</input_port>
         <input_port name="still_seen" type="double" default="0.02">Travel (m) at the end of the forward stretch over which a line still seen runs along the heading.</input_port>
+        <input_port name="near_gaps" type="bool" default="false">Forget the ground history's readings on success, turn back to the direction chosen when the search finds nothing, and take a line as still under the bar only if seen at the very end (gaps near obstacles).</input_port>
     </Action>
     <Action ID="RotateInPlace">
       <input_port name="angle" type="double" default="-90.0">Rotation in degrees, counter-clockwise positive (-90: right).</input_port>

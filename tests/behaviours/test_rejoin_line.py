@@ -168,11 +168,7 @@ def test_on_a_curve_the_turn_follows_the_bend(board, make_node):
     assert board[keys.COMMAND] == (40.0, -40.0)
     spin(board, node, -3.0, 40)  # 69 degrees, nothing seen
     assert node.status is Status.RUNNING
-    spin(board, node, -3.0, 5)  # 77 degrees: past 67 + 10, the search is over
-    assert board[keys.COMMAND] == (-40.0, 40.0)  # turning back to the direction chosen
-    spin(board, node, 3.0, 5)  # back to 68.8 degrees
-    assert node.status is Status.RUNNING
-    spin(board, node, 3.0, 2)  # 65.3 degrees
+    spin(board, node, -3.0, 5)  # 77 degrees: past 67 + 10
     assert node.status is Status.SUCCESS
 
 
@@ -180,7 +176,7 @@ def test_not_found_by_the_end_of_the_search_it_turns_back_to_the_direction_chose
     # Met at a slant a few centimetres before a gap, the axle stopped beside the line: the centre
     # sensor's circle meets it only in the gap. Turning on past the line's direction and handing
     # over there, gap crossing drove the robot off the track at right angles to the line.
-    node = make_node("RejoinLine", forward="0", overshoot="90")
+    node = make_node("RejoinLine", forward="0", overshoot="90", near_gaps="true")
     board[keys.LINE] = bits("00000")
     tick(node)
     spin(board, node, -3.0, 106)  # 182 degrees: past 90 + 90
@@ -351,7 +347,7 @@ def test_the_sweep_onto_the_line_is_forgotten_by_the_ground_history(board, make_
     history = board[keys.GROUND_HISTORY]
     for k in range(30):
         history.push(bits("10000") if k % 2 else bits("00001"), 0.0, 0.0, 0.001 * k)
-    node = make_node("RejoinLine", forward="0")
+    node = make_node("RejoinLine", forward="0", near_gaps="true")
     board[keys.LINE] = bits("00000")
     tick(node)
     spin(board, node, -3.0, 20)

@@ -59,6 +59,9 @@ class RejoinLine(LinebotBehaviour):
         "still_seen": port(float, 0.02, "Travel (m) at the end of the forward stretch over which a "
                                         "line still seen runs along the heading.",
                            low=0.0, high=0.5),
+        "near_gaps": port(bool, False, "Forget the ground history's readings on success, turn back to the "
+                                       "direction chosen when the search finds nothing, and take a line as "
+                                       "still under the bar only if seen at the very end (gaps near obstacles)."),
     }
     READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.OBSTACLE_LINE_HEADING,
              keys.OBSTACLE_GAP, keys.GROUND_HISTORY)
@@ -123,7 +126,7 @@ class RejoinLine(LinebotBehaviour):
         recent = [d for d in self._recent if d >= distance - self.p.still_seen]
         # Still under the bar at the end (not only in the last ``still_seen``: a gap may have cut
         # off a line met at a slant just before it), less than aligned_turn off the heading.
-        at_the_end = bool(recent) and recent[-1] >= distance - 0.25 * self.p.still_seen
+        at_the_end = not self.p.near_gaps or (bool(recent) and recent[-1] >= distance - 0.25 * self.p.still_seen)
         if len(recent) >= 3 and at_the_end and abs(shift) <= self._aligned * travel:
             return None
         # A line at a clockwise angle a from the heading moves tan(a) to the right across the bar per
@@ -141,7 +144,8 @@ class RejoinLine(LinebotBehaviour):
     def _done(self) -> Status:
         self.write(keys.COMMAND, (0.0, 0.0))
         self.write(keys.OBSTACLE_ACTIVE, False)
-        self.read(keys.GROUND_HISTORY).forget_readings()
+        if self.p.near_gaps:
+            self.read(keys.GROUND_HISTORY).forget_readings()
         return Status.SUCCESS
 
     def step(self) -> Status:
@@ -179,7 +183,7 @@ class RejoinLine(LinebotBehaviour):
         if self._seen_at is not None and abs(turned - self._seen_at) >= self._confirm:
             return self._done()
         if not self._returning and turned >= self._most:
-            if self._most <= self._back_to + 1e-9:
+            if self._most <= self._back_to + 1e-9 or not self.p.near_gaps:
                 return self._done()
             # Not found by the end of the search (the axle stopped beside the line, its centre
             # sensor's circle meeting it only in a gap): turn back to the direction the line was
