@@ -24,6 +24,7 @@ from typing import Annotated, Any
 from pydantic import ConfigDict, Field, field_validator
 from pydantic_core import PydanticCustomError
 
+from bt_linebot.scenario.faults import FaultList
 from bt_linebot.scenario.challenge_model import GOAL_WORDS, Challenge, GoalItem, LapsStep
 from bt_linebot.scenario.obstacle_model import Box, Circle, ObstacleItem, Polygon
 from bt_linebot.scenario.quantities import (
@@ -65,6 +66,9 @@ class Scenario(Strict):
     agent: Agent = Field(Agent())
     challenge: Challenge = Field(Challenge())
     noise: NoiseSetting | None = Field(None, description="`off`, or a mapping of noise levels")
+    faults: FaultList = Field(
+        default_factory=list, description="broken sensors and motors, each with optional `from` / `until` seconds"
+    )
 
     @field_validator("version")
     @classmethod

@@ -17,6 +17,7 @@ from bt_linebot.errors import Diagnostic
 from bt_linebot.pose import Pose
 from bt_linebot.robot.config import NoiseConfig, RobotConfig
 from bt_linebot.scenario.centerline import CenterlineIndex, Primitive
+from bt_linebot.scenario.faults import Fault
 
 
 @dataclass(frozen=True)
@@ -96,6 +97,7 @@ class World:
         index: Per-chord arrays of the centre line for :func:`bt_linebot.scenario.geometry.project`
             and :func:`~bt_linebot.scenario.geometry.pose_at` (built from ``centerline`` when omitted).
         primitives: The path's segments as written (straight / arc / turn) with their s ranges.
+        faults: Broken sensors and motors (:class:`~bt_linebot.scenario.faults.Fault`), in file order.
         files: The scenario file and every file it extends, as named in diagnostics (none for a
             scenario given as text, except the files it extends).
         warnings: Located warnings: values the robot can hardly use, a challenge likely infeasible
@@ -126,6 +128,7 @@ class World:
     bounds: tuple[float, float, float, float]
     index: CenterlineIndex | None = field(default=None, repr=False, compare=False)
     primitives: tuple[Primitive, ...] = ()
+    faults: tuple[Fault, ...] = ()
     files: tuple[Path, ...] = ()
     warnings: tuple[Diagnostic, ...] = ()
 

@@ -149,6 +149,15 @@ def test_the_local_sweep_search_agrees_with_a_scan_of_the_whole_history() -> Non
         assert GroundHistory._swept(entries, dists, newest, oldest, inner) == full
 
 
+def test_most_lit_within_counts_one_reading_at_a_time() -> None:
+    history = GroundHistory(10)
+    for i, text in enumerate(["11111", "00100", "11000", "00011", "10001"]):
+        history.push(tuple(c == "1" for c in text), 0.0, 0.0, 0.01 * i)
+    assert history.all_seen_within(0.04, 0.035)  # every sensor, spread over several readings ...
+    assert history.most_lit_within(0.04, 0.035) == 2  # ... never more than two at once
+    assert history.most_lit_within(0.04, 0.05) == 5  # the window reaches the full bar
+
+
 def test_forgetting_the_readings_keeps_where_each_sensor_last_saw_the_line():
     history = GroundHistory(10)
     history.push((True, False, False, False, True), 0.1, 0.0, 0.5)

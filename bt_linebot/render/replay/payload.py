@@ -238,6 +238,20 @@ def events_data(result: Any, times: np.ndarray) -> list[dict[str, Any]]:
     return out
 
 
+def faults_data(result: Any) -> dict[str, list[dict[str, Any]]]:
+    """The scenario's faults with when each acted (the referee's view) beside what the agent believed
+    broken and when (its health nodes' beliefs), each as ``{"label", "active": [[t0, t1], ...]}``."""
+    referee = [{"label": str(f["label"]), "active": [[float(a), float(b)] for a, b in f["active"]]}
+               for f in getattr(result, "faults", [])]
+    end = float(result.trace.t[-1]) if len(result.trace.t) else 0.0
+    agent: dict[str, dict[str, Any]] = {}
+    for held in result.belief.get("fault_history", []):
+        t0, t1 = held["active"]
+        entry = agent.setdefault(str(held["fault"]), {"label": str(held["fault"]), "active": []})
+        entry["active"].append([float(t0), end if t1 is None else float(t1)])
+    return {"referee": referee, "agent": list(agent.values())}
+
+
 def report_html(result: Any) -> dict[str, str]:
     """The verdict table and the metrics line as the terminal shows them (rich's HTML export)."""
     from rich.console import Console
@@ -277,5 +291,6 @@ def build_payload(world: World, result: Any, recording: Recording) -> dict[str, 
         "beliefs": belief_data(recording, len(times)),
         "tree": tree_data(recording, trace),
         "events": events_data(result, times),
+        "faults": faults_data(result),
         "report": report_html(result),
     }

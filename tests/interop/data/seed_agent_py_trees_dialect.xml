@@ -19,7 +19,10 @@
                 start_line_behind="0.10">
     <Parallel name="control step" policy="success_on_one">
       <Sequence name="sense and drive" memory="false">
+        <EncoderHealth name="encoder health" dead_distance="0.02" min_counts="20"/>
         <UpdateOdometry name="odometry"/>
+        <LineSensorHealth name="line sensor health" lit_readings="3" dark_events="2"/>
+        <RangerHealth name="ranger health" stuck_turn="45" stuck_travel="0.10"/>
         <ReadSensors name="read sensors" history_size="100"/>
         <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>
