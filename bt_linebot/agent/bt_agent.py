@@ -20,7 +20,7 @@ from py_trees.common import Access, Status
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LabelBoard, LinebotBehaviour, direct_access
 from bt_linebot.agent.node_registry import NodeRegistry
-from bt_linebot.agent.quiet_composites import quieten
+from bt_linebot.agent.quiet_composites import direct_tick, quieten
 from bt_linebot.agent.tree_file import TreeFile
 from bt_linebot.robot.config import RobotConfig
 from bt_linebot.scenario.world import GoalStep, World
@@ -143,6 +143,8 @@ class BehaviourTreeAgent:
     def _build(self, root: py_trees.behaviour.Behaviour) -> None:
         quieten(root)  # composites' stop without py_trees' debug strings
         self.tree = py_trees.trees.BehaviourTree(root=root)
+        self._ticked_root = root
+        self._tick_root = direct_tick(root)
         self._nodes: list[LinebotBehaviour] = [n for n in root.iterate() if isinstance(n, LinebotBehaviour)]
         # Candidates for the label, in tree order: the leaves that drive the robot.
         self._labels = LabelBoard([n for n in self._nodes if not n.SERVICE])
@@ -203,11 +205,14 @@ class BehaviourTreeAgent:
         if tree.visitors:
             tree.tick()
         else:
-            # BehaviourTree.tick with no visitors, minus its full-tree walk that only feeds them.
+            # BehaviourTree.tick with no visitors, minus its full-tree walk that only feeds them, and
+            # with every node ticked by a plain call instead of nested generators (same steps).
             for handler in tree.pre_tick_handlers:
                 handler(tree)
-            for _ in tree.root.tick():
-                pass
+            if tree.root is not self._ticked_root:  # the tree was given another root since
+                self._ticked_root = tree.root
+                self._tick_root = direct_tick(tree.root)
+            self._tick_root()
             for handler in tree.post_tick_handlers:
                 handler(tree)
             tree.count += 1

@@ -30,6 +30,8 @@ import py_trees
 from py_trees.common import Access, Status
 from py_trees.ports import BehaviourWithPorts, PortInformation
 
+from bt_linebot.agent.quiet_composites import FRESH_ITERATOR
+
 
 __all__ = ["LinebotBehaviour", "Port", "PortInformation", "Status", "clip", "wrap_angle", "port"]
 
@@ -217,13 +219,21 @@ class LinebotBehaviour(BehaviourWithPorts):
     def configure(self) -> None:
         """Derive constants from ``self.p`` (override; called once after the ports are read)."""
 
+    iterator = FRESH_ITERATOR
+
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        """py_trees' ``Behaviour.tick`` without its per-tick debug strings.
+        """py_trees' ``Behaviour.tick`` without its per-tick debug strings (see :meth:`tick_direct`)."""
+        self.tick_direct()
+        yield self
+
+    def tick_direct(self) -> Status:
+        """One tick as py_trees' ``Behaviour.tick`` does it, without a generator; returns the new status.
 
         Same protocol: ``initialise`` when entered from a non-running status, ``update``, then
         ``stop`` on a terminal status. py_trees formats a debug message (enum formatting included)
         on every tick and stop even with logging off; over some twenty nodes at 100 Hz that was a
-        third of the agent's time.
+        third of the agent's time. The agent's quiet composites call this directly when nothing
+        visits the tree (:mod:`bt_linebot.agent.quiet_composites`).
         """
         was_running = self.status is Status.RUNNING
         if not was_running:
@@ -237,16 +247,15 @@ class LinebotBehaviour(BehaviourWithPorts):
         elif not was_running and self.label_board is not None:
             self.label_board.note(self, new_status)
         self.status = new_status
-        yield self
+        return new_status
 
     def stop(self, new_status: Status) -> None:
-        """py_trees' ``Behaviour.stop`` (terminate, set the status, renew the iterator) without logging."""
+        """py_trees' ``Behaviour.stop`` (terminate, set the status) without logging."""
         if self._terminates:
             self.terminate(new_status)
         if self.label_board is not None and new_status is not self.status:
             self.label_board.note(self, new_status)
         self.status = new_status
-        self.iterator = self.tick()
 
     def update(self) -> Status:
         """Tick: make sure the ports are read, then run :meth:`step`."""
