@@ -77,10 +77,12 @@ class ProgressTracker:
         """Project the robot's new position; returns ``(s, distance)`` and remembers them."""
         n = self._n
         closed = self.closed
+        ax, ay, dxs, dys, inv = self._ax, self._ay, self._dx, self._dy, self._inv
         i = self._chord
         best, t = self._dist2(i, x, y)
         # Walk to the local minimum among adjacent chords (bounded: it cannot cycle, each move is
-        # a strict improvement).
+        # a strict improvement). _dist2 is written out in the loop (the same arithmetic): a call
+        # per neighbour cost more than the sums, some five times a step.
         while True:
             move = -1
             for k in _NEIGHBOURS:
@@ -89,7 +91,15 @@ class ProgressTracker:
                     j %= n
                 elif j < 0 or j >= n:
                     continue
-                d2, tj = self._dist2(j, x, y)
+                px = x - ax[j]
+                py = y - ay[j]
+                dx = dxs[j]
+                dy = dys[j]
+                tj = (px * dx + py * dy) * inv[j]
+                tj = 0.0 if tj < 0.0 else (1.0 if tj > 1.0 else tj)
+                ex = px - tj * dx
+                ey = py - tj * dy
+                d2 = ex * ex + ey * ey
                 if d2 < best:
                     best, t, move = d2, tj, j
             if move < 0:

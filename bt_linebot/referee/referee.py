@@ -46,6 +46,10 @@ from bt_linebot.referee.progress import ProgressTracker
 from bt_linebot.scenario.world import World
 from bt_linebot.sim.obstacles import Contact
 
+_intersects_xy = getattr(shapely, "lib", shapely).intersects_xy
+"""shapely's C predicate: ``shapely.intersects_xy`` wraps it with argument handling that costs more than
+the test itself on one point (as :mod:`bt_linebot.sim.line_sensors` does for ``contains_xy``)."""
+
 __all__ = ["BACKWARD", "DIRECTION_NAMES", "END_REASON_CRITERION", "FORWARD", "Referee", "RefereeConfig"]
 
 GOAL_COMPLETE = "goal complete"
@@ -161,7 +165,7 @@ class Referee:
     def _near_obstacle(self, x: float, y: float) -> bool:
         """Whether (x, y) is within ``obstacle_clearance`` of an obstacle."""
         area = self._near_area
-        return area is not None and bool(shapely.intersects_xy(area, x, y))
+        return area is not None and bool(_intersects_xy(area, x, y))
 
     def _finish(self, reason: str) -> None:
         self._step.done = True
