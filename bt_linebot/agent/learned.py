@@ -8,9 +8,12 @@ ranges in whole cm, the encoder counts of the last control period and the sim ti
 
 from __future__ import annotations
 
-import numpy as np
+from typing import TYPE_CHECKING
 
 from bt_linebot.sim.observation import Observation
+
+if TYPE_CHECKING:
+    import numpy as np
 
 LINE = "line"
 RANGES = "ranges"
@@ -32,6 +35,8 @@ class ObservationArrays:
 
     def __call__(self, observation: Observation) -> dict[str, np.ndarray]:
         """The array form of *observation* (encoder counts since the last call)."""
+        import numpy as np  # here, not at the top: loading a tree (the Policy leaf) does not need numpy
+
         left, right = observation.encoders
         last_left, last_right = self._encoders
         self._encoders = observation.encoders

@@ -16,9 +16,9 @@ from pathlib import Path
 from typing import Any
 
 from bt_linebot.cli.agent_options import add_nodes_option, node_registry
+from bt_linebot.cli.result_cache import ResultCache
 from bt_linebot.errors import InputError
-from bt_linebot.render.output import check_output_file, write_bytes
-from bt_linebot.render.tree import FORMATS, check_format, render_tree
+from bt_linebot.render.formats import FORMATS, TEXT_FORMATS, check_format
 
 # File endings that name a format, for ``-o`` without ``--format``.
 _SUFFIX_FORMATS: dict[str, str] = {
@@ -71,12 +71,26 @@ def resolve_format(fmt: str | None, output: str | None) -> str:
 def run(args: argparse.Namespace) -> int:
     """Handle ``bt-linebot tree``; returns the exit status."""
     # Check where the picture goes before spending time on it.
-    target = check_output_file(args.output) if args.output is not None else None
+    target = None
+    if args.output is not None:
+        from bt_linebot.render.output import check_output_file
+
+        target = check_output_file(args.output)
     fmt = resolve_format(args.format, args.output)
     if target is None and fmt == "png":
         raise InputError.single("--format", 0, 0, "png is a binary format: give -o FILE to write it")
-    from bt_linebot.agent.tree_file import TreeFile  # the agent layer; imported when needed
-    from bt_linebot.agent.tree_warnings import tree_warnings
+    # Text on stdout from the built-in nodes: the answer of an earlier identical run, if any (with
+    # no output file, the output plan below has nothing to refuse).
+    cache = None
+    if target is None and fmt in TEXT_FORMATS and not getattr(args, "nodes", None):
+        cache = ResultCache.for_command(["tree", args.tree, fmt], args.tree)
+    cache_inputs = cache.inputs() if cache is not None else None
+    answer = cache.lookup(cache_inputs) if cache is not None else None
+    if answer is not None:
+        sys.stderr.write(answer[1])
+        sys.stdout.write(answer[0])
+        sys.stdout.flush()
+        return 0
     from bt_linebot.cli.outputs import OutputPlan
 
     plan = OutputPlan()
@@ -86,20 +100,32 @@ def run(args: argparse.Namespace) -> int:
         plan.input(node_file, "a node file (--nodes)")
     plan.check()
 
-    tree = TreeFile.read(args.tree, node_registry(args))
+    from bt_linebot.agent.tree_file import TreeFile  # the agent layer; imported when needed
+    from bt_linebot.agent.tree_warnings import tree_warnings
+    from bt_linebot.render.tree import render_tree
+
+    registry = node_registry(args)
+    tree = TreeFile.read(args.tree, registry)
+    warnings = ""
     if fmt == BTCPP:
         from bt_linebot.agent.btcpp_export import canonical_xml
 
         data = canonical_xml(tree).encode("utf-8")
     else:
         root = tree.build()
-        for caution in tree_warnings(args.tree, root):  # valid, but probably not meant
-            print(caution.format(), file=sys.stderr)
+        # Valid, but probably not meant.
+        warnings = "".join(caution.format() + "\n" for caution in tree_warnings(args.tree, root))
+        sys.stderr.write(warnings)
         data = render_tree(root, fmt)
     if target is None:
-        sys.stdout.write(data.decode("utf-8"))
+        text = data.decode("utf-8")
+        sys.stdout.write(text)
         sys.stdout.flush()
+        if cache is not None and not registry.user_tags():
+            cache.store(text, warnings, cache_inputs)
     else:
+        from bt_linebot.render.output import write_bytes
+
         write_bytes(target, data)
         print(f"wrote {target}", file=sys.stderr)
     return 0

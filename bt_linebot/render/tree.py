@@ -27,12 +27,13 @@ from typing import Any
 import py_trees
 from py_trees.common import Status
 
-from bt_linebot.errors import InputError
+# The formats live in a light module (the command checks --format before importing py_trees); re-exported.
+from bt_linebot.render.formats import FORMATS as FORMATS
+from bt_linebot.render.formats import GRAPH_FORMATS as GRAPH_FORMATS
+from bt_linebot.render.formats import TEXT_FORMATS as TEXT_FORMATS
+from bt_linebot.render.formats import check_format as check_format
 from bt_linebot.render.ports import describe_ports
 
-TEXT_FORMATS: tuple[str, ...] = ("unicode", "ascii")
-GRAPH_FORMATS: tuple[str, ...] = ("dot", "svg", "png")
-FORMATS: tuple[str, ...] = TEXT_FORMATS + GRAPH_FORMATS
 
 # Fill and font colours per recorded status. Running is blue (the branch the robot is in), not visited
 # is a pale grey with grey text so the eye skips it.
@@ -357,14 +358,6 @@ class TreeGraph:
             data = self._laid_out.draw(format=fmt)
         assert isinstance(data, bytes)
         return data
-
-
-def check_format(fmt: str, source: str = "--format") -> str:
-    """Return *fmt* lower-cased if it is one of :data:`FORMATS`, else raise a located error."""
-    value = fmt.lower()
-    if value not in FORMATS:
-        raise InputError.single(source, 0, 0, f"unknown tree format {fmt!r}; use one of {', '.join(FORMATS)}")
-    return value
 
 
 def render_tree(root: py_trees.behaviour.Behaviour, fmt: str) -> bytes:
