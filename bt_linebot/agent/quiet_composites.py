@@ -184,7 +184,9 @@ class Parallel(py_trees.composites.Parallel):
 
     def tick_direct(self) -> Status:
         """``Parallel.tick`` without generators; returns the new status."""
-        self.validate_policy_configuration()
+        policy = self.policy
+        if isinstance(policy, ParallelPolicy.SuccessOnSelected):  # the only policy it checks
+            self.validate_policy_configuration()
         children = self.children
         if self.status is not RUNNING:
             for child in children:
@@ -196,7 +198,6 @@ class Parallel(py_trees.composites.Parallel):
             self.current_child = None
             self.stop(SUCCESS)
             return self.status
-        policy = self.policy
         synchronise = policy.synchronise
         for child, tick in zip(children, _child_ticks(self)):
             if synchronise and child.status is SUCCESS:
@@ -204,7 +205,11 @@ class Parallel(py_trees.composites.Parallel):
             tick()
         new_status = RUNNING
         self.current_child = children[-1]
-        failed = next((child for child in children if child.status is FAILURE), None)
+        failed = None
+        for child in children:
+            if child.status is FAILURE:
+                failed = child
+                break
         if failed is not None:
             self.current_child = failed
             new_status = FAILURE

@@ -166,6 +166,7 @@ class LinebotBehaviour(BehaviourWithPorts):
         # Calls the tick can leave out (py_trees' terminate is a no-op; update only guards step).
         self._terminates = type(self).terminate is not py_trees.behaviour.Behaviour.terminate
         self._plain_update = type(self).update is LinebotBehaviour.update
+        self._plain_stop = type(self).stop is LinebotBehaviour.stop
         self.reset_state()
 
     def prepare_blackboard(self, checked: bool) -> None:
@@ -243,7 +244,13 @@ class LinebotBehaviour(BehaviourWithPorts):
         if new_status.__class__ is not Status:
             new_status = Status.INVALID
         if new_status is not Status.RUNNING:
-            self.stop(new_status)
+            if self._plain_stop:  # LinebotBehaviour.stop, written out (a call per finished tick saved)
+                if self._terminates:
+                    self.terminate(new_status)
+                if self.label_board is not None and new_status is not self.status:
+                    self.label_board.note(self, new_status)
+            else:
+                self.stop(new_status)
         elif not was_running and self.label_board is not None:
             self.label_board.note(self, new_status)
         self.status = new_status
