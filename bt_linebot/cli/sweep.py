@@ -163,24 +163,37 @@ def plan(args: argparse.Namespace) -> Plan:
 
 def check_outputs(args: argparse.Namespace, prepared: Prepared) -> dict[str, Path | None]:
     """Check every output path before the first run (no input is ever overwritten)."""
-    outputs: dict[str, Path | None] = {"results": check_results_file(args.results, prepared.inputs),
-                                       "json": None, "junit": None}
-    for name in ("json", "junit"):
-        value = getattr(args, name)
-        if value is not None and value != "-":
-            path = check_output_file(value, option=f"--{name}")
-            if path.resolve() in prepared.inputs or path.resolve() == outputs["results"].resolve():  # type: ignore[union-attr]
-                raise InputError.single(value, 0, 0, f"--{name}: this file is an input or the results file")
-            outputs[name] = path
     if args.junit == "-":
         raise InputError.single("--junit", 0, 0, "give a file name (only --json may write to stdout)")
     if args.html_all and args.html is None:
         raise InputError.single("--html-all", 0, 0, "needs --html DIR (where the replays go)")
+    guard_outputs(args, prepared)
+    outputs: dict[str, Path | None] = {"results": check_results_file(args.results), "json": None, "junit": None}
+    for name in ("json", "junit"):
+        value = getattr(args, name)
+        if value is not None and value != "-":
+            outputs[name] = check_output_file(value, option=f"--{name}")
     if args.html is not None:
         from bt_linebot.cli.run import check_snapshot_dir
 
         outputs["html"] = check_snapshot_dir(args.html, option="--html")
     return outputs
+
+
+def guard_outputs(args: argparse.Namespace, prepared: Prepared) -> None:
+    """Refuse an output that names an input of the sweep or another output (see :mod:`bt_linebot.cli.outputs`)."""
+    from bt_linebot.cli.outputs import OutputPlan
+
+    plan = OutputPlan()
+    for option in ("results", "json", "junit"):
+        plan.output(f"--{option}", getattr(args, option))
+    if args.html is not None:
+        from bt_linebot.render.replay.sweep_pages import INDEX, RUNS
+
+        plan.output_dir("--html", args.html, owns=lambda name: name in (INDEX, RUNS))
+        plan.output_dir("--html", Path(args.html) / RUNS, owns=lambda name: name.lower().endswith(".html"))
+    plan.prepared_inputs(prepared)
+    plan.check()
 
 
 def resume(args: argparse.Namespace, the_plan: Plan) -> None:
@@ -214,7 +227,7 @@ def make_backend(args: argparse.Namespace, the_plan: Plan) -> Backend:
 
 
 def execute(args: argparse.Namespace, the_plan: Plan, backend: Backend) -> list[RunRecord]:
-    """Run the tasks, writing each record as it arrives; returns every record of the matrix, in matrix order."""
+    """Run the tasks, writing each record as it arrives; returns every record of the matrix, in order."""
     from rich.console import Console
     from rich.progress import (
         BarColumn,
@@ -264,12 +277,12 @@ def report(args: argparse.Namespace, the_plan: Plan, records: list[RunRecord]) -
                       markup=False)
     if to_stdout_json:
         sys.stdout.write(json.dumps(summary.to_dict(), indent=2) + "\n")
-    if the_plan.outputs.get("json") is not None:
-        write_text(the_plan.outputs["json"], json.dumps(summary.to_dict(), indent=2) + "\n")  # type: ignore[arg-type]
-        note(args, f"wrote {the_plan.outputs['json']}")
-    if the_plan.outputs.get("junit") is not None:
-        write_text(the_plan.outputs["junit"], junit_xml(records))  # type: ignore[arg-type]
-        note(args, f"wrote {the_plan.outputs['junit']}")
+    if (json_path := the_plan.outputs.get("json")) is not None:
+        write_text(json_path, json.dumps(summary.to_dict(), indent=2) + "\n")
+        note(args, f"wrote {json_path}")
+    if (junit_path := the_plan.outputs.get("junit")) is not None:
+        write_text(junit_path, junit_xml(records))
+        note(args, f"wrote {junit_path}")
     note(args, f"results: {the_plan.outputs['results']}")
     return summary
 
@@ -295,10 +308,10 @@ def sweep(args: argparse.Namespace) -> int:
     finally:
         backend.close()
     summary = report(args, the_plan, records)
-    if the_plan.outputs.get("html") is not None:
+    if (html_dir := the_plan.outputs.get("html")) is not None:
         from bt_linebot.render.replay.sweep_pages import write_sweep_pages
 
-        index = write_sweep_pages(the_plan.outputs["html"], summary, tasks, the_plan.prepared.worlds,  # type: ignore[arg-type]
+        index = write_sweep_pages(html_dir, summary, tasks, the_plan.prepared.worlds,
                                   all_runs=args.html_all, progress=lambda text: note(args, text))
         note(args, f"wrote {index}")
     return 0 if summary.all_passed else 1
