@@ -19,7 +19,8 @@ never hidden behind an old answer.
 
 Where: ``$BT_LINEBOT_CACHE_DIR`` if set (empty: no cache), else ``$XDG_CACHE_HOME/bt-linebot``,
 else ``~/.cache/bt-linebot``; one small file per command and working directory (``marshal``, which
-needs no import), replaced when its inputs change. A cache that cannot be read or written is left alone: it only ever saves time.
+needs no import), replaced when its inputs change. A cache that cannot be read or written is left
+alone: it only ever saves time.
 """
 
 from __future__ import annotations
