@@ -50,6 +50,7 @@ CLAIMS: dict[str, frozenset[str]] = {
     "LapCheck": EVERY_TICK,
     "ObstacleSlowDown": EVERY_TICK,
     "SpeedUpOnStraights": EVERY_TICK,
+    "SpeedProfile": EVERY_TICK,
     "TurnCorner": EVERY_TICK,
     "RejoinLine": EVERY_TICK,
 }

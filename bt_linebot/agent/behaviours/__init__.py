@@ -16,6 +16,7 @@ from bt_linebot.agent.behaviours.odometry import UpdateOdometry
 from bt_linebot.agent.behaviours.policy import Policy
 from bt_linebot.agent.behaviours.read_sensors import ReadSensors
 from bt_linebot.agent.behaviours.rotate_in_place import RotateInPlace
+from bt_linebot.agent.behaviours.speed_profile import SpeedProfile
 from bt_linebot.agent.behaviours.speed_up_on_straights import SpeedUpOnStraights
 from bt_linebot.agent.behaviours.stop_on_start_line import StopOnStartLine
 from bt_linebot.agent.behaviours.tight_curve_recovery import TightCurveRecovery
@@ -34,6 +35,7 @@ REGISTRY: dict[str, type[LinebotBehaviour]] = {
         LapCheck,
         ObstacleSlowDown,
         SpeedUpOnStraights,
+        SpeedProfile,
         FollowLine,
         TightCurveRecovery,
         GapCrossing,

@@ -1,0 +1,185 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  The competition tree: the seed agent's behaviours, driven as fast as the sensors allow. A
+  competition is won on time, and only by a robot that finishes.
+
+  "speed profile" multiplies the speed scale the line-following nodes use. It learns the track as
+  the robot drives: where odometry says the robot turned (curvature over the last 5 cm of travel)
+  or the line left the bar to one side, a map of the odometry plane remembers a curve. On a
+  straight (the line centred for a while, or no curve remembered ahead) it runs near full speed;
+  it brakes before the curves it remembers from earlier laps (and from earlier in the same lap),
+  and harder before the sharp ones (corners, tight arcs). The first lap, with nothing remembered,
+  is driven on what the sensors see now. The obstacle slow-down still scales whatever this gives.
+  The port values were tuned with `bt-linebot tune` (docs/sweeps.md says how).
+
+  Every control period the parallel ticks "sense and drive" and then "apply motors":
+    sense: odometry, line bits and ground history, lap check, obstacle slow-down, speed profile;
+    drive: a ReactiveFallback tried in priority order, every period.
+  The mission is a set of ports of the main tree, declared in the main tree's <SubTree> model in
+  <TreeNodesModel> at the end (challenge 1's values as defaults); nodes read them as {key}.
+  `bt-linebot run` passes the challenge's own values. The dialect is BehaviorTree.CPP v4's
+  (Groot2 opens this file). See docs/agent.md.
+-->
+<root BTCPP_format="4" main_tree_to_execute="Competition">
+
+  <BehaviorTree ID="Competition">
+    <Parallel name="control step" success_count="1" failure_count="1">
+      <ReactiveSequence name="sense and drive">
+        <UpdateOdometry name="odometry"/>
+        <ReadSensors name="read sensors" history_size="100"/>
+        <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
+                  min_lap_distance="1.0"/>
+        <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.5"/>
+        <SpeedProfile name="speed profile" straight_scale="1.6" curve_scale="1.2" sharp_scale="1.0" curvature="4"
+                      straight_distance="0.30" settle_distance="0.05" brake_distance="0.35"/>
+        <ReactiveFallback name="drive">
+          <StopOnStartLine name="stop on the start line" laps_total="{laps_total}" stop_offset="0.08"/>
+          <TurnAround name="turn around" laps_before_turn="{laps_before_turn}" angle="180" speed="60"/>
+          <SubTree ID="WallFollow" name="wall follow"/>
+          <FollowLine name="follow line" kp="19" base_speed="60"/>
+          <TightCurveRecovery name="tight-curve recovery" gain="9" kp="19" base_speed="60" min_weight="150"
+                              recent_distance="0.20" ignore_isolated="true" dominance="2"/>
+          <GapCrossing name="gap crossing" base_speed="60" lookback="0.10"/>
+        </ReactiveFallback>
+      </ReactiveSequence>
+      <ApplyMotors name="apply motors"/>
+    </Parallel>
+  </BehaviorTree>
+
+  <!-- The paper's OBSTACLE state, step by step. A Sequence: once started it is seen through. -->
+  <BehaviorTree ID="WallFollow">
+    <Sequence name="go round the obstacle">
+      <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12"/>
+      <RotateInPlace name="rotate right 90" angle="-90" speed="50"/>
+      <ReactiveFallback name="round the obstacle">
+        <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
+                            confirm_distance="0.004"/>
+        <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
+                    speed="40" lost_range="40"/>
+        <TurnCorner name="corner" forward="0.20" blind_forward="0.10" speed="40"/>
+      </ReactiveFallback>
+      <RejoinLine name="rejoin the line" forward="0.08" speed="40" aligned_turn="45"/>
+    </Sequence>
+  </BehaviorTree>
+
+  <!-- The palette (Groot2 reads it): the main tree's ports (the mission) and every node this file
+       uses, with types, defaults and descriptions. `bt-linebot models` writes all of them. -->
+  <TreeNodesModel>
+    <SubTree ID="Competition">
+      <input_port name="laps_before_turn" type="std::vector&lt;int&gt;" default="2">Lap counts after which to turn around, in order (empty: never).</input_port>
+      <input_port name="laps_total" type="int" default="3">Laps after which to stop on the start line (-1: never).</input_port>
+      <input_port name="start_line_behind" type="double" default="0.10">How far (m) behind the starting position the start line is.</input_port>
+    </SubTree>
+    <SubTree ID="WallFollow"/>
+    <Action ID="ApplyMotors">
+      <input_port name="max_command" type="double" default="100.0">Largest motor command magnitude (the robot's: 100).</input_port>
+    </Action>
+    <Action ID="ApproachObstacle">
+      <input_port name="close_range" type="int" default="11">Front range (cm) at which the obstacle is close.</input_port>
+      <input_port name="confirm_time" type="double" default="0.03">Time (s) the obstacle must stay close.</input_port>
+      <input_port name="curvature_window" type="double" default="0.12">Travel (m) before the meeting point over which the line's curvature is measured.</input_port>
+      <input_port name="max_curvature" type="double" default="8.0">Largest curvature (1/m) believed: a tighter bend is a wiggle.</input_port>
+    </Action>
+    <Action ID="FindRememberedLine">
+      <input_port name="tolerance" type="double" default="0.1">Largest distance (m) from the remembered line's continuation.</input_port>
+      <input_port name="min_ahead" type="double" default="0.25">Distance (m) along the remembered line past the meeting point before a line counts.</input_port>
+      <input_port name="min_corners" type="int" default="1">Corners to turn before a line may be accepted.</input_port>
+      <input_port name="confirm_distance" type="double" default="0.004">Travel (m) over which the line must stay seen.</input_port>
+      <input_port name="bend" type="double" default="0.0">Largest curvature (1/m) the line may take either way under the obstacle (0: only the one measured).</input_port>
+      <input_port name="min_crossing" type="double" default="-45.0">Least clockwise angle (degrees) from the heading to the expected line direction.</input_port>
+      <input_port name="max_crossing" type="double" default="135.0">Largest clockwise angle (degrees) from the heading to the expected line direction.</input_port>
+      <input_port name="bend_max_crossing" type="double" default="120.0">The same, for a line that only the bend either way places where it is.</input_port>
+    </Action>
+    <Action ID="FollowLine">
+      <input_port name="kp" type="double" default="19.0">Proportional gain (the paper: 19).</input_port>
+      <input_port name="base_speed" type="double" default="60.0">Motor command at zero error (the paper: 60).</input_port>
+      <input_port name="weights" type="std::vector&lt;double&gt;" default="-3.0;-1.0;0.0;1.0;3.0">Sensor weights, leftmost first.</input_port>
+    </Action>
+    <Action ID="FollowWall">
+      <input_port name="min_distance" type="int" default="17">Near edge of the band (cm, left ranger).</input_port>
+      <input_port name="max_distance" type="int" default="25">Far edge of the band (cm, left ranger).</input_port>
+      <input_port name="kp" type="double" default="3.0">Motor command difference per cm outside the band.</input_port>
+      <input_port name="speed" type="double" default="40.0">Forward motor command.</input_port>
+      <input_port name="lost_range" type="int" default="40">Left range (cm) from which the wall counts as ended.</input_port>
+      <input_port name="front_min" type="int" default="12">Front range (cm) under which to turn right on the spot.</input_port>
+      <input_port name="back_off" type="int" default="10">Left range (cm) under which to turn right on the spot.</input_port>
+      <input_port name="clear_turn" type="double" default="18.0">Degrees to turn right on the spot after losing a wall nearer than back_off.</input_port>
+    </Action>
+    <Action ID="GapCrossing">
+      <input_port name="base_speed" type="double" default="60.0">Motor command while crossing.</input_port>
+      <input_port name="kp_heading" type="double" default="60.0">Motor command difference per radian of heading error.</input_port>
+      <input_port name="lookback" type="double" default="0.1">Travel (m) over which the line's direction is measured.</input_port>
+    </Action>
+    <Action ID="LapCheck">
+      <input_port name="window" type="double" default="0.05">Travel (m) within which all sensors must have seen the line.</input_port>
+      <input_port name="start_tolerance" type="double" default="0.125">Distance (m) from the start line's position that counts.</input_port>
+      <input_port name="start_line_behind" type="double" default="0.1">How far (m) behind the starting position the start line is.</input_port>
+      <input_port name="min_lap_distance" type="double" default="1.0">Travel (m) needed between two laps.</input_port>
+      <input_port name="snap_heading" type="double" default="20.0">Snap the heading on a lap when within this many degrees.</input_port>
+      <input_port name="after_obstacle" type="double" default="0.15">Travel (m) after an obstacle manoeuvre before a line counts.</input_port>
+    </Action>
+    <Action ID="ObstacleSlowDown">
+      <input_port name="slow_range" type="int" default="40">Front range (cm) under which to slow down.</input_port>
+      <input_port name="factor" type="double" default="0.5">Speed multiplier while slowed (the paper: half).</input_port>
+    </Action>
+    <Action ID="ReadSensors">
+      <input_port name="history_size" type="int" default="100">Readings kept in the ground history (the paper: 100).</input_port>
+    </Action>
+    <Action ID="RejoinLine">
+      <input_port name="forward" type="double" default="0.08">Travel (m) before turning: the sensor bar's distance ahead of the axle.</input_port>
+      <input_port name="speed" type="double" default="40.0">Motor command, forward and while rotating.</input_port>
+      <input_port name="aligned_turn" type="double" default="45.0">Angle (degrees) to the heading under which a line still under the bar is left to line following.</input_port>
+      <input_port name="min_turn" type="double" default="20.0">Degrees to turn before the centre sensor counts (at most half the expected turn).</input_port>
+      <input_port name="overshoot" type="double" default="90.0">Degrees past the expected turn to go on looking for the line.</input_port>
+      <input_port name="max_turn" type="double" default="200.0">Degrees to turn at most.</input_port>
+      <input_port name="confirm_turn" type="double" default="2.0">Degrees over which the centre sensor must keep seeing the line.</input_port>
+      <input_port name="still_seen" type="double" default="0.02">Travel (m) at the end of the forward stretch over which a line still seen runs along the heading.</input_port>
+    </Action>
+    <Action ID="RotateInPlace">
+      <input_port name="angle" type="double" default="-90.0">Rotation in degrees, counter-clockwise positive (-90: right).</input_port>
+      <input_port name="speed" type="double" default="50.0">Motor command magnitude while rotating.</input_port>
+    </Action>
+    <Action ID="SpeedProfile">
+      <input_port name="straight_scale" type="double" default="1.6">Speed multiplier on straights.</input_port>
+      <input_port name="curve_scale" type="double" default="1.0">Speed multiplier in curves and before remembered curves.</input_port>
+      <input_port name="sharp_scale" type="double" default="0.8">Speed multiplier before remembered sharp curves.</input_port>
+      <input_port name="straight_distance" type="double" default="0.3">Travel (m) with the line centred that makes a straight.</input_port>
+      <input_port name="settle_distance" type="double" default="0.05">The same where the map remembers no curve ahead.</input_port>
+      <input_port name="curvature" type="double" default="2.0">Curvature (1/m) from which the robot is in a curve.</input_port>
+      <input_port name="sharp_curvature" type="double" default="8.0">Curvature (1/m) from which a curve is sharp.</input_port>
+      <input_port name="window" type="double" default="0.05">Travel (m) over which the robot's curvature is measured.</input_port>
+      <input_port name="brake_distance" type="double" default="0.35">Distance (m) ahead within which a remembered curve slows the robot.</input_port>
+      <input_port name="corridor" type="double" default="0.08">Distance (m) from the axle within which a curve is remembered.</input_port>
+      <input_port name="after_lap" type="double" default="0.15">Travel (m) after a lap's detection before curves are recorded.</input_port>
+    </Action>
+    <Action ID="StopOnStartLine">
+      <input_port name="laps_total" type="int" default="-1">Laps after which to stop on the start line (-1: never).</input_port>
+      <input_port name="stop_offset" type="double" default="0.08">Travel (m) after the lap's detection before stopping.</input_port>
+      <input_port name="rest_speed" type="double" default="0.005">Speed (m/s) below which the robot is at rest.</input_port>
+      <input_port name="min_command" type="double" default="30.0">Least forward motor command while driving on to the line.</input_port>
+    </Action>
+    <Action ID="TightCurveRecovery">
+      <input_port name="gain" type="double" default="9.0">Error multiplier toward the heavy side (the paper: 9).</input_port>
+      <input_port name="kp" type="double" default="19.0">Proportional gain, as in follow line.</input_port>
+      <input_port name="base_speed" type="double" default="60.0">Base motor command, as in follow line.</input_port>
+      <input_port name="outer_weight" type="double" default="3.0">Weight of the outer sensors (the error they alone give).</input_port>
+      <input_port name="min_weight" type="int" default="150">Recency weight one side needs to count as the line's side.</input_port>
+      <input_port name="recent_distance" type="double" default="0.2">Only detections within this travel (m) count as recent.</input_port>
+      <input_port name="ignore_isolated" type="bool" default="true">Ignore outer detections no line leaving the bar explains (noise).</input_port>
+      <input_port name="dominance" type="double" default="2.0">How many times the other side the heavy side must weigh.</input_port>
+    </Action>
+    <Action ID="TurnAround">
+      <input_port name="laps_before_turn" type="std::vector&lt;int&gt;" default="">Lap counts after which to turn around, in order (empty: never).</input_port>
+      <input_port name="angle" type="double" default="180.0">Rotation in degrees, counter-clockwise positive.</input_port>
+      <input_port name="speed" type="double" default="60.0">Motor command magnitude while rotating.</input_port>
+    </Action>
+    <Action ID="TurnCorner">
+      <input_port name="forward" type="double" default="0.2">Travel (m) past a wall's end before turning.</input_port>
+      <input_port name="blind_forward" type="double" default="0.1">Travel (m) before turning at a blind corner.</input_port>
+      <input_port name="speed" type="double" default="40.0">Motor command, forward and while rotating.</input_port>
+      <input_port name="max_turn" type="double" default="90.0">Degrees to turn left before going forward again.</input_port>
+    </Action>
+    <Action ID="UpdateOdometry"/>
+  </TreeNodesModel>
+
+</root>
