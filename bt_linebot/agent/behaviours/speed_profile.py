@@ -35,8 +35,8 @@ class SpeedProfile(LinebotBehaviour):
       curvature of at least ``sharp_curvature`` (a sharp corner, a tight arc): braking before it;
     * ``curve_scale`` when one remembers ``curvature`` or more, or the robot is turning that
       sharply now;
-    * ``straight_scale`` on a straight: neither outer sensor has seen the line for
-      ``straight_distance`` metres (the line stayed under the middle sensors), or for
+    * ``straight_scale`` on a straight: the line has not left the bar for ``straight_distance``
+      metres (it stayed under the middle sensors; a cross or a flipped bit does not count), or for
       ``settle_distance`` when every cell ahead was driven before and remembers no curve;
     * ``curve_scale`` otherwise (a curve may be coming: nothing says it is not).
 
@@ -87,6 +87,7 @@ class SpeedProfile(LinebotBehaviour):
         self._turn_sum = 0.0
         self._last: tuple[float, float, int] | None = None
         self._cell: tuple[int, int] | None = None
+        self._left_bar = -math.inf
 
     def _curvature_now(self, distance: float, heading: float, laps: int) -> float:
         """Heading change over the last ``window`` metres of travel, per metre (0 until measured)."""
@@ -123,19 +124,24 @@ class SpeedProfile(LinebotBehaviour):
         turning = kappa >= self.p.curvature
         recording = not self.read(keys.OBSTACLE_ACTIVE) and (
             laps == 0 or distance - self.read(keys.LAP_DISTANCE) >= self.p.after_lap)
-        if turning and recording:
+        if not recording:
+            # The detour's and the turn-around's turns are not the line's: keep them out of the window.
+            self._turns.clear()
+            self._turn_sum = 0.0
+        elif turning:
             sharpness = max(kappa, self.p.curvature)
             curves = self.curves
             for i, j in self._marks:
                 key = (cell[0] + i, cell[1] + j)
                 if curves.get(key, 0.0) < sharpness:
                     curves[key] = sharpness
-        factor = self._factor(x, y, heading, distance, turning or leaving, seen)
+        if leaving:
+            self._left_bar = distance
+        factor = self._factor(x, y, heading, distance, turning or leaving)
         self.write(keys.SPEED_SCALE, self.read(keys.SPEED_SCALE) * factor)
         return Status.SUCCESS
 
-    def _factor(self, x: float, y: float, heading: float, distance: float, curving: bool,
-                seen: list[float]) -> float:
+    def _factor(self, x: float, y: float, heading: float, distance: float, curving: bool) -> float:
         """The speed multiplier for this period (see the class)."""
         cos_h = math.cos(heading)
         sin_h = math.sin(heading)
@@ -154,7 +160,7 @@ class SpeedProfile(LinebotBehaviour):
             return self.p.sharp_scale
         if curving or sharpest >= self.p.curvature:
             return self.p.curve_scale
-        quiet = distance - max(seen[0], seen[4])
+        quiet = distance - self._left_bar
         if quiet >= self.p.straight_distance or (known and quiet >= self.p.settle_distance):
             return self.p.straight_scale
         return self.p.curve_scale
