@@ -32,8 +32,10 @@ def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 def test_the_wheel_ships_the_trees_and_the_schema(wheel: Path) -> None:
     names = set(zipfile.ZipFile(wheel).namelist())
-    for tree in sorted((REPO / "trees").glob("*.xml")):
-        assert f"bt_linebot/trees/{tree.name}" in names
+    shipped = sorted(tree.name for tree in (REPO / "trees").glob("*.xml"))
+    assert {"seed_agent.xml", "fast_straights.xml", "competition.xml"} <= set(shipped)
+    for name in shipped:
+        assert f"bt_linebot/trees/{name}" in names
     assert "bt_linebot/scenario/scenario.schema.json" in names
     assert not any(name.startswith("trees/") for name in names)  # inside the package, not beside it
 
@@ -71,4 +73,5 @@ def test_an_installed_bt_linebot_finds_its_default_tree(wheel: Path, tmp_path: P
         check=True,
     ).stdout.strip()
     assert Path(where).is_relative_to(env_dir), where
+    assert (Path(where).parent / "competition.xml").is_file()  # the other trees beside the default one
     assert json.loads(result.stdout)["passed"] is True

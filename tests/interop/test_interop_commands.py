@@ -59,7 +59,9 @@ def test_tree_format_btcpp_writes_the_canonical_form_with_the_palette(tmp_path, 
 
 
 def test_the_model_in_trees_files_is_the_registry_s(capsys):
-    for name in ("seed_agent.xml", "fast_straights.xml"):
+    names = sorted(path.name for path in TREES.glob("*.xml"))
+    assert {"seed_agent.xml", "fast_straights.xml", "competition.xml"} <= set(names)
+    for name in names:
         tree = TreeFile.read(TREES / name)
         embedded = {e.attrib["ID"]: ET.tostring(e) for e in tree.models[0] if e.tag != "SubTree"}
         assert main(["models"]) == 0
