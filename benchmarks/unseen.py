@@ -1,11 +1,14 @@
 """Trees on unseen tracks: 200 generated challenges (fixed seed) x every tree in trees/ x 2 seeds.
 
     nice -n 10 python benchmarks/unseen.py [--tracks 200] [--track-seed 2026] [--seeds 1,2] [--workers 2]
+                                           [--tree FILE]...
 
 Prints the pass rate of each tree overall and on the tracks with each feature (tight curve, 90-degree
 turn, gap, obstacle, obstacle near a curve, crossing, turn-around), and the median lap time over the
-ideal lap (track length at 0.633 m/s). Runs go through the sweep engine (bt_linebot.sweep, local
-worker processes) when it is installed, else through a multiprocessing pool of the same size.
+ideal lap (track length at 0.633 m/s), over all tracks and over those without an obstacle.
+`--tree FILE` (repeatable) measures only those trees. Runs go through the sweep engine
+(bt_linebot.sweep, local worker processes) when it is installed, else through a multiprocessing
+pool of the same size.
 Pass rates are deterministic; wall times measured on a shared machine are not.
 """
 
@@ -74,11 +77,13 @@ def main() -> int:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--budget", type=float, default=None, metavar="SECONDS",
                         help="stop after this much wall time and report the tracks whose runs all finished")
+    parser.add_argument("--tree", action="append", type=Path, default=None, metavar="FILE",
+                        help="a tree to measure (repeatable; default: every tree in trees/)")
     args = parser.parse_args()
     from bt_linebot.generate import generate_track, parse_features
 
     seeds = [int(s) for s in args.seeds.split(",")]
-    trees = sorted((REPO / "trees").glob("*.xml"))
+    trees = args.tree or sorted((REPO / "trees").glob("*.xml"))
     chances = parse_features(FEATURES)
     started = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="unseen-") as tmp:
@@ -142,17 +147,22 @@ def _table(records: list[dict[str, Any]], features: dict[str, dict[str, bool]], 
     for _, heading in COLUMNS:
         table.add_column(heading, justify="right")
     table.add_column("lap / ideal", justify="right")
+    table.add_column("no obstacle", justify="right")
     table.add_column("top cause", justify="left")
     for tree in trees:
         rows = by_tree[tree.name]
         cells = [_rate(rows)] + [_rate([r for r in rows if features[r["name"]][n]]) for n, _ in COLUMNS]
         ratios = [statistics.median(r["lap_times"]) / (r["length"] / IDEAL_SPEED) for r in rows if r["lap_times"]]
+        # The lap-time goal of the competition tree is on tracks without obstacles (a detour is slow).
+        clear = [statistics.median(r["lap_times"]) / (r["length"] / IDEAL_SPEED) for r in rows if r["lap_times"]
+                 and not (features[r["name"]]["obstacle"] or features[r["name"]]["obstacle_on_curve"])]
         causes: dict[str, int] = defaultdict(int)
         for r in rows:
             if not r["passed"] and r.get("cause"):
                 causes[r["cause"]] += 1
         top = max(causes.items(), key=lambda kv: kv[1]) if causes else ("-", 0)
         table.add_row(tree.name, *cells, f"{statistics.median(ratios):.2f}" if ratios else "-",
+                      f"{statistics.median(clear):.2f}" if clear else "-",
                       f"{top[0]} ({top[1]})" if causes else "-")
     Console(width=200).print(table)
 
