@@ -29,9 +29,9 @@
         <ReadSensors name="read sensors" history_size="100"/>
         <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>
-        <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.5"/>
-        <SpeedProfile name="speed profile" straight_scale="1.6" curve_scale="1.2" sharp_scale="1.0" curvature="4"
-                      straight_distance="0.30" settle_distance="0.05" brake_distance="0.35"/>
+        <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.84091"/>
+        <SpeedProfile name="speed profile" straight_scale="1.63497" curve_scale="1.37675" sharp_scale="1.5738" curvature="7.26966"
+                      straight_distance="0.30" settle_distance="0.05" brake_distance="0.213348"/>
         <ReactiveFallback name="drive">
           <StopOnStartLine name="stop on the start line" laps_total="{laps_total}" stop_offset="0.08"/>
           <TurnAround name="turn around" laps_before_turn="{laps_before_turn}" angle="180" speed="60"/>
@@ -50,15 +50,15 @@
   <BehaviorTree ID="WallFollow">
     <Sequence name="go round the obstacle">
       <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12"/>
-      <RotateInPlace name="rotate right 90" angle="-90" speed="50"/>
+      <RotateInPlace name="rotate right 90" angle="-90" speed="74.6774"/>
       <ReactiveFallback name="round the obstacle">
         <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
                             confirm_distance="0.004"/>
         <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
-                    speed="40" lost_range="40"/>
-        <TurnCorner name="corner" forward="0.20" blind_forward="0.10" speed="40"/>
+                    speed="58.5291" lost_range="40"/>
+        <TurnCorner name="corner" forward="0.20" blind_forward="0.10" speed="58.3629"/>
       </ReactiveFallback>
-      <RejoinLine name="rejoin the line" forward="0.08" speed="40" aligned_turn="45"/>
+      <RejoinLine name="rejoin the line" forward="0.08" speed="68.3124" aligned_turn="45"/>
     </Sequence>
   </BehaviorTree>
 
