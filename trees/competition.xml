@@ -30,7 +30,7 @@
         <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>
         <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.84091"/>
-        <SpeedProfile name="speed profile" straight_scale="1.63497" curve_scale="1.37675" sharp_scale="1.5738" curvature="7.26966"
+        <SpeedProfile name="speed profile" straight_scale="1.63497" curve_scale="1.37675" sharp_scale="1.2" curvature="7.26966"
                       straight_distance="0.30" settle_distance="0.05" brake_distance="0.213348"/>
         <ReactiveFallback name="drive">
           <StopOnStartLine name="stop on the start line" laps_total="{laps_total}" stop_offset="0.08"/>
