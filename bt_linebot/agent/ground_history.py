@@ -218,7 +218,7 @@ class GroundHistory:
 
     @staticmethod
     def _swept(entries: list[tuple[bool, ...]], dists: list[float], newest: int, oldest: int, inner: int) -> bool:
-        """Whether the ``inner`` sensor saw the line within :data:`SWEEP_DISTANCE` of readings ``newest..oldest``.
+        """Whether the ``inner`` sensor saw the line within :data:`SWEEP_DISTANCE` of ``newest..oldest``.
 
         Odometry distance only grows (it sums the travel's magnitude), so the readings within that
         distance are the run and its neighbours on either side: the search walks out from the run and
@@ -244,7 +244,7 @@ class GroundHistory:
 
     @staticmethod
     def _joined(entries: list[tuple[bool, ...]], dists: list[float], newest: int, oldest: int) -> bool:
-        """Whether readings ``newest..oldest`` connect back to a centre detection without a long dark stretch."""
+        """Whether readings ``newest..oldest`` lead back to a centre detection without a long dark stretch."""
         last_lit = dists[oldest]
         for k in range(newest, len(entries)):
             entry = entries[k]
@@ -267,6 +267,27 @@ class GroundHistory:
             if seen < limit:
                 return False
         return True
+
+    def most_lit_within(self, distance: float, window: float) -> int:
+        """The most sensors on the line at once in one reading of the last ``window`` metres travelled.
+
+        A line across the bar lights all five sensors together while the bar is on it; a sweep over a
+        sharp corner lights them one or two at a time, and flipped bits fill in the rest only
+        spread over several readings.
+        """
+        limit = distance - window
+        most = 0
+        index = self._head
+        for _ in range(self.count):
+            if self._distance[index] < limit:
+                break
+            lit = sum(self._bits[index])
+            if lit > most:
+                most = lit
+            index -= 1
+            if index < 0:
+                index = self.size - 1
+        return most
 
     def position_back(self, distance_back: float) -> tuple[float, float] | None:
         """The odometry position recorded ``distance_back`` metres of travel ago, if still held.

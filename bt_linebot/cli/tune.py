@@ -14,6 +14,8 @@ study, backend, optimise, report, write.
 from __future__ import annotations
 
 import argparse
+import os
+import stat
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,12 +29,14 @@ from bt_linebot.sweep import (
     DaskBackend,
     InProcessBackend,
     LocalBackend,
+    Prepared,
     default_workers,
     discover,
     parse_seeds,
     prepare,
 )
 from bt_linebot.sweep import build_matrix as sweep_matrix
+from bt_linebot.textio import file_kind
 from bt_linebot.tune.params import check_params, tuned_text
 from bt_linebot.tune.study import (
     Evaluation,
@@ -50,6 +54,9 @@ SHOWN_TRIALS = 5
 """Rows of the best-trials table."""
 
 MAX_TRIALS = 100_000
+
+SQLITE_URL = "sqlite:///"
+"""How ``--storage`` names a SQLite database by URL rather than by file (``sqlite:///study.db``)."""
 
 
 def register(subparsers: Any) -> None:
@@ -129,18 +136,15 @@ def plan(args: argparse.Namespace) -> Plan:
     prepared = prepare(sweep_matrix(files, trees=[args.tree], seeds=[parsed["seeds"][0]]))
     raw = Path(args.tree).read_bytes()
     params = check_params(args.tree, raw, args.params)
+    guard_outputs(args, prepared)
     output = check_output_file(args.output, option="-o")
-    inputs = set(prepared.inputs)
-    if output.resolve() in inputs:
-        raise InputError.single(args.output, 0, 0, "-o: this file is an input (the tree or a scenario); "
-                                "write the tuned tree to a new file")
     if output.suffix.lower() != ".xml":
         raise InputError.single(args.output, 0, 0, "-o: the tuned tree is XML; give a file name ending in .xml")
     storage_path = args.storage
-    if storage_path is not None and not storage_path.startswith("sqlite:///"):
+    if storage_path is not None:
+        check_storage_file(storage_path)
+    if storage_path is not None and not storage_path.startswith(SQLITE_URL):
         checked = check_output_file(storage_path, option="--storage")
-        if checked.resolve() in inputs or checked.resolve() == output.resolve():
-            raise InputError.single(storage_path, 0, 0, "--storage: this file is an input or the -o file")
         if checked.exists() and checked.suffix.lower() in (".xml", ".yaml", ".yml"):
             raise InputError.single(storage_path, 0, 0, "--storage: this is not a study's storage (a tree or "
                                     "a scenario?); give a .db file or a journal file")
@@ -148,6 +152,34 @@ def plan(args: argparse.Namespace) -> Plan:
     problem.baseline = baseline_values(raw, params)
     return Plan(problem=problem, raw=raw, trials=parsed["trials"], sampler_seed=parsed["sampler_seed"],
                 workers=parsed["workers"], storage=storage_path, output=output)
+
+
+def check_storage_file(storage: str) -> None:
+    """Refuse a ``--storage`` that exists and is not a regular file: Optuna would wait forever on a
+    pipe with no writer (a journal is read first), or fail on a device."""
+    path = storage.removeprefix(SQLITE_URL)
+    try:
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):
+        return  # not there yet (the study is created), or a name check_output_file reports
+    if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+        raise InputError.single(path, 0, 0, f"--storage: is not a regular file ({file_kind(mode)}), not a "
+                                "study's storage; give a .db file or a journal file")
+
+
+def guard_outputs(args: argparse.Namespace, prepared: Prepared) -> None:
+    """Refuse a ``-o`` or ``--storage`` that names an input (the tree, a scenario, a file it extends, a
+    node file) or each other (see :mod:`bt_linebot.cli.outputs`)."""
+    from bt_linebot.cli.outputs import OutputPlan
+
+    plan = OutputPlan()
+    plan.output("-o", args.output)
+    storage = args.storage
+    if storage is not None and storage.startswith(SQLITE_URL):
+        storage = storage.removeprefix(SQLITE_URL) or None  # sqlite:///study.db is the file study.db
+    plan.output("--storage", storage)
+    plan.prepared_inputs(prepared)
+    plan.check()
 
 
 def open_study(the_plan: Plan) -> Any:

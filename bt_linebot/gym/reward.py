@@ -43,12 +43,12 @@ class RewardWeights:
 
     @classmethod
     def of(cls, weights: RewardWeights | Mapping[str, float] | None) -> RewardWeights:
-        """The weights given as a :class:`RewardWeights`, a mapping of some of its fields, or None (the defaults).
+        """The weights given as a :class:`RewardWeights`, a mapping of some of its fields, or None (defaults).
 
         Raises:
             ValueError: An unknown weight, or one that is not a finite number.
         """
-        if isinstance(weights, cls):
+        if isinstance(weights, RewardWeights):
             return weights
         given = dict(weights or {})
         known = [item.name for item in fields(cls)]
@@ -98,6 +98,7 @@ class RewardMeter:
         if laps != self._laps or referee.direction != self._direction or referee.done:
             self._laps = laps
             self._direction = referee.direction
+            # metrics() types its values as JSON objects; this one is the referee's int count.
             done_steps = int(referee.metrics()["goal_steps_done"])  # type: ignore[call-overload]
             reward += w.goal_step * (done_steps - self.goal_steps)
             self.goal_steps = done_steps
