@@ -13,7 +13,8 @@
   The port values were tuned with `bt-linebot tune` (docs/sweeps.md says how).
 
   Every control period the parallel ticks "sense and drive" and then "apply motors":
-    sense: odometry, line bits and ground history, lap check, obstacle slow-down, speed profile;
+    sense: sensor health (a broken encoder, line element or ranger noticed and masked), odometry,
+           line bits and ground history, lap check, obstacle slow-down, speed profile;
     drive: a ReactiveFallback tried in priority order, every period.
   The mission is a set of ports of the main tree, declared in the main tree's <SubTree> model in
   <TreeNodesModel> at the end (challenge 1's values as defaults); nodes read them as {key}.
@@ -25,7 +26,10 @@
   <BehaviorTree ID="Competition">
     <Parallel name="control step" success_count="1" failure_count="1">
       <ReactiveSequence name="sense and drive">
+        <EncoderHealth name="encoder health" dead_distance="0.02" min_counts="20"/>
         <UpdateOdometry name="odometry"/>
+        <LineSensorHealth name="line sensor health" lit_readings="3" dark_events="2"/>
+        <RangerHealth name="ranger health" stuck_turn="45" stuck_travel="0.10"/>
         <ReadSensors name="read sensors" history_size="100"/>
         <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>
@@ -53,7 +57,7 @@
       <RotateInPlace name="rotate right 90" angle="-90" speed="74.6774"/>
       <ReactiveFallback name="round the obstacle">
         <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
-                            confirm_distance="0.004"/>
+                            confirm_distance="0.012"/>
         <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
                     speed="58.5291" lost_range="40"/>
         <TurnCorner name="corner" forward="0.20" blind_forward="0.10" speed="58.3629"/>
@@ -79,6 +83,10 @@
       <input_port name="confirm_time" type="double" default="0.03">Time (s) the obstacle must stay close.</input_port>
       <input_port name="curvature_window" type="double" default="0.12">Travel (m) before the meeting point over which the line's curvature is measured.</input_port>
       <input_port name="max_curvature" type="double" default="8.0">Largest curvature (1/m) believed: a tighter bend is a wiggle.</input_port>
+    </Action>
+    <Action ID="EncoderHealth">
+      <input_port name="dead_distance" type="double" default="0.02">Model wheel travel (m) without a count that makes an encoder dead.</input_port>
+      <input_port name="min_counts" type="int" default="20">Counts the other encoder must give meanwhile.</input_port>
     </Action>
     <Action ID="FindRememberedLine">
       <input_port name="tolerance" type="double" default="0.1">Largest distance (m) from the remembered line's continuation.</input_port>
@@ -115,12 +123,30 @@
       <input_port name="start_tolerance" type="double" default="0.125">Distance (m) from the start line's position that counts.</input_port>
       <input_port name="start_line_behind" type="double" default="0.1">How far (m) behind the starting position the start line is.</input_port>
       <input_port name="min_lap_distance" type="double" default="1.0">Travel (m) needed between two laps.</input_port>
-      <input_port name="snap_heading" type="double" default="20.0">Snap the heading on a lap when within this many degrees.</input_port>
+      <input_port name="snap_heading" type="double" default="45.0">Snap the heading on a lap when within this many degrees.</input_port>
+      <input_port name="heading_tolerance" type="double" default="30.0">Largest angle (degrees) between the heading and the start line's normal for a line to count.</input_port>
+      <input_port name="drift_per_metre" type="double" default="0.05">Growth (m per m travelled since the last lap) of the distance from the start line's position that counts.</input_port>
+      <input_port name="max_tolerance" type="double" default="0.5">Largest distance (m) from the start line's position that counts.</input_port>
+      <input_port name="min_lit" type="int" default="4">Sensors that must see the line in one reading of the window.</input_port>
       <input_port name="after_obstacle" type="double" default="0.15">Travel (m) after an obstacle manoeuvre before a line counts.</input_port>
+    </Action>
+    <Action ID="LineSensorHealth">
+      <input_port name="lit_readings" type="int" default="3">Readings in a row an element must be the odd one lit (stuck at 1).</input_port>
+      <input_port name="min_lit_distance" type="double" default="0.03">Travel (m) an element must stay lit before it can be stuck at 1.</input_port>
+      <input_port name="dark_events" type="int" default="2">Times the line must pass an inner element unseen (stuck at 0).</input_port>
+      <input_port name="cross_distance" type="double" default="0.02">Travel (m) within which the line passing an element counts.</input_port>
+      <input_port name="outer_dark_distance" type="double" default="0.3">Travel (m) an outer element must be dark before a bar convicts it.</input_port>
+      <input_port name="infer_distance" type="double" default="0.03">Travel (m) after its neighbour that a masked element reads the line.</input_port>
     </Action>
     <Action ID="ObstacleSlowDown">
       <input_port name="slow_range" type="int" default="40">Front range (cm) under which to slow down.</input_port>
       <input_port name="factor" type="double" default="0.5">Speed multiplier while slowed (the paper: half).</input_port>
+    </Action>
+    <Action ID="RangerHealth">
+      <input_port name="stuck_turn" type="double" default="45.0">Degrees turned with an unchanged reading that make a ranger stuck.</input_port>
+      <input_port name="stuck_travel" type="double" default="0.1">Forward travel (m) with an unchanged front reading that makes it stuck.</input_port>
+      <input_port name="sudden_range" type="int" default="15">Front range (cm) not believed when it appears from nothing.</input_port>
+      <input_port name="blind_side" type="int" default="25">Side range (cm) both sides must see for a silent front to be blind.</input_port>
     </Action>
     <Action ID="ReadSensors">
       <input_port name="history_size" type="int" default="100">Readings kept in the ground history (the paper: 100).</input_port>
