@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
@@ -43,7 +42,7 @@ class SpeedProfile(LinebotBehaviour):
     Place it after the obstacle slow-down, whose scale it multiplies. Always succeeds.
     """
 
-    INPUT_PORTS: ClassVar[dict[str, PortInformation]] = {
+    INPUT_PORTS: dict[str, PortInformation] = {
         "straight_scale": port(float, 1.6, "Speed multiplier on straights.", low=0.0, high=3.0),
         "curve_scale": port(float, 1.0, "Speed multiplier in curves and before remembered curves.",
                             low=0.0, high=3.0),
