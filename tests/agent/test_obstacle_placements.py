@@ -164,3 +164,119 @@ def test_boxes_and_circles_at_the_start_and_end_of_curves_are_gone_round(case: s
                                   "box 0.2 at the end of a counter-clockwise curve of radius 0.3"])
 def test_the_fast_tree_goes_round_at_the_start_and_end_of_curves(case: str) -> None:
     assert_gone_round(run(curve_case(*ANYWHERE[case]), 2, FAST_TREE))
+
+
+# ---------------------------------------------------------------- within 0.5 m of a gap: before the
+# obstacle, the robot meets it in line following as on any straight; after it, the line it comes
+# back to may be short (the gap begins a few centimetres on, with the sweep onto the line still in
+# the ground history: taken for a tight curve, it spun the robot round onto the line it came on),
+# met where the bar's sweep circle finds it only in the gap (the rejoin turned 90 degrees past the
+# line and drove off), or not there at all (a gap just beyond: the robot went on round the obstacle
+# and back along the line it came on). On a 1.5 m straight, obstacle at 0.9 m, gap 0.20 m long.
+GAP_STRAIGHT = 1.5
+GAP_OBSTACLE_AT = 0.9
+GAP_LENGTH = 0.20
+
+GAP_OVAL = """
+version: 1
+name: {name}
+track:
+  path:
+    - straight: {straight}
+    - arc: {{radius: 0.4, angle: 180}}
+    - straight: {straight}
+    - arc: {{radius: 0.4, angle: 180}}
+  start_line: {{length: 0.30}}
+  gaps:
+    - {{at: {gap_at:.3f}, length: {gap_length}}}
+obstacles:
+  - {obstacle}
+challenge:
+  time_limit: 60
+  goal: [{{laps: 1}}, stop_at_start]
+"""
+
+
+def gap_case(kind: str, size: float, where: str, clearance: float) -> str:
+    """An obstacle and a gap ending ``clearance`` m before its near edge or starting that far past its far one."""
+    if where == "before":
+        gap_at = GAP_OBSTACLE_AT - size / 2 - clearance - GAP_LENGTH
+    else:
+        gap_at = GAP_OBSTACLE_AT + size / 2 + clearance
+    return GAP_OVAL.format(name=f"{kind} gap {where}", straight=GAP_STRAIGHT, gap_at=gap_at, gap_length=GAP_LENGTH,
+                           obstacle=shape(kind, size, GAP_OBSTACLE_AT))
+
+
+NEAR_A_GAP = {
+    f"{kind} {size} with a gap {clearance} m {where} it": (kind, size, where, clearance)
+    for kind, size, where, clearance in [
+        ("box", 0.20, "before", 0.05),
+        ("circle", 0.15, "before", 0.25),
+        ("box", 0.25, "before", 0.45),
+        ("circle", 0.25, "before", 0.05),
+        ("box", 0.15, "after", 0.05),
+        ("circle", 0.25, "after", 0.05),
+        ("circle", 0.15, "after", 0.25),
+        ("box", 0.15, "after", 0.25),
+        ("box", 0.25, "after", 0.45),
+        ("circle", 0.20, "after", 0.45),
+    ]
+}
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", list(NEAR_A_GAP))
+def test_an_obstacle_within_half_a_metre_of_a_gap_is_gone_round(case: str, seed: int) -> None:
+    assert_gone_round(run(gap_case(*NEAR_A_GAP[case]), seed))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", ["box 0.15 with a gap 0.05 m after it", "circle 0.15 with a gap 0.25 m after it",
+                                  "box 0.25 with a gap 0.45 m before it"])
+def test_the_fast_tree_goes_round_an_obstacle_near_a_gap(case: str, seed: int) -> None:
+    assert_gone_round(run(gap_case(*NEAR_A_GAP[case]), seed, FAST_TREE))
+
+
+# ------------------------------------------------------- circles at the end of clockwise curves, the
+# middle of curves both ways, and boxes and circles of 0.15 and 0.25 m on a straight.
+MORE_PLACES = {
+    f"{kind} {size} at the {where} of a {'counter-' if turn > 0 else ''}clockwise curve of radius {radius}": (
+        kind, size, where, radius, turn)
+    for kind, size, where, radius, turn in [
+        ("circle", 0.15, "end", 0.3, -1),
+        ("circle", 0.20, "end", 0.4, -1),
+        ("circle", 0.25, "end", 0.3, -1),
+        ("box", 0.25, "end", 0.4, -1),
+        ("circle", 0.20, "middle", 0.4, 1),
+        ("box", 0.15, "middle", 0.3, -1),
+    ]
+}
+ON_A_STRAIGHT = {f"{kind} {size} on a straight": (kind, size) for kind, size in
+                 [("circle", 0.15), ("circle", 0.25), ("box", 0.15), ("box", 0.25)]}
+
+
+def more_text(case: str) -> str:
+    if case in ON_A_STRAIGHT:
+        kind, size = ON_A_STRAIGHT[case]
+        return oval(case, shape(kind, size, 0.6))
+    return curve_case(*MORE_PLACES[case])
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", [*MORE_PLACES, *ON_A_STRAIGHT])
+def test_circles_at_curve_ends_and_obstacles_on_straights_are_gone_round(case: str, seed: int) -> None:
+    assert_gone_round(run(more_text(case), seed))
+
+
+@pytest.mark.parametrize("case", [c for c in [*MORE_PLACES, *ON_A_STRAIGHT]
+                                  if c != "circle 0.15 at the end of a clockwise curve of radius 0.3"])
+def test_the_fast_tree_goes_round_circles_at_curve_ends_and_obstacles_on_straights(case: str) -> None:
+    assert_gone_round(run(more_text(case), 3, FAST_TREE))
+
+
+@pytest.mark.xfail(strict=True, reason="not solved: met coming off the curve, the small circle stays out of the "
+                   "front ranger's single ray until it reads its minimum (8 cm), and the fast tree, not slowed "
+                   "down (nothing seen under slow_range), touches it while stopping")
+@pytest.mark.parametrize("seed", [1, 2])
+def test_the_fast_tree_and_a_small_circle_at_the_end_of_a_tight_clockwise_curve(seed: int) -> None:
+    assert_gone_round(run(more_text("circle 0.15 at the end of a clockwise curve of radius 0.3"), seed, FAST_TREE))
