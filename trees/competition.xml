@@ -56,7 +56,7 @@
       <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12"/>
       <RotateInPlace name="rotate right 90" angle="-90" speed="74.6774"/>
       <ReactiveFallback name="round the obstacle">
-        <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
+        <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0" gap_margin="0.03"
                             confirm_distance="0.012"/>
         <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
                     speed="58.5291" lost_range="40"/>
@@ -97,6 +97,8 @@
       <input_port name="min_crossing" type="double" default="-45.0">Least clockwise angle (degrees) from the heading to the expected line direction.</input_port>
       <input_port name="max_crossing" type="double" default="135.0">Largest clockwise angle (degrees) from the heading to the expected line direction.</input_port>
       <input_port name="bend_max_crossing" type="double" default="120.0">The same, for a line that only the bend either way places where it is.</input_port>
+      <input_port name="gap_margin" type="double" default="0.0">Distance (m) past a straight line's expected position, with no line seen, that makes it a gap (0: never).</input_port>
+      <input_port name="gap_curvature" type="double" default="1.0">Largest measured curvature (1/m) of a line that may have a gap beyond the obstacle.</input_port>
     </Action>
     <Action ID="FollowLine">
       <input_port name="kp" type="double" default="19.0">Proportional gain (the paper: 19).</input_port>
