@@ -56,7 +56,7 @@
       <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12"/>
       <RotateInPlace name="rotate right 90" angle="-90" speed="74.6774"/>
       <ReactiveFallback name="round the obstacle">
-        <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0" gap_margin="0.03"
+        <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
                             confirm_distance="0.012"/>
         <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
                     speed="58.5291" lost_range="40"/>
@@ -162,6 +162,7 @@
       <input_port name="max_turn" type="double" default="200.0">Degrees to turn at most.</input_port>
       <input_port name="confirm_turn" type="double" default="2.0">Degrees over which the centre sensor must keep seeing the line.</input_port>
       <input_port name="still_seen" type="double" default="0.02">Travel (m) at the end of the forward stretch over which a line still seen runs along the heading.</input_port>
+      <input_port name="near_gaps" type="bool" default="false">Forget the ground history's readings on success, turn back to the direction chosen when the search finds nothing, and take a line as still under the bar only if seen at the very end (gaps near obstacles).</input_port>
     </Action>
     <Action ID="RotateInPlace">
       <input_port name="angle" type="double" default="-90.0">Rotation in degrees, counter-clockwise positive (-90: right).</input_port>
