@@ -56,7 +56,7 @@
       <RotateInPlace name="rotate right 90" angle="-90" speed="50"/>
       <ReactiveFallback name="round the obstacle">
         <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
-                            confirm_distance="0.012"/>
+                            confirm_distance="0.010"/>
         <FollowWall name="follow the wall on the left" min_distance="17" max_distance="25" kp="3"
                     speed="40" lost_range="40"/>
         <TurnCorner name="corner" forward="0.20" blind_forward="0.10" speed="40"/>
