@@ -46,7 +46,9 @@ RATIO_TARGET = 0.6
 def trivial_tree() -> py_trees.trees.BehaviourTree:
     """The yardstick: a memoryless selector over three memoryless sequences of five plain leaves."""
     sequences = []
-    for k, last in enumerate((py_trees.behaviours.Failure, py_trees.behaviours.Failure, py_trees.behaviours.Running)):
+    for k, last in enumerate(
+        (py_trees.behaviours.Failure, py_trees.behaviours.Failure, py_trees.behaviours.Running)
+    ):
         leaves = [py_trees.behaviours.Success(name=f"s{k}.{i}") for i in range(4)] + [last(name=f"s{k}.last")]
         sequence = py_trees.composites.Sequence(name=f"seq{k}", memory=False)
         sequence.add_children(leaves)
@@ -113,8 +115,10 @@ def main() -> int:
             pstats.Stats(profiler).sort_stats("tottime").print_stats(25)
         return 0
     print(f"tree: {args.tree}")
-    print(f"{'scenario':<14}{'steps':>7}{'median us':>11}{'p90 us':>9}{'agent us':>10}{'steps/s':>10}"
-          f"{'RTF med':>9}{'RTF mean':>10}{'trivial us':>11}{'ratio':>7}  verdict")
+    print(
+        f"{'scenario':<14}{'steps':>7}{'median us':>11}{'p90 us':>9}{'agent us':>10}{'steps/s':>10}"
+        f"{'RTF med':>9}{'RTF mean':>10}{'trivial us':>11}{'ratio':>7}  verdict"
+    )
     medians: list[float] = []
     rtfs: list[float] = []
     ratios: list[float] = []
@@ -123,17 +127,21 @@ def main() -> int:
         medians.append(best["median_us"])
         rtfs.append(best["rtf_mean"])
         ratios.append(best["ratio"])
-        print(f"{path.stem:<14}{best['steps']:>7.0f}{best['median_us']:>11.1f}{best['p90_us']:>9.1f}"
-              f"{best['agent_median_us']:>10.1f}{best['steps_per_s']:>10.0f}{best['rtf_median']:>9.1f}"
-              f"{best['rtf_mean']:>10.1f}{best['trivial_median_us']:>11.1f}{best['ratio']:>7.2f}"
-              f"  {'passed' if best['passed'] else 'FAILED'}")
+        print(
+            f"{path.stem:<14}{best['steps']:>7.0f}{best['median_us']:>11.1f}{best['p90_us']:>9.1f}"
+            f"{best['agent_median_us']:>10.1f}{best['steps_per_s']:>10.0f}{best['rtf_median']:>9.1f}"
+            f"{best['rtf_mean']:>10.1f}{best['trivial_median_us']:>11.1f}{best['ratio']:>7.2f}"
+            f"  {'passed' if best['passed'] else 'FAILED'}"
+        )
     worst_median = max(medians)
     worst_rtf = min(rtfs)
     worst_ratio = max(ratios)
     ok = worst_median <= 250.0 and worst_rtf >= 40.0 and worst_ratio <= RATIO_TARGET
-    print(f"worst median {worst_median:.1f} us (target <= 250), worst real-time factor {worst_rtf:.1f}x "
-          f"(target >= 40), worst ratio to the trivial tick {worst_ratio:.2f} (target <= {RATIO_TARGET}): "
-          f"{'met' if ok else 'MISSED'}")
+    print(
+        f"worst median {worst_median:.1f} us (target <= 250), worst real-time factor {worst_rtf:.1f}x "
+        f"(target >= 40), worst ratio to the trivial tick {worst_ratio:.2f} (target <= {RATIO_TARGET}): "
+        f"{'met' if ok else 'MISSED'}"
+    )
     return 0 if ok else 1
 
 

@@ -84,7 +84,10 @@ def main() -> int:
     env_median = statistics.median(env_times) / 1e3
     sim_median = statistics.median(sim_times) / 1e3
     print(f"{'':<22}{'median us':>10}{'steps/s (median)':>18}{'steps/s (all)':>15}")
-    for name, times, median in (("env.step", env_times, env_median), ("sim.step + referee", sim_times, sim_median)):
+    for name, times, median in (
+        ("env.step", env_times, env_median),
+        ("sim.step + referee", sim_times, sim_median),
+    ):
         print(f"{name:<22}{median:>10.1f}{1e6 / median:>18.0f}{len(times) / (sum(times) / 1e9):>15.0f}")
     print(f"env overhead over the simulator: {env_median / sim_median:.2f}x (median step)")
     return 0

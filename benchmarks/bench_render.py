@@ -49,7 +49,9 @@ challenge:
 
 def short_world(name: str, time_limit: float, goal: str = "") -> World:
     """Challenge 2 with another time limit (and optionally another goal)."""
-    text = SCENARIO.format(base=REPO / "scenarios" / "challenge2.yaml", name=name, time_limit=time_limit, goal=goal)
+    text = SCENARIO.format(
+        base=REPO / "scenarios" / "challenge2.yaml", name=name, time_limit=time_limit, goal=goal
+    )
     return load_world_from_string(text, source=f"<{name}>", base_dir=REPO / "scenarios")
 
 
@@ -62,7 +64,9 @@ def simulate(world: World, recorder: bool = False) -> tuple[RunResult, SnapshotR
     agent = BehaviourTreeAgent(TREE, mission_inputs(world.challenge.goal))
     snaps = None
     if recorder:
-        snaps = SnapshotRecorder(agent.tree, clock=lambda: py_trees.blackboard.Blackboard.get(keys.OBSERVATION).time)
+        snaps = SnapshotRecorder(
+            agent.tree, clock=lambda: py_trees.blackboard.Blackboard.get(keys.OBSERVATION).time
+        )
     return run_episode(world, agent, 1), snaps
 
 
@@ -150,15 +154,19 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--memory", action="store_true", help="also measure the GIF writer's peak memory")
-    parser.add_argument("--keep", type=Path, default=None, help="write the pictures here (default: a temp dir)")
+    parser.add_argument(
+        "--keep", type=Path, default=None, help="write the pictures here (default: a temp dir)"
+    )
     args = parser.parse_args()
 
     world = short_world("challenge2-60s", 60)
     result, recorder = simulate(world, recorder=True)
     assert recorder is not None
     sim_time = float(result.trace.t[-1])
-    print(f"run: challenge2 cut at {sim_time:.2f} s of sim time, {len(result.trace)} steps, "
-          f"{len(recorder.snapshots)} snapshots")
+    print(
+        f"run: challenge2 cut at {sim_time:.2f} s of sim time, {len(result.trace)} steps, "
+        f"{len(recorder.snapshots)} snapshots"
+    )
 
     with tempfile.TemporaryDirectory() as tmp:
         out = args.keep or Path(tmp)
@@ -185,14 +193,18 @@ def main() -> None:
             recorded.append(median_time(lambda: simulate(world, recorder=True), 1)[0])
         extra = statistics.median(recorded) - statistics.median(plain)
         steps = len(result.trace)
-        print(f"snapshot recording in the loop: run {statistics.median(plain):.3f} s without, "
-              f"{statistics.median(recorded):.3f} s with ({extra / steps * 1e6:+.1f} us per tick)")
+        print(
+            f"snapshot recording in the loop: run {statistics.median(plain):.3f} s without, "
+            f"{statistics.median(recorded):.3f} s with ({extra / steps * 1e6:+.1f} us per tick)"
+        )
 
         if args.memory:
             for times in (1, 5, 20):
                 seconds, grown, frames = gif_peak_memory(times, out / "memory.gif")
-                print(f"GIF of a {seconds:5.0f} s run: peak RSS grew {grown:6.1f} MB while writing "
-                      f"{frames} frames")
+                print(
+                    f"GIF of a {seconds:5.0f} s run: peak RSS grew {grown:6.1f} MB while writing "
+                    f"{frames} frames"
+                )
 
 
 if __name__ == "__main__":

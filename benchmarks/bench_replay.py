@@ -31,8 +31,10 @@ TREE = REPO / "trees" / "seed_agent.xml"
 
 def cut_world(seconds: float) -> World:
     """Challenge 2 cut at *seconds* (many laps asked, so the run lasts the whole time)."""
-    text = (f"version: 1\nextends: {REPO / 'scenarios' / 'challenge2.yaml'}\nname: challenge2-{seconds:g}s\n"
-            f"challenge: {{time_limit: {seconds}, goal: [{{laps: 1000}}]}}\n")
+    text = (
+        f"version: 1\nextends: {REPO / 'scenarios' / 'challenge2.yaml'}\nname: challenge2-{seconds:g}s\n"
+        f"challenge: {{time_limit: {seconds}, goal: [{{laps: 1000}}]}}\n"
+    )
     return load_world_from_string(text, source=f"<challenge2-{seconds:g}s>", base_dir=REPO / "scenarios")
 
 
@@ -58,17 +60,21 @@ def measure(seconds: float, repeat: int, out: Path) -> None:
         writes.append(time.perf_counter() - started)
     steps = len(result.trace)
     extra = (statistics.median(recorded) - statistics.median(plain)) / steps * 1e6
-    print(f"{seconds:5g} s run ({steps} ticks, {len(recorder.changes)} status changes): run "
-          f"{statistics.median(plain):.2f} s CPU without recording, {statistics.median(recorded):.2f} s "
-          f"with ({extra:+.1f} us per tick); page written in {statistics.median(writes):.2f} s, "
-          f"{statistics.median(sizes) / 1e6:.2f} MB")
+    print(
+        f"{seconds:5g} s run ({steps} ticks, {len(recorder.changes)} status changes): run "
+        f"{statistics.median(plain):.2f} s CPU without recording, {statistics.median(recorded):.2f} s "
+        f"with ({extra:+.1f} us per tick); page written in {statistics.median(writes):.2f} s, "
+        f"{statistics.median(sizes) / 1e6:.2f} MB"
+    )
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--long", action="store_true", help="also a 600 s run")
-    parser.add_argument("--keep", type=Path, default=None, help="write the replays here (default: a temp dir)")
+    parser.add_argument(
+        "--keep", type=Path, default=None, help="write the replays here (default: a temp dir)"
+    )
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         out = args.keep or Path(tmp)

@@ -60,7 +60,14 @@ class Queries:
 
 def main() -> None:
     """Print the benchmark table."""
-    header = ("scenario", "compile ms", "project us", "project (no hint) us", "pose_at us", "paint.contains us")
+    header = (
+        "scenario",
+        "compile ms",
+        "project us",
+        "project (no hint) us",
+        "pose_at us",
+        "paint.contains us",
+    )
     print("  ".join(f"{h:>20}" for h in header))
     for n in range(1, 5):
         path = SCENARIOS / f"challenge{n}.yaml"

@@ -57,7 +57,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("scenarios", nargs="*", type=Path, default=DEFAULT_SCENARIOS)
     parser.add_argument("--seeds", default="1-10", help="seeds (default 1-10)")
-    parser.add_argument("--repeat", type=int, default=1, help="measure each setting this many times (medians)")
+    parser.add_argument(
+        "--repeat", type=int, default=1, help="measure each setting this many times (medians)"
+    )
     args = parser.parse_args(argv)
     scenarios = [str(s) for s in args.scenarios]
     seeds = parse_seeds(args.seeds)
@@ -71,17 +73,22 @@ def main(argv: list[str] | None = None) -> int:
                 walls[workers].append(f["wall"])
                 if workers == 1:
                     shares.append((f["wall"] - f["episodes"]) / f["wall"])
-                print(f"workers {workers}: {f['wall']:.1f} s wall, {f['passed']:.0f}/{runs} passed; planning "
-                      f"{f['plan']:.1f} s, worker start {f['first']:.1f} s, compile + tree build in workers "
-                      f"{f['setup']:.1f} s, episodes {f['episodes']:.1f} s (summed over workers)", file=sys.stderr)
+                print(
+                    f"workers {workers}: {f['wall']:.1f} s wall, {f['passed']:.0f}/{runs} passed; planning "
+                    f"{f['plan']:.1f} s, worker start {f['first']:.1f} s, compile + tree build in workers "
+                    f"{f['setup']:.1f} s, episodes {f['episodes']:.1f} s (summed over workers)",
+                    file=sys.stderr,
+                )
     one, two = statistics.median(walls[1]), statistics.median(walls[2])
     share = statistics.median(shares)
     print(f"matrix: {len(scenarios)} scenarios x {len(seeds)} seeds = {runs} runs (medians of {args.repeat})")
     print(f"--workers 1: {one:.1f} s wall")
     print(f"--workers 2: {two:.1f} s wall  ({two / one:.2f}x the wall time of --workers 1)")
-    print(f"per-run overhead with 1 worker: {share:.1%} of the wall time "
-          f"({share * one / runs * 1000:.0f} ms a run: planning, worker start, compile, tree build, "
-          "shipping, results line)")
+    print(
+        f"per-run overhead with 1 worker: {share:.1%} of the wall time "
+        f"({share * one / runs * 1000:.0f} ms a run: planning, worker start, compile, tree build, "
+        "shipping, results line)"
+    )
     return 0
 
 

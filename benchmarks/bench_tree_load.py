@@ -38,10 +38,12 @@ def main() -> None:
             reads.append(read - started)
             builds.append(time.perf_counter() - read)
         nodes = len(tree.nodes())
-        print(f"{Path(path).name}: {nodes} nodes | read+check {statistics.median(reads) * 1e3:.1f} ms | "
-              f"build {statistics.median(builds) * 1e3:.1f} ms | total "
-              f"{(statistics.median(reads) + statistics.median(builds)) * 1e3:.1f} ms (medians of "
-              f"{args.repeat})")
+        print(
+            f"{Path(path).name}: {nodes} nodes | read+check {statistics.median(reads) * 1e3:.1f} ms | "
+            f"build {statistics.median(builds) * 1e3:.1f} ms | total "
+            f"{(statistics.median(reads) + statistics.median(builds)) * 1e3:.1f} ms (medians of "
+            f"{args.repeat})"
+        )
 
 
 if __name__ == "__main__":

@@ -66,7 +66,9 @@ def parse_goal(text: str) -> tuple[GoalStep, ...]:
         elif kind in ("turn_around", "stop_at_start") and not count:
             steps.append(GoalStep(kind))
         else:
-            raise argparse.ArgumentTypeError(f"bad goal step {part!r}: expected laps:N, turn_around or stop_at_start")
+            raise argparse.ArgumentTypeError(
+                f"bad goal step {part!r}: expected laps:N, turn_around or stop_at_start"
+            )
     return tuple(steps)
 
 
@@ -124,8 +126,14 @@ def describe(world: World, result: RunResult) -> dict[str, object]:
     # goal did not ask for (the robot reversed on the track) is a failure of the agent all the same.
     planned = sum(1 for step in world.challenge.goal if step.kind == "turn_around")
     # One turn-around may be reported by more than one criterion: count distinct moments.
-    turns = list({e["time"]: e for c in result.criteria for e in c.events
-                  if str(e["what"]).startswith("turned around")}.values())
+    turns = list(
+        {
+            e["time"]: e
+            for c in result.criteria
+            for e in c.events
+            if str(e["what"]).startswith("turned around")
+        }.values()
+    )
     turns.sort(key=lambda e: e["time"])
     unplanned = turns[planned:] if len(turns) > planned else []
     if unplanned and not failed:
@@ -146,16 +154,16 @@ def describe(world: World, result: RunResult) -> dict[str, object]:
             s, _ = project(world, event["x"], event["y"])
             lap_ends = list(itertools.accumulate(metrics.get("lap_times", [])))  # type: ignore[call-overload]
             lap = 1 + sum(1 for end in lap_ends if end <= event["time"])
-            where = (f"t={event['time']:.1f} s ({event['x']:+.2f}, {event['y']:+.2f}) "
-                     f"s={s:.2f} m, lap {lap}")
+            where = f"t={event['time']:.1f} s ({event['x']:+.2f}, {event['y']:+.2f}) s={s:.2f} m, lap {lap}"
             trace = result.trace
             index = min(int(event["time"] / world.robot.control_period), len(trace) - 1)
             if index >= 0:
                 doing = trace.labels[int(trace.label[index])]
     return {
         "passed": result.passed and not unplanned,
-        "failed": f"{failed[0].name}: {failed[0].actual}" if failed else (
-            f"unplanned turn-around ({len(turns)} made, {planned} asked for)" if unplanned else ""),
+        "failed": f"{failed[0].name}: {failed[0].actual}"
+        if failed
+        else (f"unplanned turn-around ({len(turns)} made, {planned} asked for)" if unplanned else ""),
         "where": where,
         "doing": doing,
     }
@@ -164,14 +172,26 @@ def describe(world: World, result: RunResult) -> dict[str, object]:
 def row(record: RunRecord, tree: str | None, modifier: EnduranceGoal) -> dict[str, object]:
     """One table row; a failed run (or one that turned around unasked) is described in detail."""
     metrics = record.metrics
-    detail: dict[str, object] = {"passed": record.passed, "failed": record.error or "", "where": "", "doing": ""}
+    detail: dict[str, object] = {
+        "passed": record.passed,
+        "failed": record.error or "",
+        "where": "",
+        "doing": "",
+    }
     turnarounds = int(metrics.get("turnarounds", 0) or 0)
     planned = modifier.goal_text.count("turn_around")
     if record.error is None and (not record.passed or turnarounds > planned):
         detail = failure_detail(record.scenario, tree, record.seed, modifier)
-    return {"scenario": record.name, "seed": record.seed, "laps": metrics.get("laps"),
-            "belief_laps": metrics.get("agent_laps"), "end_reason": str(metrics.get("end_reason", "")),
-            "sim_time": float(metrics.get("sim_time", 0.0)), "wall": record.wall, **detail}
+    return {
+        "scenario": record.name,
+        "seed": record.seed,
+        "laps": metrics.get("laps"),
+        "belief_laps": metrics.get("agent_laps"),
+        "end_reason": str(metrics.get("end_reason", "")),
+        "sim_time": float(metrics.get("sim_time", 0.0)),
+        "wall": record.wall,
+        **detail,
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -179,16 +199,28 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("scenarios", nargs="*", type=Path, default=DEFAULT_SCENARIOS)
     parser.add_argument("--tree", default=None, help="tree XML (default: each scenario's agent.tree)")
-    parser.add_argument("--goal", default="laps:10", type=str,
-                        help="goal steps replacing each challenge's, e.g. laps:10 (default) or "
-                        "laps:5,turn_around,laps:5,stop_at_start")
+    parser.add_argument(
+        "--goal",
+        default="laps:10",
+        type=str,
+        help="goal steps replacing each challenge's, e.g. laps:10 (default) or "
+        "laps:5,turn_around,laps:5,stop_at_start",
+    )
     parser.add_argument("--seeds", default="0-9", help="seeds, e.g. 0-9 or 1,4,7 (default 0-9)")
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
-    parser.add_argument("--time-limit", type=float, default=None,
-                        help=f"sim seconds per run (default {SECONDS_PER_LAP:.0f} s a lap, at least the challenge's)")
-    parser.add_argument("--line-flip", type=float, default=None,
-                        help="line-sensor bit-flip probability per period instead of the scenario's "
-                        "(a stress test; default noise: 0.002)")
+    parser.add_argument(
+        "--time-limit",
+        type=float,
+        default=None,
+        help=f"sim seconds per run (default {SECONDS_PER_LAP:.0f} s a lap, at least the challenge's)",
+    )
+    parser.add_argument(
+        "--line-flip",
+        type=float,
+        default=None,
+        help="line-sensor bit-flip probability per period instead of the scenario's "
+        "(a stress test; default noise: 0.002)",
+    )
     args = parser.parse_args(argv)
     try:
         parse_goal(args.goal)
@@ -196,8 +228,11 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(str(error))
 
     modifier = EnduranceGoal(args.goal, args.time_limit, args.line_flip)
-    specs = [RunSpec(str(s), tree=args.tree, seed=seed, modifiers=(modifier,))
-             for s in args.scenarios for seed in parse_seeds(args.seeds)]
+    specs = [
+        RunSpec(str(s), tree=args.tree, seed=seed, modifiers=(modifier,))
+        for s in args.scenarios
+        for seed in parse_seeds(args.seeds)
+    ]
     prepared = prepare(specs)
     order = {task.key: i for i, task in enumerate(prepared.tasks)}
     started = time.perf_counter()
@@ -208,14 +243,31 @@ def main(argv: list[str] | None = None) -> int:
 
     flip = "" if args.line_flip is None else f", line flip {args.line_flip}"
     table = Table(title=f"endurance: goal {args.goal}, tree {args.tree or 'scenario trees'}{flip}")
-    for column in ("scenario", "seed", "result", "laps", "agent laps", "end reason", "sim (s)",
-                   "failure: when, where", "doing", "first failed criterion"):
+    for column in (
+        "scenario",
+        "seed",
+        "result",
+        "laps",
+        "agent laps",
+        "end reason",
+        "sim (s)",
+        "failure: when, where",
+        "doing",
+        "first failed criterion",
+    ):
         table.add_column(column)
     for r in results:
         table.add_row(
-            str(r["scenario"]), str(r["seed"]), "[green]PASS[/]" if r["passed"] else "[red]FAIL[/]",
-            str(r["laps"]), str(r["belief_laps"]), str(r["end_reason"]), f"{r['sim_time']:.1f}",
-            str(r["where"]), str(r["doing"]), str(r["failed"]),
+            str(r["scenario"]),
+            str(r["seed"]),
+            "[green]PASS[/]" if r["passed"] else "[red]FAIL[/]",
+            str(r["laps"]),
+            str(r["belief_laps"]),
+            str(r["end_reason"]),
+            f"{r['sim_time']:.1f}",
+            str(r["where"]),
+            str(r["doing"]),
+            str(r["failed"]),
         )
     console = Console(width=240)
     console.print(table)

@@ -123,9 +123,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--challenges", default="1-4", help="challenge numbers (default 1-4)")
     parser.add_argument("--only", default="", help="run only the faults whose YAML contains this text")
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
-    parser.add_argument("--results", type=Path, default=REPO / "out" / "faults.jsonl", help="JSON lines, appended")
+    parser.add_argument(
+        "--results", type=Path, default=REPO / "out" / "faults.jsonl", help="JSON lines, appended"
+    )
     parser.add_argument("--table-only", action="store_true", help="print the table of --results, run nothing")
-    parser.add_argument("--resume", action="store_true", help="skip the runs already in --results; table them too")
+    parser.add_argument(
+        "--resume", action="store_true", help="skip the runs already in --results; table them too"
+    )
     args = parser.parse_args(argv)
 
     console = Console(width=200)
@@ -155,7 +159,9 @@ def main(argv: list[str] | None = None) -> int:
             sink.write(json.dumps(r) + "\n")
             sink.flush()
     console.print(table(results, title))
-    console.print(f"{len(results)} runs, {time.perf_counter() - started:.0f} s wall with {args.workers} workers")
+    console.print(
+        f"{len(results)} runs, {time.perf_counter() - started:.0f} s wall with {args.workers} workers"
+    )
     return 0
 
 

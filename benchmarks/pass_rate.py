@@ -44,7 +44,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     args = parser.parse_args(argv)
 
-    prepared = prepare(build_matrix([str(s) for s in args.scenarios], trees=[args.tree], seeds=parse_seeds(args.seeds)))
+    prepared = prepare(
+        build_matrix([str(s) for s in args.scenarios], trees=[args.tree], seeds=parse_seeds(args.seeds))
+    )
     order = {task.key: i for i, task in enumerate(prepared.tasks)}
     started = time.perf_counter()
     with LocalBackend(args.workers) as backend:
@@ -52,18 +54,36 @@ def main(argv: list[str] | None = None) -> int:
     elapsed = time.perf_counter() - started
 
     table = Table(title=f"pass rate: {args.tree or 'scenario trees'}")
-    for column in ("scenario", "seed", "result", "lap times (s)", "sim (s)", "agent laps", "wall (s)", "cause"):
+    for column in (
+        "scenario",
+        "seed",
+        "result",
+        "lap times (s)",
+        "sim (s)",
+        "agent laps",
+        "wall (s)",
+        "cause",
+    ):
         table.add_column(column)
     for r in records:
         laps = ", ".join(f"{t:.2f}" for t in r.metrics.get("lap_times", []))
-        table.add_row(r.name, str(r.seed), "[green]PASS[/]" if r.passed else "[red]FAIL[/]", laps,
-                      f"{r.metrics.get('sim_time', 0.0):.2f}", str(r.metrics.get("agent_laps")), f"{r.wall:.2f}",
-                      r.error or r.cause or "")
+        table.add_row(
+            r.name,
+            str(r.seed),
+            "[green]PASS[/]" if r.passed else "[red]FAIL[/]",
+            laps,
+            f"{r.metrics.get('sim_time', 0.0):.2f}",
+            str(r.metrics.get("agent_laps")),
+            f"{r.wall:.2f}",
+            r.error or r.cause or "",
+        )
     console = Console(width=200)
     console.print(table)
     summary = summarize(records)
     console.print(summary_table(summary))
-    console.print(f"{summary.passed} of {summary.runs} runs passed; {elapsed:.1f} s wall with {args.workers} workers")
+    console.print(
+        f"{summary.passed} of {summary.runs} runs passed; {elapsed:.1f} s wall with {args.workers} workers"
+    )
     return 0 if summary.all_passed else 1
 
 

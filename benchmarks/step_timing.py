@@ -5,7 +5,9 @@ from __future__ import annotations
 import statistics
 
 
-def step_figures(times_ns: list[int], sim_time: float, control_period: float, passed: bool) -> dict[str, float]:
+def step_figures(
+    times_ns: list[int], sim_time: float, control_period: float, passed: bool
+) -> dict[str, float]:
     """Summarise per-step wall times (nanoseconds) of one run.
 
     Args:

@@ -31,8 +31,15 @@ from rich.table import Table
 REPO = Path(__file__).resolve().parent.parent
 IDEAL_SPEED = 0.633
 #: Feature columns: (generator feature, heading).
-COLUMNS = (("tight_curve", "tight curve"), ("turn90", "90° turn"), ("gap", "gap"), ("obstacle", "obstacle"),
-           ("obstacle_on_curve", "obst. near curve"), ("crossing", "crossing"), ("turn_around", "turn-around"))
+COLUMNS = (
+    ("tight_curve", "tight curve"),
+    ("turn90", "90° turn"),
+    ("gap", "gap"),
+    ("obstacle", "obstacle"),
+    ("obstacle_on_curve", "obst. near curve"),
+    ("crossing", "crossing"),
+    ("turn_around", "turn-around"),
+)
 #: obstacle_on_curve is opt-in for `generate`; the benchmark asks for it on a quarter of the tracks.
 FEATURES = "obstacle_on_curve=0.25"
 
@@ -49,22 +56,40 @@ def _run_one(job: tuple[str, str, str, int]) -> dict[str, Any]:
     from bt_linebot.shrink.cause import cause_of
 
     failed = [c.name for c in result.criteria if not c.passed]
-    return {"name": name, "tree": tree, "seed": seed, "passed": result.passed, "failed": failed,
-            "cause": cause_of(result),
-            "lap_times": list(result.metrics.get("lap_times") or []), "length": world.length}
+    return {
+        "name": name,
+        "tree": tree,
+        "seed": seed,
+        "passed": result.passed,
+        "failed": failed,
+        "cause": cause_of(result),
+        "lap_times": list(result.metrics.get("lap_times") or []),
+        "length": world.length,
+    }
 
 
-def _through_sweep(files: list[Path], trees: list[Path], seeds: list[int], workers: int,
-                   deadline: float | None, emit: Any) -> list[dict[str, Any]]:
+def _through_sweep(
+    files: list[Path], trees: list[Path], seeds: list[int], workers: int, deadline: float | None, emit: Any
+) -> list[dict[str, Any]]:
     from bt_linebot import sweep
 
     specs = sweep.build_matrix([str(f) for f in files], [str(t) for t in trees], seeds)
     out = []
     with sweep.LocalBackend(workers=workers) as backend:
         for r in sweep.run_specs(specs, backend):
-            out.append({"name": Path(r.scenario).stem, "tree": r.tree, "seed": r.seed, "passed": r.passed,
-                        "failed": r.failed, "cause": r.cause, "lap_times": list(r.metrics.get("lap_times") or []),
-                        "length": r.track_length, "error": r.error})
+            out.append(
+                {
+                    "name": Path(r.scenario).stem,
+                    "tree": r.tree,
+                    "seed": r.seed,
+                    "passed": r.passed,
+                    "failed": r.failed,
+                    "cause": r.cause,
+                    "lap_times": list(r.metrics.get("lap_times") or []),
+                    "length": r.track_length,
+                    "error": r.error,
+                }
+            )
             emit(out[-1])
             if deadline is not None and time.perf_counter() > deadline:
                 break
@@ -77,12 +102,28 @@ def main() -> int:
     parser.add_argument("--track-seed", type=int, default=2026)
     parser.add_argument("--seeds", default="1,2")
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--budget", type=float, default=None, metavar="SECONDS",
-                        help="stop after this much wall time and report the tracks whose runs all finished")
-    parser.add_argument("--tree", action="append", type=Path, default=None, metavar="FILE",
-                        help="measure only this tree (repeatable; default: every tree in trees/)")
-    parser.add_argument("--records", type=Path, default=None, metavar="FILE.jsonl",
-                        help="also write one JSON line per run (track, features, tree, seed, passed, cause)")
+    parser.add_argument(
+        "--budget",
+        type=float,
+        default=None,
+        metavar="SECONDS",
+        help="stop after this much wall time and report the tracks whose runs all finished",
+    )
+    parser.add_argument(
+        "--tree",
+        action="append",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="measure only this tree (repeatable; default: every tree in trees/)",
+    )
+    parser.add_argument(
+        "--records",
+        type=Path,
+        default=None,
+        metavar="FILE.jsonl",
+        help="also write one JSON line per run (track, features, tree, seed, passed, cause)",
+    )
     args = parser.parse_args()
     from bt_linebot.generate import generate_track, parse_features
 
@@ -104,8 +145,13 @@ def main() -> int:
         def emit(r: dict[str, Any]) -> None:
             # Written as each run ends, so that an interrupted measurement still leaves its records.
             if sink is not None:
-                sink.write(json.dumps({**r, "tree": Path(r["tree"]).name, "features": all_features[r["name"]]},
-                                      sort_keys=True) + "\n")
+                sink.write(
+                    json.dumps(
+                        {**r, "tree": Path(r["tree"]).name, "features": all_features[r["name"]]},
+                        sort_keys=True,
+                    )
+                    + "\n"
+                )
                 sink.flush()
 
         deadline = started + args.budget if args.budget is not None else None
@@ -139,11 +185,15 @@ def main() -> int:
     if sink is not None:
         sink.close()
     if done < args.tracks:
-        print(f"budget of {args.budget:g} s reached: {done} of {args.tracks} tracks completed (all their runs)")
-    print(f"{len(tracks)} tracks (generate --seed {args.track_seed}, features {FEATURES}) x "
-          f"{len(trees)} trees x seeds {args.seeds} = {len(records)} runs via the {engine}, "
-          f"{args.workers} workers; generation {generated:.0f} s, total wall {wall:.0f} s (measured "
-          "under load)")
+        print(
+            f"budget of {args.budget:g} s reached: {done} of {args.tracks} tracks completed (all their runs)"
+        )
+    print(
+        f"{len(tracks)} tracks (generate --seed {args.track_seed}, features {FEATURES}) x "
+        f"{len(trees)} trees x seeds {args.seeds} = {len(records)} runs via the {engine}, "
+        f"{args.workers} workers; generation {generated:.0f} s, total wall {wall:.0f} s (measured "
+        "under load)"
+    )
     counts = {name: sum(f[name] for f in features.values()) for name, _ in COLUMNS}
     print("tracks with each feature: " + ", ".join(f"{h} {counts[n]}" for n, h in COLUMNS))
     return 0
@@ -170,18 +220,28 @@ def _table(records: list[dict[str, Any]], features: dict[str, dict[str, bool]], 
     for tree in trees:
         rows = by_tree[tree.name]
         cells = [_rate(rows)] + [_rate([r for r in rows if features[r["name"]][n]]) for n, _ in COLUMNS]
-        ratios = [statistics.median(r["lap_times"]) / (r["length"] / IDEAL_SPEED) for r in rows if r["lap_times"]]
+        ratios = [
+            statistics.median(r["lap_times"]) / (r["length"] / IDEAL_SPEED) for r in rows if r["lap_times"]
+        ]
         # The lap-time goal of the competition tree is on tracks without obstacles (a detour is slow).
-        clear = [statistics.median(r["lap_times"]) / (r["length"] / IDEAL_SPEED) for r in rows if r["lap_times"]
-                 and not (features[r["name"]]["obstacle"] or features[r["name"]]["obstacle_on_curve"])]
+        clear = [
+            statistics.median(r["lap_times"]) / (r["length"] / IDEAL_SPEED)
+            for r in rows
+            if r["lap_times"]
+            and not (features[r["name"]]["obstacle"] or features[r["name"]]["obstacle_on_curve"])
+        ]
         causes: dict[str, int] = defaultdict(int)
         for r in rows:
             if not r["passed"] and r.get("cause"):
                 causes[r["cause"]] += 1
         top = max(causes.items(), key=lambda kv: kv[1]) if causes else ("-", 0)
-        table.add_row(tree.name, *cells, f"{statistics.median(ratios):.2f}" if ratios else "-",
-                      f"{statistics.median(clear):.2f}" if clear else "-",
-                      f"{top[0]} ({top[1]})" if causes else "-")
+        table.add_row(
+            tree.name,
+            *cells,
+            f"{statistics.median(ratios):.2f}" if ratios else "-",
+            f"{statistics.median(clear):.2f}" if clear else "-",
+            f"{top[0]} ({top[1]})" if causes else "-",
+        )
     Console(width=200).print(table)
 
 

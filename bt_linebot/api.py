@@ -69,7 +69,9 @@ def run(
     """
     from bt_linebot.agent.bt_agent import BehaviourTreeAgent
 
-    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < SEED_LIMIT):
+    if seed is not None and (
+        isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < SEED_LIMIT
+    ):
         raise ValueError(f"seed must be a whole number with 0 <= seed < 2**63, not {seed!r}")
     world = scenario if isinstance(scenario, World) else load_world(scenario)
     if tree is not None:

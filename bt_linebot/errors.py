@@ -36,8 +36,12 @@ class Diagnostic:
 
     def to_dict(self) -> dict[str, object]:
         """Return the JSON form used by ``--json`` outputs."""
-        record: dict[str, object] = {"file": self.file, "line": self.line, "column": self.column,
-                                     "message": self.message}
+        record: dict[str, object] = {
+            "file": self.file,
+            "line": self.line,
+            "column": self.column,
+            "message": self.message,
+        }
         if self.severity != "error":
             record["severity"] = self.severity
         return record

@@ -126,8 +126,10 @@ def metrics_line(result: RunResult, wall: float | None = None) -> Text:
         laps,
         _number(m["distance"], "m", 2),
         f"{m['collisions']} collisions",
-        "cross-track rms " + _number(m.get("cross_track_error_rms"), "m", 4)
-        + ", max " + _number(m.get("cross_track_error_max"), "m", 4),
+        "cross-track rms "
+        + _number(m.get("cross_track_error_rms"), "m", 4)
+        + ", max "
+        + _number(m.get("cross_track_error_max"), "m", 4),
         "off line " + _number(m.get("time_off_line"), "s", 2),
         "stop error " + _number(m.get("stop_error"), "m", 3),
     ]
@@ -175,7 +177,9 @@ def json_report(result: RunResult) -> dict[str, object]:
 def junit_xml(result: RunResult) -> str:
     """The run as a JUnit XML document (one test case per criterion)."""
     failures = sum(1 for c in result.criteria if not c.passed)
-    suites = ET.Element("testsuites", name="bt-linebot", tests=str(len(result.criteria)), failures=str(failures))
+    suites = ET.Element(
+        "testsuites", name="bt-linebot", tests=str(len(result.criteria)), failures=str(failures)
+    )
     suite = ET.SubElement(
         suites,
         "testsuite",
@@ -194,7 +198,9 @@ def junit_xml(result: RunResult) -> str:
     if believed is not None:
         ET.SubElement(properties, "property", name="agent_laps", value=str(believed))
     for criterion in result.criteria:
-        case = ET.SubElement(suite, "testcase", classname=f"bt_linebot.{result.scenario}", name=criterion.name)
+        case = ET.SubElement(
+            suite, "testcase", classname=f"bt_linebot.{result.scenario}", name=criterion.name
+        )
         if not criterion.passed:
             failure = ET.SubElement(
                 case,

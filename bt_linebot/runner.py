@@ -124,8 +124,17 @@ class Episode:
         pose = sim.pose
         while not referee.done:
             left, right = agent.act(observation)
-            append(observation.time, pose[0], pose[1], pose[2], left, right, observation.line, observation.ranges,
-                   agent.label)
+            append(
+                observation.time,
+                pose[0],
+                pose[1],
+                pose[2],
+                left,
+                right,
+                observation.line,
+                observation.ranges,
+                agent.label,
+            )
             observation = sim.step(left, right)
             pose = sim.pose
             referee.update(sim.time, pose, sim.speed, sim.contacts)
@@ -149,7 +158,10 @@ class Episode:
             belief=dict(agent.belief()),
             trace=trace,
             events=referee.events(),
-            faults=[{**f.to_dict(), "active": span["active"]} for f, span in zip(trace.faults, trace.fault_spans())],
+            faults=[
+                {**f.to_dict(), "active": span["active"]}
+                for f, span in zip(trace.faults, trace.fault_spans())
+            ],
         )
 
 

@@ -24,8 +24,10 @@ SCENARIO = REPO / "scenarios" / "challenge2.yaml"
 BEGIN, END = "<!-- snapshot-story:begin -->", "<!-- snapshot-story:end -->"
 
 #: What a reader should know about a leaf the first time it appears in the table.
-NOTES = {"approach": "approach (the box is close: confirming)",
-         "apply motors": "apply motors (for one tick no leaf is running)"}
+NOTES = {
+    "approach": "approach (the box is close: confirming)",
+    "apply motors": "apply motors (for one tick no leaf is running)",
+}
 
 
 def snapshot_rows() -> list[dict[str, object]]:
@@ -50,18 +52,21 @@ def story(rows: list[dict[str, object]]) -> str:
     rejoin = leaves.index("rejoin the line", first)
     back = leaves.index("follow line", rejoin)
     lines = ["| index | time (s) | active leaf |", "|---:|---:|---|"]
-    for row in rows[first - 1: back + 1]:
+    for row in rows[first - 1 : back + 1]:
         leaf = str(row["active_leaf"])
         lines.append(f"| {row['index']} | {float(row['time']):.2f} | {NOTES.get(leaf, leaf)} |")
     flicker = next(
-        k for k in range(back + 1, len(rows) - 2)
-        if leaves[k:k + 3] == ["approach", "follow line", "approach"]
+        k
+        for k in range(back + 1, len(rows) - 2)
+        if leaves[k : k + 3] == ["approach", "follow line", "approach"]
     )
     lines += [
         "",
         "(`active_path` in the file gives the whole branch.) Short flickers show up too: on the second lap",
-        ("`approach` and `follow line` alternate for a few ticks at "
-         f"{float(rows[flicker]['time']):.2f} s, the confirmation of a close"),
+        (
+            "`approach` and `follow line` alternate for a few ticks at "
+            f"{float(rows[flicker]['time']):.2f} s, the confirmation of a close"
+        ),
         "reading (`confirm_time = 0.03`) doing its job.",
     ]
     return "\n".join(lines)

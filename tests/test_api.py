@@ -64,9 +64,13 @@ def test_bt_linebot_run_is_the_command_in_one_call(one_lap: Path) -> None:
 def test_bt_linebot_run_raises_located_errors(tmp_path: Path, one_lap: Path) -> None:
     with pytest.raises(ScenarioError) as bad_scenario:
         bt_linebot.run(tmp_path / "missing.yaml")
-    assert bad_scenario.value.diagnostics[0].format() == f"{tmp_path / 'missing.yaml'}:0:0: error: no such file"
+    assert (
+        bad_scenario.value.diagnostics[0].format() == f"{tmp_path / 'missing.yaml'}:0:0: error: no such file"
+    )
     with pytest.raises(TreeError) as bad_tree:
         bt_linebot.run(one_lap, tree=tmp_path / "missing.xml")
-    assert bad_tree.value.diagnostics[0].format() == f"{tmp_path / 'missing.xml'}:0:0: error: no such tree file"
+    assert (
+        bad_tree.value.diagnostics[0].format() == f"{tmp_path / 'missing.xml'}:0:0: error: no such tree file"
+    )
     with pytest.raises(ValueError, match=r"seed must be a whole number with 0 <= seed < 2\*\*63, not -1"):
         bt_linebot.run(one_lap, seed=-1)

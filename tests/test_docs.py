@@ -33,21 +33,34 @@ NOT_RUN: dict[str, str] = {
     "pip install -e '.[gym]'": "the [test] extra includes [gym]: it is installed here",
     "pip install 'bt-linebot[dask]'": "the [test] extra includes [dask]: it is installed here",
     "python -m pytest": "the suite this test is part of",
-    "dask scheduler": ("a server that runs until it is stopped; the documented --dask sweep runs on a "
-                       "LocalCluster"),
+    "dask scheduler": (
+        "a server that runs until it is stopped; the documented --dask sweep runs on a LocalCluster"
+    ),
     "dask worker tcp://10.0.0.5:8786 --nworkers 4 --nthreads 1": (
-        "a server that runs until it is stopped (as above)"),
+        "a server that runs until it is stopped (as above)"
+    ),
 }
 
 #: Option values that make a documented command small: the same command on one seed, two trials, ...
 SMALL_VALUES = {"--seeds": "1", "--trials": "2", "--count": "8"}
 #: Options added to the documented scripts (their own budget options) to make them small.
 SMALL_SCRIPTS = {
-    "docs/examples/gym_cem.py": ["--iterations", "2", "--population", "4", "--elite", "2", "--episode-time", "3"],
+    "docs/examples/gym_cem.py": [
+        "--iterations",
+        "2",
+        "--population",
+        "4",
+        "--elite",
+        "2",
+        "--episode-time",
+        "3",
+    ],
     "benchmarks/unseen.py": ["--tracks", "1", "--seeds", "1"],
 }
 #: Documented commands whose documented outcome is exit status 1 (a failing verdict), with why.
-FAILS = {"bt-linebot run small.yaml": "the shrunk challenge fails the way the original did: that is its point"}
+FAILS = {
+    "bt-linebot run small.yaml": "the shrunk challenge fails the way the original did: that is its point"
+}
 
 
 def documented_commands() -> list[tuple[str, str]]:
@@ -64,7 +77,9 @@ def documented_commands() -> list[tuple[str, str]]:
 
 def shell_words(command: str) -> list[str]:
     """The words of *command* as bash reads them: quotes, globs, ``$(...)`` and a trailing comment."""
-    done = subprocess.run(["bash", "-c", f"printf '%s\\0' {command}"], capture_output=True, text=True, check=True)
+    done = subprocess.run(
+        ["bash", "-c", f"printf '%s\\0' {command}"], capture_output=True, text=True, check=True
+    )
     return done.stdout.split("\0")[:-1]
 
 
@@ -75,7 +90,9 @@ def small(argv: list[str]) -> list[str]:
         if option in argv:
             argv[argv.index(option) + 1] = value
     if "--dask" in argv:
-        argv[argv.index("--dask") + 1] = "local"  # a LocalCluster, not the reader's scheduler at tcp://10.0.0.5
+        argv[argv.index("--dask") + 1] = (
+            "local"  # a LocalCluster, not the reader's scheduler at tcp://10.0.0.5
+        )
     for script, budget in SMALL_SCRIPTS.items():
         if script in argv:
             argv += budget
@@ -126,7 +143,9 @@ def test_every_documented_command_runs(tmp_path: Path, monkeypatch: pytest.Monke
             assert main(small(argv)[1:]) == expected, f"{page}: {shown}"
         else:
             assert argv[0] in ("python", "python3"), f"{page}: {command}: neither run here nor in NOT_RUN"
-            done = subprocess.run([sys.executable, *small(argv)[1:]], capture_output=True, text=True, timeout=600)
+            done = subprocess.run(
+                [sys.executable, *small(argv)[1:]], capture_output=True, text=True, timeout=600
+            )
             assert done.returncode == expected, f"{page}: {shown}\n{done.stderr}"
     assert ran >= 25
     # The snapshot story of docs/visuals.md is the one the documented run wrote.
@@ -134,7 +153,8 @@ def test_every_documented_command_runs(tmp_path: Path, monkeypatch: pytest.Monke
         rows = list(csv.DictReader(handle))
     page = update_visuals.PAGE.read_text(encoding="utf-8")
     assert update_visuals.rewritten(page, update_visuals.story(rows)) == page, (
-        "docs/visuals.md's snapshot table is out of date: run python docs/update_visuals.py")
+        "docs/visuals.md's snapshot table is out of date: run python docs/update_visuals.py"
+    )
 
 
 #: Python examples made small, as the commands are: (the text in the page, what this test runs instead).
@@ -153,13 +173,16 @@ def python_examples() -> list[tuple[str, str]]:
     return found
 
 
-def test_every_python_example_runs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
-                                   capsys: pytest.CaptureFixture[str]) -> None:
+def test_every_python_example_runs(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
     readers_files(tmp_path)
     monkeypatch.chdir(tmp_path)
     examples = python_examples()
     assert {page for page, _ in examples} >= {"README.md", "gym.md", "scenarios.md", "sweeps.md"}
-    assert all(any(written in code for _, code in examples) for written, _ in SMALL_CODE), "SMALL_CODE is stale"
+    assert all(any(written in code for _, code in examples) for written, _ in SMALL_CODE), (
+        "SMALL_CODE is stale"
+    )
     for page, code in examples:
         for written, small_code in SMALL_CODE:
             code = code.replace(written, small_code)
@@ -170,7 +193,9 @@ def test_every_python_example_runs(tmp_path: Path, monkeypatch: pytest.MonkeyPat
 def test_every_python_name_the_docs_give_exists() -> None:
     names = set()
     for page in PAGES:
-        names |= set(re.findall(r"`?(bt_linebot(?:\.[A-Za-z_][A-Za-z0-9_]*)+)", page.read_text(encoding="utf-8")))
+        names |= set(
+            re.findall(r"`?(bt_linebot(?:\.[A-Za-z_][A-Za-z0-9_]*)+)", page.read_text(encoding="utf-8"))
+        )
     assert "bt_linebot.runner.run_episode" in names
     names.discard("bt_linebot.nodes")  # the entry-point group for users' nodes, not a module
     missing = []

@@ -105,8 +105,12 @@ class BehaviourTreeAgent:
     """
 
     def __init__(
-        self, tree_path: str | Path | TreeFile, input_mappings: Mapping[str, object] | None = None,
-        registry: NodeRegistry | None = None, *, text: str | None = None,
+        self,
+        tree_path: str | Path | TreeFile,
+        input_mappings: Mapping[str, object] | None = None,
+        registry: NodeRegistry | None = None,
+        *,
+        text: str | None = None,
     ) -> None:
         if isinstance(tree_path, TreeFile):
             self.tree_file = tree_path

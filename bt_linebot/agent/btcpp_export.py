@@ -38,7 +38,9 @@ def _text(root: ET.Element) -> str:
     return _EMPTY_TAG.sub(r"\1/>", text) + "\n"  # tinyxml2 writes <X/>, ElementTree <X />
 
 
-def _port(parent: ET.Element, name: str, data_type: str | None, default: str | None, description: str) -> None:
+def _port(
+    parent: ET.Element, name: str, data_type: str | None, default: str | None, description: str
+) -> None:
     attrs = {"name": name}
     if data_type:
         attrs["type"] = data_type
@@ -97,8 +99,12 @@ def _subtree_ports(tree: TreeFile) -> dict[str, dict[str, MainPort]]:
         if owner == tree.main_id:
             declared.update(tree.ports)
         for name, port in declared.items():
-            ports[owner][name] = MainPort(name, port.default, port.description or descriptions.get((owner, name), ""),
-                                          port.type_name or types.get((owner, name)))
+            ports[owner][name] = MainPort(
+                name,
+                port.default,
+                port.description or descriptions.get((owner, name), ""),
+                port.type_name or types.get((owner, name)),
+            )
     return ports
 
 
@@ -163,8 +169,11 @@ def canonical_xml(tree: TreeFile, registry: NodeRegistry | None = None) -> str:
         element(spec, ET.SubElement(root, "BehaviorTree", {"ID": tree_id}))
 
     body(tree.main_id, tree.root)
-    order = {element.attrib["ID"]: index for index, element in enumerate(tree.document.root)
-             if element.tag == "BehaviorTree"}
+    order = {
+        element.attrib["ID"]: index
+        for index, element in enumerate(tree.document.root)
+        if element.tag == "BehaviorTree"
+    }
     root[:] = sorted(root, key=lambda e: order.get(e.attrib.get("ID", ""), 0))
     _models(root, registry or tree.registry, [tree])
     return _text(root)
@@ -183,8 +192,11 @@ def instance_xml(tree: TreeFile, registry: NodeRegistry | None = None) -> str:
         attrs = {"name": spec.name or _canonical_tag(spec), "_uid": str(spec.uid)}
         ports = {k: v for k, v in _canonical_attributes(spec).items() if k not in ("name", "_description")}
         if spec.kind is not None and spec.kind.btcpp:  # BT.CPP lists a built-in's every port, defaults too
-            ports = {name: ports.get(name, vocab.format_value(spec.values[name])) for name in sorted(spec.kind.attrs)
-                     if name not in ("memory", "policy") and name in spec.values}
+            ports = {
+                name: ports.get(name, vocab.format_value(spec.values[name]))
+                for name in sorted(spec.kind.attrs)
+                if name not in ("memory", "policy") and name in spec.values
+            }
         attrs.update(ports)
         node = ET.SubElement(parent, _canonical_tag(spec), attrs)
         for child in spec.children:

@@ -95,8 +95,12 @@ class SequenceWithMemory(py_trees.composites.Sequence):
         children: The children.
     """
 
-    def __init__(self, name: str, memory: bool = True,
-                 children: typing.Sequence[py_trees.behaviour.Behaviour] | None = None) -> None:
+    def __init__(
+        self,
+        name: str,
+        memory: bool = True,
+        children: typing.Sequence[py_trees.behaviour.Behaviour] | None = None,
+    ) -> None:
         super().__init__(name=name, memory=True, children=children)
         self._failed: py_trees.behaviour.Behaviour | None = None
 

@@ -40,7 +40,13 @@ MAX_MICROSECONDS = (1 << 48) - 1
 def header(xml: str, first_timestamp_us: int = 0) -> bytes:
     """Everything before the transitions."""
     data = xml.encode("utf-8")
-    return MAGIC + bytes([PROTOCOL]) + struct.pack("<i", len(data)) + data + struct.pack("<q", first_timestamp_us)
+    return (
+        MAGIC
+        + bytes([PROTOCOL])
+        + struct.pack("<i", len(data))
+        + data
+        + struct.pack("<q", first_timestamp_us)
+    )
 
 
 def record(timestamp_us: int, uid: int, status: int) -> bytes:
@@ -114,7 +120,7 @@ def parse(data: bytes) -> tuple[str, int, list[tuple[int, int, int]]]:
     offset = len(MAGIC) + 1
     (length,) = struct.unpack_from("<i", data, offset)
     offset += 4
-    xml = data[offset:offset + length].decode("utf-8")
+    xml = data[offset : offset + length].decode("utf-8")
     offset += length
     (first,) = struct.unpack_from("<q", data, offset)
     offset += 8
@@ -127,5 +133,5 @@ def _records(rest: bytes) -> list[tuple[int, int, int]]:
     out = []
     for i in range(0, len(rest), 9):
         uid, status = struct.unpack_from("<HB", rest, i + 6)
-        out.append((int.from_bytes(rest[i:i + 6], "little"), uid, status))
+        out.append((int.from_bytes(rest[i : i + 6], "little"), uid, status))
     return out

@@ -228,7 +228,9 @@ class GroundHistory:
             age = end + 1
 
     @staticmethod
-    def _swept(entries: list[tuple[bool, ...]], dists: list[float], newest: int, oldest: int, inner: int) -> bool:
+    def _swept(
+        entries: list[tuple[bool, ...]], dists: list[float], newest: int, oldest: int, inner: int
+    ) -> bool:
         """Whether the ``inner`` sensor saw the line within :data:`SWEEP_DISTANCE` of ``newest..oldest``.
 
         Odometry distance only grows (it sums the travel's magnitude), so the readings within that

@@ -82,8 +82,13 @@ class NodeRegistry:
         tag = tag_of(cls)
         found = node_problems(cls)
         if tag in self.nodes and self.nodes[tag] is not cls:
-            found.append((class_line(cls), f"node <{tag}> is already defined in {self.origins[tag]}: "
-                          "give the class another name (or set TAG = \"...\")"))
+            found.append(
+                (
+                    class_line(cls),
+                    f"node <{tag}> is already defined in {self.origins[tag]}: "
+                    'give the class another name (or set TAG = "...")',
+                )
+            )
         source = source_file(cls)
         problems.extend(Diagnostic(source, line, 1, message) for line, message in found)
         if not found:
@@ -145,46 +150,82 @@ def node_problems(cls: type[LinebotBehaviour]) -> list[tuple[int, str]]:
     if init is not LinebotBehaviour.__init__:
         parameters = inspect.signature(init).parameters
         if "name" not in parameters:
-            found.append((_line_of(cls, "def __init__"), f"{name}.__init__ must take name= and pass it on "
-                          "(super().__init__(name=name)): every node in a tree is named"))
+            found.append(
+                (
+                    _line_of(cls, "def __init__"),
+                    f"{name}.__init__ must take name= and pass it on "
+                    "(super().__init__(name=name)): every node in a tree is named",
+                )
+            )
     if cls.step is LinebotBehaviour.step:
         found.append((class_line(cls), f"{name} does not implement step() (one tick: return a Status)"))
     ports = cls.__dict__.get("INPUT_PORTS", getattr(cls, "INPUT_PORTS", None))
     if not isinstance(ports, Mapping):
-        found.append((class_line(cls), f"{name}.INPUT_PORTS must be a dict of port name -> port(type, default, "
-                      "description, low=..., high=...) (an empty dict for none)"))
+        found.append(
+            (
+                class_line(cls),
+                f"{name}.INPUT_PORTS must be a dict of port name -> port(type, default, "
+                "description, low=..., high=...) (an empty dict for none)",
+            )
+        )
         ports = {}
     for port_name, info in ports.items():
         where = _line_of(cls, f'"{port_name}"')
         if not isinstance(info, PortInformation) or info.data_type is None:
-            found.append((where, f"port '{port_name}' of {name} has no type: declare it with "
-                          "port(type, default, description)"))
+            found.append(
+                (
+                    where,
+                    f"port '{port_name}' of {name} has no type: declare it with "
+                    "port(type, default, description)",
+                )
+            )
             continue
         if not _type_ok(info.data_type):
-            found.append((where, f"port '{port_name}' of {name} has the type {info.data_type!r}, which an XML "
-                          "attribute cannot give: use float, int, bool, str or a list of them"))
+            found.append(
+                (
+                    where,
+                    f"port '{port_name}' of {name} has the type {info.data_type!r}, which an XML "
+                    "attribute cannot give: use float, int, bool, str or a list of them",
+                )
+            )
             continue
         if port_name in RESERVED or port_name.startswith("_"):
             found.append((where, f"port '{port_name}' of {name} has a name the tree file reserves"))
-        if is_numeric(info.data_type) and (not isinstance(info, Port) or info.low is None or info.high is None):
-            found.append((where, f"port '{port_name}' of {name} is a number without a range: declare "
-                          "port(..., low=..., high=...) with what the robot can use"))
+        if is_numeric(info.data_type) and (
+            not isinstance(info, Port) or info.low is None or info.high is None
+        ):
+            found.append(
+                (
+                    where,
+                    f"port '{port_name}' of {name} is a number without a range: declare "
+                    "port(..., low=..., high=...) with what the robot can use",
+                )
+            )
     for attribute in ("READS", "WRITES"):
         declared = getattr(cls, attribute, ())
         for key in declared if isinstance(declared, (tuple, list)) else ():
             if key not in keys.ALL_KEYS:
-                found.append((_line_of(cls, attribute), f"{name}.{attribute} names the blackboard key '{key}', "
-                              "which is not declared in bt_linebot.agent.blackboard_keys"
-                              + did_you_mean(str(key), keys.ALL_KEYS)))
+                found.append(
+                    (
+                        _line_of(cls, attribute),
+                        f"{name}.{attribute} names the blackboard key '{key}', "
+                        "which is not declared in bt_linebot.agent.blackboard_keys"
+                        + did_you_mean(str(key), keys.ALL_KEYS),
+                    )
+                )
     return found
 
 
 def node_classes(module: ModuleType) -> list[type[LinebotBehaviour]]:
     """The concrete node classes defined in ``module`` (not imported into it), in source order."""
     found = [
-        value for value in vars(module).values()
-        if isinstance(value, type) and issubclass(value, LinebotBehaviour) and value is not LinebotBehaviour
-        and value.__module__ == module.__name__ and "INPUT_PORTS" in _declared(value)
+        value
+        for value in vars(module).values()
+        if isinstance(value, type)
+        and issubclass(value, LinebotBehaviour)
+        and value is not LinebotBehaviour
+        and value.__module__ == module.__name__
+        and "INPUT_PORTS" in _declared(value)
     ]
     return sorted(found, key=class_line)
 
@@ -201,13 +242,21 @@ def _declared(cls: type) -> set[str]:
 def _import_failure(error: BaseException, fallback: str) -> Diagnostic:
     """A located diagnostic for an exception raised while importing a node file."""
     if isinstance(error, SyntaxError):
-        return Diagnostic(error.filename or fallback, error.lineno or 0, (error.offset or 0),
-                          f"cannot import the node file: {error.msg}")
+        return Diagnostic(
+            error.filename or fallback,
+            error.lineno or 0,
+            (error.offset or 0),
+            f"cannot import the node file: {error.msg}",
+        )
     frames = traceback.extract_tb(error.__traceback__)
     user = [f for f in frames if "importlib" not in f.filename] or frames
     frame = user[-1] if user else None
-    return Diagnostic(frame.filename if frame else fallback, frame.lineno or 0 if frame else 0, 1 if frame else 0,
-                      f"cannot import the node file: {type(error).__name__}: {error}")
+    return Diagnostic(
+        frame.filename if frame else fallback,
+        frame.lineno or 0 if frame else 0,
+        1 if frame else 0,
+        f"cannot import the node file: {type(error).__name__}: {error}",
+    )
 
 
 def import_nodes(spec: str) -> ModuleType:
@@ -219,8 +268,12 @@ def import_nodes(spec: str) -> ModuleType:
     if spec.endswith(".py") or "/" in spec or spec.startswith("."):
         path = Path(spec)
         if not path.is_file():
-            raise NodeFileError.single(spec, 0, 0, "--nodes: no such node file" if not path.exists()
-                                       else "--nodes: not a regular file")
+            raise NodeFileError.single(
+                spec,
+                0,
+                0,
+                "--nodes: no such node file" if not path.exists() else "--nodes: not a regular file",
+            )
         name = f"bt_linebot_user_nodes.{path.stem}_{zlib.crc32(str(path.resolve()).encode()):x}"
         stamp = path.stat().st_mtime_ns
         known = sys.modules.get(name)
@@ -242,8 +295,9 @@ def import_nodes(spec: str) -> ModuleType:
         return importlib.import_module(spec)
     except ModuleNotFoundError as error:
         if error.name and spec.startswith(error.name):
-            raise NodeFileError.single(spec, 0, 0, f"--nodes: no module named '{spec}' (give a .py file or an "
-                                       "importable module)") from None
+            raise NodeFileError.single(
+                spec, 0, 0, f"--nodes: no module named '{spec}' (give a .py file or an importable module)"
+            ) from None
         raise NodeFileError([_import_failure(error, spec)]) from None
     except Exception as error:  # noqa: BLE001
         raise NodeFileError([_import_failure(error, spec)]) from None
@@ -274,8 +328,15 @@ def load_registry(node_specs: Iterable[str] = (), *, entry_points: bool = True) 
             classes = node_classes(loaded)
             if not classes:
                 where = getattr(loaded, "__file__", None) or origin
-                problems.append(Diagnostic(str(where), 0, 0, "defines no behaviour node (a subclass of "
-                                           "bt_linebot.agent.behaviours.base.LinebotBehaviour with INPUT_PORTS)"))
+                problems.append(
+                    Diagnostic(
+                        str(where),
+                        0,
+                        0,
+                        "defines no behaviour node (a subclass of "
+                        "bt_linebot.agent.behaviours.base.LinebotBehaviour with INPUT_PORTS)",
+                    )
+                )
         elif isinstance(loaded, type) and issubclass(loaded, LinebotBehaviour):
             classes = [loaded]
         else:
@@ -286,4 +347,3 @@ def load_registry(node_specs: Iterable[str] = (), *, entry_points: bool = True) 
     if problems:
         raise NodeFileError(problems)
     return registry
-

@@ -15,7 +15,9 @@ from typing import Any
 
 from py_trees.ports_utils import convert_str_to_type
 
-_FLOAT_TEXT = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|[+-]?(?:nan|inf|infinity)", re.I)
+_FLOAT_TEXT = re.compile(
+    r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|[+-]?(?:nan|inf|infinity)", re.I
+)
 _INT_TEXT = re.compile(r"[+-]?[0-9]+")
 
 KEY = re.compile(r"^\{([^{}]+)\}$")

@@ -45,7 +45,9 @@ def direct_tick(node: py_trees.behaviour.Behaviour) -> Tick:
 def _child_ticks(composite: py_trees.composites.Composite) -> list[Tick]:
     """The children's direct ticks, kept on the composite (made again when its children changed)."""
     children = composite.children
-    cache: tuple[list[py_trees.behaviour.Behaviour], list[Tick]] | None = composite.__dict__.get("_direct_ticks")
+    cache: tuple[list[py_trees.behaviour.Behaviour], list[Tick]] | None = composite.__dict__.get(
+        "_direct_ticks"
+    )
     if cache is None or cache[0] != children:
         cache = (list(children), [direct_tick(child) for child in children])
         composite.__dict__["_direct_ticks"] = cache
@@ -67,9 +69,12 @@ def _fresh_iterator(node: py_trees.behaviour.Behaviour) -> Iterator[py_trees.beh
     return node.tick()
 
 
-FRESH_ITERATOR: Any = property(_fresh_iterator, lambda node, value: None,
-                               doc="A fresh ``tick()`` generator: py_trees renews one on every stop, and "
-                               "nothing reads it in between (so it is made only when read).")
+FRESH_ITERATOR: Any = property(
+    _fresh_iterator,
+    lambda node, value: None,
+    doc="A fresh ``tick()`` generator: py_trees renews one on every stop, and "
+    "nothing reads it in between (so it is made only when read).",
+)
 """The ``iterator`` attribute of the quiet composites and of ``LinebotBehaviour``."""
 
 
@@ -109,7 +114,7 @@ class Selector(py_trees.composites.Selector):
                 self.current_child = child
                 if previous is None or previous is not child:
                     # An interrupt: invalidate everything at a lower priority.
-                    for lower in children[position + 1:]:
+                    for lower in children[position + 1 :]:
                         if lower.status is not INVALID:
                             lower.stop(INVALID)
                 if status is SUCCESS:
@@ -156,7 +161,7 @@ class Sequence(py_trees.composites.Sequence):
             if status is not SUCCESS:
                 if not self.memory:
                     # Kill dangling runners after it.
-                    for after in children[position + 1:]:
+                    for after in children[position + 1 :]:
                         if after.status is not INVALID:
                             after.stop(INVALID)
                 if status is not RUNNING:
@@ -228,7 +233,9 @@ class Parallel(py_trees.composites.Parallel):
                 new_status = SUCCESS
                 self.current_child = policy.children[-1]
         else:
-            raise RuntimeError(f"this parallel has been configured with an unrecognised policy [{type(policy)}]")
+            raise RuntimeError(
+                f"this parallel has been configured with an unrecognised policy [{type(policy)}]"
+            )
         if new_status is not RUNNING:
             self.stop(new_status)
         self.status = new_status

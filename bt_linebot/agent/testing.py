@@ -49,8 +49,12 @@ def seeded_board(robot: RobotConfig = DEFAULT_ROBOT) -> Board:
 
 
 def make_node(
-    tag: str, *, nodes: Iterable[str] = (), registry: NodeRegistry | None = None,
-    robot: RobotConfig = DEFAULT_ROBOT, **ports: str,
+    tag: str,
+    *,
+    nodes: Iterable[str] = (),
+    registry: NodeRegistry | None = None,
+    robot: RobotConfig = DEFAULT_ROBOT,
+    **ports: str,
 ) -> LinebotBehaviour:
     """Build one behaviour from a one-node tree, with its ports read (``setup``), as the agent does.
 

@@ -23,7 +23,9 @@ def _joined(prefix: str, name: str) -> str:
     return f"{prefix}.{name}" if prefix else name
 
 
-def build_node(spec: NodeSpec, texts: dict[int, dict[str, str]], document: Document, prefix: str = "") -> Behaviour:
+def build_node(
+    spec: NodeSpec, texts: dict[int, dict[str, str]], document: Document, prefix: str = ""
+) -> Behaviour:
     """The py_trees behaviour for ``spec`` and everything below it.
 
     Args:
@@ -40,7 +42,9 @@ def build_node(spec: NodeSpec, texts: dict[int, dict[str, str]], document: Docum
     name = _joined(prefix, own)
     try:
         if spec.tag == "SubTree":
-            return build_node(spec.children[0], texts, document, _joined(prefix, spec.name or spec.subtree_id or ""))
+            return build_node(
+                spec.children[0], texts, document, _joined(prefix, spec.name or spec.subtree_id or "")
+            )
         inner = _joined(prefix, spec.name) if spec.name else prefix
         children = [build_node(child, texts, document, inner) for child in spec.children]
         given = texts.get(id(spec), {})
@@ -53,10 +57,15 @@ def build_node(spec: NodeSpec, texts: dict[int, dict[str, str]], document: Docum
             text = given.get(port, ref.text)
             if text is not None:
                 remaps[port] = CONST_PREFIX + text.replace(".", DOT_REPLACEMENT)
-        node.setup_ports(port_remappings=remaps, logger=NOOP_LOGGER)  # py_trees' debug lines cost 1/5 of a build
+        node.setup_ports(
+            port_remappings=remaps, logger=NOOP_LOGGER
+        )  # py_trees' debug lines cost 1/5 of a build
         return node
     except TreeError:
         raise
     except Exception as error:  # noqa: BLE001 - a node's own code: whatever it raises is located at it
-        raise TreeError.single(document.source, *document.where(spec.element), f"<{spec.tag}> could not be built: {type(error).__name__}: "
-                               f"{error}") from None
+        raise TreeError.single(
+            document.source,
+            *document.where(spec.element),
+            f"<{spec.tag}> could not be built: {type(error).__name__}: {error}",
+        ) from None

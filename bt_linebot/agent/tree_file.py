@@ -64,7 +64,9 @@ class TreeFile:
         return cls(parse(data, source), registry)
 
     @classmethod
-    def from_string(cls, text: str, source: str = "<string>", registry: NodeRegistry | None = None) -> TreeFile:
+    def from_string(
+        cls, text: str, source: str = "<string>", registry: NodeRegistry | None = None
+    ) -> TreeFile:
         """Check tree XML given as text."""
         return cls(parse(text, source), registry)
 
@@ -90,20 +92,31 @@ class TreeFile:
         rules = self._rules
         before = len(rules.diagnostics)
         for spec in self.nodes():
-            changed = {a: r for a, r in spec.refs.items() if r.input is not None and (r.input in texts or r.text is None)}
+            changed = {
+                a: r
+                for a, r in spec.refs.items()
+                if r.input is not None and (r.input in texts or r.text is None)
+            }
             if not changed:
                 continue
             values = dict(spec.values)
             for attribute, ref in changed.items():
                 text = texts.get(ref.input or "")
                 if text is None:
-                    rules.error(spec.element, f"port '{attribute}' of <{spec.tag}> refers to {ref.raw}, which nothing "
-                                f"defines (the main tree's port '{ref.input}' has no default: pass it as an input)")
+                    rules.error(
+                        spec.element,
+                        f"port '{attribute}' of <{spec.tag}> refers to {ref.raw}, which nothing "
+                        f"defines (the main tree's port '{ref.input}' has no default: pass it as an input)",
+                    )
                     continue
                 given.setdefault(id(spec), {})[attribute] = text
                 if spec.cls is not None:
-                    value = rules.convert(spec, attribute, Ref(ref.raw, text, ref.input),
-                                          spec.cls.input_ports()[attribute].data_type)
+                    value = rules.convert(
+                        spec,
+                        attribute,
+                        Ref(ref.raw, text, ref.input),
+                        spec.cls.input_ports()[attribute].data_type,
+                    )
                 else:
                     assert spec.kind is not None
                     value = rules.attribute(spec.element, spec.kind.attrs[attribute], attribute, text)
@@ -128,16 +141,23 @@ class TreeFile:
             elif isinstance(value, (int, float, str)):
                 texts[str(key)] = str(value)
             else:
-                raise TreeError.single(self.source, 0, 0, f"mission input '{key}' must be a number or text, "
-                                       f"got {value!r}")
+                raise TreeError.single(
+                    self.source, 0, 0, f"mission input '{key}' must be a number or text, got {value!r}"
+                )
         problems = []
         for key in texts:
             if key not in self.ports:
                 ports = sorted(self.ports)
-                problems.append(self.document.diagnostic(
-                    main, f"the mission input '{key}' is not a port of tree '{self.main_id}' (declare "
-                          f"it in the <SubTree ID=\"{self.main_id}\"> model of <TreeNodesModel>"
-                    + (f"; its ports are: {', '.join(ports)}" if ports else "") + ")" + did_you_mean(key, ports)))
+                problems.append(
+                    self.document.diagnostic(
+                        main,
+                        f"the mission input '{key}' is not a port of tree '{self.main_id}' (declare "
+                        f'it in the <SubTree ID="{self.main_id}"> model of <TreeNodesModel>'
+                        + (f"; its ports are: {', '.join(ports)}" if ports else "")
+                        + ")"
+                        + did_you_mean(key, ports),
+                    )
+                )
         if problems:
             raise TreeError(problems)
         return texts

@@ -19,8 +19,15 @@ from bt_linebot.agent.tree_rules import MAX_NODES
 from bt_linebot.agent.xml_reader import MAX_DEPTH, NO_SUCH_FILE, check_tree_file
 
 __all__ = [
-    "MAX_DEPTH", "MAX_NODES", "NO_SUCH_FILE", "TreeFile", "check_tree_file", "load_tree", "load_tree_from_string",
-    "main_tree_ports", "validate_tree_text",
+    "MAX_DEPTH",
+    "MAX_NODES",
+    "NO_SUCH_FILE",
+    "TreeFile",
+    "check_tree_file",
+    "load_tree",
+    "load_tree_from_string",
+    "main_tree_ports",
+    "validate_tree_text",
 ]
 
 
@@ -44,7 +51,9 @@ def load_tree(
 
 
 def load_tree_from_string(
-    text: str, source: str = "<string>", input_mappings: Mapping[str, object] | None = None,
+    text: str,
+    source: str = "<string>",
+    input_mappings: Mapping[str, object] | None = None,
     registry: NodeRegistry | None = None,
 ) -> py_trees.behaviour.Behaviour:
     """Check and build a tree from XML text (see :func:`load_tree`)."""
@@ -52,7 +61,10 @@ def load_tree_from_string(
 
 
 def validate_tree_text(
-    text: str, source: str, input_mappings: Mapping[str, object] | None = None, registry: NodeRegistry | None = None
+    text: str,
+    source: str,
+    input_mappings: Mapping[str, object] | None = None,
+    registry: NodeRegistry | None = None,
 ) -> str:
     """Check tree XML without building it; return the ID of the main tree.
 

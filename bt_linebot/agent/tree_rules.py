@@ -58,26 +58,33 @@ class Rules:
         """Check everything (fills :attr:`diagnostics`, :attr:`main_id`, :attr:`main_ports`, :attr:`root`)."""
         root = self.doc.root
         if root.tag != "root":
-            self.error(root, f"the document element must be <root BTCPP_format=\"4\">, not <{root.tag}>")
+            self.error(root, f'the document element must be <root BTCPP_format="4">, not <{root.tag}>')
             return
         for attribute in root.attrib:
             if attribute not in ROOT_ATTRIBUTES:
-                self.error(root, f"unknown attribute '{attribute}' on <root>" + did_you_mean(attribute, ROOT_ATTRIBUTES))
+                self.error(
+                    root,
+                    f"unknown attribute '{attribute}' on <root>" + did_you_mean(attribute, ROOT_ATTRIBUTES),
+                )
         version = root.attrib.get("BTCPP_format")
         if version is None:
-            self.error(root, "<root> needs BTCPP_format=\"4\" (the BehaviorTree.CPP v4 format)")
+            self.error(root, '<root> needs BTCPP_format="4" (the BehaviorTree.CPP v4 format)')
         elif version != "4":
-            self.error(root, f"BTCPP_format=\"{version}\" is not supported; this loader reads format 4")
+            self.error(root, f'BTCPP_format="{version}" is not supported; this loader reads format 4')
         for child in root:
             if child.tag == "TreeNodesModel":
                 self.models.append(child)
             elif child.tag != "BehaviorTree":
-                self.error(child, vocab.UNSUPPORTED.get(child.tag.lower()) or f"unexpected <{child.tag}> in <root>: "
-                           "expected <BehaviorTree ID=...>" + did_you_mean(child.tag, ["BehaviorTree", "TreeNodesModel"]))
+                self.error(
+                    child,
+                    vocab.UNSUPPORTED.get(child.tag.lower())
+                    or f"unexpected <{child.tag}> in <root>: expected <BehaviorTree ID=...>"
+                    + did_you_mean(child.tag, ["BehaviorTree", "TreeNodesModel"]),
+                )
             elif not child.attrib.get("ID"):
                 self.error(child, "<BehaviorTree> needs an ID attribute")
             elif child.attrib["ID"] in self.trees:
-                self.error(child, f"a <BehaviorTree ID=\"{child.attrib['ID']}\"> is defined twice")
+                self.error(child, f'a <BehaviorTree ID="{child.attrib["ID"]}"> is defined twice')
             else:
                 self.trees[child.attrib["ID"]] = child
         if len(self.models) > 1:
@@ -88,13 +95,19 @@ class Rules:
         main_id = root.attrib.get("main_tree_to_execute")
         if main_id is None:
             if len(self.trees) != 1:
-                self.error(root, "<root> needs main_tree_to_execute=\"ID\" when the file has several trees "
-                           f"({', '.join(sorted(self.trees))})")
+                self.error(
+                    root,
+                    '<root> needs main_tree_to_execute="ID" when the file has several trees '
+                    f"({', '.join(sorted(self.trees))})",
+                )
                 return
             main_id = next(iter(self.trees))
         elif main_id not in self.trees:
-            self.error(root, f"main_tree_to_execute=\"{main_id}\" names no <BehaviorTree>"
-                       + did_you_mean(main_id, self.trees))
+            self.error(
+                root,
+                f'main_tree_to_execute="{main_id}" names no <BehaviorTree>'
+                + did_you_mean(main_id, self.trees),
+            )
             return
         self.main_id = main_id
         main = self.trees[main_id]
@@ -105,11 +118,16 @@ class Rules:
         scope = {name: Ref(f"{{{name}}}", port.default, name) for name, port in self.main_ports.items()}
         self.root = self._tree(main, scope, (main_id,), 0)
 
-    def _tree(self, tree: ET.Element, scope: dict[str, Ref], stack: tuple[str, ...], depth: int) -> NodeSpec | None:
+    def _tree(
+        self, tree: ET.Element, scope: dict[str, Ref], stack: tuple[str, ...], depth: int
+    ) -> NodeSpec | None:
         children = list(tree)
         if len(children) != 1:
-            self.error(tree, f"<BehaviorTree ID=\"{tree.attrib.get('ID')}\"> must hold exactly one root node, "
-                       f"found {len(children)}")
+            self.error(
+                tree,
+                f'<BehaviorTree ID="{tree.attrib.get("ID")}"> must hold exactly one root node, '
+                f"found {len(children)}",
+            )
         specs = [self._node(child, scope, stack, depth + 1) for child in children]
         return specs[0] if specs else None
 
@@ -117,7 +135,7 @@ class Rules:
     def _resolve(self, element: ET.Element, attribute: str, raw: str, scope: Mapping[str, Ref]) -> Ref | None:
         """The value an attribute gives; None (reported) when it is malformed or nothing defines it."""
         if ("{" in raw or "}" in raw) and KEY.match(raw) is None:
-            self.error(element, f"{attribute}=\"{raw}\" is a malformed key reference: write {{name}}")
+            self.error(element, f'{attribute}="{raw}" is a malformed key reference: write {{name}}')
             return None
         match = KEY.match(raw)
         if match is None:
@@ -135,23 +153,32 @@ class Rules:
         return value
 
     # ---------------------------------------------------------------- nodes
-    def _node(self, element: ET.Element, scope: dict[str, Ref], stack: tuple[str, ...], depth: int) -> NodeSpec | None:
+    def _node(
+        self, element: ET.Element, scope: dict[str, Ref], stack: tuple[str, ...], depth: int
+    ) -> NodeSpec | None:
         if self.too_many:
             return None
         self.nodes += 1
         if self.nodes > MAX_NODES:
             self.too_many = True
-            self.error(element, f"the tree has more than {MAX_NODES} nodes once its subtrees are expanded "
-                       "(each <SubTree> use copies its tree)")
+            self.error(
+                element,
+                f"the tree has more than {MAX_NODES} nodes once its subtrees are expanded "
+                "(each <SubTree> use copies its tree)",
+            )
             return None
         if depth > MAX_DEPTH:
-            self.error(element, f"<{element.tag}> is nested deeper than {MAX_DEPTH} levels once subtrees are "
-                       f"expanded ({' -> '.join(stack)})")
+            self.error(
+                element,
+                f"<{element.tag}> is nested deeper than {MAX_DEPTH} levels once subtrees are "
+                f"expanded ({' -> '.join(stack)})",
+            )
             return None
         self._check_common(element)
         tag = element.tag
         found = vocab.lookup(tag) or next(
-            (vocab.lookup(k) for k in vocab.KINDS if k.lower() == tag.lower()), None)
+            (vocab.lookup(k) for k in vocab.KINDS if k.lower() == tag.lower()), None
+        )
         spec: NodeSpec | None = None
         if tag in self.registry:
             spec = self._leaf(element, scope)
@@ -168,18 +195,23 @@ class Rules:
     def _check_common(self, element: ET.Element) -> None:
         name = element.attrib.get("name")
         if name is not None and not name.strip():
-            self.error(element, f"name=\"{name}\" is empty" + (" (only blanks)" if name else ""))
+            self.error(element, f'name="{name}" is empty' + (" (only blanks)" if name else ""))
         elif name is not None and "." in name:
             self.error(element, f"name=\"{name}\" contains '.', which py_trees uses to join parent names")
         for attribute in element.attrib:
             if attribute in vocab.UNSUPPORTED_ATTRIBUTES:
-                self.error(element, f"{attribute} (a BehaviorTree.CPP script condition) is not supported: "
-                           "this project has no script language (guard with a behaviour node instead)")
+                self.error(
+                    element,
+                    f"{attribute} (a BehaviorTree.CPP script condition) is not supported: "
+                    "this project has no script language (guard with a behaviour node instead)",
+                )
         seen: dict[str, ET.Element] = {}
         for child in element:
             child_name = child.attrib.get("name")
             if child_name and child_name in seen:
-                self.error(child, f"two children of one node are both named '{child_name}'; names must differ")
+                self.error(
+                    child, f"two children of one node are both named '{child_name}'; names must differ"
+                )
             if child_name:
                 seen[child_name] = child
 
@@ -198,17 +230,25 @@ class Rules:
                 continue
             if attribute not in ports and attribute not in outputs:
                 known = sorted([*ports, *outputs])
-                self.error(element, f"<{element.tag}> has no port '{attribute}'" + (
-                    did_you_mean(attribute, known) or (f" (its ports: {', '.join(known)})" if known
-                                                       else " (it has no ports)")))
+                self.error(
+                    element,
+                    f"<{element.tag}> has no port '{attribute}'"
+                    + (
+                        did_you_mean(attribute, known)
+                        or (f" (its ports: {', '.join(known)})" if known else " (it has no ports)")
+                    ),
+                )
                 continue
             ref = self._resolve(element, attribute, raw, scope)
             if attribute in outputs:
                 continue
             if ref is None:
                 if KEY.match(raw):
-                    self.error(element, f"port '{attribute}' of <{element.tag}> refers to {raw}, which nothing "
-                               "defines (declare it as a port of the enclosing tree or pass it from the <SubTree>)")
+                    self.error(
+                        element,
+                        f"port '{attribute}' of <{element.tag}> refers to {raw}, which nothing "
+                        "defines (declare it as a port of the enclosing tree or pass it from the <SubTree>)",
+                    )
                 continue
             spec.refs[attribute] = ref
             if ref.text is not None:
@@ -217,14 +257,23 @@ class Rules:
                     values[attribute] = value
         for port_name, info in ports.items():
             if info.required and not info.has_default and port_name not in element.attrib:
-                self.error(element, f"<{element.tag}> needs its port '{port_name}' ({type_name(info.data_type)})")
+                self.error(
+                    element, f"<{element.tag}> needs its port '{port_name}' ({type_name(info.data_type)})"
+                )
         spec.values = values
         for problem in cls.check_ports(values):
             self.error(element, f"<{element.tag}>: {problem}")
         return spec
 
-    def _kind(self, element: ET.Element, kind: vocab.Kind, renames: dict[str, str], scope: dict[str, Ref],
-              stack: tuple[str, ...], depth: int) -> NodeSpec:
+    def _kind(
+        self,
+        element: ET.Element,
+        kind: vocab.Kind,
+        renames: dict[str, str],
+        scope: dict[str, Ref],
+        stack: tuple[str, ...],
+        depth: int,
+    ) -> NodeSpec:
         spec = NodeSpec(element, kind.tag, element.attrib.get("name"), kind=kind)
         for attribute, raw in element.attrib.items():
             if self._skip(attribute):
@@ -232,9 +281,14 @@ class Rules:
             canonical = renames.get(attribute, attribute)
             if canonical not in kind.attrs:
                 allowed = sorted(kind.attrs)
-                self.error(element, f"<{element.tag}> has no attribute '{attribute}'" + (
-                    did_you_mean(attribute, allowed) or (f" (it takes: {', '.join(allowed)})" if allowed
-                                                         else " (it takes none)")))
+                self.error(
+                    element,
+                    f"<{element.tag}> has no attribute '{attribute}'"
+                    + (
+                        did_you_mean(attribute, allowed)
+                        or (f" (it takes: {', '.join(allowed)})" if allowed else " (it takes none)")
+                    ),
+                )
                 continue
             ref = self._resolve(element, attribute, raw, scope)
             if ref is None or ref.text is None:
@@ -253,7 +307,9 @@ class Rules:
                 spec.values[name] = attr.default
         children = list(element)
         if kind.category == "Decorator" and len(children) != 1:
-            self.error(element, f"the decorator <{element.tag}> needs exactly one child node, found {len(children)}")
+            self.error(
+                element, f"the decorator <{element.tag}> needs exactly one child node, found {len(children)}"
+            )
         elif kind.category == "Control" and not children:
             self.error(element, f"<{element.tag}> needs at least one child node")
         elif kind.category == "Action" and children:
@@ -270,22 +326,27 @@ class Rules:
         """The converted value of a control's or decorator's attribute (None, reported, when it cannot be)."""
         if attr.data_type is bool:
             if text.lower() not in ("true", "false"):
-                self.error(element, f"{written}=\"{text}\" must be \"true\" or \"false\"")
+                self.error(element, f'{written}="{text}" must be "true" or "false"')
                 return None
             return text.lower() == "true"
         if attr.choices:
             if text not in attr.choices:
                 what = "a parallel policy" if written == "policy" and element.tag == "Parallel" else "allowed"
-                self.error(element, f"{written}=\"{text}\" is not {what}: use one of {', '.join(attr.choices)}"
-                           + did_you_mean(text, attr.choices))
+                self.error(
+                    element,
+                    f'{written}="{text}" is not {what}: use one of {", ".join(attr.choices)}'
+                    + did_you_mean(text, attr.choices),
+                )
                 return None
             return text
         value, problem = convert(text, attr.data_type)
         if problem is not None:
-            self.error(element, f"{written}=\"{text}\" of <{element.tag}> {problem}")
+            self.error(element, f'{written}="{text}" of <{element.tag}> {problem}')
             return None
         if attr.low is not None and value < attr.low or attr.high is not None and value > attr.high:
-            self.error(element, f"{written}=\"{text}\" of <{element.tag}> must be from {attr.low} to {attr.high}")
+            self.error(
+                element, f'{written}="{text}" of <{element.tag}> must be from {attr.low} to {attr.high}'
+            )
             return None
         return value
 
@@ -297,12 +358,17 @@ class Rules:
             spec.values["success_count"] = 1 if policy == "success_on_one" else -1
         count = spec.values.get("success_count", -1)
         if count not in (1, -1, children):
-            self.error(element, f"success_count=\"{count}\" is not supported: py_trees' parallel succeeds on "
-                       "one child (1) or all of them (-1)")
+            self.error(
+                element,
+                f'success_count="{count}" is not supported: py_trees\' parallel succeeds on '
+                "one child (1) or all of them (-1)",
+            )
         elif count == children and count != 1:
             spec.values["success_count"] = -1
 
-    def _subtree(self, element: ET.Element, scope: dict[str, Ref], stack: tuple[str, ...], depth: int) -> NodeSpec | None:
+    def _subtree(
+        self, element: ET.Element, scope: dict[str, Ref], stack: tuple[str, ...], depth: int
+    ) -> NodeSpec | None:
         subtree_id = element.attrib.get("ID")
         spec = NodeSpec(element, "SubTree", element.attrib.get("name"), subtree_id=subtree_id)
         if len(element):
@@ -311,19 +377,25 @@ class Rules:
             self.error(element, "<SubTree> needs an ID attribute naming a <BehaviorTree>")
             return None
         if subtree_id not in self.trees:
-            self.error(element, f"<SubTree ID=\"{subtree_id}\"> names no <BehaviorTree>"
-                       + did_you_mean(subtree_id, self.trees))
+            self.error(
+                element,
+                f'<SubTree ID="{subtree_id}"> names no <BehaviorTree>' + did_you_mean(subtree_id, self.trees),
+            )
             return None
         if subtree_id in stack:
-            self.error(element, f"<SubTree ID=\"{subtree_id}\"> includes itself ({' -> '.join((*stack, subtree_id))})")
+            self.error(
+                element, f'<SubTree ID="{subtree_id}"> includes itself ({" -> ".join((*stack, subtree_id))})'
+            )
             return None
         body = self.trees[subtree_id]
         model = subtree_model_ports(self.models, subtree_id)
-        declared = {k for k in body.attrib if k != "ID" and k not in vocab.METADATA} | set(model) | keys_used(body)
+        declared = (
+            {k for k in body.attrib if k != "ID" and k not in vocab.METADATA} | set(model) | keys_used(body)
+        )
         inner: dict[str, Ref] = {}
         autoremap = element.attrib.get("_autoremap", "false").lower()
         if autoremap not in ("true", "false"):
-            self.error(element, f"_autoremap=\"{element.attrib['_autoremap']}\" must be \"true\" or \"false\"")
+            self.error(element, f'_autoremap="{element.attrib["_autoremap"]}" must be "true" or "false"')
         if autoremap == "true":
             inner.update({k: v for k, v in scope.items() if k in declared})
         for name, port in model.items():
@@ -338,9 +410,14 @@ class Rules:
             if attribute in ("ID", "name", "_autoremap") or self._skip(attribute):
                 continue
             if attribute not in declared:
-                self.error(element, f"<SubTree ID=\"{subtree_id}\"> has no port '{attribute}'" + (
-                    did_you_mean(attribute, sorted(declared))
-                    or (f" (its ports: {', '.join(sorted(declared))})" if declared else "")))
+                self.error(
+                    element,
+                    f"<SubTree ID=\"{subtree_id}\"> has no port '{attribute}'"
+                    + (
+                        did_you_mean(attribute, sorted(declared))
+                        or (f" (its ports: {', '.join(sorted(declared))})" if declared else "")
+                    ),
+                )
                 continue
             ref = self._resolve(element, attribute, raw, scope)
             if ref is not None:

@@ -87,8 +87,12 @@ def subtree_model_ports(models: list[ET.Element], tree_id: str) -> dict[str, Mai
             if sub.attrib.get("ID") == tree_id:
                 for port in sub:
                     if port.tag.endswith("_port") and port.attrib.get("name"):
-                        ports[port.attrib["name"]] = MainPort(port.attrib["name"], port.attrib.get("default"),
-                                                              (port.text or "").strip(), port.attrib.get("type"))
+                        ports[port.attrib["name"]] = MainPort(
+                            port.attrib["name"],
+                            port.attrib.get("default"),
+                            (port.text or "").strip(),
+                            port.attrib.get("type"),
+                        )
     return ports
 
 

@@ -75,8 +75,15 @@ def _elements(path: Path) -> list[_Element]:
     parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
 
     def start(tag: str, attributes: dict[str, str]) -> None:
-        found.append(_Element(tag, attributes.get("name", ""), attributes, parser.CurrentLineNumber,
-                              parser.CurrentColumnNumber + 1))
+        found.append(
+            _Element(
+                tag,
+                attributes.get("name", ""),
+                attributes,
+                parser.CurrentLineNumber,
+                parser.CurrentColumnNumber + 1,
+            )
+        )
 
     parser.StartElementHandler = start
     try:
@@ -133,13 +140,17 @@ def _fraction_commands(node: py_trees.behaviour.Behaviour) -> list[str]:
         except (TypeError, ValueError):
             continue
         if default >= COMMAND_DEFAULT and 0 < abs(value) <= FRACTION:
-            out.append(f"{view.name}=\"{view.text}\" is a motor command out of 100, so {value:g} is {abs(value):g} % "
-                       f"of full power and the robot will hardly move; for {value * 100:g} % write "
-                       f"{view.name}=\"{value * 100:g}\" (the default is {default:g})")
+            out.append(
+                f'{view.name}="{view.text}" is a motor command out of 100, so {value:g} is {abs(value):g} % '
+                f"of full power and the robot will hardly move; for {value * 100:g} % write "
+                f'{view.name}="{value * 100:g}" (the default is {default:g})'
+            )
     return out
 
 
-def _shadowed(fallback: py_trees.composites.Selector, shown: dict[int, str]) -> list[tuple[py_trees.behaviour.Behaviour, str]]:
+def _shadowed(
+    fallback: py_trees.composites.Selector, shown: dict[int, str]
+) -> list[tuple[py_trees.behaviour.Behaviour, str]]:
     out: list[tuple[py_trees.behaviour.Behaviour, str]] = []
     covered: set[str] = set()
     claimed_by: dict[str, py_trees.behaviour.Behaviour] = {}
@@ -150,12 +161,18 @@ def _shadowed(fallback: py_trees.composites.Selector, shown: dict[int, str]) -> 
         if claims <= covered:
             first = claimed_by[min(claims)]
             others = sorted({shown[id(claimed_by[c])] for c in claims})
-            out.append((child, (
-                f"`{shown[id(child)]}` ({type(child).__name__}) can never run: in fallback "
-                f"`{shown[id(fallback)]}`, {_listing(others)} before it already "
-                f"answer{'s' * (len(others) == 1)} every tick it would "
-                f"({', '.join(sorted(claims))}); move it before `{shown[id(first)]}` (see "
-                "docs/agent.md, Safe orders)")))
+            out.append(
+                (
+                    child,
+                    (
+                        f"`{shown[id(child)]}` ({type(child).__name__}) can never run: in fallback "
+                        f"`{shown[id(fallback)]}`, {_listing(others)} before it already "
+                        f"answer{'s' * (len(others) == 1)} every tick it would "
+                        f"({', '.join(sorted(claims))}); move it before `{shown[id(first)]}` (see "
+                        "docs/agent.md, Safe orders)"
+                    ),
+                )
+            )
             continue
         for claim in claims - covered:
             claimed_by[claim] = child

@@ -82,7 +82,7 @@ def _attrs(*attrs: Attr) -> dict[str, Attr]:
     return {a.name: a for a in attrs}
 
 
-_MEMORY = Attr("memory", bool, True, "py_trees spelling: \"false\" is the reactive form")
+_MEMORY = Attr("memory", bool, True, 'py_trees spelling: "false" is the reactive form')
 
 
 def _sequence(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
@@ -111,7 +111,9 @@ def _decorator(cls: type[py_trees.decorators.Decorator], **fixed: Any) -> Make:
 
 def _retry(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
     attempts = v["num_attempts"]
-    return py_trees.decorators.Retry(name=name, child=children[0], num_failures=sys.maxsize if attempts < 0 else attempts)
+    return py_trees.decorators.Retry(
+        name=name, child=children[0], num_failures=sys.maxsize if attempts < 0 else attempts
+    )
 
 
 def _repeat(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
@@ -119,8 +121,10 @@ def _repeat(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviou
 
 
 def _one_shot(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
-    policy = {"on_completion": OneShotPolicy.ON_COMPLETION,
-              "on_successful_completion": OneShotPolicy.ON_SUCCESSFUL_COMPLETION}[v["policy"]]
+    policy = {
+        "on_completion": OneShotPolicy.ON_COMPLETION,
+        "on_successful_completion": OneShotPolicy.ON_SUCCESSFUL_COMPLETION,
+    }[v["policy"]]
     return py_trees.decorators.OneShot(name=name, child=children[0], policy=policy)
 
 
@@ -133,58 +137,226 @@ def _leaf(cls: type[Behaviour]) -> Make:
 
 
 _COUNT = "Use -1 to repeat forever."
-KINDS: dict[str, Kind] = {k.tag: k for k in (
-    Kind("Sequence", "Control", _attrs(_MEMORY), _sequence,
-         "Tick the children in order; resume at a RUNNING child, start again after a failure."),
-    Kind("ReactiveSequence", "Control", {}, lambda n, v, c: _sequence(n, {"memory": False}, c),
-         "Tick the children in order from the first, every tick."),
-    Kind("SequenceWithMemory", "Control", {}, lambda n, v, c: SequenceWithMemory(name=n, children=c),
-         "Like Sequence, and a child that failed is ticked again next (not the first)."),
-    Kind("Fallback", "Control", _attrs(_MEMORY), _fallback,
-         "Tick the children in order until one does not fail; resume at a RUNNING child."),
-    Kind("ReactiveFallback", "Control", {}, lambda n, v, c: _fallback(n, {"memory": False}, c),
-         "Tick the children in priority order from the first, every tick."),
-    Kind("Parallel", "Control", _attrs(
-        Attr("success_count", int, -1, "Children that must succeed for SUCCESS: 1, or -1 for all.", -1, 1_000),
-        Attr("failure_count", int, 1, "Children that must fail for FAILURE: 1 (py_trees fails on the first).", 1, 1),
-        Attr("policy", str, None, "py_trees spelling of success_count.", choices=("success_on_one", "success_on_all")),
-    ), _parallel, "Tick every child every tick."),
-    Kind("Inverter", "Decorator", {}, _decorator(py_trees.decorators.Inverter), "SUCCESS <-> FAILURE."),
-    Kind("ForceSuccess", "Decorator", {}, _decorator(py_trees.decorators.FailureIsSuccess), "FAILURE -> SUCCESS."),
-    Kind("ForceFailure", "Decorator", {}, _decorator(py_trees.decorators.SuccessIsFailure), "SUCCESS -> FAILURE."),
-    Kind("KeepRunningUntilFailure", "Decorator", {}, _decorator(py_trees.decorators.SuccessIsRunning),
-         "SUCCESS -> RUNNING."),
-    Kind("RetryUntilSuccessful", "Decorator", _attrs(
-        Attr("num_attempts", int, None, f"Execute again a failing child up to N times. {_COUNT}", -1, MAX_ATTEMPTS),
-    ), _retry, "Tick a failing child again, up to num_attempts times."),
-    Kind("Repeat", "Decorator", _attrs(
-        Attr("num_cycles", int, None, f"Repeat a successful child up to N times. {_COUNT}", -1, MAX_ATTEMPTS),
-    ), _repeat, "Tick a successful child again, num_cycles times."),
-    Kind("Timeout", "Decorator", _attrs(
-        Attr("msec", int, None, "Halt the child and fail after this long (sim time, ms).", 1, MAX_MSEC),
-    ), lambda n, v, c: SimTimeout(name=n, child=c[0], msec=v["msec"]), "Fail when the child runs too long (sim clock)."),
-    Kind("Delay", "Decorator", _attrs(
-        Attr("delay_msec", int, None, "Tick the child after this long (sim time, ms).", 0, MAX_MSEC),
-    ), lambda n, v, c: SimDelay(name=n, child=c[0], delay_msec=v["delay_msec"]), "Wait, then tick the child (sim clock)."),
-    Kind("AlwaysSuccess", "Action", {}, _leaf(py_trees.behaviours.Success), "SUCCESS."),
-    Kind("AlwaysFailure", "Action", {}, _leaf(py_trees.behaviours.Failure), "FAILURE."),
-    # py_trees decorators BehaviorTree.CPP does not have (exported to the palette as ours).
-    Kind("PassThrough", "Decorator", {}, _decorator(py_trees.decorators.PassThrough), "The child's status.", False),
-    Kind("FailureIsRunning", "Decorator", {}, _decorator(py_trees.decorators.FailureIsRunning), "FAILURE -> RUNNING.",
-         False),
-    Kind("RunningIsFailure", "Decorator", {}, _decorator(py_trees.decorators.RunningIsFailure), "RUNNING -> FAILURE.",
-         False),
-    Kind("RunningIsSuccess", "Decorator", {}, _decorator(py_trees.decorators.RunningIsSuccess), "RUNNING -> SUCCESS.",
-         False),
-    Kind("OneShot", "Decorator", _attrs(
-        Attr("policy", str, None, "on_completion or on_successful_completion.",
-             choices=("on_completion", "on_successful_completion")),
-    ), _one_shot, "Tick the child until it completes, then return that status for ever.", False),
-    Kind("Condition", "Decorator", _attrs(
-        Attr("status", str, None, "The child status to wait for.", choices=("SUCCESS", "FAILURE", "RUNNING")),
-    ), _condition, "RUNNING until the child returns status, then SUCCESS.", False),
-    Kind("Count", "Decorator", {}, _decorator(py_trees.decorators.Count), "The child's status, counted.", False),
-)}
+KINDS: dict[str, Kind] = {
+    k.tag: k
+    for k in (
+        Kind(
+            "Sequence",
+            "Control",
+            _attrs(_MEMORY),
+            _sequence,
+            "Tick the children in order; resume at a RUNNING child, start again after a failure.",
+        ),
+        Kind(
+            "ReactiveSequence",
+            "Control",
+            {},
+            lambda n, v, c: _sequence(n, {"memory": False}, c),
+            "Tick the children in order from the first, every tick.",
+        ),
+        Kind(
+            "SequenceWithMemory",
+            "Control",
+            {},
+            lambda n, v, c: SequenceWithMemory(name=n, children=c),
+            "Like Sequence, and a child that failed is ticked again next (not the first).",
+        ),
+        Kind(
+            "Fallback",
+            "Control",
+            _attrs(_MEMORY),
+            _fallback,
+            "Tick the children in order until one does not fail; resume at a RUNNING child.",
+        ),
+        Kind(
+            "ReactiveFallback",
+            "Control",
+            {},
+            lambda n, v, c: _fallback(n, {"memory": False}, c),
+            "Tick the children in priority order from the first, every tick.",
+        ),
+        Kind(
+            "Parallel",
+            "Control",
+            _attrs(
+                Attr(
+                    "success_count",
+                    int,
+                    -1,
+                    "Children that must succeed for SUCCESS: 1, or -1 for all.",
+                    -1,
+                    1_000,
+                ),
+                Attr(
+                    "failure_count",
+                    int,
+                    1,
+                    "Children that must fail for FAILURE: 1 (py_trees fails on the first).",
+                    1,
+                    1,
+                ),
+                Attr(
+                    "policy",
+                    str,
+                    None,
+                    "py_trees spelling of success_count.",
+                    choices=("success_on_one", "success_on_all"),
+                ),
+            ),
+            _parallel,
+            "Tick every child every tick.",
+        ),
+        Kind("Inverter", "Decorator", {}, _decorator(py_trees.decorators.Inverter), "SUCCESS <-> FAILURE."),
+        Kind(
+            "ForceSuccess",
+            "Decorator",
+            {},
+            _decorator(py_trees.decorators.FailureIsSuccess),
+            "FAILURE -> SUCCESS.",
+        ),
+        Kind(
+            "ForceFailure",
+            "Decorator",
+            {},
+            _decorator(py_trees.decorators.SuccessIsFailure),
+            "SUCCESS -> FAILURE.",
+        ),
+        Kind(
+            "KeepRunningUntilFailure",
+            "Decorator",
+            {},
+            _decorator(py_trees.decorators.SuccessIsRunning),
+            "SUCCESS -> RUNNING.",
+        ),
+        Kind(
+            "RetryUntilSuccessful",
+            "Decorator",
+            _attrs(
+                Attr(
+                    "num_attempts",
+                    int,
+                    None,
+                    f"Execute again a failing child up to N times. {_COUNT}",
+                    -1,
+                    MAX_ATTEMPTS,
+                ),
+            ),
+            _retry,
+            "Tick a failing child again, up to num_attempts times.",
+        ),
+        Kind(
+            "Repeat",
+            "Decorator",
+            _attrs(
+                Attr(
+                    "num_cycles",
+                    int,
+                    None,
+                    f"Repeat a successful child up to N times. {_COUNT}",
+                    -1,
+                    MAX_ATTEMPTS,
+                ),
+            ),
+            _repeat,
+            "Tick a successful child again, num_cycles times.",
+        ),
+        Kind(
+            "Timeout",
+            "Decorator",
+            _attrs(
+                Attr(
+                    "msec", int, None, "Halt the child and fail after this long (sim time, ms).", 1, MAX_MSEC
+                ),
+            ),
+            lambda n, v, c: SimTimeout(name=n, child=c[0], msec=v["msec"]),
+            "Fail when the child runs too long (sim clock).",
+        ),
+        Kind(
+            "Delay",
+            "Decorator",
+            _attrs(
+                Attr("delay_msec", int, None, "Tick the child after this long (sim time, ms).", 0, MAX_MSEC),
+            ),
+            lambda n, v, c: SimDelay(name=n, child=c[0], delay_msec=v["delay_msec"]),
+            "Wait, then tick the child (sim clock).",
+        ),
+        Kind("AlwaysSuccess", "Action", {}, _leaf(py_trees.behaviours.Success), "SUCCESS."),
+        Kind("AlwaysFailure", "Action", {}, _leaf(py_trees.behaviours.Failure), "FAILURE."),
+        # py_trees decorators BehaviorTree.CPP does not have (exported to the palette as ours).
+        Kind(
+            "PassThrough",
+            "Decorator",
+            {},
+            _decorator(py_trees.decorators.PassThrough),
+            "The child's status.",
+            False,
+        ),
+        Kind(
+            "FailureIsRunning",
+            "Decorator",
+            {},
+            _decorator(py_trees.decorators.FailureIsRunning),
+            "FAILURE -> RUNNING.",
+            False,
+        ),
+        Kind(
+            "RunningIsFailure",
+            "Decorator",
+            {},
+            _decorator(py_trees.decorators.RunningIsFailure),
+            "RUNNING -> FAILURE.",
+            False,
+        ),
+        Kind(
+            "RunningIsSuccess",
+            "Decorator",
+            {},
+            _decorator(py_trees.decorators.RunningIsSuccess),
+            "RUNNING -> SUCCESS.",
+            False,
+        ),
+        Kind(
+            "OneShot",
+            "Decorator",
+            _attrs(
+                Attr(
+                    "policy",
+                    str,
+                    None,
+                    "on_completion or on_successful_completion.",
+                    choices=("on_completion", "on_successful_completion"),
+                ),
+            ),
+            _one_shot,
+            "Tick the child until it completes, then return that status for ever.",
+            False,
+        ),
+        Kind(
+            "Condition",
+            "Decorator",
+            _attrs(
+                Attr(
+                    "status",
+                    str,
+                    None,
+                    "The child status to wait for.",
+                    choices=("SUCCESS", "FAILURE", "RUNNING"),
+                ),
+            ),
+            _condition,
+            "RUNNING until the child returns status, then SUCCESS.",
+            False,
+        ),
+        Kind(
+            "Count",
+            "Decorator",
+            {},
+            _decorator(py_trees.decorators.Count),
+            "The child's status, counted.",
+            False,
+        ),
+    )
+}
 """Every control, decorator and built-in leaf, by canonical tag."""
 
 SYNONYMS: dict[str, tuple[str, dict[str, str]]] = {
@@ -202,29 +374,54 @@ ATTRIBUTE_SYNONYMS: dict[str, dict[str, str]] = {"Repeat": {"num_success": "num_
 METADATA = frozenset({"_description", "_uid", "_fullpath"})
 """Attributes Groot2 and BT.CPP write on any node, which change nothing in the tree."""
 
-UNSUPPORTED_ATTRIBUTES = frozenset({
-    "_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onFailure", "_post", "_onHalted",
-})
+UNSUPPORTED_ATTRIBUTES = frozenset(
+    {
+        "_skipIf",
+        "_successIf",
+        "_failureIf",
+        "_while",
+        "_onSuccess",
+        "_onFailure",
+        "_post",
+        "_onHalted",
+    }
+)
 """BT.CPP's scripted pre- and post-conditions."""
 
 _SCRIPTS = "this project has no script language (write a behaviour node in Python instead)"
 UNSUPPORTED: dict[str, str] = {
-    **{tag.lower(): f"<{tag}> is a BehaviorTree.CPP script node, which is not supported: {_SCRIPTS}"
-       for tag in ("Script", "ScriptCondition", "Precondition")},
-    **{tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: the blackboard here holds the robot's "
-       "state, written only by behaviour nodes" for tag in ("SetBlackboard", "UnsetBlackboard")},
-    **{tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: use a Fallback of behaviours that guard "
-       "themselves" for tag in ("Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "IfThenElse", "WhileDoElse")},
-    **{tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: every node here is synchronous; use "
-       f"<{tag[5:]}>" for tag in ("AsyncSequence", "AsyncFallback")},
-    **{tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: it needs a queue on the blackboard"
-       for tag in ("LoopInt", "LoopDouble", "LoopString", "LoopBool")},
-    **{tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: blackboard entries here are "
-       "written every tick" for tag in ("SkipUnlessUpdated", "WaitValueUpdate", "WasEntryUpdated", "EntryUpdatedAction")},
+    **{
+        tag.lower(): f"<{tag}> is a BehaviorTree.CPP script node, which is not supported: {_SCRIPTS}"
+        for tag in ("Script", "ScriptCondition", "Precondition")
+    },
+    **{
+        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: the blackboard here holds the robot's "
+        "state, written only by behaviour nodes"
+        for tag in ("SetBlackboard", "UnsetBlackboard")
+    },
+    **{
+        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: use a Fallback of behaviours that guard "
+        "themselves"
+        for tag in ("Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "IfThenElse", "WhileDoElse")
+    },
+    **{
+        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: every node here is synchronous; use "
+        f"<{tag[5:]}>"
+        for tag in ("AsyncSequence", "AsyncFallback")
+    },
+    **{
+        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: it needs a queue on the blackboard"
+        for tag in ("LoopInt", "LoopDouble", "LoopString", "LoopBool")
+    },
+    **{
+        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: blackboard entries here are "
+        "written every tick"
+        for tag in ("SkipUnlessUpdated", "WaitValueUpdate", "WasEntryUpdated", "EntryUpdatedAction")
+    },
     "sleep": "<Sleep> (BehaviorTree.CPP) waits on the wall clock, which is not supported: use "
     "<Delay delay_msec=...> around <AlwaysSuccess/>, which waits on the sim clock",
-    "parallelall": "<ParallelAll> (BehaviorTree.CPP) is not supported: use <Parallel success_count=\"-1\">",
-    "runonce": "<RunOnce> (BehaviorTree.CPP) is not supported: use <OneShot policy=\"on_completion\">",
+    "parallelall": '<ParallelAll> (BehaviorTree.CPP) is not supported: use <Parallel success_count="-1">',
+    "runonce": '<RunOnce> (BehaviorTree.CPP) is not supported: use <OneShot policy="on_completion">',
     "eternalguard": "EternalGuard needs a Python callable, which an XML file cannot give",
     "foreach": "ForEach is not supported in tree files",
     "statustoblackboard": "StatusToBlackboard is not supported in tree files",

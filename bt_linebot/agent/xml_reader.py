@@ -114,16 +114,20 @@ def _text_problem(element: ET.Element, data: str, line: int, column: int) -> tup
         column += len(leading)
     shown = data.strip()
     shown = shown if len(shown) <= 40 else shown[:37] + "..."
-    return line, column, (
-        f"unexpected text {shown!r} inside <{element.tag}>: a tree holds only elements "
-        "(write values as attributes, notes as <!-- comments -->)"
+    return (
+        line,
+        column,
+        (
+            f"unexpected text {shown!r} inside <{element.tag}>: a tree holds only elements "
+            "(write values as attributes, notes as <!-- comments -->)"
+        ),
     )
 
 
 def _described(element: ET.Element) -> str:
     for attribute in ("name", "ID"):
         if element.attrib.get(attribute):
-            return f"<{element.tag} {attribute}=\"{element.attrib[attribute]}\">"
+            return f'<{element.tag} {attribute}="{element.attrib[attribute]}">'
     return f"<{element.tag}>"
 
 
@@ -171,7 +175,12 @@ def parse(text: str | bytes, source: str) -> Document:
 
     def data(chunk: str) -> None:
         builder.data(chunk)
-        if chunk.strip() and open_elements and not texts_allowed[-1] and id(open_elements[-1]) not in reported:
+        if (
+            chunk.strip()
+            and open_elements
+            and not texts_allowed[-1]
+            and id(open_elements[-1]) not in reported
+        ):
             reported.add(id(open_elements[-1]))
             line, column, message = _text_problem(open_elements[-1], chunk, *here())
             problems.append(Diagnostic(source, line, column, message))
@@ -184,8 +193,11 @@ def parse(text: str | bytes, source: str) -> Document:
         if opening >= 0:
             line = before.count(b"\n", 0, opening) + 1
             column = opening - before.rfind(b"\n", 0, opening)
-        raise _Refused(line, column, "<!DOCTYPE> is not allowed in a tree file (nor are entity declarations): "
-                       "a tree needs no DTD")
+        raise _Refused(
+            line,
+            column,
+            "<!DOCTYPE> is not allowed in a tree file (nor are entity declarations): a tree needs no DTD",
+        )
 
     def entity(name: str, *_: object) -> None:
         raise _Refused(*here(), f"the entity declaration '{name}' is not allowed in a tree file")
@@ -213,14 +225,17 @@ def parse(text: str | bytes, source: str) -> Document:
 
 
 def _syntax_error(
-    error: expat.ExpatError, source: str, text: str | bytes, open_elements: list[ET.Element],
+    error: expat.ExpatError,
+    source: str,
+    text: str | bytes,
+    open_elements: list[ET.Element],
     positions: dict[int, tuple[int, int]],
 ) -> Diagnostic:
     """A syntax error, located; an element left open is reported where it was opened."""
     line, column = error.lineno, error.offset + 1
     if open_elements and error.code == expat.errors.codes[expat.errors.XML_ERROR_TAG_MISMATCH]:
         lines = (text.decode("utf-8", errors="replace") if isinstance(text, bytes) else text).splitlines()
-        found = re.match(r"[^\s>]+", lines[line - 1][error.offset:]) if line <= len(lines) else None
+        found = re.match(r"[^\s>]+", lines[line - 1][error.offset :]) if line <= len(lines) else None
         closing = found.group(0) if found else "?"
         left_open = open_elements[-1]
         outer = next((e for e in reversed(open_elements[:-1]) if e.tag == closing), None)
@@ -228,7 +243,9 @@ def _syntax_error(
             opened_line, opened_column = positions[id(left_open)]
             outer_line, outer_column = positions[id(outer)]
             return Diagnostic(
-                source, opened_line, opened_column,
+                source,
+                opened_line,
+                opened_column,
                 f"{_described(left_open)} is never closed: the </{closing}> at {line}:{column - 2} closes "
                 f"<{closing}> (opened at {outer_line}:{outer_column}) first; write <{left_open.tag} .../> "
                 f"or add </{left_open.tag}>",
@@ -240,7 +257,9 @@ def _syntax_error(
         left_open = open_elements[-1]
         opened_line, opened_column = positions[id(left_open)]
         return Diagnostic(
-            source, opened_line, opened_column,
+            source,
+            opened_line,
+            opened_column,
             f"{_described(left_open)} is never closed: the file ends at {line}:{column} before its "
             f"</{left_open.tag}>",
         )

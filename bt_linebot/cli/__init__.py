@@ -27,15 +27,27 @@ from bt_linebot.errors import InputError
 # one line here plus its module with ``register(subparsers)`` (whose ``add_parser`` uses the same name).
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "run": ("bt_linebot.cli.run", "run one challenge headless and print the referee's verdict"),
-    "sweep": ("bt_linebot.cli.sweep", "run many challenges x trees x seeds x settings in parallel and summarise them"),
-    "tune": ("bt_linebot.cli.tune", "search port values with Optuna for the fastest tree that passes every run"),
+    "sweep": (
+        "bt_linebot.cli.sweep",
+        "run many challenges x trees x seeds x settings in parallel and summarise them",
+    ),
+    "tune": (
+        "bt_linebot.cli.tune",
+        "search port values with Optuna for the fastest tree that passes every run",
+    ),
     "check": ("bt_linebot.cli.check", "validate and compile challenge files without running them"),
     "schema": ("bt_linebot.cli.schema", "print the JSON Schema of scenario files (for editors)"),
     "tree": ("bt_linebot.cli.tree", "draw a behaviour tree (text, DOT, SVG or PNG), with each node's ports"),
-    "models": ("bt_linebot.cli.models", "write the node palette (BehaviorTree.CPP <TreeNodesModel>) for Groot2"),
+    "models": (
+        "bt_linebot.cli.models",
+        "write the node palette (BehaviorTree.CPP <TreeNodesModel>) for Groot2",
+    ),
     "plot": ("bt_linebot.cli.plot", "draw a scenario's compiled track, obstacles and start pose, to scale"),
     "generate": ("bt_linebot.cli.generate", "write K valid competition-style challenges drawn from a seed"),
-    "shrink": ("bt_linebot.cli.shrink", "shrink a failing challenge to a smaller one that fails the same way"),
+    "shrink": (
+        "bt_linebot.cli.shrink",
+        "shrink a failing challenge to a smaller one that fails the same way",
+    ),
 }
 
 EXIT_INVALID_INPUT = 2
@@ -56,7 +68,9 @@ class _StoreOnce(argparse._StoreAction):
     ) -> None:
         seen: dict[str, object] = namespace.__dict__.setdefault("_given", {})
         if option_string is not None and self.dest in seen:
-            parser.error(f"argument {option_string}: given twice ({seen[self.dest]!s} and {values!s}); give it once")
+            parser.error(
+                f"argument {option_string}: given twice ({seen[self.dest]!s} and {values!s}); give it once"
+            )
         seen[self.dest] = values
         super().__call__(parser, namespace, values, option_string)
 
@@ -105,7 +119,7 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     parser = Parser(
         prog="bt-linebot",
         description="Behaviour-tree line-following robots: validate challenges, run and judge them, draw "
-                    "them.",
+        "them.",
     )
     parser.add_argument("--version", action="version", version=f"bt-linebot {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)

@@ -24,7 +24,10 @@ if TYPE_CHECKING:
 def add_nodes_option(parser: argparse._ActionsContainer) -> None:
     """Add ``--nodes FILE.py|MODULE`` (repeatable) to a parser or an argument group."""
     parser.add_argument(
-        "--nodes", metavar="FILE.py|MODULE", action="append", default=[],
+        "--nodes",
+        metavar="FILE.py|MODULE",
+        action="append",
+        default=[],
         help="load your own behaviour nodes from a Python file or module (repeatable); "
         "packages add theirs with the entry-point group bt_linebot.nodes",
     )
@@ -39,9 +42,13 @@ def node_registry(args: argparse.Namespace) -> NodeRegistry:
 
 def add_btlog_option(parser: Any) -> None:
     """Add ``--btlog FILE.btlog``."""
-    parser.add_argument("--btlog", metavar="FILE.btlog", default=None,
-                        help="record every node's status changes on the sim clock in BehaviorTree.CPP's "
-                        "FileLogger2 format (Groot2's log replay)")
+    parser.add_argument(
+        "--btlog",
+        metavar="FILE.btlog",
+        default=None,
+        help="record every node's status changes on the sim clock in BehaviorTree.CPP's "
+        "FileLogger2 format (Groot2's log replay)",
+    )
 
 
 def check_btlog(path: str | None) -> Path | None:

@@ -37,8 +37,14 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("scenarios", metavar="SCENARIO", nargs="+", help="scenario YAML file(s)")
     parser.add_argument("--json", action="store_true", help="print the summaries as a JSON list on stdout")
-    parser.add_argument("--tree", dest="trees", metavar="TREE", action="append", default=[],
-                        help="also check this behaviour-tree file (repeatable)")
+    parser.add_argument(
+        "--tree",
+        dest="trees",
+        metavar="TREE",
+        action="append",
+        default=[],
+        help="also check this behaviour-tree file (repeatable)",
+    )
     add_nodes_option(parser)
     parser.set_defaults(handler=run)
 
@@ -136,20 +142,44 @@ def _table(records: list[dict[str, Any]]) -> None:
         console = Console(width=200, color_system=None)
     table = Table(title="bt-linebot check", title_justify="left")
     columns: tuple[tuple[str, JustifyMethod], ...] = (
-        ("file", "left"), ("name", "left"), ("valid", "center"), ("length (m)", "right"), ("crosses", "right"),
-        ("gaps", "right"), ("marks", "right"), ("obstacles", "right"), ("bounds (m)", "left"),
+        ("file", "left"),
+        ("name", "left"),
+        ("valid", "center"),
+        ("length (m)", "right"),
+        ("crosses", "right"),
+        ("gaps", "right"),
+        ("marks", "right"),
+        ("obstacles", "right"),
+        ("bounds (m)", "left"),
     )
     for column, justify in columns:
         table.add_column(column, justify=justify)
     for r in records:
         if r["valid"]:
             table.add_row(
-                _plain(r["file"]), _plain(r["name"]), "[green]yes[/green]", f"{r['track_length']:.3f}", str(r["crosses"]),
-                str(r["gaps"]), str(r["marks"]), str(r["obstacles"]), _bounds(r["bounds"]),
+                _plain(r["file"]),
+                _plain(r["name"]),
+                "[green]yes[/green]",
+                f"{r['track_length']:.3f}",
+                str(r["crosses"]),
+                str(r["gaps"]),
+                str(r["marks"]),
+                str(r["obstacles"]),
+                _bounds(r["bounds"]),
             )
         else:
             count = len(r["errors"])
-            table.add_row(_plain(r["file"]), "", "[red]no[/red]", "", "", "", "", "", f"{count} error{'s' * (count != 1)}")
+            table.add_row(
+                _plain(r["file"]),
+                "",
+                "[red]no[/red]",
+                "",
+                "",
+                "",
+                "",
+                "",
+                f"{count} error{'s' * (count != 1)}",
+            )
     if not piped:
         console.print(table)
         return

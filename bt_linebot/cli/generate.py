@@ -33,19 +33,28 @@ def register(subparsers: Any) -> None:
         "generate",
         help="write K valid competition-style challenges drawn from a seed",
         description="Generate closed competition-style challenges (rounded rectangles, L-shapes, "
-                    "polygons, ovals, figure-eights; tight curves, sharp 90-degree corners, S-bends, "
-                    "gaps, marks, obstacles; goals with laps, turn-around and stop) as readable scenario "
-                    "files. Track i of seed N is the same whatever --count is.",
+        "polygons, ovals, figure-eights; tight curves, sharp 90-degree corners, S-bends, "
+        "gaps, marks, obstacles; goals with laps, turn-around and stop) as readable scenario "
+        "files. Track i of seed N is the same whatever --count is.",
     )
     parser.add_argument("--seed", metavar="N", required=True, help="the seed the tracks are drawn from")
     parser.add_argument("--count", metavar="K", required=True, help="how many tracks to write (1 or more)")
-    parser.add_argument("--out", metavar="DIR", required=True, help="directory to write them to (created if needed)")
     parser.add_argument(
-        "--features", metavar="SPEC", default=None,
-        help="comma-separated NAME, NAME=on, NAME=off or NAME=P (probability 0..1) with the defaults: " + features,
+        "--out", metavar="DIR", required=True, help="directory to write them to (created if needed)"
     )
-    parser.add_argument("--length", metavar="A-B", default=None,
-                        help=f"track length range in metres (default {DEFAULT_LENGTH[0]:g}-{DEFAULT_LENGTH[1]:g})")
+    parser.add_argument(
+        "--features",
+        metavar="SPEC",
+        default=None,
+        help="comma-separated NAME, NAME=on, NAME=off or NAME=P (probability 0..1) with the defaults: "
+        + features,
+    )
+    parser.add_argument(
+        "--length",
+        metavar="A-B",
+        default=None,
+        help=f"track length range in metres (default {DEFAULT_LENGTH[0]:g}-{DEFAULT_LENGTH[1]:g})",
+    )
     parser.add_argument("--force", action="store_true", help="replace track files that already exist")
     parser.set_defaults(handler=run)
 
@@ -81,15 +90,23 @@ def parse_length(text: str | None) -> tuple[float, float]:
     if not (math.isfinite(lo) and math.isfinite(hi)):
         raise InputError.single("--length", 0, 0, f"lengths must be finite, got {text!r}")
     if lo > hi:
-        raise InputError.single("--length", 0, 0, f"the range is reversed: {lo:g} > {hi:g} (write {hi:g}-{lo:g})")
+        raise InputError.single(
+            "--length", 0, 0, f"the range is reversed: {lo:g} > {hi:g} (write {hi:g}-{lo:g})"
+        )
     if hi < SHORTEST_LOOP:
         raise InputError.single(
-            "--length", 0, 0, f"{lo:g}-{hi:g} m is too short: the range must reach at least {SHORTEST_LOOP:g} m "
+            "--length",
+            0,
+            0,
+            f"{lo:g}-{hi:g} m is too short: the range must reach at least {SHORTEST_LOOP:g} m "
             "(a competition loop with room for its curves, gaps and obstacles)",
         )
     if lo < lo_bound or hi > hi_bound:
         raise InputError.single(
-            "--length", 0, 0, f"must lie within {lo_bound:g}-{hi_bound:g} m (competition tracks), got {lo:g}-{hi:g}"
+            "--length",
+            0,
+            0,
+            f"must lie within {lo_bound:g}-{hi_bound:g} m (competition tracks), got {lo:g}-{hi:g}",
         )
     return lo, hi
 
@@ -126,8 +143,12 @@ def run(args: argparse.Namespace) -> int:
     targets = [out / f"{track_name(seed, i)}.yaml" for i in range(count)]
     existing = [t for t in targets if t.exists()]
     if existing and not args.force:
-        shown = ", ".join(t.name for t in existing[:3]) + (f" and {len(existing) - 3} more" if len(existing) > 3 else "")
-        raise output_error(out, f"--out: {len(existing)} track file(s) already exist ({shown}); give --force to replace them")
+        shown = ", ".join(t.name for t in existing[:3]) + (
+            f" and {len(existing) - 3} more" if len(existing) > 3 else ""
+        )
+        raise output_error(
+            out, f"--out: {len(existing)} track file(s) already exist ({shown}); give --force to replace them"
+        )
     for target in existing:
         if target.is_dir():
             raise output_error(target, "exists and is a directory")

@@ -21,10 +21,14 @@ def register(subparsers: Any) -> None:
         "models",
         help="write the node palette (BehaviorTree.CPP <TreeNodesModel>) for Groot2",
         description="Write a <TreeNodesModel> of every registered node and of the subtrees of the trees "
-                    "given, for Groot2's Import Models.",
+        "given, for Groot2's Import Models.",
     )
-    parser.add_argument("trees", metavar="TREE", nargs="*", help="tree files whose subtrees (and ports) to include")
-    parser.add_argument("-o", "--output", dest="output", default=None, metavar="FILE", help="write here, not stdout")
+    parser.add_argument(
+        "trees", metavar="TREE", nargs="*", help="tree files whose subtrees (and ports) to include"
+    )
+    parser.add_argument(
+        "-o", "--output", dest="output", default=None, metavar="FILE", help="write here, not stdout"
+    )
     add_nodes_option(parser)
     parser.set_defaults(handler=run)
 

@@ -97,7 +97,9 @@ class OutputPlan:
     @staticmethod
     def _file(path: str | Path, role: str) -> _File:
         target = Path(path)
-        return _File(str(path), role, _identity(target), _identity(target.parent if str(target.parent) else Path(".")))
+        return _File(
+            str(path), role, _identity(target), _identity(target.parent if str(target.parent) else Path("."))
+        )
 
     def output(self, option: str, path: str | Path | None) -> None:
         """A file the command will write, from *option* (None, or ``-`` for stdout, is no file)."""
@@ -142,25 +144,54 @@ class OutputPlan:
         for k, out in enumerate(self.outputs):
             for source in self.inputs:
                 if out.keys & source.keys:
-                    found.append(Diagnostic(out.shown, 0, 0, f"{out.role}: this is {source.role}; writing there "
-                                                             "would destroy it: give another file name"))
+                    found.append(
+                        Diagnostic(
+                            out.shown,
+                            0,
+                            0,
+                            f"{out.role}: this is {source.role}; writing there "
+                            "would destroy it: give another file name",
+                        )
+                    )
                     break
             else:
                 earlier = next((o for o in self.outputs[:k] if o.keys & out.keys), None)
                 if earlier is not None:
-                    found.append(Diagnostic(out.shown, 0, 0, f"{out.role}: {earlier.role} writes this file too; "
-                                                             "give each output its own file"))
+                    found.append(
+                        Diagnostic(
+                            out.shown,
+                            0,
+                            0,
+                            f"{out.role}: {earlier.role} writes this file too; give each output its own file",
+                        )
+                    )
                     continue
                 directory = self._inside(out)
                 if directory is not None and directory.option != out.role:
-                    found.append(Diagnostic(out.shown, 0, 0, f"{out.role}: {directory.option} {directory.shown} "
-                                                             "writes a file of this name; give another file name"))
+                    found.append(
+                        Diagnostic(
+                            out.shown,
+                            0,
+                            0,
+                            f"{out.role}: {directory.option} {directory.shown} "
+                            "writes a file of this name; give another file name",
+                        )
+                    )
         for directory in self.directories:
             for source in self.inputs:
-                if self._inside(source) is directory or any(keys & source.keys for keys in directory.existing()):
-                    found.append(Diagnostic(directory.shown, 0, 0, f"{directory.option}: would overwrite "
-                                                                    f"{source.role} ({source.shown}); give another "
-                                                                    "directory"))
+                if self._inside(source) is directory or any(
+                    keys & source.keys for keys in directory.existing()
+                ):
+                    found.append(
+                        Diagnostic(
+                            directory.shown,
+                            0,
+                            0,
+                            f"{directory.option}: would overwrite "
+                            f"{source.role} ({source.shown}); give another "
+                            "directory",
+                        )
+                    )
         return found
 
     def check(self) -> None:
@@ -168,4 +199,3 @@ class OutputPlan:
         found = self.problems()
         if found:
             raise InputError(found)
-

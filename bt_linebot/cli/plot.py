@@ -36,13 +36,22 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("scenario", metavar="SCENARIO", help="scenario YAML file")
     parser.add_argument(
-        "-o", "--output", dest="output", required=True, metavar="FILE", help="image to write (.png, .svg or .pdf)"
+        "-o",
+        "--output",
+        dest="output",
+        required=True,
+        metavar="FILE",
+        help="image to write (.png, .svg or .pdf)",
     )
     parser.add_argument(
-        "--tick-every", dest="tick_every", type=float, default=None, metavar="M",
+        "--tick-every",
+        dest="tick_every",
+        type=float,
+        default=None,
+        metavar="M",
         help=f"arc-length tick spacing along the path in metres (default {DEFAULT_TICK_EVERY:g}, coarser "
-             f"on a path longer than {DEFAULT_TICK_EVERY * _DEFAULT_MAX_TICKS:g} m; at most {MAX_TICKS} "
-             "ticks)",
+        f"on a path longer than {DEFAULT_TICK_EVERY * _DEFAULT_MAX_TICKS:g} m; at most {MAX_TICKS} "
+        "ticks)",
     )
     parser.set_defaults(handler=run)
 
@@ -67,7 +76,9 @@ def run(args: argparse.Namespace) -> int:
         every = next(e for e in (DEFAULT_TICK_EVERY, *_COARSER) if world.length / e <= _DEFAULT_MAX_TICKS)
     elif world.length / every > MAX_TICKS:
         raise InputError.single(
-            "--tick-every", 0, 0,
+            "--tick-every",
+            0,
+            0,
             f"{every:g} m would draw {world.length / every:.0f} ticks along the {world.length:.2f} m path "
             f"(at most {MAX_TICKS}); give a larger spacing",
         )

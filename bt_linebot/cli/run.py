@@ -27,12 +27,23 @@ from typing import TYPE_CHECKING, Any
 from bt_linebot.agent.protocol import Agent
 from bt_linebot.api import DEFAULT_TREE  # the seed agent's tree: no --tree, no agent.tree
 from bt_linebot.cli.agent_options import (
-    add_btlog_option, add_nodes_option, attach_btlog, node_registry, write_btlog,
+    add_btlog_option,
+    add_nodes_option,
+    attach_btlog,
+    node_registry,
+    write_btlog,
 )
 from bt_linebot.cli.run_options import parse_gif_width, parse_seed, seed_limit
 from bt_linebot.cli.run_outputs import (
-    attach_replay, attach_snapshots, check_outputs, check_picture_outputs, check_snapshot_dir, draw_pictures,
-    guard_outputs, make_snapshot_dir, note,
+    attach_replay,
+    attach_snapshots,
+    check_outputs,
+    check_picture_outputs,
+    check_snapshot_dir,
+    draw_pictures,
+    guard_outputs,
+    make_snapshot_dir,
+    note,
 )
 from bt_linebot.report import junit_xml, metrics_line, report_json, verdict_line, verdict_table
 from bt_linebot.errors import Diagnostic, InputError
@@ -42,11 +53,31 @@ from bt_linebot.scenario import World, load_world
 
 __all__ = [
     # the pipeline
-    "DEFAULT_TREE", "PROGRESS_AFTER", "REPORT_WIDTH", "execute", "make_agent", "progress_reporter", "register",
-    "report", "resolve_tree", "run", "warn", "warn_tree",
+    "DEFAULT_TREE",
+    "PROGRESS_AFTER",
+    "REPORT_WIDTH",
+    "execute",
+    "make_agent",
+    "progress_reporter",
+    "register",
+    "report",
+    "resolve_tree",
+    "run",
+    "warn",
+    "warn_tree",
     # its steps in run_options and run_outputs, re-exported
-    "attach_replay", "attach_snapshots", "check_outputs", "check_picture_outputs", "check_snapshot_dir",
-    "draw_pictures", "guard_outputs", "make_snapshot_dir", "note", "parse_gif_width", "parse_seed", "seed_limit",
+    "attach_replay",
+    "attach_snapshots",
+    "check_outputs",
+    "check_picture_outputs",
+    "check_snapshot_dir",
+    "draw_pictures",
+    "guard_outputs",
+    "make_snapshot_dir",
+    "note",
+    "parse_gif_width",
+    "parse_seed",
+    "seed_limit",
 ]
 
 if TYPE_CHECKING:
@@ -69,29 +100,63 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("scenario", metavar="SCENARIO", help="challenge YAML file")
     parser.add_argument(
-        "--tree", metavar="FILE", default=None, help="behaviour-tree XML (default: the scenario's agent.tree, "
-        "else trees/seed_agent.xml)"
+        "--tree",
+        metavar="FILE",
+        default=None,
+        help="behaviour-tree XML (default: the scenario's agent.tree, else trees/seed_agent.xml)",
     )
-    parser.add_argument("--seed", metavar="N", default=None, help="random seed (default: the scenario's seed)")
-    parser.add_argument("--json", metavar="FILE|-", default=None, help="write the JSON report here (- for stdout)")
+    parser.add_argument(
+        "--seed", metavar="N", default=None, help="random seed (default: the scenario's seed)"
+    )
+    parser.add_argument(
+        "--json", metavar="FILE|-", default=None, help="write the JSON report here (- for stdout)"
+    )
     parser.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report here")
-    parser.add_argument("--quiet", action="store_true",
-                        help="print only the one-line verdict: no table, no progress bar, no notes on stderr")
+    parser.add_argument(
+        "--quiet",
+        action="store_true",
+        help="print only the one-line verdict: no table, no progress bar, no notes on stderr",
+    )
     add_nodes_option(parser)
     add_btlog_option(parser)
     pictures = parser.add_argument_group("pictures (drawn after the run from its trace)")
-    pictures.add_argument("--plot", metavar="FILE", default=None,
-                          help="the track with the robot's path coloured by behaviour (.png, .svg or .pdf)")
-    pictures.add_argument("--gif", metavar="FILE", default=None,
-                          help="an animation of the run (.gif; .mp4 when ffmpeg is installed)")
-    pictures.add_argument("--gif-width", metavar="PX", default=None,
-                          help="width of the animation in pixels (default 800; 200-4000)")
-    pictures.add_argument("--snapshots", metavar="DIR", default=None,
-                          help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, NNNN.png, index")
-    pictures.add_argument("--snapshots-max", metavar="N", type=int, default=200,
-                          help="keep at most N snapshots (default 200); later changes are counted, not kept")
-    pictures.add_argument("--html", metavar="FILE", default=None,
-                          help="a self-contained HTML replay: track, robot and tree on one timeline (.html)")
+    pictures.add_argument(
+        "--plot",
+        metavar="FILE",
+        default=None,
+        help="the track with the robot's path coloured by behaviour (.png, .svg or .pdf)",
+    )
+    pictures.add_argument(
+        "--gif",
+        metavar="FILE",
+        default=None,
+        help="an animation of the run (.gif; .mp4 when ffmpeg is installed)",
+    )
+    pictures.add_argument(
+        "--gif-width",
+        metavar="PX",
+        default=None,
+        help="width of the animation in pixels (default 800; 200-4000)",
+    )
+    pictures.add_argument(
+        "--snapshots",
+        metavar="DIR",
+        default=None,
+        help="the tree's state each time the active branch changes: NNNN.txt, NNNN.svg, NNNN.png, index",
+    )
+    pictures.add_argument(
+        "--snapshots-max",
+        metavar="N",
+        type=int,
+        default=200,
+        help="keep at most N snapshots (default 200); later changes are counted, not kept",
+    )
+    pictures.add_argument(
+        "--html",
+        metavar="FILE",
+        default=None,
+        help="a self-contained HTML replay: track, robot and tree on one timeline (.html)",
+    )
     parser.set_defaults(handler=run)
 
 

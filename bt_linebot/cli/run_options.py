@@ -54,4 +54,6 @@ def parse_gif_width(text: str | int | None) -> int:
     if isinstance(text, int) or (_SEED.fullmatch(text) is not None and len(text) <= 6):
         if low <= int(text) <= high:
             return int(text)
-    raise InputError.single("--gif-width", 0, 0, f"must be a whole number of pixels from {low} to {high}, got {text}")
+    raise InputError.single(
+        "--gif-width", 0, 0, f"must be a whole number of pixels from {low} to {high}, got {text}"
+    )

@@ -53,7 +53,9 @@ def check_picture_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
         outputs["gif"] = check_animation_target(gif, option="--gif")
     width = getattr(args, "gif_width", None)
     if width is not None and gif is None:
-        raise InputError.single("--gif-width", 0, 0, "sets the width of the --gif animation: give --gif FILE too")
+        raise InputError.single(
+            "--gif-width", 0, 0, "sets the width of the --gif animation: give --gif FILE too"
+        )
     args.gif_width = parse_gif_width(width)
     if getattr(args, "snapshots_max", 1) < 1:
         raise InputError.single("--snapshots-max", 0, 0, f"must be 1 or more, got {args.snapshots_max}")
@@ -135,12 +137,14 @@ def attach_snapshots(agent: Agent, directory: Path | None, limit: int) -> Any:
     from bt_linebot.render.snapshots import SnapshotRecorder
 
     # The tick's sim time is the observation the agent put on the blackboard just before ticking.
-    return SnapshotRecorder(tree, clock=lambda: py_trees.blackboard.Blackboard.get(keys.OBSERVATION).time,
-                            max_snapshots=limit)
+    return SnapshotRecorder(
+        tree, clock=lambda: py_trees.blackboard.Blackboard.get(keys.OBSERVATION).time, max_snapshots=limit
+    )
 
 
-def draw_pictures(world: World, result: RunResult, args: argparse.Namespace, outputs: dict[str, Path | None],
-                  recorder: Any) -> None:
+def draw_pictures(
+    world: World, result: RunResult, args: argparse.Namespace, outputs: dict[str, Path | None], recorder: Any
+) -> None:
     """Draw what was asked for, from the finished run (nothing is drawn during it)."""
     plot_path = outputs.get("plot")
     if plot_path is not None:

@@ -33,7 +33,9 @@ def register(subparsers: Any) -> None:
         help="print the JSON Schema of scenario files (for editors)",
         description="Print the JSON Schema of the scenario language, generated from the validator's models.",
     )
-    parser.add_argument("-o", "--output", default=None, metavar="FILE", help="write the schema here, not stdout")
+    parser.add_argument(
+        "-o", "--output", default=None, metavar="FILE", help="write the schema here, not stdout"
+    )
     parser.set_defaults(handler=run)
 
 

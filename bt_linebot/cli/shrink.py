@@ -25,18 +25,28 @@ def register(subparsers: Any) -> None:
         "shrink",
         help="shrink a failing challenge to a smaller one that fails the same way",
         description="Search for a smaller challenge that still fails with the same run-ending criterion: "
-                    "a simpler goal, a short open track round the failing spot, fewer obstacles, gaps and "
-                    "marks, the shortest time limit. Exit 0 written, 1 the scenario does not fail "
-                    "(nothing written), 2 invalid input.",
+        "a simpler goal, a short open track round the failing spot, fewer obstacles, gaps and "
+        "marks, the shortest time limit. Exit 0 written, 1 the scenario does not fail "
+        "(nothing written), 2 invalid input.",
     )
     parser.add_argument("scenario", metavar="SCENARIO", help="the failing challenge (YAML)")
     parser.add_argument("--seed", metavar="N", required=True, help="the seed it fails with")
-    parser.add_argument("--tree", metavar="FILE", default=None,
-                        help="behaviour-tree XML (default: the scenario's agent.tree, else trees/seed_agent.xml)")
-    parser.add_argument("-o", "--output", metavar="FILE", required=True, help="the smaller scenario to write (.yaml)")
+    parser.add_argument(
+        "--tree",
+        metavar="FILE",
+        default=None,
+        help="behaviour-tree XML (default: the scenario's agent.tree, else trees/seed_agent.xml)",
+    )
+    parser.add_argument(
+        "-o", "--output", metavar="FILE", required=True, help="the smaller scenario to write (.yaml)"
+    )
     parser.add_argument("--force", action="store_true", help="replace the output file if it exists")
-    parser.add_argument("--workers", metavar="N", default="2",
-                        help="sweep worker processes for the candidates (default 2; 1 runs them in this process)")
+    parser.add_argument(
+        "--workers",
+        metavar="N",
+        default="2",
+        help="sweep worker processes for the candidates (default 2; 1 runs them in this process)",
+    )
     parser.add_argument("--quiet", action="store_true", help="no progress notes on stderr")
     parser.set_defaults(handler=run)
 
@@ -82,20 +92,29 @@ def run(args: argparse.Namespace) -> int:
         judge = Judge(tree, seed, Path(args.scenario).resolve().parent, backend=backend, workdir=workdir)
         shrinker = Shrinker(data, judge, note)
         if shrinker.cause is None:
-            print(f"{args.scenario}: passes with seed {seed} and tree {tree}: there is no failure to shrink; "
-                  "nothing written", file=sys.stderr)
+            print(
+                f"{args.scenario}: passes with seed {seed} and tree {tree}: there is no failure to shrink; "
+                "nothing written",
+                file=sys.stderr,
+            )
             return 1
-        note(f"{args.scenario} fails `{shrinker.cause}` ({shrinker.original.end_reason} at "
-             f"{shrinker.original.end_time:.2f} s) with seed {seed}; shrinking")
+        note(
+            f"{args.scenario} fails `{shrinker.cause}` ({shrinker.original.end_reason} at "
+            f"{shrinker.original.end_time:.2f} s) with seed {seed}; shrinking"
+        )
         shrunk = shrinker.run()
     shrunk.runs = judge.runs
     write_text(out, shrunk_text(shrunk, source=args.scenario, seed=seed, tree=tree, out=out))
-    note(f"wrote {out}: {len(shrunk.removed)} simplification(s), still fails `{shrunk.cause}` "
-         f"({judge.runs} runs)")
+    note(
+        f"wrote {out}: {len(shrunk.removed)} simplification(s), still fails `{shrunk.cause}` "
+        f"({judge.runs} runs)"
+    )
     return 0
 
 
 def _workers(text: str) -> int:
     if not re.fullmatch(r"[0-9]+", text.strip()) or not 1 <= int(text) <= 64:
-        raise InputError.single("--workers", 0, 0, f"expected a number of worker processes 1-64, got {text!r}")
+        raise InputError.single(
+            "--workers", 0, 0, f"expected a number of worker processes 1-64, got {text!r}"
+        )
     return int(text)

@@ -71,40 +71,91 @@ def register(subparsers: Any) -> None:
         "file as runs finish. "
         "Exit status: 0 every run passed, 1 some run failed, 2 invalid input.",
     )
-    parser.add_argument("scenarios", metavar="SCENARIO_OR_DIR", nargs="+", help="challenge files or directories")
+    parser.add_argument(
+        "scenarios", metavar="SCENARIO_OR_DIR", nargs="+", help="challenge files or directories"
+    )
     matrix = parser.add_argument_group("the matrix")
-    matrix.add_argument("--tree", metavar="FILE", action="append", default=None,
-                        help="behaviour-tree XML; repeat to compare trees (a leaderboard). Default: each "
-                        "scenario's agent.tree, else trees/seed_agent.xml")
-    matrix.add_argument("--seeds", metavar="SPEC", default=None,
-                        help="seeds: A-B, A,B,C or a mix (1-10,20). Default: each scenario's own seed")
-    matrix.add_argument("--set", metavar="TARGET.PORT=V1,V2,...", action="append", default=[], dest="settings",
-                        help="sweep a port: TARGET is a node's name or a node type (every node of it); "
-                        "repeat for a grid")
-    matrix.add_argument("--noise-scale", metavar="K1,K2,...", default="1",
-                        help="multiply every noise source by each K (default 1; 0 is noise off); SOURCE=K "
-                        "multiplies one source (motor, slip, line_flip, range_sigma): 1,slip=5,line_flip=5")
-    matrix.add_argument("--fault", metavar="YAML", action="append", default=[], dest="faults",
-                        help="add this fault to every run, written as a scenario's faults: item, e.g. "
-                        "'line_sensor: {index: 4, stuck: 0}'; repeat for several at once")
+    matrix.add_argument(
+        "--tree",
+        metavar="FILE",
+        action="append",
+        default=None,
+        help="behaviour-tree XML; repeat to compare trees (a leaderboard). Default: each "
+        "scenario's agent.tree, else trees/seed_agent.xml",
+    )
+    matrix.add_argument(
+        "--seeds",
+        metavar="SPEC",
+        default=None,
+        help="seeds: A-B, A,B,C or a mix (1-10,20). Default: each scenario's own seed",
+    )
+    matrix.add_argument(
+        "--set",
+        metavar="TARGET.PORT=V1,V2,...",
+        action="append",
+        default=[],
+        dest="settings",
+        help="sweep a port: TARGET is a node's name or a node type (every node of it); repeat for a grid",
+    )
+    matrix.add_argument(
+        "--noise-scale",
+        metavar="K1,K2,...",
+        default="1",
+        help="multiply every noise source by each K (default 1; 0 is noise off); SOURCE=K "
+        "multiplies one source (motor, slip, line_flip, range_sigma): 1,slip=5,line_flip=5",
+    )
+    matrix.add_argument(
+        "--fault",
+        metavar="YAML",
+        action="append",
+        default=[],
+        dest="faults",
+        help="add this fault to every run, written as a scenario's faults: item, e.g. "
+        "'line_sensor: {index: 4, stuck: 0}'; repeat for several at once",
+    )
     add_nodes_option(matrix)
     execution = parser.add_argument_group("execution")
-    execution.add_argument("--workers", metavar="N", default=None,
-                           help=f"local worker processes (default: the cores, {default_workers()} here); "
-                           "with --dask local, the cluster's workers")
-    execution.add_argument("--dask", metavar="ADDRESS|local", default=None,
-                           help="run on a Dask scheduler (tcp://host:8786) or a LocalCluster started for the "
-                           "sweep (needs pip install 'bt-linebot[dask]')")
+    execution.add_argument(
+        "--workers",
+        metavar="N",
+        default=None,
+        help=f"local worker processes (default: the cores, {default_workers()} here); "
+        "with --dask local, the cluster's workers",
+    )
+    execution.add_argument(
+        "--dask",
+        metavar="ADDRESS|local",
+        default=None,
+        help="run on a Dask scheduler (tcp://host:8786) or a LocalCluster started for the "
+        "sweep (needs pip install 'bt-linebot[dask]')",
+    )
     outputs = parser.add_argument_group("outputs")
-    outputs.add_argument("--results", metavar="FILE.jsonl", default=DEFAULT_RESULTS,
-                         help=f"append one JSON line per run here (default {DEFAULT_RESULTS})")
-    outputs.add_argument("--resume", action="store_true",
-                         help="skip the runs already in the results file (errors are run again)")
-    outputs.add_argument("--json", metavar="FILE|-", default=None, help="write the summary as JSON (- for stdout)")
-    outputs.add_argument("--junit", metavar="FILE", default=None, help="write a JUnit XML report, one case per run")
-    outputs.add_argument("--html", metavar="DIR", default=None,
-                         help="DIR/index.html: the summary table linking to HTML replays of the failing runs")
-    outputs.add_argument("--html-all", action="store_true", help="with --html: replays of every run, passing too")
+    outputs.add_argument(
+        "--results",
+        metavar="FILE.jsonl",
+        default=DEFAULT_RESULTS,
+        help=f"append one JSON line per run here (default {DEFAULT_RESULTS})",
+    )
+    outputs.add_argument(
+        "--resume",
+        action="store_true",
+        help="skip the runs already in the results file (errors are run again)",
+    )
+    outputs.add_argument(
+        "--json", metavar="FILE|-", default=None, help="write the summary as JSON (- for stdout)"
+    )
+    outputs.add_argument(
+        "--junit", metavar="FILE", default=None, help="write a JUnit XML report, one case per run"
+    )
+    outputs.add_argument(
+        "--html",
+        metavar="DIR",
+        default=None,
+        help="DIR/index.html: the summary table linking to HTML replays of the failing runs",
+    )
+    outputs.add_argument(
+        "--html-all", action="store_true", help="with --html: replays of every run, passing too"
+    )
     outputs.add_argument("--quiet", action="store_true", help="no progress bar and no notes on stderr")
     parser.set_defaults(handler=sweep)
 
@@ -129,12 +180,19 @@ def parse_workers(text: str | None) -> int | None:
     if text is None:
         return None
     if _DIGITS.fullmatch(text) is None:
-        raise InputError.single("--workers", 0, 0, f"expected a whole number of workers (1 or more), got {text!r}")
+        raise InputError.single(
+            "--workers", 0, 0, f"expected a whole number of workers (1 or more), got {text!r}"
+        )
     if int(text) < 1:
         raise InputError.single("--workers", 0, 0, f"must be 1 or more, got {text}")
     if len(text) > 6 or int(text) > MAX_WORKERS:
-        raise InputError.single("--workers", 0, 0, f"at most {MAX_WORKERS} worker processes, got {text} "
-                                f"(runs are CPU-bound: this machine has {default_workers()} cores)")
+        raise InputError.single(
+            "--workers",
+            0,
+            0,
+            f"at most {MAX_WORKERS} worker processes, got {text} "
+            f"(runs are CPU-bound: this machine has {default_workers()} cores)",
+        )
     return int(text)
 
 
@@ -142,27 +200,46 @@ def plan(args: argparse.Namespace) -> Plan:
     """Check every option and input, build the matrix and resolve it (nothing runs yet)."""
     problems = []
     parsed: dict[str, Any] = {}
-    for name, parse in (("seeds", lambda: parse_seeds(args.seeds) if args.seeds is not None else [None]),
-                        ("noise", lambda: parse_noise_scales(args.noise_scale)),
-                        ("faults", lambda: parse_fault_options(args.faults)),
-                        ("settings", lambda: parse_settings(args.settings)),
-                        ("workers", lambda: parse_workers(args.workers)),
-                        ("found", lambda: discover(args.scenarios)),
-                        ("trees", lambda: check_trees(args.tree or []))):
+    for name, parse in (
+        ("seeds", lambda: parse_seeds(args.seeds) if args.seeds is not None else [None]),
+        ("noise", lambda: parse_noise_scales(args.noise_scale)),
+        ("faults", lambda: parse_fault_options(args.faults)),
+        ("settings", lambda: parse_settings(args.settings)),
+        ("workers", lambda: parse_workers(args.workers)),
+        ("found", lambda: discover(args.scenarios)),
+        ("trees", lambda: check_trees(args.tree or [])),
+    ):
         try:
             parsed[name] = parse()
         except InputError as error:
             problems.extend(error.diagnostics)
     if args.dask is not None and args.dask != "local" and args.workers is not None:
-        problems.extend(InputError.single("--workers", 0, 0, "applies to local workers and --dask local; a Dask "
-                                          "scheduler's workers are started with `dask worker`").diagnostics)
+        problems.extend(
+            InputError.single(
+                "--workers",
+                0,
+                0,
+                "applies to local workers and --dask local; a Dask "
+                "scheduler's workers are started with `dask worker`",
+            ).diagnostics
+        )
     if problems:
         raise InputError(problems)
-    specs = build_matrix(parsed["found"].files, trees=args.tree or [None], seeds=parsed["seeds"],
-                         settings=parsed["settings"], noise_scales=parsed["noise"], modifiers=parsed["faults"])
+    specs = build_matrix(
+        parsed["found"].files,
+        trees=args.tree or [None],
+        seeds=parsed["seeds"],
+        settings=parsed["settings"],
+        noise_scales=parsed["noise"],
+        modifiers=parsed["faults"],
+    )
     prepared = prepare(specs, args.nodes)
-    result = Plan(prepared=prepared, skipped=parsed["found"].skipped, workers=parsed["workers"],
-                  order={task.key: index for index, task in enumerate(prepared.tasks)})
+    result = Plan(
+        prepared=prepared,
+        skipped=parsed["found"].skipped,
+        workers=parsed["workers"],
+        order={task.key: index for index, task in enumerate(prepared.tasks)},
+    )
     result.outputs = check_outputs(args, prepared)
     return result
 
@@ -174,7 +251,11 @@ def check_outputs(args: argparse.Namespace, prepared: Prepared) -> dict[str, Pat
     if args.html_all and args.html is None:
         raise InputError.single("--html-all", 0, 0, "needs --html DIR (where the replays go)")
     guard_outputs(args, prepared)
-    outputs: dict[str, Path | None] = {"results": check_results_file(args.results), "json": None, "junit": None}
+    outputs: dict[str, Path | None] = {
+        "results": check_results_file(args.results),
+        "json": None,
+        "junit": None,
+    }
     for name in ("json", "junit"):
         value = getattr(args, name)
         if value is not None and value != "-":
@@ -247,9 +328,16 @@ def execute(args: argparse.Namespace, the_plan: Plan, backend: Backend) -> list[
     tasks = the_plan.prepared.tasks
     records: list[RunRecord] = list(the_plan.previous)
     progress = Progress(
-        TextColumn("sweep"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[failed]} failed"),
-        TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
-        console=Console(stderr=True), transient=True, disable=args.quiet or not tasks,
+        TextColumn("sweep"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[failed]} failed"),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+        console=Console(stderr=True),
+        transient=True,
+        disable=args.quiet or not tasks,
     )
     path = the_plan.outputs["results"]
     assert path is not None
@@ -279,8 +367,10 @@ def report(args: argparse.Namespace, the_plan: Plan, records: list[RunRecord]) -
     errors = sum(1 for r in records if r.error is not None)
     if errors:
         first = next(r for r in records if r.error is not None)
-        console.print(f"{errors} runs raised; the first: {first.scenario} seed {first.seed}: {first.error}",
-                      markup=False)
+        console.print(
+            f"{errors} runs raised; the first: {first.scenario} seed {first.seed}: {first.error}",
+            markup=False,
+        )
     if to_stdout_json:
         sys.stdout.write(json.dumps(summary.to_dict(), indent=2) + "\n")
     if (json_path := the_plan.outputs.get("json")) is not None:
@@ -304,8 +394,11 @@ def sweep(args: argparse.Namespace) -> int:
     the_plan = plan(args)
     for base, users in the_plan.skipped.items():
         verb = "extends" if len(users) == 1 else "extend"
-        note(args, f"skipped {base}: a track without a challenge that {', '.join(users)} {verb}; "
-             "name it on its own to sweep it")
+        note(
+            args,
+            f"skipped {base}: a track without a challenge that {', '.join(users)} {verb}; "
+            "name it on its own to sweep it",
+        )
     tasks = list(the_plan.prepared.tasks)  # the replays may need the runs --resume skips
     resume(args, the_plan)
     backend = make_backend(args, the_plan)
@@ -317,7 +410,13 @@ def sweep(args: argparse.Namespace) -> int:
     if (html_dir := the_plan.outputs.get("html")) is not None:
         from bt_linebot.render.replay.sweep_pages import write_sweep_pages
 
-        index = write_sweep_pages(html_dir, summary, tasks, the_plan.prepared.worlds,
-                                  all_runs=args.html_all, progress=lambda text: note(args, text))
+        index = write_sweep_pages(
+            html_dir,
+            summary,
+            tasks,
+            the_plan.prepared.worlds,
+            all_runs=args.html_all,
+            progress=lambda text: note(args, text),
+        )
         note(args, f"wrote {index}")
     return 0 if summary.all_passed else 1

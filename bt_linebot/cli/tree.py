@@ -21,7 +21,12 @@ from bt_linebot.render.formats import FORMATS, check_format
 
 # File endings that name a format, for ``-o`` without ``--format``.
 _SUFFIX_FORMATS: dict[str, str] = {
-    ".txt": "unicode", ".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png", ".xml": "btcpp",
+    ".txt": "unicode",
+    ".dot": "dot",
+    ".gv": "dot",
+    ".svg": "svg",
+    ".png": "png",
+    ".xml": "btcpp",
 }
 
 BTCPP = "btcpp"
@@ -44,7 +49,9 @@ def register(subparsers: Any) -> None:
         help=f"one of {', '.join((*FORMATS, BTCPP))} (default: from the -o file ending, else unicode); "
         "btcpp: canonical BehaviorTree.CPP XML with the node palette, for Groot2",
     )
-    parser.add_argument("-o", "--output", dest="output", default=None, metavar="FILE", help="write here, not stdout")
+    parser.add_argument(
+        "-o", "--output", dest="output", default=None, metavar="FILE", help="write here, not stdout"
+    )
     add_nodes_option(parser)
     parser.set_defaults(handler=run)
 

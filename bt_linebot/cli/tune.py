@@ -71,24 +71,53 @@ def register(subparsers: Any) -> None:
         "kept and the same command resumes it. Exit status: 0 written, 1 no trial passed every run, "
         "2 invalid input.",
     )
-    parser.add_argument("scenarios", metavar="SCENARIO_OR_DIR", nargs="+", help="challenge files or directories")
+    parser.add_argument(
+        "scenarios", metavar="SCENARIO_OR_DIR", nargs="+", help="challenge files or directories"
+    )
     parser.add_argument("--tree", metavar="FILE", required=True, help="the behaviour-tree XML to tune")
-    parser.add_argument("--param", metavar="TARGET.PORT=LOW:HIGH", action="append", required=True, dest="params",
-                        help="a numeric port to search between LOW and HIGH (TARGET: a node's name or type, "
-                        "as in sweep --set); repeat for several")
-    parser.add_argument("--trials", metavar="N", default="20", help="trials to run (more, when resuming; default 20)")
-    parser.add_argument("--seeds", metavar="SPEC", default=None,
-                        help="seeds of every trial: A-B, A,B,C or a mix. Default: each scenario's own seed")
-    parser.add_argument("--storage", metavar="FILE", default=None,
-                        help="keep the study here to resume it: FILE.db/.sqlite (SQLite) or any other name "
-                        "(Optuna's journal file). Default: in memory")
-    parser.add_argument("--sampler-seed", metavar="N", default="0", help="seed of the TPE sampler (default 0)")
-    parser.add_argument("--workers", metavar="N", default=None,
-                        help=f"local worker processes (default: the cores, {default_workers()} here)")
-    parser.add_argument("--dask", metavar="ADDRESS|local", default=None,
-                        help="run the trials' runs on a Dask scheduler or a LocalCluster (pip install "
-                        "'bt-linebot[dask]')")
-    parser.add_argument("-o", "--output", metavar="TUNED.xml", required=True, help="where to write the tuned tree")
+    parser.add_argument(
+        "--param",
+        metavar="TARGET.PORT=LOW:HIGH",
+        action="append",
+        required=True,
+        dest="params",
+        help="a numeric port to search between LOW and HIGH (TARGET: a node's name or type, "
+        "as in sweep --set); repeat for several",
+    )
+    parser.add_argument(
+        "--trials", metavar="N", default="20", help="trials to run (more, when resuming; default 20)"
+    )
+    parser.add_argument(
+        "--seeds",
+        metavar="SPEC",
+        default=None,
+        help="seeds of every trial: A-B, A,B,C or a mix. Default: each scenario's own seed",
+    )
+    parser.add_argument(
+        "--storage",
+        metavar="FILE",
+        default=None,
+        help="keep the study here to resume it: FILE.db/.sqlite (SQLite) or any other name "
+        "(Optuna's journal file). Default: in memory",
+    )
+    parser.add_argument(
+        "--sampler-seed", metavar="N", default="0", help="seed of the TPE sampler (default 0)"
+    )
+    parser.add_argument(
+        "--workers",
+        metavar="N",
+        default=None,
+        help=f"local worker processes (default: the cores, {default_workers()} here)",
+    )
+    parser.add_argument(
+        "--dask",
+        metavar="ADDRESS|local",
+        default=None,
+        help="run the trials' runs on a Dask scheduler or a LocalCluster (pip install 'bt-linebot[dask]')",
+    )
+    parser.add_argument(
+        "-o", "--output", metavar="TUNED.xml", required=True, help="where to write the tuned tree"
+    )
     parser.add_argument("--quiet", action="store_true", help="no line per trial and no notes on stderr")
     parser.set_defaults(handler=tune)
 
@@ -117,18 +146,27 @@ def plan(args: argparse.Namespace) -> Plan:
     require_optuna()
     problems: list[Diagnostic] = []
     parsed: dict[str, Any] = {}
-    for name, parse in (("seeds", lambda: parse_seeds(args.seeds) if args.seeds is not None else [None]),
-                        ("trials", lambda: _whole("--trials", args.trials, 1, MAX_TRIALS)),
-                        ("sampler_seed", lambda: _whole("--sampler-seed", args.sampler_seed, 0, 2**32 - 1)),
-                        ("workers", lambda: parse_workers(args.workers)),
-                        ("found", lambda: discover(args.scenarios))):
+    for name, parse in (
+        ("seeds", lambda: parse_seeds(args.seeds) if args.seeds is not None else [None]),
+        ("trials", lambda: _whole("--trials", args.trials, 1, MAX_TRIALS)),
+        ("sampler_seed", lambda: _whole("--sampler-seed", args.sampler_seed, 0, 2**32 - 1)),
+        ("workers", lambda: parse_workers(args.workers)),
+        ("found", lambda: discover(args.scenarios)),
+    ):
         try:
             parsed[name] = parse()
         except InputError as error:
             problems.extend(error.diagnostics)
     if args.dask is not None and args.dask != "local" and args.workers is not None:
-        problems.append(Diagnostic("--workers", 0, 0, "applies to local workers and --dask local; a Dask "
-                                   "scheduler's workers are started with `dask worker`"))
+        problems.append(
+            Diagnostic(
+                "--workers",
+                0,
+                0,
+                "applies to local workers and --dask local; a Dask "
+                "scheduler's workers are started with `dask worker`",
+            )
+        )
     if problems:
         raise InputError(problems)
     files = parsed["found"].files
@@ -139,19 +177,33 @@ def plan(args: argparse.Namespace) -> Plan:
     guard_outputs(args, prepared)
     output = check_output_file(args.output, option="-o")
     if output.suffix.lower() != ".xml":
-        raise InputError.single(args.output, 0, 0, "-o: the tuned tree is XML; give a file name ending in .xml")
+        raise InputError.single(
+            args.output, 0, 0, "-o: the tuned tree is XML; give a file name ending in .xml"
+        )
     storage_path = args.storage
     if storage_path is not None:
         check_storage_file(storage_path)
     if storage_path is not None and not storage_path.startswith(SQLITE_URL):
         checked = check_output_file(storage_path, option="--storage")
         if checked.exists() and checked.suffix.lower() in (".xml", ".yaml", ".yml"):
-            raise InputError.single(storage_path, 0, 0, "--storage: this is not a study's storage (a tree or "
-                                    "a scenario?); give a .db file or a journal file")
+            raise InputError.single(
+                storage_path,
+                0,
+                0,
+                "--storage: this is not a study's storage (a tree or "
+                "a scenario?); give a .db file or a journal file",
+            )
     problem = Problem(scenarios=files, tree=args.tree, params=params, seeds=parsed["seeds"])
     problem.baseline = baseline_values(raw, params)
-    return Plan(problem=problem, raw=raw, trials=parsed["trials"], sampler_seed=parsed["sampler_seed"],
-                workers=parsed["workers"], storage=storage_path, output=output)
+    return Plan(
+        problem=problem,
+        raw=raw,
+        trials=parsed["trials"],
+        sampler_seed=parsed["sampler_seed"],
+        workers=parsed["workers"],
+        storage=storage_path,
+        output=output,
+    )
 
 
 def check_storage_file(storage: str) -> None:
@@ -163,8 +215,13 @@ def check_storage_file(storage: str) -> None:
     except (OSError, ValueError):
         return  # not there yet (the study is created), or a name check_output_file reports
     if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
-        raise InputError.single(path, 0, 0, f"--storage: is not a regular file ({file_kind(mode)}), not a "
-                                "study's storage; give a .db file or a journal file")
+        raise InputError.single(
+            path,
+            0,
+            0,
+            f"--storage: is not a regular file ({file_kind(mode)}), not a "
+            "study's storage; give a .db file or a journal file",
+        )
 
 
 def guard_outputs(args: argparse.Namespace, prepared: Prepared) -> None:
@@ -187,9 +244,13 @@ def open_study(the_plan: Plan) -> Any:
     try:
         return create_study(the_plan.problem, open_storage(the_plan.storage), the_plan.sampler_seed)
     except Exception as error:  # noqa: BLE001 - not a database, not a journal: Optuna and SQLAlchemy raise many kinds
-        raise InputError.single(the_plan.storage or "--storage", 0, 0,
-                                f"--storage: cannot open it as an Optuna study: {type(error).__name__}: "
-                                f"{str(error).splitlines()[0] if str(error) else ''}") from None
+        raise InputError.single(
+            the_plan.storage or "--storage",
+            0,
+            0,
+            f"--storage: cannot open it as an Optuna study: {type(error).__name__}: "
+            f"{str(error).splitlines()[0] if str(error) else ''}",
+        ) from None
 
 
 def make_backend(args: argparse.Namespace, the_plan: Plan) -> Backend:
@@ -208,9 +269,12 @@ def optimise(args: argparse.Namespace, the_plan: Plan, study: Any, backend: Back
     def on_trial(number: int, evaluation: Evaluation) -> None:
         if args.quiet:
             return
-        verdict = (f"lap ratio {evaluation.lap_ratio:.4f}" if evaluation.feasible
-                   else f"infeasible: {evaluation.runs - evaluation.passed} of {evaluation.runs} runs failed "
-                   f"({', '.join(evaluation.causes) or 'no lap'}), pruned")
+        verdict = (
+            f"lap ratio {evaluation.lap_ratio:.4f}"
+            if evaluation.feasible
+            else f"infeasible: {evaluation.runs - evaluation.passed} of {evaluation.runs} runs failed "
+            f"({', '.join(evaluation.causes) or 'no lap'}), pruned"
+        )
         print(f"trial {number}: {evaluation.passed}/{evaluation.runs} passed, {verdict}", file=sys.stderr)
 
     study.optimize(make_objective(the_plan.problem, backend, on_trial), n_trials=the_plan.trials, catch=())
@@ -237,9 +301,14 @@ def report(args: argparse.Namespace, the_plan: Plan, study: Any) -> list[Any]:
         values = trial.user_attrs.get("values", {})
         laps = trial.user_attrs.get("median_laps", {})
         shown_laps = ", ".join("-" if v is None else f"{v:.2f}" for v in laps.values())
-        table.add_row(str(rank), str(trial.number), *[values.get(p.name, "?") for p in the_plan.problem.params],
-                      f"{trial.value:.4f}", shown_laps,
-                      f"{trial.user_attrs.get('passed')}/{trial.user_attrs.get('runs')}")
+        table.add_row(
+            str(rank),
+            str(trial.number),
+            *[values.get(p.name, "?") for p in the_plan.problem.params],
+            f"{trial.value:.4f}",
+            shown_laps,
+            f"{trial.user_attrs.get('passed')}/{trial.user_attrs.get('runs')}",
+        )
     console = Console(highlight=False, width=None if sys.stdout.isatty() else REPORT_WIDTH)
     console.print(table)
     return best
@@ -250,8 +319,11 @@ def tune(args: argparse.Namespace) -> int:
     the_plan = plan(args)
     study = open_study(the_plan)
     if finished_trials(study):
-        note(args, f"resuming study {study.study_name} in {args.storage}: {len(finished_trials(study))} trials "
-             "already run")
+        note(
+            args,
+            f"resuming study {study.study_name} in {args.storage}: {len(finished_trials(study))} trials "
+            "already run",
+        )
     backend = make_backend(args, the_plan)
     try:
         optimise(args, the_plan, study, backend)

@@ -13,5 +13,13 @@ from bt_linebot.generate.generator import (
     track_name,
 )
 
-__all__ = ["DEFAULTS", "DEFAULT_LENGTH", "FEATURES", "NAMES", "GeneratedTrack", "generate_track", "parse_features",
-           "track_name"]
+__all__ = [
+    "DEFAULTS",
+    "DEFAULT_LENGTH",
+    "FEATURES",
+    "NAMES",
+    "GeneratedTrack",
+    "generate_track",
+    "parse_features",
+    "track_name",
+]

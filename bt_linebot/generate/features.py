@@ -92,4 +92,3 @@ def parse_features(spec: str | None, option: str = "--features") -> dict[str, fl
     if problems:
         raise InputError([Diagnostic(option, 0, 0, p) for p in problems])
     return chances
-

@@ -79,8 +79,9 @@ def track_rng(seed: int, index: int) -> np.random.Generator:
     return np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, index])))
 
 
-def generate_track(seed: int, index: int, chances: dict[str, float],
-                   length: tuple[float, float] = DEFAULT_LENGTH) -> GeneratedTrack:
+def generate_track(
+    seed: int, index: int, chances: dict[str, float], length: tuple[float, float] = DEFAULT_LENGTH
+) -> GeneratedTrack:
     """Generate track *index* of *seed* with feature probabilities *chances* and a length in *length*.
 
     Raises:
@@ -97,11 +98,17 @@ def generate_track(seed: int, index: int, chances: dict[str, float],
         # left to chance, each less likely every time (the last draw leaves them all out); those switched
         # on or off stay as they are.
         fade = 1.0 - (_round + 1) / REDRAWS
-        want = {f.name: bool(rng.random() < chances[f.name] * fade) if 0.0 < chances[f.name] < 1.0 else want[f.name]
-                for f in FEATURES}
+        want = {
+            f.name: bool(rng.random() < chances[f.name] * fade)
+            if 0.0 < chances[f.name] < 1.0
+            else want[f.name]
+            for f in FEATURES
+        }
     drawn = ", ".join(name for name, yes in want.items() if yes) or "no features"
     raise InputError.single(
-        "--length", 0, 0,
+        "--length",
+        0,
+        0,
         f"track {index} of seed {seed} ({drawn}) did not fit {length[0]:g}-{length[1]:g} m in "
         f"{MAX_ATTEMPTS * (REDRAWS + 1)} tries; widen --length or ask for fewer features",
     )
@@ -127,8 +134,9 @@ def _fit_length(outline: Outline, target: float) -> list[Piece] | None:
     return pieces
 
 
-def _attempt_track(rng: np.random.Generator, seed: int, index: int, want: dict[str, bool],
-                   length: tuple[float, float]) -> GeneratedTrack | None:
+def _attempt_track(
+    rng: np.random.Generator, seed: int, index: int, want: dict[str, bool], length: tuple[float, float]
+) -> GeneratedTrack | None:
     shape = str(rng.choice(eligible_shapes(want)))
     # A track with more on it needs longer sides to hold it all.
     load = sum(want[name] for name in ("s_bend", "gap", "mark", "obstacle", "obstacle_on_curve"))
@@ -174,8 +182,9 @@ def _attempt_track(rng: np.random.Generator, seed: int, index: int, want: dict[s
             zones.take(s - zone - 0.1, s + zone + 0.1)
     if not well_spaced(samples, crossing):
         return None
-    obstacles = place_obstacles(rng, pieces, samples, zones, _count(rng, want["obstacle"], total),
-                                want["obstacle_on_curve"])
+    obstacles = place_obstacles(
+        rng, pieces, samples, zones, _count(rng, want["obstacle"], total), want["obstacle_on_curve"]
+    )
     gaps = place_gaps(rng, pieces, zones, _count(rng, want["gap"], total))
     marks = place_marks(rng, pieces, zones, _count(rng, want["mark"], total))
     if obstacles is None or gaps is None or marks is None:
@@ -187,9 +196,16 @@ def _attempt_track(rng: np.random.Generator, seed: int, index: int, want: dict[s
         return None
     name = track_name(seed, index)
     text = scenario_text(
-        name=name, header=_header(seed, index, outline, pieces, features, gaps, marks, obstacles, goal, time_limit),
-        description=_description(outline, total, features), seed=index, pieces=pieces, gaps=gaps, marks=marks,
-        obstacles=obstacles, goal=goal, time_limit=time_limit,
+        name=name,
+        header=_header(seed, index, outline, pieces, features, gaps, marks, obstacles, goal, time_limit),
+        description=_description(outline, total, features),
+        seed=index,
+        pieces=pieces,
+        gaps=gaps,
+        marks=marks,
+        obstacles=obstacles,
+        goal=goal,
+        time_limit=time_limit,
     )
     from bt_linebot.scenario import load_world_from_string
 
@@ -202,7 +218,9 @@ def _attempt_track(rng: np.random.Generator, seed: int, index: int, want: dict[s
 
 def _on_diagonal(pieces: list[Piece], s: float, zone: float) -> bool:
     """*s* lies on a diagonal straight with at least *zone* of it on both sides."""
-    return any(p.kind == "straight" and p.role == "diagonal" and p.s0 + zone <= s <= p.s1 - zone for p in pieces)
+    return any(
+        p.kind == "straight" and p.role == "diagonal" and p.s0 + zone <= s <= p.s1 - zone for p in pieces
+    )
 
 
 def _count(rng: np.random.Generator, wanted: bool, total: float) -> int:
@@ -228,8 +246,14 @@ def _time_limit(total: float, goal: list[object], obstacles: int) -> float:
     return float(10 * math.ceil(seconds / 10))
 
 
-def _features(outline: Outline, pieces: list[Piece], gaps: list[Placed], marks: list[Placed],
-              obstacles: list[Placed], goal: list[object]) -> dict[str, bool]:
+def _features(
+    outline: Outline,
+    pieces: list[Piece],
+    gaps: list[Placed],
+    marks: list[Placed],
+    obstacles: list[Placed],
+    goal: list[object],
+) -> dict[str, bool]:
     laps = sum(g for g in goal if isinstance(g, int))
     return {
         "crossing": outline.shape == "figure_eight",
@@ -246,8 +270,13 @@ def _features(outline: Outline, pieces: list[Piece], gaps: list[Placed], marks: 
     }
 
 
-_SHAPE_NAMES = {"rectangle": "rounded rectangle", "notch": "L-shaped loop", "polygon": "irregular polygon",
-                "oval": "stadium oval", "figure_eight": "figure-eight"}
+_SHAPE_NAMES = {
+    "rectangle": "rounded rectangle",
+    "notch": "L-shaped loop",
+    "polygon": "irregular polygon",
+    "oval": "stadium oval",
+    "figure_eight": "figure-eight",
+}
 
 
 def _description(outline: Outline, total: float, features: dict[str, bool]) -> str:
@@ -255,20 +284,33 @@ def _description(outline: Outline, total: float, features: dict[str, bool]) -> s
     return f"Generated {_SHAPE_NAMES[outline.shape]}, {total:.2f} m; features: {', '.join(has) or 'none'}."
 
 
-def _header(seed: int, index: int, outline: Outline, pieces: list[Piece], features: dict[str, bool],
-            gaps: list[Placed], marks: list[Placed], obstacles: list[Placed], goal: list[object],
-            time_limit: float) -> list[str]:
+def _header(
+    seed: int,
+    index: int,
+    outline: Outline,
+    pieces: list[Piece],
+    features: dict[str, bool],
+    gaps: list[Placed],
+    marks: list[Placed],
+    obstacles: list[Placed],
+    goal: list[object],
+    time_limit: float,
+) -> list[str]:
     total = pieces[-1].s1
     shape = _SHAPE_NAMES[outline.shape]
     if outline.crossing_angle is not None:
         shape += f", crossing itself once at {outline.crossing_angle:.0f} deg"
     arcs = [p for p in pieces if p.kind == "arc"]
-    radii = f"arc radii {min(p.size for p in arcs):.2f}-{max(p.size for p in arcs):.2f} m" if arcs else "no arcs"
+    radii = (
+        f"arc radii {min(p.size for p in arcs):.2f}-{max(p.size for p in arcs):.2f} m" if arcs else "no arcs"
+    )
     turns = sum(p.kind == "turn" for p in pieces)
     placed = [f"gap {g.size[0]:.2f} m at s = {g.at:.2f}" for g in gaps]
     placed += [f"mark at s = {m.at:.2f}" for m in marks]
     for o in obstacles:
-        size = f"{o.size[0]:.2f} x {o.size[1]:.2f} m box" if o.kind == "box" else f"circle r {o.size[0]:.2f} m"
+        size = (
+            f"{o.size[0]:.2f} x {o.size[1]:.2f} m box" if o.kind == "box" else f"circle r {o.size[0]:.2f} m"
+        )
         placed.append(f"{size} at s = {o.at:.2f} ({o.where})")
     return [
         f"Generated by `bt-linebot generate --seed {seed}`: track {index} of seed {seed} (the same "

@@ -157,8 +157,12 @@ class Outline:
         return out
 
     def copy(self) -> Outline:
-        return replace(self, legs=[replace(leg) for leg in self.legs], corners=[replace(c) for c in self.corners],
-                       notes=list(self.notes))
+        return replace(
+            self,
+            legs=[replace(leg) for leg in self.legs],
+            corners=[replace(c) for c in self.corners],
+            notes=list(self.notes),
+        )
 
     def scale_sides(self, factor: float) -> None:
         """Stretch every drawn side (not joints, not radii) by *factor*; :meth:`solve` must follow."""

@@ -68,7 +68,9 @@ def _pick(rng: np.random.Generator, spans: list[tuple[float, float]]) -> float |
     return float(rng.uniform(a, b)) if b > a else a
 
 
-def place_gaps(rng: np.random.Generator, pieces: list[Piece], zones: Zones, count: int) -> list[Placed] | None:
+def place_gaps(
+    rng: np.random.Generator, pieces: list[Piece], zones: Zones, count: int
+) -> list[Placed] | None:
     placed: list[Placed] = []
     for _ in range(count):
         length = float(rng.uniform(0.15, 0.30))
@@ -83,7 +85,9 @@ def place_gaps(rng: np.random.Generator, pieces: list[Piece], zones: Zones, coun
     return placed
 
 
-def place_marks(rng: np.random.Generator, pieces: list[Piece], zones: Zones, count: int) -> list[Placed] | None:
+def place_marks(
+    rng: np.random.Generator, pieces: list[Piece], zones: Zones, count: int
+) -> list[Placed] | None:
     placed: list[Placed] = []
     for _ in range(count):
         for _try in range(20):
@@ -103,8 +107,9 @@ def _obstacle_size(rng: np.random.Generator) -> tuple[str, tuple[float, ...]]:
     return "circle", (round(float(rng.uniform(0.05, 0.10)), 3),)
 
 
-def place_obstacles(rng: np.random.Generator, pieces: list[Piece], samples: Samples, zones: Zones, count: int,
-                    on_curve: bool) -> list[Placed] | None:
+def place_obstacles(
+    rng: np.random.Generator, pieces: list[Piece], samples: Samples, zones: Zones, count: int, on_curve: bool
+) -> list[Placed] | None:
     """*count* obstacles on straights, plus one on or just after a curve when *on_curve*."""
     placed: list[Placed] = []
     wanted = ["straight"] * count + (["curve"] if on_curve else [])

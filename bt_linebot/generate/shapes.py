@@ -70,15 +70,25 @@ def draw_outline(rng: np.random.Generator, shape: str, want: dict[str, bool], sc
 
 
 def _rectangle(rng: np.random.Generator, k: float) -> Outline:
-    legs = [Leg(0, _u(rng, 0.9, 1.5) * k), Leg(90, _u(rng, 0.6, 1.3) * k), Leg(180, None, free=True),
-            Leg(270, None, free=True)]
+    legs = [
+        Leg(0, _u(rng, 0.9, 1.5) * k),
+        Leg(90, _u(rng, 0.6, 1.3) * k),
+        Leg(180, None, free=True),
+        Leg(270, None, free=True),
+    ]
     return Outline("rectangle", legs, [Corner(0.0) for _ in legs])
 
 
 def _notch(rng: np.random.Generator, k: float) -> Outline:
     # Turns +90, +90, -90, +90, +90, +90: a rectangle with one corner cut away (an L).
-    legs = [Leg(0, _u(rng, 1.0, 1.5) * k), Leg(90, _u(rng, 0.5, 0.8) * k), Leg(180, _u(rng, 0.5, 0.8) * k),
-            Leg(90, _u(rng, 0.5, 0.8) * k), Leg(180, None, free=True), Leg(270, None, free=True)]
+    legs = [
+        Leg(0, _u(rng, 1.0, 1.5) * k),
+        Leg(90, _u(rng, 0.5, 0.8) * k),
+        Leg(180, _u(rng, 0.5, 0.8) * k),
+        Leg(90, _u(rng, 0.5, 0.8) * k),
+        Leg(180, None, free=True),
+        Leg(270, None, free=True),
+    ]
     return Outline("notch", legs, [Corner(0.0) for _ in legs])
 
 
@@ -116,14 +126,14 @@ def _figure_eight(rng: np.random.Generator, k: float) -> Outline:
     rise = diagonal * math.sin(math.radians(alpha))
     left = _u(rng, 0.9, 1.4) * k
     legs = [
-        Leg(0, left),                                 # left lobe, bottom (the start)
+        Leg(0, left),  # left lobe, bottom (the start)
         Leg(alpha, diagonal, role="diagonal"),
-        Leg(0, _u(rng, 0.6, 1.3) * k),                # right lobe, top
-        Leg(-90, None, free=True),                    # right lobe, outer side
-        Leg(-180, None, free=True),                   # right lobe, bottom
+        Leg(0, _u(rng, 0.6, 1.3) * k),  # right lobe, top
+        Leg(-90, None, free=True),  # right lobe, outer side
+        Leg(-180, None, free=True),  # right lobe, bottom
         Leg(180 - alpha, diagonal, role="diagonal"),
-        Leg(180, left),                               # left lobe, top
-        Leg(270, rise),                               # left lobe, outer side
+        Leg(180, left),  # left lobe, top
+        Leg(270, rise),  # left lobe, outer side
     ]
     return Outline("figure_eight", legs, [Corner(0.0) for _ in legs], crossing_angle=theta)
 
@@ -131,21 +141,31 @@ def _figure_eight(rng: np.random.Generator, k: float) -> Outline:
 def _add_s_bend(rng: np.random.Generator, outline: Outline, want: dict[str, bool], k: float) -> None:
     """Replace a drawn side by straight, S-bend (two opposite arcs), straight."""
     # Not leg 0: the start line and the robot's start need its straight.
-    sides = [i for i, leg in enumerate(outline.legs)
-             if i > 0 and not leg.free and not leg.joint and leg.role == "side"]
+    sides = [
+        i
+        for i, leg in enumerate(outline.legs)
+        if i > 0 and not leg.free and not leg.joint and leg.role == "side"
+    ]
     long_sides = [i for i in sides if (outline.legs[i].length or 0.0) >= 0.9]
     i = int(rng.choice(long_sides)) if long_sides else max(sides, key=lambda j: outline.legs[j].length or 0.0)
     leg = outline.legs[i]
     assert leg.length is not None
     angle = _u(rng, 30.0, 65.0) * (1 if rng.random() < 0.5 else -1)
-    radius = _u(rng, MIN_RADIUS + 0.05, TIGHT_RADIUS) if want["tight_curve"] and rng.random() < 0.6 else _u(rng, 0.32, 0.4)
+    radius = (
+        _u(rng, MIN_RADIUS + 0.05, TIGHT_RADIUS)
+        if want["tight_curve"] and rng.random() < 0.6
+        else _u(rng, 0.32, 0.4)
+    )
     joint = 2 * radius * math.tan(math.radians(abs(angle)) / 2)
     # The side keeps its extent along its heading: the S-bend takes its share of it.
     before = leg.length * _u(rng, 0.3, 0.5)
     after = leg.length - before - joint * math.cos(math.radians(angle))
-    new = [Leg(leg.heading, before), Leg(leg.heading + angle, joint, joint=True, role="s_bend"),
-           Leg(leg.heading, after)]
-    outline.legs[i:i + 1] = new
+    new = [
+        Leg(leg.heading, before),
+        Leg(leg.heading + angle, joint, joint=True, role="s_bend"),
+        Leg(leg.heading, after),
+    ]
+    outline.legs[i : i + 1] = new
     outline.corners[i:i] = [Corner(radius, "s_bend"), Corner(radius, "s_bend")]
     outline.notes.append(f"S-bend of radius {radius:.2f} m turning {abs(angle):.0f} deg")
 
@@ -170,7 +190,9 @@ def _round_corners(rng: np.random.Generator, outline: Outline, want: dict[str, b
         elif k in tight:
             outline.corners[k].radius = _u(rng, MIN_RADIUS, TIGHT_RADIUS)
         else:
-            outline.corners[k].radius = _u(rng, TIGHT_RADIUS + 0.02, max(TIGHT_RADIUS + 0.03, _room(outline, k)))
+            outline.corners[k].radius = _u(
+                rng, TIGHT_RADIUS + 0.02, max(TIGHT_RADIUS + 0.03, _room(outline, k))
+            )
 
 
 def _make_room(outline: Outline) -> None:

@@ -28,8 +28,12 @@ class Samples:
         self.length = float(layout.s[-1])
         n = max(8, int(self.length / STEP))
         self.s = np.linspace(0.0, self.length, n, endpoint=False)
-        self.xy = np.column_stack([np.interp(self.s, layout.s, layout.points[:, 0]),
-                                   np.interp(self.s, layout.s, layout.points[:, 1])])
+        self.xy = np.column_stack(
+            [
+                np.interp(self.s, layout.s, layout.points[:, 0]),
+                np.interp(self.s, layout.s, layout.points[:, 1]),
+            ]
+        )
         self.end = layout.end
         diff = self.xy[:, None, :] - self.xy[None, :, :]
         self.distance = np.hypot(diff[..., 0], diff[..., 1])
@@ -42,8 +46,12 @@ class Samples:
         return np.minimum(d, self.length - d)
 
     def point(self, s: float) -> np.ndarray:
-        return np.array([np.interp(s, self.s, self.xy[:, 0], period=self.length),
-                         np.interp(s, self.s, self.xy[:, 1], period=self.length)])
+        return np.array(
+            [
+                np.interp(s, self.s, self.xy[:, 0], period=self.length),
+                np.interp(s, self.s, self.xy[:, 1], period=self.length),
+            ]
+        )
 
 
 def crossings(samples: Samples) -> list[tuple[float, float, np.ndarray]]:
@@ -62,8 +70,10 @@ def crossings(samples: Samples) -> list[tuple[float, float, np.ndarray]]:
     t = (ca[:, 0] * rj[:, 1] - ca[:, 1] * rj[:, 0]) / safe
     u = (ca[:, 0] * ri[:, 1] - ca[:, 1] * ri[:, 0]) / safe
     hit = np.nonzero(ok & (t >= 0) & (t < 1) & (u >= 0) & (u < 1))[0]
-    return [(float(samples.s[i[k]] + t[k] * step), float(samples.s[j[k]] + u[k] * step), a[k] + t[k] * ri[k])
-            for k in hit]
+    return [
+        (float(samples.s[i[k]] + t[k] * step), float(samples.s[j[k]] + u[k] * step), a[k] + t[k] * ri[k])
+        for k in hit
+    ]
 
 
 def crossing_zone(angle: float) -> float:

@@ -31,9 +31,19 @@ def goal_text(goal: list[object]) -> str:
     return "[" + ", ".join(items) + "]"
 
 
-def scenario_text(*, name: str, header: list[str], description: str, seed: int, pieces: list[Piece],
-                  gaps: list[Placed], marks: list[Placed], obstacles: list[Placed], goal: list[object],
-                  time_limit: float) -> str:
+def scenario_text(
+    *,
+    name: str,
+    header: list[str],
+    description: str,
+    seed: int,
+    pieces: list[Piece],
+    gaps: list[Placed],
+    marks: list[Placed],
+    obstacles: list[Placed],
+    goal: list[object],
+    time_limit: float,
+) -> str:
     """The YAML text of one generated challenge."""
     lines = [f"# {h}" if h else "#" for h in header]
     lines += [

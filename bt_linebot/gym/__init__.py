@@ -19,9 +19,7 @@ from __future__ import annotations
 try:
     import gymnasium
 except ImportError as error:  # pragma: no cover - exercised only without the extra
-    raise ImportError(
-        "bt_linebot.gym needs Gymnasium: pip install 'bt-linebot[gym]'"
-    ) from error
+    raise ImportError("bt_linebot.gym needs Gymnasium: pip install 'bt-linebot[gym]'") from error
 
 from bt_linebot.gym.env import LineFollowerEnv
 from bt_linebot.gym.reward import RewardWeights

@@ -69,19 +69,25 @@ def noise_for(world: World, noise: object) -> NoiseConfig:
         known = {f.name for f in fields(NoiseConfig)}
         unknown = sorted(set(noise) - known)
         if unknown:
-            raise ValueError(f"noise: unknown source {unknown[0]!r}; expected one of: {', '.join(sorted(known))}")
+            raise ValueError(
+                f"noise: unknown source {unknown[0]!r}; expected one of: {', '.join(sorted(known))}"
+            )
         values = {name: float(value) for name, value in noise.items()}
         bad = [name for name, value in values.items() if not np.isfinite(value) or value < 0]
         if bad:
             raise ValueError(f"noise: {bad[0]} must be a finite number >= 0, got {noise[bad[0]]!r}")
         return _probability_checked(replace(world.noise, **values), noise)
-    raise ValueError(f"noise: expected None, True, False, 'off', a scale, or a mapping of levels; got {noise!r}")
+    raise ValueError(
+        f"noise: expected None, True, False, 'off', a scale, or a mapping of levels; got {noise!r}"
+    )
 
 
 def _probability_checked(levels: NoiseConfig, given: object) -> NoiseConfig:
     """*levels*, unless its line-flip probability exceeds 1 (a scenario's may not; ``sweep`` refuses it)."""
     if levels.line_flip > 1.0:
-        raise ValueError(f"noise: {given!r} makes the line-flip probability {levels.line_flip:g}, more than 1")
+        raise ValueError(
+            f"noise: {given!r} makes the line-flip probability {levels.line_flip:g}, more than 1"
+        )
     return levels
 
 
@@ -118,7 +124,9 @@ class LineFollowerEnv(gymnasium.Env[ObsType, ActType]):
     ) -> None:
         world = scenario if isinstance(scenario, World) else load_world(scenario)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
+            raise ValueError(
+                f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}"
+            )
         self.world = replace(world, noise=noise_for(world, noise))
         self.weights = RewardWeights.of(reward)
         self.render_mode = render_mode
@@ -141,7 +149,9 @@ class LineFollowerEnv(gymnasium.Env[ObsType, ActType]):
         self._frames: LiveFrames | None = None
 
     # ------------------------------------------------------------------ episodes
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[ObsType, dict[str, Any]]:
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[ObsType, dict[str, Any]]:
         """Start an episode.
 
         Args:

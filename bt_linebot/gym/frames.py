@@ -31,9 +31,14 @@ class LiveFrames:
     def __init__(self, world: World, dpi: float = 80.0, width_in: float = 6.0) -> None:
         minx, miny, maxx, maxy = world.bounds
         view = SimpleNamespace(
-            t=np.zeros(2), x=np.array([minx, maxx]), y=np.array([miny, maxy]), heading=np.zeros(2),
-            line=np.zeros((2, 5), dtype=bool), ranges=np.zeros((2, 3), dtype=np.int16),
-            label=np.zeros(2, dtype=np.int16), labels=["agent"],
+            t=np.zeros(2),
+            x=np.array([minx, maxx]),
+            y=np.array([miny, maxy]),
+            heading=np.zeros(2),
+            line=np.zeros((2, 5), dtype=bool),
+            ranges=np.zeros((2, 3), dtype=np.int16),
+            label=np.zeros(2, dtype=np.int16),
+            labels=["agent"],
         )
         self.scene = _Scene(world, view, dpi, width_in)
         self._window: Any = None

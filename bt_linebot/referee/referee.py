@@ -115,7 +115,12 @@ class Referee:
         self._time = TimeLimitJudge(self.time_limit, step, lambda: self._goal.goal_time)
         # The order a step is judged in: a final failure ends the step (later judges do not see it).
         self._judges: tuple[Judge, ...] = (
-            self._progress, self._laps, self._track, self._collisions, self._goal, self._time,
+            self._progress,
+            self._laps,
+            self._track,
+            self._collisions,
+            self._goal,
+            self._time,
         )
         self._updates = tuple(judge.update for judge in self._judges)
         self._measure = self._track.measure
@@ -288,7 +293,8 @@ class Referee:
             "distance": round(self.distance, 4),
             **self._track.metrics(),
             # None when there is no start line to stop on (`start_line: null`): a distance to nothing.
-            "stop_error": round(self.start_line_distance(step.x, step.y), 4) if not self.world.start_line.is_empty
+            "stop_error": round(self.start_line_distance(step.x, step.y), 4)
+            if not self.world.start_line.is_empty
             else None,
             "turnarounds": self.reversals,
             "goal_steps_done": self._goal.step,

@@ -79,8 +79,9 @@ def check_animation_target(path: str | Path, option: str = "--gif") -> Path:
     target = check_output_file(path, ANIMATION_SUFFIXES, option=option)
     if target.suffix.lower() == ".mp4" and not FFMpegWriter.isAvailable():
         raise output_error(
-            target, f"{option}: cannot write .mp4: matplotlib's FFMpegWriter needs ffmpeg on PATH; write a "
-                    ".gif instead"
+            target,
+            f"{option}: cannot write .mp4: matplotlib's FFMpegWriter needs ffmpeg on PATH; write a "
+            ".gif instead",
         )
     return target
 
@@ -108,7 +109,9 @@ def frame_indices(t: np.ndarray, fps: float, max_frames: int) -> tuple[np.ndarra
 class _Scene:
     """The reused figure and its animated artists."""
 
-    def __init__(self, world: World, trace: TraceLike, dpi: float, width_in: float, width_px: int | None = None) -> None:
+    def __init__(
+        self, world: World, trace: TraceLike, dpi: float, width_in: float, width_px: int | None = None
+    ) -> None:
         self.world = world
         # The trace's arrays, read once (its properties flush and slice on every access) and not
         # copied: everything per step is derived a frame's worth at a time, so the animation adds
@@ -136,14 +139,34 @@ class _Scene:
         colours = label_colours(self.labels) or [COLOURS[0]]
         self.colour_table = np.array([_rgba(c) for c in colours])
         self.path = LineCollection([], linewidths=1.8, capstyle="round", zorder=10, animated=True)
-        self.body = Circle((0, 0), robot.body_radius, facecolor=BODY, alpha=0.25, edgecolor=BODY, linewidth=1.5,
-                           zorder=12, animated=True)
+        self.body = Circle(
+            (0, 0),
+            robot.body_radius,
+            facecolor=BODY,
+            alpha=0.25,
+            edgecolor=BODY,
+            linewidth=1.5,
+            zorder=12,
+            animated=True,
+        )
         self.nose = Line2D([], [], color=BODY, linewidth=1.5, zorder=13, animated=True)
         self.rays = LineCollection([], linewidths=1.3, zorder=11, animated=True)
         self.sensors = ax.scatter(np.zeros(5), np.zeros(5), s=9, zorder=14, animated=True, edgecolors="none")
-        self.clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, ha="left", va="top", fontsize=8, color="white",
-                             family="monospace", fontweight="bold", zorder=15, animated=True,
-                             bbox={"facecolor": "#000000", "edgecolor": "none", "pad": 2})
+        self.clock = ax.text(
+            0.01,
+            0.99,
+            "",
+            transform=ax.transAxes,
+            ha="left",
+            va="top",
+            fontsize=8,
+            color="white",
+            family="monospace",
+            fontweight="bold",
+            zorder=15,
+            animated=True,
+            bbox={"facecolor": "#000000", "edgecolor": "none", "pad": 2},
+        )
         clock_box = self.clock.get_bbox_patch()
         assert clock_box is not None  # made with bbox= just above
         self.clock_box = clock_box
@@ -175,7 +198,7 @@ class _Scene:
             # Add the new piece of path to the background, so earlier pieces are never redrawn.
             a, b = self.drawn_until, i
             start = np.column_stack([self.x[a:b], self.y[a:b]])
-            end = np.column_stack([self.x[a + 1:b + 1], self.y[a + 1:b + 1]])
+            end = np.column_stack([self.x[a + 1 : b + 1], self.y[a + 1 : b + 1]])
             self.path.set_segments(list(np.stack([start, end], axis=1)))
             self.path.set_color(self.colour_table[self.label[a:b]])
             ax.draw_artist(self.path)
@@ -233,9 +256,11 @@ def _build_palette(first: np.ndarray, extra: list[tuple[int, int, int]], colours
     swatch = np.zeros((8, first.shape[1], 3), dtype=np.uint8)
     width = max(first.shape[1] // max(len(extra), 1), 1)
     for k, colour in enumerate(extra):
-        swatch[:, k * width:(k + 1) * width] = colour
+        swatch[:, k * width : (k + 1) * width] = colour
     sample = np.vstack([first, np.repeat(swatch, 6, axis=0)])
-    return Image.fromarray(sample).quantize(colors=colours, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    return Image.fromarray(sample).quantize(
+        colors=colours, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE
+    )
 
 
 def animate_run(
@@ -271,7 +296,9 @@ def animate_run(
     """
     target = check_animation_target(out)
     if fps <= 0 or max_frames < 2:
-        raise InputError.single(str(target), 0, 0, "the frame rate must be positive and max_frames at least 2")
+        raise InputError.single(
+            str(target), 0, 0, "the frame rate must be positive and max_frames at least 2"
+        )
     if len(trace.t) == 0:
         raise InputError.single(str(target), 0, 0, "the run recorded no steps: nothing to animate")
     indices, sim_per_frame = frame_indices(np.asarray(trace.t), fps, max_frames)
@@ -307,9 +334,27 @@ def _write_mp4(scene: _Scene, indices: np.ndarray, target: Path, fps: float) -> 
     """
     height, width = scene.frame(int(indices[0])).shape[:2]
     command = [
-        str(matplotlib.rcParams["animation.ffmpeg_path"]), "-y", "-loglevel", "error",
-        "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{width}x{height}", "-r", f"{fps:g}", "-i", "-",
-        "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-vcodec", "libx264", "-pix_fmt", "yuv420p", str(target),
+        str(matplotlib.rcParams["animation.ffmpeg_path"]),
+        "-y",
+        "-loglevel",
+        "error",
+        "-f",
+        "rawvideo",
+        "-pix_fmt",
+        "rgb24",
+        "-s",
+        f"{width}x{height}",
+        "-r",
+        f"{fps:g}",
+        "-i",
+        "-",
+        "-vf",
+        "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+        "-vcodec",
+        "libx264",
+        "-pix_fmt",
+        "yuv420p",
+        str(target),
     ]
     process = subprocess.Popen(command, stdin=subprocess.PIPE, stderr=subprocess.PIPE)
     assert process.stdin is not None
@@ -321,4 +366,6 @@ def _write_mp4(scene: _Scene, indices: np.ndarray, target: Path, fps: float) -> 
         pass
     error = process.stderr.read().decode("utf-8", "replace") if process.stderr else ""
     if process.wait() != 0:
-        raise output_error(target, f"ffmpeg failed: {error.strip() or 'exit status ' + str(process.returncode)}")
+        raise output_error(
+            target, f"ffmpeg failed: {error.strip() or 'exit status ' + str(process.returncode)}"
+        )

@@ -81,7 +81,9 @@ class StreamingGifWriter:
     Use as a context manager; :meth:`close` writes the trailer.
     """
 
-    def __init__(self, path: Path, palette: bytes, size: tuple[int, int], duration_ms: int, loop: int = 0) -> None:
+    def __init__(
+        self, path: Path, palette: bytes, size: tuple[int, int], duration_ms: int, loop: int = 0
+    ) -> None:
         if len(palette) != 768:
             raise ValueError("the palette must have 256 RGB entries")
         self.path = path
@@ -138,7 +140,9 @@ class StreamingGifWriter:
         self._fp.write(b"\x21\xf9\x04" + struct.pack("<BHB", flags, self.delay_cs, TRANSPARENT) + b"\x00")
         # Image descriptor at the crop's offset, no local colour table: the global one applies.
         ch, cw = crop.shape
-        self._fp.write(b"\x2c" + struct.pack("<HHHHB", int(left), int(top), cw, ch, 0x40 if interlaced else 0))
+        self._fp.write(
+            b"\x2c" + struct.pack("<HHHHB", int(left), int(top), cw, ch, 0x40 if interlaced else 0)
+        )
         self._fp.write(data)
         self.frames += 1
 

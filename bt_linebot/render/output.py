@@ -50,7 +50,9 @@ def check_output_file(path: str | Path, suffixes: Iterable[str] | None = None, *
     if allowed is not None and target.suffix.lower() not in allowed:
         wanted = ", ".join(allowed)
         got = target.suffix or "no extension"
-        raise output_error(target, f"{option}: cannot tell the picture format from {got!s}; use one of {wanted}")
+        raise output_error(
+            target, f"{option}: cannot tell the picture format from {got!s}; use one of {wanted}"
+        )
     parent = target.parent if str(target.parent) else Path(".")
     if not parent.exists():
         raise output_error(target, f"{option}: directory {str(parent)!r} does not exist")

@@ -137,13 +137,33 @@ def plot_run(
     handles += _draw_events(ax, events)
     if len(trace.t):
         _draw_time_marks(ax, trace)
-        end = Circle((float(trace.x[-1]), float(trace.y[-1])), world.robot.body_radius, facecolor="none",
-                     edgecolor="white", linewidth=1.2, linestyle="--", zorder=12)
+        end = Circle(
+            (float(trace.x[-1]), float(trace.y[-1])),
+            world.robot.body_radius,
+            facecolor="none",
+            edgecolor="white",
+            linewidth=1.2,
+            linestyle="--",
+            zorder=12,
+        )
         ax.add_patch(end)
-        handles.append(Line2D([], [], marker="o", linestyle="none", markerfacecolor="none", markeredgecolor="#555555",
-                              markersize=9, label=f"robot at the end ({float(trace.t[-1]):.1f} s)"))
-    ax.set_title(verdict_title(world.name, passed, criteria, seed), fontsize=9.5,
-                 color="#1a7f1a" if passed else "#b00020")
+        handles.append(
+            Line2D(
+                [],
+                [],
+                marker="o",
+                linestyle="none",
+                markerfacecolor="none",
+                markeredgecolor="#555555",
+                markersize=9,
+                label=f"robot at the end ({float(trace.t[-1]):.1f} s)",
+            )
+        )
+    ax.set_title(
+        verdict_title(world.name, passed, criteria, seed),
+        fontsize=9.5,
+        color="#1a7f1a" if passed else "#b00020",
+    )
     add_legend(figure, ax, handles)
     save_figure(figure, out)
 
@@ -159,11 +179,14 @@ def _draw_path(ax: Axes, trace: TraceLike) -> list[Artist]:
         mask = seg_label == index
         if not mask.any():
             continue  # a behaviour that never ran gets no legend entry
-        ax.add_collection(LineCollection(segments[mask], colors=colours[index], linewidths=2.2,
-                                         capstyle="round", zorder=10))
+        ax.add_collection(
+            LineCollection(segments[mask], colors=colours[index], linewidths=2.2, capstyle="round", zorder=10)
+        )
         share = 100.0 * mask.mean()
         share_text = f"{share:.0f}%" if share >= 1 else "<1%"
-        handles.append(Line2D([], [], color=colours[index], linewidth=2.5, label=f"{name} ({share_text} of time)"))
+        handles.append(
+            Line2D([], [], color=colours[index], linewidth=2.5, label=f"{name} ({share_text} of time)")
+        )
     return handles
 
 
@@ -198,14 +221,32 @@ def _draw_time_marks(ax: Axes, trace: TraceLike) -> None:
     idx = np.searchsorted(trace.t, times).clip(0, len(trace.t) - 1)
     xs = [float(trace.x[i]) for i in idx]
     ys = [float(trace.y[i]) for i in idx]
-    ax.plot(xs, ys, "o", color="white", markersize=3, markeredgecolor="black", markeredgewidth=0.5, zorder=11,
-            linestyle="none")
+    ax.plot(
+        xs,
+        ys,
+        "o",
+        color="white",
+        markersize=3,
+        markeredgecolor="black",
+        markeredgewidth=0.5,
+        zorder=11,
+        linestyle="none",
+    )
     for group in label_groups(xs, ys, _label_radius(ax)):
         first = idx[group[0]]
         heading = float(trace.heading[first]) + math.pi / 2
         text = ", ".join(f"{times[k]:g}" for k in group) + " s"
-        ax.annotate(text, (xs[group[0]], ys[group[0]]), xytext=(9 * math.cos(heading), 9 * math.sin(heading)),
-                    textcoords="offset points", fontsize=6, color="white", ha="center", va="center", zorder=11)
+        ax.annotate(
+            text,
+            (xs[group[0]], ys[group[0]]),
+            xytext=(9 * math.cos(heading), 9 * math.sin(heading)),
+            textcoords="offset points",
+            fontsize=6,
+            color="white",
+            ha="center",
+            va="center",
+            zorder=11,
+        )
 
 
 def _draw_events(ax: Axes, events: Sequence[Mapping[str, Any]]) -> list[Artist]:
@@ -225,15 +266,40 @@ def _draw_events(ax: Axes, events: Sequence[Mapping[str, Any]]) -> list[Artist]:
             for group in label_groups(xs, ys, _label_radius(ax)):
                 numbers = ", ".join(str(k + 1) for k in group)
                 caption = f"lap{'s' * (len(group) > 1)} {numbers}"
-                ax.annotate(caption, (xs[group[0]], ys[group[0]]), xytext=(6, -10), textcoords="offset points",
-                            fontsize=7, color=colour, fontweight="bold", zorder=13,
-                            bbox={"facecolor": "#000000", "alpha": 0.55, "edgecolor": "none", "pad": 1.5})
-        handles.append(Line2D([], [], marker=marker, linestyle="none", markerfacecolor=colour, markeredgecolor="black",
-                              markersize=8, label=f"{text} ({len(items)})"))
+                ax.annotate(
+                    caption,
+                    (xs[group[0]], ys[group[0]]),
+                    xytext=(6, -10),
+                    textcoords="offset points",
+                    fontsize=7,
+                    color=colour,
+                    fontweight="bold",
+                    zorder=13,
+                    bbox={"facecolor": "#000000", "alpha": 0.55, "edgecolor": "none", "pad": 1.5},
+                )
+        handles.append(
+            Line2D(
+                [],
+                [],
+                marker=marker,
+                linestyle="none",
+                markerfacecolor=colour,
+                markeredgecolor="black",
+                markersize=8,
+                label=f"{text} ({len(items)})",
+            )
+        )
     return handles
 
 
 def plot_result(world: World, result: Any, out: Path) -> None:
     """Draw a :class:`bt_linebot.runner.RunResult` (its trace, verdict, criteria and events)."""
-    plot_run(world, result.trace, out, passed=bool(result.passed), criteria=result.criteria,
-             events=result.events, seed=result.seed)
+    plot_run(
+        world,
+        result.trace,
+        out,
+        passed=bool(result.passed),
+        criteria=result.criteria,
+        events=result.events,
+        seed=result.seed,
+    )

@@ -201,7 +201,10 @@ class SnapshotRecorder(TickWatcher):
             leaf = self.leaf_name(snapshot)
             header = f"t = {snapshot.time:.3f} s  (tick {snapshot.tick})  active: {leaf}\n"
             stem = f"{number:04d}"
-            write_text(out / f"{stem}.txt", header + legend_line() + "\n" + tree_text(self.tree.root, statuses=statuses))
+            write_text(
+                out / f"{stem}.txt",
+                header + legend_line() + "\n" + tree_text(self.tree.root, statuses=statuses),
+            )
             row: dict[str, object] = {
                 "index": number,
                 "tick": snapshot.tick,
@@ -251,11 +254,14 @@ def _remove_stale(directory: Path, count: int, pictures: dict[str, bool]) -> Non
     """
     for path in directory.iterdir():
         match = _SNAPSHOT_FILE.match(path.name)
-        if match and path.is_file() and (int(match.group(1)) > count or not pictures.get(match.group(2), True)):
+        if (
+            match
+            and path.is_file()
+            and (int(match.group(1)) > count or not pictures.get(match.group(2), True))
+        ):
             path.unlink()
 
 
 def legend_line() -> str:
     """How to read the status marks in the text snapshots."""
     return "status: ✓ success, ✕ failure, * running; no mark = not visited on this tick"
-

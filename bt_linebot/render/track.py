@@ -166,7 +166,9 @@ def setup_axes(ax: Axes, world: World, *, grid: bool = True, points: np.ndarray 
         ax.set_ylabel("y (m)")
 
 
-def draw_track(ax: Axes, world: World, *, tick_every: float | None = 0.5, details: bool = True) -> list[Artist]:
+def draw_track(
+    ax: Axes, world: World, *, tick_every: float | None = 0.5, details: bool = True
+) -> list[Artist]:
     """Draw the world on *ax*; return legend handles for what was drawn.
 
     Args:
@@ -192,7 +194,9 @@ def draw_track(ax: Axes, world: World, *, tick_every: float | None = 0.5, detail
             )
         )
     if world.obstacles:
-        handles.append(Patch(facecolor=STYLE.obstacle, edgecolor=STYLE.obstacle_edge, hatch="///", label="obstacle"))
+        handles.append(
+            Patch(facecolor=STYLE.obstacle, edgecolor=STYLE.obstacle_edge, hatch="///", label="obstacle")
+        )
     if details:
         handles += _draw_details(ax, world)
     if tick_every:
@@ -218,20 +222,45 @@ def _draw_details(ax: Axes, world: World) -> list[Artist]:
                 fontsize=7,
                 zorder=7,
             )
-        handles.append(Line2D([], [], color=STYLE.gap, linestyle=(0, (3, 2)), linewidth=1.6, label="gap (no paint)"))
+        handles.append(
+            Line2D([], [], color=STYLE.gap, linestyle=(0, (3, 2)), linewidth=1.6, label="gap (no paint)")
+        )
     for mark in world.marks:
-        ax.add_patch(patch_from_polygon(mark, facecolor="none", edgecolor=STYLE.mark, linewidth=1.2, zorder=5))
+        ax.add_patch(
+            patch_from_polygon(mark, facecolor="none", edgecolor=STYLE.mark, linewidth=1.2, zorder=5)
+        )
     if world.marks:
         handles.append(Patch(facecolor="none", edgecolor=STYLE.mark, label="mark"))
     # The path over itself: circles; a mark across the path: squares.
-    for kind, marker, text in (("self", "o", "cross (path over itself)"), ("mark", "s", "cross (mark over the path)")):
+    for kind, marker, text in (
+        ("self", "o", "cross (path over itself)"),
+        ("mark", "s", "cross (mark over the path)"),
+    ):
         pts = np.array([(c.x, c.y) for c in world.crosses if c.kind == kind]).reshape(-1, 2)
         if not len(pts):
             continue
-        ax.scatter(pts[:, 0], pts[:, 1], s=70, marker=marker, facecolors="none", edgecolors=STYLE.cross,
-                   linewidths=1.5, zorder=6)
-        handles.append(Line2D([], [], marker=marker, linestyle="none", markerfacecolor="none",
-                              markeredgecolor=STYLE.cross, markersize=8, label=text))
+        ax.scatter(
+            pts[:, 0],
+            pts[:, 1],
+            s=70,
+            marker=marker,
+            facecolors="none",
+            edgecolors=STYLE.cross,
+            linewidths=1.5,
+            zorder=6,
+        )
+        handles.append(
+            Line2D(
+                [],
+                [],
+                marker=marker,
+                linestyle="none",
+                markerfacecolor="none",
+                markeredgecolor=STYLE.cross,
+                markersize=8,
+                label=text,
+            )
+        )
     handles.append(draw_robot_start(ax, world))
     return handles
 
@@ -240,22 +269,47 @@ def draw_robot_start(ax: Axes, world: World) -> Artist:
     """The robot at its start pose: body circle, heading arrow and the row of line sensors."""
     pose = world.robot_start
     robot = world.robot
-    body = Circle((pose.x, pose.y), robot.body_radius, facecolor=STYLE.robot, alpha=0.18,
-                  edgecolor=STYLE.robot, linewidth=1.6, zorder=8)
+    body = Circle(
+        (pose.x, pose.y),
+        robot.body_radius,
+        facecolor=STYLE.robot,
+        alpha=0.18,
+        edgecolor=STYLE.robot,
+        linewidth=1.6,
+        zorder=8,
+    )
     ax.add_patch(body)
     c, s = math.cos(pose.heading), math.sin(pose.heading)
     length = robot.body_radius * 1.25
     ax.add_patch(
-        FancyArrow(pose.x, pose.y, c * length, s * length, width=0.008, head_width=0.035, head_length=0.035,
-                   length_includes_head=True, color=STYLE.robot, zorder=9)
+        FancyArrow(
+            pose.x,
+            pose.y,
+            c * length,
+            s * length,
+            width=0.008,
+            head_width=0.035,
+            head_length=0.035,
+            length_includes_head=True,
+            color=STYLE.robot,
+            zorder=9,
+        )
     )
     ahead = robot.line_sensor_ahead
     lateral = np.array(robot.line_sensor_offsets)
     sx = pose.x + ahead * c - lateral * s
     sy = pose.y + ahead * s + lateral * c
     ax.scatter(sx, sy, s=6, color=STYLE.robot, zorder=9)
-    return Line2D([], [], marker="o", linestyle="none", markerfacecolor="none", markeredgecolor=STYLE.robot,
-                  markersize=9, label="robot start (heading arrow)")
+    return Line2D(
+        [],
+        [],
+        marker="o",
+        linestyle="none",
+        markerfacecolor="none",
+        markeredgecolor=STYLE.robot,
+        markersize=9,
+        label="robot start (heading arrow)",
+    )
 
 
 def _draw_ticks(ax: Axes, world: World, every: float) -> list[Artist]:
@@ -269,8 +323,17 @@ def _draw_ticks(ax: Axes, world: World, every: float) -> list[Artist]:
     ax.add_collection(LineCollection(list(segments), colors=STYLE.tick, linewidths=1.2, zorder=6))
     label_at = xy + normal * (half + 0.045)
     for (x, y), value in zip(label_at, s, strict=True):
-        ax.text(x, y, f"{value:g}", color=STYLE.tick, fontsize=6.5, ha="center", va="center", zorder=7,
-                fontweight="bold" if abs(value - round(value)) < 1e-9 else "normal")
+        ax.text(
+            x,
+            y,
+            f"{value:g}",
+            color=STYLE.tick,
+            fontsize=6.5,
+            ha="center",
+            va="center",
+            zorder=7,
+            fontweight="bold" if abs(value - round(value)) < 1e-9 else "normal",
+        )
     return [Line2D([], [], color=STYLE.tick, linewidth=1.2, label=f"arc length s (m), every {every:g} m")]
 
 
@@ -289,8 +352,9 @@ def track_title(world: World) -> str:
 
 def add_legend(figure: Figure, ax: Axes, handles: list[Artist]) -> None:
     """A legend under the axes, out of the way of the track (constrained layout makes room for it)."""
-    figure.legend(handles=handles, loc="outside lower center", ncol=min(3, len(handles)), fontsize=7.5,
-                  frameon=False)
+    figure.legend(
+        handles=handles, loc="outside lower center", ncol=min(3, len(handles)), fontsize=7.5, frameon=False
+    )
 
 
 def plot_world(world: World, out: Path, *, dpi: float = 110.0, tick_every: float = 0.5) -> None:

@@ -91,7 +91,7 @@ def short_name(name: str, parent_name: str) -> str:
     """Strip the ``parent.`` prefix the XML parser adds; names without it are returned unchanged."""
     prefix = parent_name + "."
     if parent_name and name.startswith(prefix) and len(name) > len(prefix):
-        return name[len(prefix):]
+        return name[len(prefix) :]
     return name
 
 
@@ -101,9 +101,7 @@ def ports_text(node: py_trees.behaviour.Behaviour) -> str:
 
 
 @contextmanager
-def _presented(
-    nodes: list[NodeInfo], statuses: Mapping[uuid.UUID, Status] | None
-) -> Iterator[None]:
+def _presented(nodes: list[NodeInfo], statuses: Mapping[uuid.UUID, Status] | None) -> Iterator[None]:
     """Temporarily give each node its short name and, when given, its recorded status.
 
     py_trees' text renderer reads ``name``, ``status`` and ``feedback_message`` from the nodes
@@ -269,7 +267,9 @@ class TreeGraph:
             self._heading.append(info.short_name)
             # Under the instance name, what the node is: its type (the XML tag) or the composite's kind.
             self._extra.append([kind_words(info.node)])
-            self._base_style.append((str(dot_node.get("fillcolor") or "gray"), str(dot_node.get("fontcolor") or "black")))
+            self._base_style.append(
+                (str(dot_node.get("fillcolor") or "gray"), str(dot_node.get("fontcolor") or "black"))
+            )
             self._ports.append([view.label() for view in describe_ports(info.node)] if show_ports else [])
             dot_node.set("fontsize", "10")
         self._laid_out: Any = None  # a pygraphviz.AGraph, imported when first drawn
@@ -291,20 +291,25 @@ class TreeGraph:
                 port_colour = font
                 tooltip = f"{info.node.name}: {STATUS_WORDS[status]}"
                 penwidth = "2.5" if info.node.id in active_ids else "1"
-            node_attrs.append({
-                "fillcolor": fill,
-                "fontcolor": font,
-                "tooltip": tooltip,
-                "penwidth": penwidth,
-                "label": _html_label(self._heading[i], self._extra[i], self._ports[i], port_colour),
-            })
+            node_attrs.append(
+                {
+                    "fillcolor": fill,
+                    "fontcolor": font,
+                    "tooltip": tooltip,
+                    "penwidth": penwidth,
+                    "label": _html_label(self._heading[i], self._extra[i], self._ports[i], port_colour),
+                }
+            )
         edge_attrs: list[dict[str, str]] = []
         for _, target, _ in self._edges:
             attrs = {"color": "black", "penwidth": "1"}
             if statuses is not None:
                 node_id = self.nodes[target].node.id
                 visited = statuses.get(node_id, Status.INVALID) != Status.INVALID
-                attrs = {"color": "black" if visited else "#b4b4b4", "penwidth": "2.5" if node_id in active_ids else "1"}
+                attrs = {
+                    "color": "black" if visited else "#b4b4b4",
+                    "penwidth": "2.5" if node_id in active_ids else "1",
+                }
             edge_attrs.append(attrs)
         graph_attrs = {"label": title or "", "labelloc": "b", "fontsize": "11", "fontname": _FONT}
         return node_attrs, edge_attrs, graph_attrs

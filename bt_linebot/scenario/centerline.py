@@ -19,8 +19,16 @@ import numpy as np
 from bt_linebot.pose import Pose
 from bt_linebot.scenario.centerline_index import CenterlineIndex
 
-__all__ = ["ARC_TOLERANCE", "MAX_CHORDS", "CenterlineIndex", "Layout", "Primitive", "TooManyChordsError", "arc_pieces",
-           "lay_out"]
+__all__ = [
+    "ARC_TOLERANCE",
+    "MAX_CHORDS",
+    "CenterlineIndex",
+    "Layout",
+    "Primitive",
+    "TooManyChordsError",
+    "arc_pieces",
+    "lay_out",
+]
 
 #: Largest distance between a chord and the true arc (metres).
 ARC_TOLERANCE = 0.0005

@@ -83,9 +83,13 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     try:
         layout = lay_out(start, segments)
     except TooManyChordsError as too_many:
-        errors.fatal(("track", "path", int(too_many.args[0])), "the path has too many or too large arcs to discretise")
+        errors.fatal(
+            ("track", "path", int(too_many.args[0])), "the path has too many or too large arcs to discretise"
+        )
     if len(layout.points) < 2:
-        errors.fatal(("track", "path"), "the path has no length: it needs at least one `straight` or `arc`", key=True)
+        errors.fatal(
+            ("track", "path"), "the path has no length: it needs at least one `straight` or `arc`", key=True
+        )
     length = float(layout.s[-1])
     if track.closed and not _check_closure(layout, start, errors):
         for where_, message in radian_lookalikes(scenario):  # the likeliest reason it does not close
@@ -107,7 +111,9 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     gaps = _check_gaps(track, length, errors)
     start_line = shapely.Polygon()
     if track.start_line is not None:
-        start_line = bar(start_pose.x, start_pose.y, start_pose.heading + math.pi / 2, track.start_line.length, width)
+        start_line = bar(
+            start_pose.x, start_pose.y, start_pose.heading + math.pi / 2, track.start_line.length, width
+        )
     marks, mark_crosses = _marks(index, track, length, start_line, errors)
 
     pieces = [buffer_piece(c, width) for c in painted_pieces(layout, track.closed, gaps)]
@@ -127,12 +133,30 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     geoms = [paint, *(o.polygon for o in obstacles)]
     minx, miny, maxx, maxy = shapely.total_bounds(geoms)
     return World(
-        source=source, name=scenario.name or _default_name(source), description=scenario.description,
-        seed=scenario.seed, line_width=width, centerline=layout.points, cumulative_s=layout.s, length=length,
-        closed=track.closed, index=index, primitives=layout.primitives,
-        start_pose=start_pose, paint=paint, start_line=start_line, gaps=tuple(gaps), marks=tuple(marks),
-        crosses=tuple(crosses), obstacles=tuple(obstacles), robot_start=robot_start, robot=robot, noise=noise,
-        tree=tree, challenge=challenge, bounds=(float(minx), float(miny), float(maxx), float(maxy)),
+        source=source,
+        name=scenario.name or _default_name(source),
+        description=scenario.description,
+        seed=scenario.seed,
+        line_width=width,
+        centerline=layout.points,
+        cumulative_s=layout.s,
+        length=length,
+        closed=track.closed,
+        index=index,
+        primitives=layout.primitives,
+        start_pose=start_pose,
+        paint=paint,
+        start_line=start_line,
+        gaps=tuple(gaps),
+        marks=tuple(marks),
+        crosses=tuple(crosses),
+        obstacles=tuple(obstacles),
+        robot_start=robot_start,
+        robot=robot,
+        noise=noise,
+        tree=tree,
+        challenge=challenge,
+        bounds=(float(minx), float(miny), float(maxx), float(maxy)),
         faults=faults,
         files=tuple(Path(name) for name in dirs if not name.startswith("<")),
     )
@@ -186,7 +210,9 @@ def _check_gaps(track: m.Track, length: float, errors: _Errors) -> list[tuple[fl
         if previous is not None:
             other = track.gaps[previous]
             if gap.at < other.at + other.length:
-                errors.add(("track", "gaps", k), f"gap at s = {gap.at:g} overlaps the gap at s = {other.at:g}")
+                errors.add(
+                    ("track", "gaps", k), f"gap at s = {gap.at:g} overlaps the gap at s = {other.at:g}"
+                )
                 continue
         previous = k
         gaps.append((gap.at, gap.length))
@@ -203,14 +229,18 @@ def _marks(
     placed: list[tuple[int, ShapelyPolygon]] = []
     for k, mark in enumerate(track.marks):
         if mark.at > length + 1e-9:
-            errors.add(("track", "marks", k, "at"), f"mark at s = {mark.at:g} is off the path (length {length:.3f} m)")
+            errors.add(
+                ("track", "marks", k, "at"),
+                f"mark at s = {mark.at:g} is off the path (length {length:.3f} m)",
+            )
             continue
         pose = index.pose_at(mark.at)
         poly = bar(pose.x, pose.y, pose.heading + _deg(mark.angle), mark.length, track.line_width)
         clash = next((j for j, other in placed if poly.intersects(other)), None)
         if clash is not None:
             errors.add(
-                ("track", "marks", k), f"mark at s = {mark.at:g} overlaps the mark at s = {track.marks[clash].at:g}"
+                ("track", "marks", k),
+                f"mark at s = {mark.at:g} overlaps the mark at s = {track.marks[clash].at:g}",
             )
             continue
         if not start_line.is_empty and poly.intersects(start_line):
@@ -222,7 +252,9 @@ def _marks(
     return marks, crosses
 
 
-def _placed_centre(index: CenterlineIndex, shape: m.Box | m.Circle, length: float) -> tuple[float, float, float] | None:
+def _placed_centre(
+    index: CenterlineIndex, shape: m.Box | m.Circle, length: float
+) -> tuple[float, float, float] | None:
     """Centre and base direction (radians) of a box or circle, or None when off the path."""
     if shape.center is not None:
         return shape.center[0], shape.center[1], 0.0
@@ -250,14 +282,18 @@ def _obstacles(
                 errors.add(path, "polygon has no area (its points are on a line)")
                 continue
             if not polygon.is_valid:
-                errors.add(path, f"polygon is not simple (its edges cross): {shapely.is_valid_reason(polygon)}")
+                errors.add(
+                    path, f"polygon is not simple (its edges cross): {shapely.is_valid_reason(polygon)}"
+                )
                 continue
         else:
             shape = item.box if item.box is not None else item.circle
             assert shape is not None
             centre = _placed_centre(index, shape, length)
             if centre is None:
-                errors.add((*path, "at"), f"obstacle at s = {shape.at:g} is off the path (length {length:.3f} m)")
+                errors.add(
+                    (*path, "at"), f"obstacle at s = {shape.at:g} is off the path (length {length:.3f} m)"
+                )
                 continue
             cx, cy, base = centre
             if item.box is not None:
@@ -288,7 +324,12 @@ def _robot_config(scenario: m.Scenario) -> RobotConfig:
 
 
 def _robot_start(
-    index: CenterlineIndex, scenario: m.Scenario, length: float, robot: RobotConfig, obstacles: list[Obstacle], errors: _Errors
+    index: CenterlineIndex,
+    scenario: m.Scenario,
+    length: float,
+    robot: RobotConfig,
+    obstacles: list[Obstacle],
+    errors: _Errors,
 ) -> Pose:
     located = errors.located
     start = scenario.robot.start
@@ -340,7 +381,9 @@ def _tree(scenario: m.Scenario, located: Located, dirs: dict[str, Path], errors:
     if path.is_dir():
         errors.add(("agent", "tree"), f"behaviour-tree file `{name}` is a directory (looked for {path})")
     elif path.exists() and not is_file:
-        errors.add(("agent", "tree"), f"behaviour-tree file `{name}` is not a regular file (looked for {path})")
+        errors.add(
+            ("agent", "tree"), f"behaviour-tree file `{name}` is not a regular file (looked for {path})"
+        )
     elif not is_file:
         errors.add(("agent", "tree"), f"behaviour-tree file not found: `{name}` (looked for {path})")
     return path
@@ -377,7 +420,11 @@ def _faults(scenario: m.Scenario, robot: RobotConfig, errors: _Errors) -> tuple[
     """The compiled faults; a ranger stuck at a number of cm must be a reading the ranger can give."""
     low, high = round(robot.ranger_min * 100), round(robot.ranger_max * 100)
     for k, item in enumerate(scenario.faults):
-        if item.ranger is not None and isinstance(item.ranger.stuck, int) and not low <= item.ranger.stuck <= high:
+        if (
+            item.ranger is not None
+            and isinstance(item.ranger.stuck, int)
+            and not low <= item.ranger.stuck <= high
+        ):
             errors.add(
                 ("faults", k, "ranger", "stuck"),
                 f"faults[{k}].ranger.stuck must be a reading the ranger can give, {low}..{high} cm "

@@ -33,7 +33,9 @@ def read_file(path: Path, display: str) -> Located:
     except (OSError, ValueError):
         mode = None  # missing, unreadable or an unusable name: read_bounded says which
     if mode is not None and not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
-        raise ScenarioError.single(display, 0, 0, f"is not a regular file ({file_kind(mode)}), not a scenario file")
+        raise ScenarioError.single(
+            display, 0, 0, f"is not a regular file ({file_kind(mode)}), not a scenario file"
+        )
     # Bounded all the same: a regular file may still be huge (decode refuses anything this long).
     raw = read_bounded(path, display, ScenarioError, what="a scenario file")
     text = decode(raw, display)
@@ -48,12 +50,16 @@ def require_mapping(located: Located) -> None:
         loc = located.locate(())
         kind = "a list" if isinstance(located.data, list) else f"a single value ({located.data!r})"
         raise ScenarioError.single(
-            loc.file, loc.line, loc.column,
+            loc.file,
+            loc.line,
+            loc.column,
             f"the top level must be a mapping of keys (version, name, track, ...), not {kind}",
         )
 
 
-def resolve(located: Located, base_dir: Path, stack: tuple[Path, ...] = ()) -> tuple[Located, dict[str, Path]]:
+def resolve(
+    located: Located, base_dir: Path, stack: tuple[Path, ...] = ()
+) -> tuple[Located, dict[str, Path]]:
     """Apply ``extends`` chains to *located* (read from a file in *base_dir*).
 
     Args:
@@ -81,7 +87,9 @@ def resolve(located: Located, base_dir: Path, stack: tuple[Path, ...] = ()) -> t
         chain = " -> ".join(p.name for p in (*stack, base_path))
         raise ScenarioError.single(loc.file, loc.line, loc.column, f"`extends` cycle: {chain}")
     if len(stack) >= MAX_CHAIN:
-        raise ScenarioError.single(loc.file, loc.line, loc.column, f"`extends` chain longer than {MAX_CHAIN} files")
+        raise ScenarioError.single(
+            loc.file, loc.line, loc.column, f"`extends` chain longer than {MAX_CHAIN} files"
+        )
     if not is_file:
         raise ScenarioError.single(
             loc.file, loc.line, loc.column, f"`extends`: no such file `{target}` (looked for {base_path})"
@@ -109,8 +117,9 @@ def merge(base: Located, over: Located) -> Located:
     """Deep-merge *over* onto *base*; ``extends`` itself is consumed, and the base's ``name`` too."""
     replaced: set[Path_] = {(key,) for key in NOT_INHERITED}
     if isinstance(base.data, dict):
-        base = Located(base.file, {k: v for k, v in base.data.items() if k not in NOT_INHERITED},
-                       base.values, base.keys)
+        base = Located(
+            base.file, {k: v for k, v in base.data.items() if k not in NOT_INHERITED}, base.values, base.keys
+        )
     over_data = dict(over.data)
     over_data.pop("extends", None)
     data = _merge(base.data, over_data, (), replaced) if isinstance(base.data, dict) else over_data

@@ -49,7 +49,8 @@ def _exactly_one(model: Strict, keys: tuple[str, ...], what: str) -> str:
     if len(given) != 1:
         listed = ", ".join(f"`{k}`" for k in keys[:-1]) + f" or `{keys[-1]}`"
         raise _fail(
-            f"{what} needs exactly one of {listed}" + (f" (got {', '.join(f'`{k}`' for k in given)})" if given else "")
+            f"{what} needs exactly one of {listed}"
+            + (f" (got {', '.join(f'`{k}`' for k in given)})" if given else "")
         )
     return given[0]
 
@@ -59,7 +60,9 @@ class LineSensorFault(Strict):
 
     index: Annotated[int, Field(ge=0, le=4, description="element, 0 = leftmost .. 4 = rightmost")]
     stuck: Literal[0, 1] | None = Field(None, description="reads 0 (dark) or 1 (line) whatever it is over")
-    flip_rate: Probability | None = Field(None, description="probability that the bit reads inverted, per period")
+    flip_rate: Probability | None = Field(
+        None, description="probability that the bit reads inverted, per period"
+    )
 
     @model_validator(mode="after")
     def _one(self) -> LineSensorFault:
@@ -74,7 +77,9 @@ class RangerFault(Strict):
     stuck: Literal["max", "min"] | Annotated[int, Field(ge=0, le=1000)] | None = Field(
         None, description="reads `max` (nothing seen), `min`, or this many whole cm"
     )
-    dropout: Probability | None = Field(None, description="probability that a reading is lost (reads max), per period")
+    dropout: Probability | None = Field(
+        None, description="probability that a reading is lost (reads max), per period"
+    )
 
     @model_validator(mode="before")
     @classmethod
@@ -114,7 +119,9 @@ class WheelFault(Strict):
     """One wheel slips on the floor: it turns (the encoder counts it) but the ground moves less."""
 
     side: Side
-    slip: Annotated[float, Field(ge=0, lt=1)] = Field(description="fraction of the wheel's travel lost, 0 <= S < 1")
+    slip: Annotated[float, Field(ge=0, lt=1)] = Field(
+        description="fraction of the wheel's travel lost, 0 <= S < 1"
+    )
 
 
 class EncoderFault(Strict):
@@ -202,7 +209,11 @@ class Fault:
     @property
     def label(self) -> str:
         """A short name, e.g. ``line_sensor[4] stuck 0``, ``motor left gain 0.8``, ``encoder left dead``."""
-        where = f"{self.device}[{self.target}]" if isinstance(self.target, int) else f"{self.device} {self.target}"
+        where = (
+            f"{self.device}[{self.target}]"
+            if isinstance(self.target, int)
+            else f"{self.device} {self.target}"
+        )
         if self.value is True:
             return f"{where} {self.mode}"
         value = f"{self.value:g}" if isinstance(self.value, float) else self.value
@@ -266,7 +277,10 @@ def parse_fault(text: str, source: str = "--fault") -> Fault:
     rooted = Located(
         file=located.file,
         data={"faults": [located.data]},
-        values={(): located.values.get((), Loc(located.file, 1, 1)), **{prefix + p: v for p, v in located.values.items()}},
+        values={
+            (): located.values.get((), Loc(located.file, 1, 1)),
+            **{prefix + p: v for p, v in located.values.items()},
+        },
         keys={prefix + p: v for p, v in located.keys.items()},
     )
     try:

@@ -58,8 +58,10 @@ def radian_lookalikes(scenario: Scenario) -> list[tuple[Path_, str]]:
         meant = looks_like_radians(value)
         if meant is not None:
             name, degrees = meant
-            message = (f"{'.'.join(_parts(path))} is {value:g}: angles are in degrees, and {value:g} looks like "
-                       f"{name} radians; for {degrees} degrees write `{path[-1]}: {degrees}`")
+            message = (
+                f"{'.'.join(_parts(path))} is {value:g}: angles are in degrees, and {value:g} looks like "
+                f"{name} radians; for {degrees} degrees write `{path[-1]}: {degrees}`"
+            )
             found.append((path, message))
     return found
 
@@ -99,15 +101,21 @@ def misplaced_key(data: Any, parent: Path_, key: str, model_at: Any) -> str | No
             continue
         model = model_at((*parent, sibling))
         if model is not None and key in model.model_fields:
-            return (f"`{sibling}:` is empty, and `{key}` is a key of `{sibling}`: indent it under `{sibling}:` "
-                    f"(further right than `{sibling}` itself), or write `{sibling}: {{{key}: ...}}`")
+            return (
+                f"`{sibling}:` is empty, and `{key}` is a key of `{sibling}`: indent it under `{sibling}:` "
+                f"(further right than `{sibling}` itself), or write `{sibling}: {{{key}: ...}}`"
+            )
     return None
 
 
 def tab_hint(text: str, line: int, problem: str) -> str | None:
-    """"indent with spaces" when a YAML error is about a tab, or its line is indented with one."""
+    """ "indent with spaces" when a YAML error is about a tab, or its line is indented with one."""
     lines = text.splitlines()
-    indent = lines[line - 1][: len(lines[line - 1]) - len(lines[line - 1].lstrip())] if 0 < line <= len(lines) else ""
+    indent = (
+        lines[line - 1][: len(lines[line - 1]) - len(lines[line - 1].lstrip())]
+        if 0 < line <= len(lines)
+        else ""
+    )
     if "'\\t'" in problem or "\t" in indent:
         return "YAML does not allow tabs in indentation: indent with spaces"
     return None
@@ -118,10 +126,14 @@ _XML_START = re.compile(r"\A\ufeff?\s*<(?:\?xml|!--|[A-Za-z_])")
 #: A line of a scenario file: a top-level key of the scenario language.
 _SCENARIO_KEY = re.compile(r"^(?:version|track|extends|challenge|obstacles|robot)\s*:", re.MULTILINE)
 
-TREE_AS_SCENARIO = ("this is a behaviour tree (XML), not a scenario (YAML): a scenario is a YAML file like "
-                    "scenarios/challenge1.yaml, and a tree goes after --tree, as in `bt-linebot run SCENARIO --tree TREE`")
-SCENARIO_AS_TREE = ("this is a scenario (YAML), not a behaviour tree (XML): a tree is an XML file like "
-                    "trees/seed_agent.xml, and a scenario goes first, as in `bt-linebot run SCENARIO --tree TREE`")
+TREE_AS_SCENARIO = (
+    "this is a behaviour tree (XML), not a scenario (YAML): a scenario is a YAML file like "
+    "scenarios/challenge1.yaml, and a tree goes after --tree, as in `bt-linebot run SCENARIO --tree TREE`"
+)
+SCENARIO_AS_TREE = (
+    "this is a scenario (YAML), not a behaviour tree (XML): a tree is an XML file like "
+    "trees/seed_agent.xml, and a scenario goes first, as in `bt-linebot run SCENARIO --tree TREE`"
+)
 
 
 def tree_given_as_scenario(text: str) -> bool:

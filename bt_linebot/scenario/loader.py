@@ -37,7 +37,9 @@ def load_world_from_string(text: str, source: str = "<string>", base_dir: Path |
         base_dir: Directory that ``extends`` and ``agent.tree`` are relative to (default: the current one).
     """
     located = parse(text, source)
-    return _build(located, Path(base_dir) if base_dir is not None else Path.cwd(), source=Path(source), stack=())
+    return _build(
+        located, Path(base_dir) if base_dir is not None else Path.cwd(), source=Path(source), stack=()
+    )
 
 
 def load_scenario(path: str | Path) -> tuple[Scenario, Located]:

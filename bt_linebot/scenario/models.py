@@ -28,18 +28,61 @@ from bt_linebot.scenario.faults import FaultList
 from bt_linebot.scenario.challenge_model import GOAL_WORDS, Challenge, GoalItem, LapsStep
 from bt_linebot.scenario.obstacle_model import Box, Circle, ObstacleItem, Polygon
 from bt_linebot.scenario.quantities import (
-    MAX_COORD, MAX_ITEMS, MAX_LENGTH, MIN_LENGTH, Coord, Degrees, Distance, Length, Offset, Point, Size, fail,
+    MAX_COORD,
+    MAX_ITEMS,
+    MAX_LENGTH,
+    MIN_LENGTH,
+    Coord,
+    Degrees,
+    Distance,
+    Length,
+    Offset,
+    Point,
+    Size,
+    fail,
 )
 from bt_linebot.scenario.robot_model import Agent, Noise, NoiseSetting, Robot, RobotBase, RobotStart
 from bt_linebot.scenario.strict import Strict
 from bt_linebot.scenario.track_model import Arc, Gap, Mark, Segment, StartLine, StartPose, Track
 
 __all__ = [
-    "GOAL_WORDS", "MAX_COORD", "MAX_ITEMS", "MAX_LENGTH", "MIN_LENGTH", "SUPPORTED_VERSIONS",
-    "Agent", "Arc", "Box", "Challenge", "Circle", "Coord", "Degrees", "Distance", "Gap", "GoalItem", "LapsStep",
-    "Length", "Mark", "Noise", "NoiseSetting", "ObstacleItem", "Offset", "Point", "Polygon", "Robot",
-    "RobotBase", "RobotStart", "Scenario", "Segment", "Size", "StartLine", "StartPose", "Strict", "Track",
-    "fail", "json_schema",
+    "GOAL_WORDS",
+    "MAX_COORD",
+    "MAX_ITEMS",
+    "MAX_LENGTH",
+    "MIN_LENGTH",
+    "SUPPORTED_VERSIONS",
+    "Agent",
+    "Arc",
+    "Box",
+    "Challenge",
+    "Circle",
+    "Coord",
+    "Degrees",
+    "Distance",
+    "Gap",
+    "GoalItem",
+    "LapsStep",
+    "Length",
+    "Mark",
+    "Noise",
+    "NoiseSetting",
+    "ObstacleItem",
+    "Offset",
+    "Point",
+    "Polygon",
+    "Robot",
+    "RobotBase",
+    "RobotStart",
+    "Scenario",
+    "Segment",
+    "Size",
+    "StartLine",
+    "StartPose",
+    "Strict",
+    "Track",
+    "fail",
+    "json_schema",
 ]
 
 SUPPORTED_VERSIONS = (1,)
@@ -59,7 +102,9 @@ class Scenario(Strict):
     name: str | None = Field(None, description="scenario name (default: the file name)")
     description: str = ""
     seed: Annotated[int, Field(ge=0, lt=2**63)] = Field(0, description="default RNG seed; --seed overrides")
-    extends: str | None = Field(None, description="deep-merge onto this scenario (path relative to this file)")
+    extends: str | None = Field(
+        None, description="deep-merge onto this scenario (path relative to this file)"
+    )
     track: Track
     obstacles: Annotated[list[ObstacleItem], Field(max_length=MAX_ITEMS)] = Field(default_factory=list)
     robot: Robot = Field(Robot())
@@ -67,7 +112,8 @@ class Scenario(Strict):
     challenge: Challenge = Field(Challenge())
     noise: NoiseSetting | None = Field(None, description="`off`, or a mapping of noise levels")
     faults: FaultList = Field(
-        default_factory=list, description="broken sensors and motors, each with optional `from` / `until` seconds"
+        default_factory=list,
+        description="broken sensors and motors, each with optional `from` / `until` seconds",
     )
 
     @field_validator("version")

@@ -52,7 +52,10 @@ def geometry_of_valid_parts(located: Located, dirs: dict[str, Path], source: Pat
         Scenario.model_validate(located.data)
         return []  # nothing is broken: the caller's own compile reports everything
     except ValidationError as error:
-        broken = [tuple(p for p in e["loc"] if not (isinstance(p, str) and p.startswith("<"))) for e in error.errors()]
+        broken = [
+            tuple(p for p in e["loc"] if not (isinstance(p, str) and p.startswith("<")))
+            for e in error.errors()
+        ]
     data = copy.deepcopy(located.data)
     set_aside: list[Path_] = []
     for loc in broken:

@@ -22,8 +22,17 @@ from bt_linebot.scenario.yamlio import Located, Path_
 #: A robot constant this many times its Micro-Rato value (or this many times smaller) is implausible.
 IMPLAUSIBLE_RATIO = 10.0
 #: Robot constants that are lengths (metres), for the "is it in centimetres?" hint.
-_LENGTHS = frozenset({"wheel_base", "wheel_diameter", "body_radius", "line_sensor_ahead", "line_sensor_spacing",
-                      "ranger_min", "ranger_max"})
+_LENGTHS = frozenset(
+    {
+        "wheel_base",
+        "wheel_diameter",
+        "body_radius",
+        "line_sensor_ahead",
+        "line_sensor_spacing",
+        "ranger_min",
+        "ranger_max",
+    }
+)
 _UNITS = {"speed_at_100": "m/s", "motor_time_constant": "s", "control_period": "s"}
 #: Constants where a tenfold change is a legitimate choice, not a unit mistake.
 _FREE = frozenset({"control_period", "physics_substeps", "encoder_counts", "motor_time_constant"})
@@ -33,7 +42,11 @@ WALL_DISTANCE = 0.17
 
 def scenario_warnings(scenario: Scenario, world: World, located: Located) -> list[Diagnostic]:
     """Every warning for the compiled *world* of the file *located* (sorted as the file reads)."""
-    found = [*_robot_constants(world.robot, located), *_time_limit(world, located), *_obstacles_on_arcs(world, located)]
+    found = [
+        *_robot_constants(world.robot, located),
+        *_time_limit(world, located),
+        *_obstacles_on_arcs(world, located),
+    ]
     if not world.closed:  # a closed path with radians does not close (an error); an open one is just odd
         found += [_at(located, path, message) for path, message in radian_lookalikes(scenario)]
     main = located.file
@@ -50,7 +63,13 @@ def _robot_constants(robot: RobotConfig, located: Located) -> list[Diagnostic]:
     for name in RobotConfig.field_names():
         path: Path_ = ("robot", name)
         value, default = getattr(robot, name), getattr(DEFAULT_ROBOT, name)
-        if path not in located.values or name in _FREE or isinstance(value, tuple) or not value or not default:
+        if (
+            path not in located.values
+            or name in _FREE
+            or isinstance(value, tuple)
+            or not value
+            or not default
+        ):
             continue
         ratio = float(value) / float(default)
         if 1 / IMPLAUSIBLE_RATIO < ratio < IMPLAUSIBLE_RATIO:
@@ -58,11 +77,18 @@ def _robot_constants(robot: RobotConfig, located: Located) -> list[Diagnostic]:
         unit = " m" if name in _LENGTHS else (f" {_UNITS[name]}" if name in _UNITS else "")
         size = f"{ratio:.0f} times" if ratio > 1 else f"1/{1 / ratio:.0f} of"
         if name in _LENGTHS:
-            hint = "lengths are in metres" + (f": for {value:g} cm write {value / 100:g}" if 30 <= ratio <= 300 else "")
+            hint = "lengths are in metres" + (
+                f": for {value:g} cm write {value / 100:g}" if 30 <= ratio <= 300 else ""
+            )
         else:
             hint = "the robot can hardly work with it; is the unit right?"
-        out.append(_at(located, path, f"robot.{name} is {value:g}{unit}, {size} the Micro-Rato's {default:g}{unit}; "
-                                      f"{hint}"))
+        out.append(
+            _at(
+                located,
+                path,
+                f"robot.{name} is {value:g}{unit}, {size} the Micro-Rato's {default:g}{unit}; {hint}",
+            )
+        )
     return out
 
 
@@ -77,11 +103,20 @@ def _time_limit(world: World, located: Located) -> list[Diagnostic]:
     limit = world.challenge.time_limit
     if laps == 0 or limit >= ideal:
         return []
-    where: Path_ = ("challenge", "time_limit") if ("challenge", "time_limit") in located.values else ("challenge",)
-    return [_at(located, where, (
-        f"challenge.time_limit is {limit:g} s, less than the ideal time of {_seconds(ideal)} s "
-        f"({laps} lap{'s' * (laps != 1)} of the {world.length:.2f} m path at full speed, "
-        f"{world.robot.speed_at_100:g} m/s): no robot can finish in time"))]
+    where: Path_ = (
+        ("challenge", "time_limit") if ("challenge", "time_limit") in located.values else ("challenge",)
+    )
+    return [
+        _at(
+            located,
+            where,
+            (
+                f"challenge.time_limit is {limit:g} s, less than the ideal time of {_seconds(ideal)} s "
+                f"({laps} lap{'s' * (laps != 1)} of the {world.length:.2f} m path at full speed, "
+                f"{world.robot.speed_at_100:g} m/s): no robot can finish in time"
+            ),
+        )
+    ]
 
 
 def _seconds(value: float) -> str:
@@ -108,9 +143,16 @@ def _obstacles_on_arcs(world: World, located: Located) -> list[Diagnostic]:
         arc = next((p for p in arcs if p.s0 - reach <= s <= p.s1 + reach), None)
         if arc is None:
             continue
-        out.append(_at(located, ("obstacles", k), (
-            f"obstacle {k + 1} is on an arc of radius {arc.radius:.2f} m "
-            f"(track.path[{arc.index}]), tighter than the {tightest:.2f} m the robot needs to go "
-            f"round it ({WALL_DISTANCE * 100:.0f} cm from the wall, a "
-            f"{world.robot.body_radius * 100:.0f} cm body): the challenge is likely infeasible")))
+        out.append(
+            _at(
+                located,
+                ("obstacles", k),
+                (
+                    f"obstacle {k + 1} is on an arc of radius {arc.radius:.2f} m "
+                    f"(track.path[{arc.index}]), tighter than the {tightest:.2f} m the robot needs to go "
+                    f"round it ({WALL_DISTANCE * 100:.0f} cm from the wall, a "
+                    f"{world.robot.body_radius * 100:.0f} cm body): the challenge is likely infeasible"
+                ),
+            )
+        )
     return out

@@ -26,8 +26,10 @@ MIN_LENGTH = 0.001
 def resolvable(value: float) -> float:
     """*value* (metres), refused below :data:`MIN_LENGTH` (an ``AfterValidator``)."""
     if value < MIN_LENGTH:
-        raise fail(f"{value:g} m is below {MIN_LENGTH * 1000:g} mm, less than the robot can resolve; "
-                   "remove the piece or make it at least 0.001")
+        raise fail(
+            f"{value:g} m is below {MIN_LENGTH * 1000:g} mm, less than the robot can resolve; "
+            "remove the piece or make it at least 0.001"
+        )
     return value
 
 
@@ -36,8 +38,12 @@ Length = Annotated[
     Field(gt=0, le=MAX_LENGTH, description="metres, >= 0.001", json_schema_extra={"minimum": MIN_LENGTH}),
     AfterValidator(resolvable),
 ]
-Distance = Annotated[float, Field(ge=0, le=MAX_LENGTH * MAX_ITEMS, description="arc length s along the path, metres")]
-Offset = Annotated[float, Field(ge=-MAX_LENGTH, le=MAX_LENGTH, description="metres, + to the left of the path")]
+Distance = Annotated[
+    float, Field(ge=0, le=MAX_LENGTH * MAX_ITEMS, description="arc length s along the path, metres")
+]
+Offset = Annotated[
+    float, Field(ge=-MAX_LENGTH, le=MAX_LENGTH, description="metres, + to the left of the path")
+]
 Coord = Annotated[float, Field(ge=-MAX_COORD, le=MAX_COORD, description="metres")]
 Degrees = Annotated[float, Field(ge=-360, le=360, description="degrees, counter-clockwise positive")]
 Point = Annotated[list[Coord], Field(min_length=2, max_length=2, description="[x, y] in metres")]

@@ -62,7 +62,9 @@ def _robot_field(name: str, annotation: Any, default: Any) -> tuple[Any, Any]:
     description = f"overrides RobotConfig.{name} (default {default!r})"
     if typing.get_origin(annotation) is tuple:
         n = len(typing.get_args(annotation))
-        return Annotated[list[Degrees], Field(min_length=n, max_length=n)] | None, Field(None, description=description)
+        return Annotated[list[Degrees], Field(min_length=n, max_length=n)] | None, Field(
+            None, description=description
+        )
     if annotation is int:
         bounds = _ROBOT_LIMITS.get(name, _Bounds(ge=1, le=1_000_000))
         return Annotated[int, Field(**bounds)] | None, Field(None, description=description)
@@ -93,8 +95,12 @@ class RobotBase(Strict):
 
 def _robot_model() -> type[RobotBase]:
     hints = typing.get_type_hints(RobotConfig)
-    extra: dict[str, Any] = {f.name: _robot_field(f.name, hints[f.name], f.default) for f in dc_fields(RobotConfig)}
-    model: type[RobotBase] = create_model("Robot", __base__=RobotBase, __doc__=RobotBase.__doc__ or "", **extra)
+    extra: dict[str, Any] = {
+        f.name: _robot_field(f.name, hints[f.name], f.default) for f in dc_fields(RobotConfig)
+    }
+    model: type[RobotBase] = create_model(
+        "Robot", __base__=RobotBase, __doc__=RobotBase.__doc__ or "", **extra
+    )
     return model
 
 
@@ -103,9 +109,15 @@ def _noise_model() -> type[Strict]:
     for f in dc_fields(NoiseConfig):
         upper = 1.0 if f.name == "line_flip" else MAX_LENGTH
         default: Any = f.default
-        extra[f.name] = (Annotated[float, Field(ge=0, le=upper)], Field(default, description=f"default {default}"))
+        extra[f.name] = (
+            Annotated[float, Field(ge=0, le=upper)],
+            Field(default, description=f"default {default}"),
+        )
     model: type[Strict] = create_model(
-        "Noise", __base__=Strict, __doc__="Noise levels (NoiseConfig fields); 0 switches a source off.", **extra
+        "Noise",
+        __base__=Strict,
+        __doc__="Noise levels (NoiseConfig fields); 0 switches a source off.",
+        **extra,
     )
     return model
 
@@ -140,4 +152,6 @@ NoiseSetting = Annotated[
 class Agent(Strict):
     """The agent."""
 
-    tree: str | None = Field(None, description="behaviour-tree XML file, relative to this file; null for the default")
+    tree: str | None = Field(
+        None, description="behaviour-tree XML file, relative to this file; null for the default"
+    )

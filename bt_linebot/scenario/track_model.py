@@ -99,8 +99,6 @@ class Track(Strict):
         description="segments laid end to end, turtle-style"
     )
     closed: bool = Field(True, description="the path must come back to its start pose (5 mm, 1 degree)")
-    start_line: StartLine | None = Field(
-        StartLine(), description="the start line; null for none"
-    )
+    start_line: StartLine | None = Field(StartLine(), description="the start line; null for none")
     gaps: Annotated[list[Gap], Field(max_length=MAX_ITEMS)] = Field(default_factory=list)
     marks: Annotated[list[Mark], Field(max_length=MAX_ITEMS)] = Field(default_factory=list)

@@ -183,14 +183,24 @@ def _message(loc: Path_, e: Any) -> tuple[str, bool]:
             text += "; that is an absurd size for a track (metres)"
         return text, False
     if kind == "too_short":
-        return f"{name} must have at least {ctx.get('min_length')} item(s), got {ctx.get('actual_length')}", False
+        return (
+            f"{name} must have at least {ctx.get('min_length')} item(s), got {ctx.get('actual_length')}",
+            False,
+        )
     if kind == "too_long":
-        return f"{name} must have at most {ctx.get('max_length')} item(s), got {ctx.get('actual_length')}", False
+        return (
+            f"{name} must have at most {ctx.get('max_length')} item(s), got {ctx.get('actual_length')}",
+            False,
+        )
     if kind == "literal_error":
         if len(loc) >= 2 and loc[:2] == ("challenge", "goal"):
             text = f"unknown goal step `{value}`"
             hint = suggest(str(value), GOAL_WORDS)
-            text += f"; did you mean `{hint}`?" if hint else "; expected `laps: N`, `turn_around` or `stop_at_start`"
+            text += (
+                f"; did you mean `{hint}`?"
+                if hint
+                else "; expected `laps: N`, `turn_around` or `stop_at_start`"
+            )
             return text, False
         return f"{name} must be {ctx.get('expected')}, not {describe(value)}", False
     if kind == "version":

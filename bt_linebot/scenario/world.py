@@ -135,7 +135,9 @@ class World:
     def __post_init__(self) -> None:
         if self.index is None:
             # A World built by hand (e.g. in a test) gets chord-direction headings.
-            object.__setattr__(self, "index", CenterlineIndex.build(self.centerline, self.cumulative_s, self.closed))
+            object.__setattr__(
+                self, "index", CenterlineIndex.build(self.centerline, self.cumulative_s, self.closed)
+            )
 
     def __setstate__(self, state: dict[str, object]) -> None:
         # Unpickled (e.g. in a worker process): shapely does not pickle the prepared state.

@@ -122,7 +122,9 @@ def parse(text: str, source: str) -> Located:
         line, column = _position(text, bad)
         raise ScenarioError.single(source, line, column, "not a text file: it contains a NUL byte")
     if not text.strip():
-        raise ScenarioError.single(source, 1, 1, "file is empty: a scenario needs at least `track: {path: [...]}`")
+        raise ScenarioError.single(
+            source, 1, 1, "file is empty: a scenario needs at least `track: {path: [...]}`"
+        )
     try:
         loader = _Loader(text)
         try:
@@ -138,18 +140,25 @@ def parse(text: str, source: str) -> Located:
         from bt_linebot.scenario.hints import tab_hint
 
         hint = tab_hint(text, line, problem)
-        raise ScenarioError.single(source, line, column, f"YAML syntax: {problem}" + (f"; {hint}" if hint else "")) from None
+        raise ScenarioError.single(
+            source, line, column, f"YAML syntax: {problem}" + (f"; {hint}" if hint else "")
+        ) from None
     except yaml.reader.ReaderError as error:
         line, column = _position(text, error.position)
         raise ScenarioError.single(
-            source, line, column, f"not a text file: character U+{int(error.character):04X} is not allowed in YAML"
+            source,
+            line,
+            column,
+            f"not a text file: character U+{int(error.character):04X} is not allowed in YAML",
         ) from None
     except yaml.YAMLError as error:
         raise ScenarioError.single(source, 1, 1, f"YAML: {error}") from None
     except RecursionError:
         raise ScenarioError.single(source, 1, 1, "YAML nesting is too deep") from None
     if root is None:
-        raise ScenarioError.single(source, 1, 1, "file is empty: a scenario needs at least `track: {path: [...]}`")
+        raise ScenarioError.single(
+            source, 1, 1, "file is empty: a scenario needs at least `track: {path: [...]}`"
+        )
     return _Converter(source, loader).convert(root)
 
 
@@ -223,7 +232,9 @@ class _Converter:
         if isinstance(node, ScalarNode):
             return self.scalar(node)
         if node.tag not in _COLLECTION_TAGS:
-            raise self.fail(node, f"unsupported YAML tag `{node.tag}`: a scenario holds only plain mappings and lists")
+            raise self.fail(
+                node, f"unsupported YAML tag `{node.tag}`: a scenario holds only plain mappings and lists"
+            )
         if id(node) in self.active:
             raise self.fail(node, "recursive alias: a value contains itself")
         self.active.add(id(node))

@@ -34,7 +34,11 @@ def scenario_data(path: str | Path, tree: Path) -> dict[str, Any]:
 def shrunk_text(shrunk: Shrunk, *, source: str, seed: int, tree: Path, out: Path) -> str:
     """The shrunk scenario as a file: a header of what was removed, then the scenario."""
     data = copy.deepcopy(shrunk.data)
-    name = shrunk.original.world.name if shrunk.original.world is not None else str(data.get("name") or "scenario")
+    name = (
+        shrunk.original.world.name
+        if shrunk.original.world is not None
+        else str(data.get("name") or "scenario")
+    )
     data["name"] = f"{name}-shrunk"
     data["description"] = f"Shrunk from {source}: fails `{shrunk.cause}` with seed {seed}, like the original."
     data["seed"] = seed
@@ -43,17 +47,21 @@ def shrunk_text(shrunk: Shrunk, *, source: str, seed: int, tree: Path, out: Path
     if Path(tree).resolve() == DEFAULT_TREE.resolve():
         data.pop("agent", None)  # the default tree: the file runs with it wherever it is moved
     else:
-        data["agent"] = {**(data.get("agent") or {}),
-                         "tree": os.path.relpath(Path(tree).resolve(), out.resolve().parent)}
+        data["agent"] = {
+            **(data.get("agent") or {}),
+            "tree": os.path.relpath(Path(tree).resolve(), out.resolve().parent),
+        }
     ordered: dict[str, Any] = {k: data[k] for k in ("version", "name", "description", "seed") if k in data}
     ordered.update({k: v for k, v in data.items() if k not in ordered})
     before, after = shrunk.original, shrunk.final
     header = [
         f"Shrunk by `bt-linebot shrink {source} --seed {seed} --tree {tree}`.",
-        (f"The original fails `{shrunk.cause}` ({before.end_reason} at {before.end_time:.2f} s "
-        f"on a {before.length:.2f} m track); this one fails `{shrunk.cause}` too "
-        f"({after.end_reason} at {after.end_time:.2f} s on {after.length:.2f} m), "
-        f"found in {shrunk.runs} runs."),
+        (
+            f"The original fails `{shrunk.cause}` ({before.end_reason} at {before.end_time:.2f} s "
+            f"on a {before.length:.2f} m track); this one fails `{shrunk.cause}` too "
+            f"({after.end_reason} at {after.end_time:.2f} s on {after.length:.2f} m), "
+            f"found in {shrunk.runs} runs."
+        ),
         "Removed:" if shrunk.removed else "Nothing could be removed: every part is needed for the failure.",
         *(f"  - {what}" for what in shrunk.removed),
     ]

@@ -55,8 +55,14 @@ class Outcome:
     @classmethod
     def of(cls, world: World, result: RunResult) -> Outcome:
         # The metrics are typed as JSON objects; sim_time is the referee's number of seconds.
-        return cls(cause_of(result), float(result.metrics["sim_time"]),  # type: ignore[arg-type]
-                   str(result.metrics["end_reason"]), world.length, world, result)
+        return cls(
+            cause_of(result),
+            float(result.metrics["sim_time"]),  # type: ignore[arg-type]
+            str(result.metrics["end_reason"]),
+            world.length,
+            world,
+            result,
+        )
 
     def failure_point(self) -> tuple[float, float]:
         """Where the run-ending criterion's first event happened (else where the run ended)."""
@@ -93,7 +99,9 @@ class Judge:
     on its workers, in parallel; without one, each is run in this process.
     """
 
-    def __init__(self, tree: Path, seed: int, base_dir: Path, backend: Any = None, workdir: Path | None = None) -> None:
+    def __init__(
+        self, tree: Path, seed: int, base_dir: Path, backend: Any = None, workdir: Path | None = None
+    ) -> None:
         self.tree = tree
         self.seed = seed
         self.base_dir = base_dir
@@ -140,8 +148,11 @@ class Judge:
         for record in sweep.run_specs(specs, self.backend):
             if record.error is None:
                 outcomes[valid[record.scenario]] = Outcome(
-                    record.cause, float(record.metrics["sim_time"]), str(record.metrics["end_reason"]),
-                    float(record.track_length))
+                    record.cause,
+                    float(record.metrics["sim_time"]),
+                    str(record.metrics["end_reason"]),
+                    float(record.track_length),
+                )
         return outcomes
 
 
@@ -158,7 +169,7 @@ def _simpler_goals(goal: list[Any]) -> list[list[Any]]:
         options.append(goal[: goal.index("turn_around")])
     for i, g in enumerate(goal):
         if isinstance(g, dict) and int(g.get("laps", 1)) > 1:
-            options.append([*goal[:i], {"laps": int(g["laps"]) - 1}, *goal[i + 1:]])
+            options.append([*goal[:i], {"laps": int(g["laps"]) - 1}, *goal[i + 1 :]])
     unique: list[list[Any]] = []
     for option in options:
         if option and option != goal and option not in unique:
@@ -169,8 +180,12 @@ def _simpler_goals(goal: list[Any]) -> list[list[Any]]:
 class Shrinker:
     """One shrink: the data, the target cause, and the candidates accepted so far."""
 
-    def __init__(self, data: dict[str, Any], judge: Callable[[dict[str, Any]], Outcome | None],
-                 log: Callable[[str], None] = lambda _: None) -> None:
+    def __init__(
+        self,
+        data: dict[str, Any],
+        judge: Callable[[dict[str, Any]], Outcome | None],
+        log: Callable[[str], None] = lambda _: None,
+    ) -> None:
         self.judge = judge
         self.log = log
         self.data = data
@@ -190,8 +205,11 @@ class Shrinker:
 
     def first(self, options: list[tuple[dict[str, Any], str]]) -> bool:
         """Run the options (in parallel on sweep workers) and keep the first that still fails the same way."""
-        outcomes = self.judge.batch([c for c, _ in options]) if hasattr(self.judge, "batch") else [
-            self.judge(c) for c, _ in options]
+        outcomes = (
+            self.judge.batch([c for c, _ in options])
+            if hasattr(self.judge, "batch")
+            else [self.judge(c) for c, _ in options]
+        )
         kept = False
         for (candidate, what), outcome in zip(options, outcomes, strict=True):
             same = outcome is not None and outcome.cause == self.cause
@@ -253,9 +271,11 @@ class Shrinker:
             if b - a > 0.75 * world.length or b - a < 0.5:
                 continue
             candidate, dropped = cut(self.data, world, a, b)
-            words = (f"track cut to s = {a % world.length:.2f} .. {b % world.length:.2f} of the "
-                     f"{world.length:.2f} m path (an open {b - a:.2f} m track ending {WINDOW_AFTER:g} m past the "
-                     f"failure at s = {s_fail:.2f}; goal: drive it once)")
+            words = (
+                f"track cut to s = {a % world.length:.2f} .. {b % world.length:.2f} of the "
+                f"{world.length:.2f} m path (an open {b - a:.2f} m track ending {WINDOW_AFTER:g} m past the "
+                f"failure at s = {s_fail:.2f}; goal: drive it once)"
+            )
             dropped_by[words] = dropped
             options.append((candidate, words))
         if options and self.first(options):

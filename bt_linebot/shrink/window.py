@@ -44,13 +44,15 @@ def _pieces(world: World, a: float, b: float) -> list[dict[str, Any]]:
                 path.append({"straight": _round(hi - lo)})
             else:
                 fraction = (hi - lo) / (s1 - s0)
-                path.append({"arc": {"radius": _round(p.radius), "angle": _round(math.degrees(p.angle) * fraction)}})
+                path.append(
+                    {"arc": {"radius": _round(p.radius), "angle": _round(math.degrees(p.angle) * fraction)}}
+                )
     return path
 
 
 def _inside(at: float, a: float, b: float, length: float, closed: bool) -> float | None:
     """*at* as an offset from *a* when it lies in ``[a, b]`` (trying one lap either way on a closed path)."""
-    for shift in ((-length, 0.0, length) if closed else (0.0,)):
+    for shift in (-length, 0.0, length) if closed else (0.0,):
         if a <= at + shift <= b:
             return at + shift - a
     return None
@@ -66,7 +68,11 @@ def cut(data: dict[str, Any], world: World, a: float, b: float) -> tuple[dict[st
     new = copy.deepcopy(data)
     track = new["track"]
     start = pose_at(world, a % length if world.closed else max(a, 0.0))
-    track["start"] = {"x": _round(start.x), "y": _round(start.y), "heading": _round(math.degrees(start.heading))}
+    track["start"] = {
+        "x": _round(start.x),
+        "y": _round(start.y),
+        "heading": _round(math.degrees(start.heading)),
+    }
     track["path"] = _pieces(world, a, b)
     track["closed"] = False
     new_length = b - a
@@ -87,8 +93,9 @@ def cut(data: dict[str, Any], world: World, a: float, b: float) -> tuple[dict[st
         else:
             removed.append(f"mark at s = {float(mark['at']):.2f} (outside the cut)")
     track["marks"] = marks
-    line = shapely.LineString([(p.x, p.y) for p in (pose_at(world, (a + k * new_length / 50) % length)
-                                                     for k in range(51))])
+    line = shapely.LineString(
+        [(p.x, p.y) for p in (pose_at(world, (a + k * new_length / 50) % length) for k in range(51))]
+    )
     obstacles = []
     for i, item in enumerate(new.get("obstacles") or []):
         compiled = world.obstacles[i] if i < len(world.obstacles) else None

@@ -39,7 +39,15 @@ class NoiseStream:
         self._block_steps = block_steps
         # Column scale: a standard normal times this is the noise of that column.
         self._scale = np.array(
-            [noise.motor, noise.motor, noise.slip, noise.slip, noise.range_sigma, noise.range_sigma, noise.range_sigma]
+            [
+                noise.motor,
+                noise.motor,
+                noise.slip,
+                noise.slip,
+                noise.range_sigma,
+                noise.range_sigma,
+                noise.range_sigma,
+            ]
         )
         self._normals: list[list[float]] = []
         self._flips: list[list[bool]] = []

@@ -105,7 +105,9 @@ class ObstacleField:
                 distance <= ranger_reach + half_diagonal, NEAR_RANGER, 0
             )
             near = np.flatnonzero(flags)
-            for kx, ky, flag in zip(gx.ravel()[near].tolist(), gy.ravel()[near].tolist(), flags[near].tolist()):
+            for kx, ky, flag in zip(
+                gx.ravel()[near].tolist(), gy.ravel()[near].tolist(), flags[near].tolist()
+            ):
                 key = kx * _KEY + ky
                 grid[key] = grid.get(key, 0) | flag
         return grid

@@ -26,7 +26,9 @@ class Rangers:
         faults: The simulation's broken devices, if any (only its ranger faults act here).
     """
 
-    def __init__(self, config: RobotConfig, field: ObstacleField, faults: FaultSchedule | None = None) -> None:
+    def __init__(
+        self, config: RobotConfig, field: ObstacleField, faults: FaultSchedule | None = None
+    ) -> None:
         self.field = field
         self.faults = faults
         self._body_radius = float(config.body_radius)

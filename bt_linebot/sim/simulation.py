@@ -82,7 +82,9 @@ class Simulation:
         self.line_sensors = LineSensors(world.paint, cfg.line_sensor_ahead, cfg.line_sensor_offsets)
         # Farthest a sub-step can move the body (5-sigma noise), for the contact grid's margin.
         noise = world.noise
-        max_sub_travel = 1.2 * cfg.speed_at_100 * sub_dt * (1.0 + 5.0 * noise.motor) * (1.0 + 5.0 * noise.slip)
+        max_sub_travel = (
+            1.2 * cfg.speed_at_100 * sub_dt * (1.0 + 5.0 * noise.motor) * (1.0 + 5.0 * noise.slip)
+        )
         self.field = ObstacleField(
             world.obstacles, self._body_radius, self._body_radius + float(cfg.ranger_max), max_sub_travel
         )

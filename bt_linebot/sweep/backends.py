@@ -95,8 +95,9 @@ class LocalBackend(_Closing):
 
     def _pool(self) -> ProcessPoolExecutor:
         if self._executor is None:
-            self._executor = ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"),
-                                                 initializer=_ignore_interrupts)
+            self._executor = ProcessPoolExecutor(
+                self.workers, mp_context=multiprocessing.get_context("spawn"), initializer=_ignore_interrupts
+            )
         return self._executor
 
     def run(self, tasks: Sequence[Task], worlds: dict[str, World]) -> Iterator[RunRecord]:
@@ -178,37 +179,52 @@ class DaskBackend(_Closing):
             import dask
             from distributed import Client, LocalCluster
         except ImportError:
-            raise InputError.single("--dask", 0, 0, f"Dask is not installed: pip install '{DASK_EXTRA}'") from None
+            raise InputError.single(
+                "--dask", 0, 0, f"Dask is not installed: pip install '{DASK_EXTRA}'"
+            ) from None
         self.address = address
         self._cluster: Any = None
         try:
             if address == "local":
                 # A run that took its worker down is retried once (Dask's default would be 3 times).
                 with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
-                    self._cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
-                                                 processes=True, dashboard_address=None)
+                    self._cluster = LocalCluster(
+                        n_workers=workers or default_workers(),
+                        threads_per_worker=1,
+                        processes=True,
+                        dashboard_address=None,
+                    )
                 self.client = Client(self._cluster, timeout=timeout)
             else:
                 self.client = Client(address, timeout=timeout)
         except Exception as error:  # noqa: BLE001 -- OSError, TimeoutError, ValueError for a malformed address, ...
             self.close()
-            where = "start a local Dask cluster" if address == "local" else f"reach the Dask scheduler at {address}"
+            where = (
+                "start a local Dask cluster"
+                if address == "local"
+                else f"reach the Dask scheduler at {address}"
+            )
             raise InputError.single("--dask", 0, 0, f"cannot {where}: {error}") from None
 
     def run(self, tasks: Sequence[Task], worlds: dict[str, World]) -> Iterator[RunRecord]:
         from distributed import as_completed
 
         shipped = {digest: self.client.scatter(world, hash=False) for digest, world in worlds.items()}
-        futures = {self.client.submit(execute, task, shipped.get(task.scenario_digest), pure=False): task
-                   for task in tasks}
+        futures = {
+            self.client.submit(execute, task, shipped.get(task.scenario_digest), pure=False): task
+            for task in tasks
+        }
         try:
             for future in as_completed(futures):
                 task = futures[future]
                 try:
                     yield future.result()
                 except Exception as error:  # noqa: BLE001 -- KilledWorker, a lost connection, ...
-                    message = (f"{DIED} (Dask KilledWorker)" if type(error).__name__ == "KilledWorker"
-                               else f"{type(error).__name__}: {error}")
+                    message = (
+                        f"{DIED} (Dask KilledWorker)"
+                        if type(error).__name__ == "KilledWorker"
+                        else f"{type(error).__name__}: {error}"
+                    )
                     yield error_record(task, message)
                 future.release()
         finally:

@@ -56,10 +56,14 @@ def parse_seeds(text: str, option: str = "--seeds") -> list[int]:
         low, dash, high = part.partition("-")
         bounds = [low, high] if dash else [low]
         if not all(_NUMBER.fullmatch(b) for b in bounds):
-            raise InputError.single(option, 0, 0, f"expected seeds like 1-10 or 1,5,9 (digits 0-9), got {text!r}")
+            raise InputError.single(
+                option, 0, 0, f"expected seeds like 1-10 or 1,5,9 (digits 0-9), got {text!r}"
+            )
         # Lengths first: int() refuses strings of more than 4300 digits with its own error.
         if any(len(b.lstrip("0")) > len(str(limit)) or int(b) >= limit for b in bounds):
-            raise InputError.single(option, 0, 0, f"seeds must be < {limit} (like the scenario's seed), got {part}")
+            raise InputError.single(
+                option, 0, 0, f"seeds must be < {limit} (like the scenario's seed), got {part}"
+            )
         first, last = int(bounds[0]), int(bounds[-1])
         if first > last:
             raise InputError.single(option, 0, 0, f"the range {part} runs backwards; write {last}-{first}")
@@ -97,14 +101,22 @@ def parse_noise_scales(text: str, option: str = "--noise-scale") -> list[NoiseSe
         if equals and source not in sources:
             close = closest(source, sources)
             hint = f"; did you mean `{close}`?" if close else ""
-            raise InputError.single(option, 0, 0, f"unknown noise source {source!r} in {part!r}{hint} "
-                                    f"(the sources: {', '.join(sources)})")
+            raise InputError.single(
+                option,
+                0,
+                0,
+                f"unknown noise source {source!r} in {part!r}{hint} (the sources: {', '.join(sources)})",
+            )
         what = f"the {source} scale" if equals else "a noise scale"
         if number.startswith("-") and _FLOAT.fullmatch(number[1:]):
             raise InputError.single(option, 0, 0, f"{what} must be 0 or more, got {number}")
         if not _FLOAT.fullmatch(number) or not math.isfinite(float(number)):
-            raise InputError.single(option, 0, 0, f"expected numbers like 0.5,1,2 or SOURCE=K like slip=5, "
-                                    f"got {part!r} in {text!r}")
+            raise InputError.single(
+                option,
+                0,
+                0,
+                f"expected numbers like 0.5,1,2 or SOURCE=K like slip=5, got {part!r} in {text!r}",
+            )
         setting: NoiseSetting = NoiseSourceScale(source, float(number)) if equals else float(number)
         if setting in settings:
             raise InputError.single(option, 0, 0, f"the noise scale {part} is given twice")
@@ -189,8 +201,14 @@ def discover(inputs: Sequence[str]) -> Discovery:
         except (OSError, ValueError):
             continue  # reported when it is compiled
         if resolved in seen and Path(name).exists():
-            problems.append(Diagnostic(name, 0, 0, f"this scenario is given twice (also as {seen[resolved]}); "
-                                       "each run would be run twice"))
+            problems.append(
+                Diagnostic(
+                    name,
+                    0,
+                    0,
+                    f"this scenario is given twice (also as {seen[resolved]}); each run would be run twice",
+                )
+            )
         seen.setdefault(resolved, name)
     if problems:
         raise InputError(problems)
@@ -249,12 +267,18 @@ def build_matrix(
     if total > MAX_RUNS:
         raise InputError.single("bt-linebot sweep", 0, 0, f"the matrix has {total} runs; at most {MAX_RUNS}")
     noise: list[tuple[float, tuple[WorldModifier, ...]]] = [
-        (1.0, (scale, *modifiers)) if isinstance(scale, NoiseSourceScale) else (float(scale), tuple(modifiers))
+        (1.0, (scale, *modifiers))
+        if isinstance(scale, NoiseSourceScale)
+        else (float(scale), tuple(modifiers))
         for scale in noise_scales
     ]
     return [
         RunSpec(scenario=scenario, tree=tree, seed=seed, settings=combo, noise_scale=scale, modifiers=extra)
-        for scenario in scenarios for tree in trees for combo in combos for scale, extra in noise for seed in seeds
+        for scenario in scenarios
+        for tree in trees
+        for combo in combos
+        for scale, extra in noise
+        for seed in seeds
     ]
 
 
@@ -331,8 +355,12 @@ def prepare(specs: Iterable[RunSpec], nodes: Sequence[str] = ()) -> Prepared:
                 flip *= modifier.factor
                 said = f"line_flip={modifier.factor:g}"
         if flip > 1.0:
-            problem = Diagnostic("--noise-scale", 0, 0, f"{said} makes the line-flip probability of "
-                                 f"{spec.scenario} {flip:g}, more than 1")
+            problem = Diagnostic(
+                "--noise-scale",
+                0,
+                0,
+                f"{said} makes the line-flip probability of {spec.scenario} {flip:g}, more than 1",
+            )
             if problem not in problems:
                 problems.append(problem)
             continue
@@ -359,8 +387,11 @@ def prepare(specs: Iterable[RunSpec], nodes: Sequence[str] = ()) -> Prepared:
             try:
                 if spec.settings:
                     check_targets(tree_path, raw, _settings_of(spec))
-                texts[text_key] = (checked_tree_text(tree_path, raw, spec.settings, registry) if spec.settings
-                                   else apply_settings(raw, ()))
+                texts[text_key] = (
+                    checked_tree_text(tree_path, raw, spec.settings, registry)
+                    if spec.settings
+                    else apply_settings(raw, ())
+                )
             except InputError as error:
                 texts[text_key] = None
                 problems.extend(d for d in error.diagnostics if d not in problems)
@@ -368,16 +399,31 @@ def prepare(specs: Iterable[RunSpec], nodes: Sequence[str] = ()) -> Prepared:
         if text is None:
             continue
         seed = world.seed if spec.seed is None else spec.seed
-        shown_tree = spec.tree if spec.tree is not None else shown_path(tree_path)  # as given, like the scenario
-        tasks.append(Task(spec=spec, tree=shown_tree, seed=seed, scenario_digest=digest,
-                          tree_digest=tree_digest, tree_text=text, nodes=tuple(nodes)))
+        shown_tree = (
+            spec.tree if spec.tree is not None else shown_path(tree_path)
+        )  # as given, like the scenario
+        tasks.append(
+            Task(
+                spec=spec,
+                tree=shown_tree,
+                seed=seed,
+                scenario_digest=digest,
+                tree_digest=tree_digest,
+                tree_text=text,
+                nodes=tuple(nodes),
+            )
+        )
     if problems:
         raise InputError(problems)
     for world, _ in (w for w in worlds.values() if w is not None):
         for base in _chain(world.source):
             roles.setdefault(base, "a file a scenario extends")
-    return Prepared(tasks=tasks, worlds={d: w for w, d in (v for v in worlds.values() if v is not None)},
-                    inputs=set(roles), roles=roles)
+    return Prepared(
+        tasks=tasks,
+        worlds={d: w for w, d in (v for v in worlds.values() if v is not None)},
+        inputs=set(roles),
+        roles=roles,
+    )
 
 
 def _settings_of(spec: RunSpec) -> list[Setting]:

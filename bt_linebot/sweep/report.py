@@ -56,8 +56,12 @@ def summary_table(summary: Summary) -> Table:
             cells.append(str(rank))
         errors = f" ({group.errors} errors)" if group.errors else ""
         cells += [
-            Text(tree_names[group.tree]), Text(_settings_text(group.settings, group.noise_scale, group.modifiers)),
-            str(group.runs), f"{group.passed}{errors}", rate, f"{lo:.0%}-{hi:.0%}",
+            Text(tree_names[group.tree]),
+            Text(_settings_text(group.settings, group.noise_scale, group.modifiers)),
+            str(group.runs),
+            f"{group.passed}{errors}",
+            rate,
+            f"{lo:.0%}-{hi:.0%}",
             "-" if laps["median"] is None else f"{laps['median']:.2f}",
             "-" if laps["min"] is None else f"{laps['min']:.2f}-{laps['max']:.2f}",
             "-" if data["lap_ratio"] is None else f"{data['lap_ratio']:.2f}",
@@ -71,32 +75,51 @@ def leaderboard_table(summary: Summary) -> Table:
     """The trees over every scenario, best first (pass rate, then mean lap ratio)."""
     table = Table(title="leaderboard", title_justify="left")
     columns: tuple[tuple[str, JustifyMethod], ...] = (
-        ("#", "right"), ("tree", "left"), ("settings", "left"), ("runs", "right"), ("passed", "right"),
-        ("pass rate", "right"), ("95% CI", "right"), ("mean lap ratio", "right"),
+        ("#", "right"),
+        ("tree", "left"),
+        ("settings", "left"),
+        ("runs", "right"),
+        ("passed", "right"),
+        ("pass rate", "right"),
+        ("95% CI", "right"),
+        ("mean lap ratio", "right"),
     )
     for name, justify in columns:
         table.add_column(name, justify=justify)
     tree_names = short_names(summary.trees)
     for row in summary.leaderboard():
         lo, hi = row["ci95"]
-        table.add_row(str(row["rank"]), Text(tree_names[row["tree"]]),
-                      Text(_settings_text(row["settings"], row["noise_scale"], [])), str(row["runs"]),
-                      str(row["passed"]), f"{row['pass_rate']:.0%}", f"{lo:.0%}-{hi:.0%}",
-                      "-" if row["lap_ratio"] is None else f"{row['lap_ratio']:.2f}")
+        table.add_row(
+            str(row["rank"]),
+            Text(tree_names[row["tree"]]),
+            Text(_settings_text(row["settings"], row["noise_scale"], [])),
+            str(row["runs"]),
+            str(row["passed"]),
+            f"{row['pass_rate']:.0%}",
+            f"{lo:.0%}-{hi:.0%}",
+            "-" if row["lap_ratio"] is None else f"{row['lap_ratio']:.2f}",
+        )
     return table
 
 
 def junit_xml(records: list[RunRecord]) -> str:
     """A JUnit XML report: one test suite per scenario and tree, one test case per run."""
-    suites = ET.Element("testsuites", name="bt-linebot sweep", tests=str(len(records)),
-                        failures=str(sum(1 for r in records if not r.passed and r.error is None)),
-                        errors=str(sum(1 for r in records if r.error is not None)))
+    suites = ET.Element(
+        "testsuites",
+        name="bt-linebot sweep",
+        tests=str(len(records)),
+        failures=str(sum(1 for r in records if not r.passed and r.error is None)),
+        errors=str(sum(1 for r in records if r.error is not None)),
+    )
     by_suite: dict[tuple[str, str], list[RunRecord]] = {}
     for record in records:
         by_suite.setdefault((record.scenario, record.tree), []).append(record)
     for (scenario, tree), runs in by_suite.items():
         suite = ET.SubElement(
-            suites, "testsuite", name=f"{scenario} [{tree}]", tests=str(len(runs)),
+            suites,
+            "testsuite",
+            name=f"{scenario} [{tree}]",
+            tests=str(len(runs)),
             failures=str(sum(1 for r in runs if not r.passed and r.error is None)),
             errors=str(sum(1 for r in runs if r.error is not None)),
             time=f"{sum(r.wall for r in runs):.3f}",
@@ -104,8 +127,13 @@ def junit_xml(records: list[RunRecord]) -> str:
         for record in runs:
             extras = _settings_text(record.settings, record.noise_scale, record.modifiers)
             name = f"seed {record.seed}" + ("" if extras == "-" else f" ({extras})")
-            case = ET.SubElement(suite, "testcase", classname=f"{record.name or scenario}", name=name,
-                                 time=f"{record.wall:.3f}")
+            case = ET.SubElement(
+                suite,
+                "testcase",
+                classname=f"{record.name or scenario}",
+                name=name,
+                time=f"{record.wall:.3f}",
+            )
             if record.error is not None:
                 ET.SubElement(case, "error", message=record.error).text = record.error
             elif not record.passed:

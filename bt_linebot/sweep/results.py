@@ -41,8 +41,12 @@ def check_results_file(path: str) -> Path:
             raise InputError.single(path, 0, 0, f"{OPTION}: exists and is not a regular file")
         problem = _not_results(target)
         if problem is not None:
-            raise InputError.single(path, problem[0], 1, f"{OPTION}: not a bt-linebot results file ({problem[1]}); "
-                                    "refusing to append to it")
+            raise InputError.single(
+                path,
+                problem[0],
+                1,
+                f"{OPTION}: not a bt-linebot results file ({problem[1]}); refusing to append to it",
+            )
         if not os.access(target, os.W_OK):
             raise InputError.single(path, 0, 0, f"{OPTION}: the file is not writable")
     else:

@@ -42,11 +42,17 @@ def parse_setting(text: str) -> Setting:
     left, equals, right = text.partition("=")
     target, dot, port = left.rpartition(".")
     if not equals or not dot or not target.strip() or not port.strip():
-        raise InputError.single(OPTION, 0, 0, f"expected TARGET.PORT=V1,V2,... (a node name or type, a port, "
-                                f"values), got {text!r}")
+        raise InputError.single(
+            OPTION,
+            0,
+            0,
+            f"expected TARGET.PORT=V1,V2,... (a node name or type, a port, values), got {text!r}",
+        )
     values = tuple(v.strip() for v in right.split(","))
     if any(not v for v in values):
-        raise InputError.single(OPTION, 0, 0, f"{left}: empty value in {right!r} (values are separated by commas)")
+        raise InputError.single(
+            OPTION, 0, 0, f"{left}: empty value in {right!r} (values are separated by commas)"
+        )
     if len(set(values)) != len(values):
         raise InputError.single(OPTION, 0, 0, f"{left}: a value is given twice in {right!r}")
     return Setting(target.strip(), port.strip(), values)
@@ -63,7 +69,9 @@ def parse_settings(texts: Iterable[str]) -> list[Setting]:
             problems.extend(error.diagnostics)
             continue
         if any(s.name == setting.name for s in settings):
-            problems.append(Diagnostic(OPTION, 0, 0, f"{setting.name} is set twice; give every value in one --set"))
+            problems.append(
+                Diagnostic(OPTION, 0, 0, f"{setting.name} is set twice; give every value in one --set")
+            )
             continue
         settings.append(setting)
     if problems:
@@ -76,7 +84,9 @@ def _nodes(root: ET.Element) -> list[ET.Element]:
     return [node for tree in root.findall("BehaviorTree") for node in tree.iter() if node is not tree]
 
 
-def check_targets(tree_source: str, text: str | bytes, settings: Iterable[Setting], option: str = OPTION) -> None:
+def check_targets(
+    tree_source: str, text: str | bytes, settings: Iterable[Setting], option: str = OPTION
+) -> None:
     """Refuse a target that is neither a node name nor a node type in the tree.
 
     Raises:
@@ -92,8 +102,14 @@ def check_targets(tree_source: str, text: str | bytes, settings: Iterable[Settin
             continue
         close = closest(setting.target, sorted(names | types))
         hint = f"; did you mean `{close}`?" if close else ""
-        problems.append(Diagnostic(option, 0, 0, f"{setting.name}: no node named or of type `{setting.target}` "
-                                   f"in {tree_source}{hint}"))
+        problems.append(
+            Diagnostic(
+                option,
+                0,
+                0,
+                f"{setting.name}: no node named or of type `{setting.target}` in {tree_source}{hint}",
+            )
+        )
     if problems:
         raise InputError(problems)
 
@@ -137,6 +153,7 @@ def checked_tree_text(
         validate_tree_text(modified, tree_source, registry=registry)
     except TreeError as error:
         shown = ", ".join(f"{k}={v}" for k, v in values)
-        raise InputError([Diagnostic(option, 0, 0, f"{shown}: {d.message} (in {tree_source})")
-                          for d in error.diagnostics]) from None
+        raise InputError(
+            [Diagnostic(option, 0, 0, f"{shown}: {d.message} (in {tree_source})") for d in error.diagnostics]
+        ) from None
     return modified

@@ -139,8 +139,14 @@ class Task:
     def key(self) -> tuple[Any, ...]:
         """The run's identity for ``--resume`` (see :func:`record_key`)."""
         s = self.spec
-        return (self.scenario_digest, self.tree_digest, self.seed, s.settings, s.noise_scale,
-                tuple(m.key for m in s.modifiers))
+        return (
+            self.scenario_digest,
+            self.tree_digest,
+            self.seed,
+            s.settings,
+            s.noise_scale,
+            tuple(m.key for m in s.modifiers),
+        )
 
 
 @dataclass
@@ -198,8 +204,22 @@ class RunRecord:
         return median / (self.track_length / IDEAL_SPEED)
 
 
-REQUIRED_KEYS = ("scenario", "scenario_digest", "tree", "tree_digest", "seed", "settings", "noise_scale",
-                 "passed", "failed", "cause", "metrics", "trace_digest", "wall", "error")
+REQUIRED_KEYS = (
+    "scenario",
+    "scenario_digest",
+    "tree",
+    "tree_digest",
+    "seed",
+    "settings",
+    "noise_scale",
+    "passed",
+    "failed",
+    "cause",
+    "metrics",
+    "trace_digest",
+    "wall",
+    "error",
+)
 """Keys every results line has (SPEC section 2b)."""
 
 
@@ -209,5 +229,11 @@ def record_key(data: dict[str, Any]) -> tuple[Any, ...]:
     noise = float(data.get("noise_scale", 1.0))
     if not math.isfinite(noise):
         noise = 1.0
-    return (data["scenario_digest"], data["tree_digest"], int(data["seed"]), settings, noise,
-            tuple(data.get("modifiers") or ()))
+    return (
+        data["scenario_digest"],
+        data["tree_digest"],
+        int(data["seed"]),
+        settings,
+        noise,
+        tuple(data.get("modifiers") or ()),
+    )

@@ -93,8 +93,11 @@ class Group:
             "passed": self.passed,
             "pass_rate": round(self.pass_rate, 6),
             "ci95": [round(lo, 6), round(hi, 6)],
-            "lap_time": ({"median": round(statistics.median(laps), 3), "min": min(laps), "max": max(laps)}
-                         if laps else {"median": None, "min": None, "max": None}),
+            "lap_time": (
+                {"median": round(statistics.median(laps), 3), "min": min(laps), "max": max(laps)}
+                if laps
+                else {"median": None, "min": None, "max": None}
+            ),
             "lap_ratio": None if ratio is None else round(ratio, 4),
             "top_cause": self.top_cause,
             "errors": self.errors,
@@ -132,26 +135,44 @@ class Summary:
         """With several trees: each tree (with its settings and noise) over all scenarios, best first."""
         entries: dict[tuple[Any, ...], Group] = {}
         for group in self.groups:
-            key = (group.tree, tuple(sorted(group.settings.items())), group.noise_scale, tuple(group.modifiers))
-            merged = entries.setdefault(key, Group("*", group.tree, group.settings, group.noise_scale,
-                                                   list(group.modifiers)))
+            key = (
+                group.tree,
+                tuple(sorted(group.settings.items())),
+                group.noise_scale,
+                tuple(group.modifiers),
+            )
+            merged = entries.setdefault(
+                key, Group("*", group.tree, group.settings, group.noise_scale, list(group.modifiers))
+            )
             merged.records.extend(group.records)
         ranked = sorted(entries.values(), key=lambda g: (-g.pass_rate, _mean_ratio(g, self.groups)))
         rows = []
         for rank, group in enumerate(ranked, 1):
             ratio = _mean_ratio(group, self.groups)
             lo, hi = wilson_interval(group.passed, group.runs)
-            rows.append({"rank": rank, "tree": group.tree, "settings": dict(group.settings),
-                         "noise_scale": group.noise_scale, "runs": group.runs, "passed": group.passed,
-                         "pass_rate": round(group.pass_rate, 6), "ci95": [round(lo, 6), round(hi, 6)],
-                         "lap_ratio": None if math.isinf(ratio) else round(ratio, 4)})
+            rows.append(
+                {
+                    "rank": rank,
+                    "tree": group.tree,
+                    "settings": dict(group.settings),
+                    "noise_scale": group.noise_scale,
+                    "runs": group.runs,
+                    "passed": group.passed,
+                    "pass_rate": round(group.pass_rate, 6),
+                    "ci95": [round(lo, 6), round(hi, 6)],
+                    "lap_ratio": None if math.isinf(ratio) else round(ratio, 4),
+                }
+            )
         return rows
 
     def to_dict(self) -> dict[str, Any]:
         """The ``--json`` summary: ``{runs, passed, groups}`` (plus ``leaderboard`` with several trees)."""
-        data: dict[str, Any] = {"runs": self.runs, "passed": self.passed,
-                                "errors": sum(g.errors for g in self.groups),
-                                "groups": [g.to_dict() for g in self.groups]}
+        data: dict[str, Any] = {
+            "runs": self.runs,
+            "passed": self.passed,
+            "errors": sum(g.errors for g in self.groups),
+            "groups": [g.to_dict() for g in self.groups],
+        }
         if len(self.trees) > 1:
             data["leaderboard"] = self.leaderboard()
         return data
@@ -159,9 +180,14 @@ class Summary:
 
 def _mean_ratio(merged: Group, groups: list[Group]) -> float:
     """Mean over scenarios of the tree's per-scenario lap ratio (scenarios differ in length)."""
-    ratios = [g.lap_ratio for g in groups
-              if g.tree == merged.tree and g.settings == merged.settings and g.noise_scale == merged.noise_scale
-              and g.modifiers == merged.modifiers]
+    ratios = [
+        g.lap_ratio
+        for g in groups
+        if g.tree == merged.tree
+        and g.settings == merged.settings
+        and g.noise_scale == merged.noise_scale
+        and g.modifiers == merged.modifiers
+    ]
     known = [r for r in ratios if r is not None]
     return statistics.fmean(known) if known else math.inf
 
@@ -171,11 +197,21 @@ def summarize(records: Iterable[RunRecord]) -> Summary:
     groups: dict[tuple[Any, ...], Group] = {}
     trees: list[str] = []
     for record in records:
-        key = (record.scenario, record.tree, tuple(sorted(record.settings.items())), record.noise_scale,
-               tuple(record.modifiers))
+        key = (
+            record.scenario,
+            record.tree,
+            tuple(sorted(record.settings.items())),
+            record.noise_scale,
+            tuple(record.modifiers),
+        )
         if key not in groups:
-            groups[key] = Group(record.scenario, record.tree, dict(record.settings), record.noise_scale,
-                                list(record.modifiers))
+            groups[key] = Group(
+                record.scenario,
+                record.tree,
+                dict(record.settings),
+                record.noise_scale,
+                list(record.modifiers),
+            )
         groups[key].records.append(record)
         if record.tree not in trees:
             trees.append(record.tree)
@@ -184,5 +220,7 @@ def summarize(records: Iterable[RunRecord]) -> Summary:
     for group in ordered:
         group.records.sort(key=lambda r: r.seed)
     if len(trees) > 1:
-        ordered = [g for s in scenarios for g in sorted((g for g in ordered if g.scenario == s), key=_rank_key)]
+        ordered = [
+            g for s in scenarios for g in sorted((g for g in ordered if g.scenario == s), key=_rank_key)
+        ]
     return Summary(groups=ordered, trees=trees)

@@ -63,7 +63,9 @@ def agent_for(task: Task, world: World) -> Any:
     from bt_linebot.agent.tree_file import TreeFile
 
     registry = _registry(task.nodes)
-    tree = TreeFile.from_string(task.tree_text, task.tree, registry)  # a Dask worker elsewhere has only the text
+    tree = TreeFile.from_string(
+        task.tree_text, task.tree, registry
+    )  # a Dask worker elsewhere has only the text
     inputs = {k: v for k, v in challenge_inputs(world).items() if k in tree.ports}
     key = (task.tree_digest, task.spec.settings, task.nodes, tuple(sorted(inputs.items())))
     if key in _AGENTS:
@@ -152,8 +154,19 @@ def error_record(task: Task, message: str | None) -> RunRecord:
     """
     spec = task.spec
     return RunRecord(
-        scenario=spec.scenario, scenario_digest=task.scenario_digest, tree=task.tree,
-        tree_digest=task.tree_digest, seed=task.seed, settings=dict(spec.settings),
-        noise_scale=spec.noise_scale, passed=False, failed=[], cause=None, metrics={},
-        trace_digest=None, wall=0.0, error=message, modifiers=[m.key for m in spec.modifiers],
+        scenario=spec.scenario,
+        scenario_digest=task.scenario_digest,
+        tree=task.tree,
+        tree_digest=task.tree_digest,
+        seed=task.seed,
+        settings=dict(spec.settings),
+        noise_scale=spec.noise_scale,
+        passed=False,
+        failed=[],
+        cause=None,
+        metrics={},
+        trace_digest=None,
+        wall=0.0,
+        error=message,
+        modifiers=[m.key for m in spec.modifiers],
     )

@@ -66,8 +66,12 @@ def parse_param(text: str) -> tuple[str, str, str, str]:
     target, dot, port = left.rpartition(".")
     low, colon, high = right.partition(":")
     if not equals or not dot or not target.strip() or not port.strip() or not colon:
-        raise InputError.single(OPTION, 0, 0, f"expected TARGET.PORT=LOW:HIGH (a node name or type, a port, "
-                                f"a range), got {text!r}")
+        raise InputError.single(
+            OPTION,
+            0,
+            0,
+            f"expected TARGET.PORT=LOW:HIGH (a node name or type, a port, a range), got {text!r}",
+        )
     for end, shown in ((low.strip(), "LOW"), (high.strip(), "HIGH")):
         if _NUMBER.fullmatch(end) is None:
             raise InputError.single(OPTION, 0, 0, f"{left}: {shown} must be a number, got {end!r}")
@@ -75,8 +79,12 @@ def parse_param(text: str) -> tuple[str, str, str, str]:
 
 
 def _port_nodes(root: ET.Element, target: str) -> list[ET.Element]:
-    return [node for tree in root.findall("BehaviorTree") for node in tree.iter()
-            if node is not tree and (node.attrib.get("name") == target or node.tag == target)]
+    return [
+        node
+        for tree in root.findall("BehaviorTree")
+        for node in tree.iter()
+        if node is not tree and (node.attrib.get("name") == target or node.tag == target)
+    ]
 
 
 def check_params(tree_source: str, raw: bytes, texts: Iterable[str]) -> list[Param]:
@@ -119,12 +127,17 @@ def check_params(tree_source: str, raw: bytes, texts: Iterable[str]) -> list[Par
                 break
             kind = ports[port].data_type
             if kind not in (int, float):
-                problem = (f"{name}: port '{port}' of <{node.tag}> is not a number "
-                           f"({getattr(kind, '__name__', kind)}); only numeric ports can be tuned")
+                problem = (
+                    f"{name}: port '{port}' of <{node.tag}> is not a number "
+                    f"({getattr(kind, '__name__', kind)}); only numeric ports can be tuned"
+                )
                 break
             kinds.add(kind)
             lo, hi = getattr(ports[port], "low", None), getattr(ports[port], "high", None)
-            bounds = [max(bounds[0], -math.inf if lo is None else lo), min(bounds[1], math.inf if hi is None else hi)]
+            bounds = [
+                max(bounds[0], -math.inf if lo is None else lo),
+                min(bounds[1], math.inf if hi is None else hi),
+            ]
         if problem is None and low > high:
             problem = f"{name}: LOW {low_text} is above HIGH {high_text}"
         if problem is None and (low < bounds[0] or high > bounds[1]):
@@ -132,7 +145,9 @@ def check_params(tree_source: str, raw: bytes, texts: Iterable[str]) -> list[Par
             problem = f"{name}: {low_text}:{high_text} is outside the range the port accepts ({shown})"
         integer = kinds == {int}
         if problem is None and integer and (not low.is_integer() or not high.is_integer()):
-            problem = f"{name}: port '{port}' is a whole number; give whole-number ends, got {low_text}:{high_text}"
+            problem = (
+                f"{name}: port '{port}' is a whole number; give whole-number ends, got {low_text}:{high_text}"
+            )
         if problem is not None:
             problems.append(Diagnostic(OPTION, 0, 0, problem))
             continue
@@ -173,7 +188,7 @@ def _tag_end(raw: bytes, start: int) -> int:
     """The offset of the ``>`` closing the start tag at ``start`` (quotes may hold '>')."""
     quote = None
     for index in range(start, len(raw)):
-        char = raw[index:index + 1]
+        char = raw[index : index + 1]
         if quote is not None:
             if char == quote:
                 quote = None
@@ -195,8 +210,11 @@ def tuned_text(raw: bytes, values: Mapping[str, str]) -> bytes:
     for offset, tag, attributes, inside in _start_tags(raw):
         if not inside or tag == "BehaviorTree":
             continue
-        chosen = {name.rpartition(".")[2]: value for name, value in values.items()
-                  if name.rpartition(".")[0] in (tag, attributes.get("name"))}
+        chosen = {
+            name.rpartition(".")[2]: value
+            for name, value in values.items()
+            if name.rpartition(".")[0] in (tag, attributes.get("name"))
+        }
         if not chosen:
             continue
         end = _tag_end(raw, offset)
@@ -206,12 +224,12 @@ def tuned_text(raw: bytes, values: Mapping[str, str]) -> bytes:
             found = pattern.search(head)
             if found is not None:
                 quote = found.group(2)
-                head = f"{head[:found.start()]}{found.group(1)}{quote}{value}{quote}{head[found.end():]}"
+                head = f"{head[: found.start()]}{found.group(1)}{quote}{value}{quote}{head[found.end() :]}"
             else:
                 stripped = head.rstrip()
                 closing = "/" if stripped.endswith("/") else ""
                 body = stripped[:-1].rstrip() if closing else stripped
-                head = f'{body} {port}="{value}"' + (closing and "/") + head[len(stripped):]
+                head = f'{body} {port}="{value}"' + (closing and "/") + head[len(stripped) :]
         edits.append((offset, end, head.encode("utf-8")))
     out = bytearray(raw)
     for offset, end, replacement in reversed(edits):

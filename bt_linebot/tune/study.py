@@ -40,7 +40,9 @@ def require_optuna() -> Any:
     try:
         import optuna
     except ImportError:
-        raise InputError.single("bt-linebot tune", 0, 0, f"Optuna is not installed: pip install '{TUNE_EXTRA}'") from None
+        raise InputError.single(
+            "bt-linebot tune", 0, 0, f"Optuna is not installed: pip install '{TUNE_EXTRA}'"
+        ) from None
     return optuna
 
 
@@ -98,7 +100,9 @@ class Evaluation:
 
 def evaluate(problem: Problem, values: dict[str, str], backend: Backend) -> Evaluation:
     """Run the whole matrix with ``values`` set, through the sweep engine."""
-    settings = [Setting(name.rpartition(".")[0], name.rpartition(".")[2], (value,)) for name, value in values.items()]
+    settings = [
+        Setting(name.rpartition(".")[0], name.rpartition(".")[2], (value,)) for name, value in values.items()
+    ]
     specs = build_matrix(problem.scenarios, trees=[problem.tree], seeds=problem.seeds, settings=settings)
     prepared = prepare(specs)
     records: list[RunRecord] = list(backend.run(prepared.tasks, prepared.worlds))
@@ -115,13 +119,18 @@ def evaluate(problem: Problem, values: dict[str, str], backend: Backend) -> Eval
             ratios.append(statistics.median(laps) / (lengths[0] / IDEAL_SPEED))
     complete = len(ratios) == len(by_scenario)
     causes = sorted({(r.cause or "error") if r.error is None else "error" for r in records if not r.passed})
-    return Evaluation(runs=len(records), passed=sum(1 for r in records if r.passed),
-                      lap_ratio=statistics.fmean(ratios) if ratios and complete else None,
-                      median_laps=medians, causes=causes)
+    return Evaluation(
+        runs=len(records),
+        passed=sum(1 for r in records if r.passed),
+        lap_ratio=statistics.fmean(ratios) if ratios and complete else None,
+        median_laps=medians,
+        causes=causes,
+    )
 
 
-def make_objective(problem: Problem, backend: Backend, on_trial: Callable[[int, Evaluation], None] | None = None
-                   ) -> Callable[[Any], float]:
+def make_objective(
+    problem: Problem, backend: Backend, on_trial: Callable[[int, Evaluation], None] | None = None
+) -> Callable[[Any], float]:
     """The Optuna objective: suggest, evaluate, return the lap ratio or prune an infeasible trial."""
     optuna = require_optuna()
 
@@ -142,7 +151,9 @@ def make_objective(problem: Problem, backend: Backend, on_trial: Callable[[int, 
         if on_trial is not None:
             on_trial(trial.number, evaluation)
         if not evaluation.feasible:
-            raise optuna.TrialPruned(f"{evaluation.runs - evaluation.passed} of {evaluation.runs} runs failed")
+            raise optuna.TrialPruned(
+                f"{evaluation.runs - evaluation.passed} of {evaluation.runs} runs failed"
+            )
         assert evaluation.lap_ratio is not None
         return evaluation.lap_ratio
 
@@ -154,14 +165,21 @@ def create_study(problem: Problem, storage: Any, sampler_seed: int) -> Any:
     optuna = require_optuna()
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     name = problem.study_name()
-    study = optuna.create_study(study_name=name, storage=storage, direction="minimize", load_if_exists=True,
-                                sampler=optuna.samplers.TPESampler(seed=sampler_seed))
+    study = optuna.create_study(
+        study_name=name,
+        storage=storage,
+        direction="minimize",
+        load_if_exists=True,
+        sampler=optuna.samplers.TPESampler(seed=sampler_seed),
+    )
     # A resumed study's sampler starts from another seed: its random start-up trials are new points.
     done = len(finished_trials(study))
     if done:
         study.sampler = optuna.samplers.TPESampler(seed=sampler_seed + done)
     elif problem.baseline:
-        study.enqueue_trial({name: _suggested(problem, name, value) for name, value in problem.baseline.items()})
+        study.enqueue_trial(
+            {name: _suggested(problem, name, value) for name, value in problem.baseline.items()}
+        )
     return study
 
 
@@ -180,7 +198,9 @@ def _suggested(problem: Problem, name: str, value: str) -> float:
 def best_trials(study: Any, count: int) -> list[Any]:
     """The ``count`` best complete (feasible) trials, best first."""
     optuna = require_optuna()
-    complete = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE and t.value is not None]
+    complete = [
+        t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE and t.value is not None
+    ]
     return sorted(complete, key=lambda t: (t.value, t.number))[:count]
 
 

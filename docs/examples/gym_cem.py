@@ -89,8 +89,10 @@ def main() -> None:
     info = judge(theta)
     laps = info["metrics"]["laps"]
     first = next(c for c in info["criteria"] if c["name"] == "goal1_laps")
-    print(f"learned in {time.perf_counter() - started:.0f} s; on challenge 1 the referee counts {laps} laps "
-          f"({info['end_reason']}); goal1_laps: {'PASS' if first['passed'] else 'FAIL'} ({first['actual']})")
+    print(
+        f"learned in {time.perf_counter() - started:.0f} s; on challenge 1 the referee counts {laps} laps "
+        f"({info['end_reason']}); goal1_laps: {'PASS' if first['passed'] else 'FAIL'} ({first['actual']})"
+    )
     if args.plot:
         import matplotlib
 

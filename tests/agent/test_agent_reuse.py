@@ -17,7 +17,8 @@ def test_a_run_cut_short_mid_bypass_leaves_nothing_behind() -> None:
     world = load_world_from_string(
         f"version: 1\nextends: {REPO / 'scenarios' / 'challenge2.yaml'}\nname: cut\nchallenge: "
         "{time_limit: 10}\n",
-        source="<cut>", base_dir=REPO / "scenarios",
+        source="<cut>",
+        base_dir=REPO / "scenarios",
     )
 
     def agent() -> BehaviourTreeAgent:
@@ -26,5 +27,7 @@ def test_a_run_cut_short_mid_bypass_leaves_nothing_behind() -> None:
     fresh = run_episode(world, agent(), 1).trace.digest()
     reused = agent()
     first = run_episode(world, reused, 2)
-    assert first.belief["mode"] == "obstacle", "the first run must end mid-bypass for this test to mean anything"
+    assert first.belief["mode"] == "obstacle", (
+        "the first run must end mid-bypass for this test to mean anything"
+    )
     assert run_episode(world, reused, 1).trace.digest() == fresh

@@ -75,7 +75,12 @@ def test_belief_is_the_agents_own_count():
     agent.reset(DEFAULT_ROBOT)
     agent.act(seen("00100"))
     assert agent.belief() == {
-        "laps": 0, "turned": 0, "done": False, "mode": "follow_line", "activity": "follow line", "faults": [],
+        "laps": 0,
+        "turned": 0,
+        "done": False,
+        "mode": "follow_line",
+        "activity": "follow line",
+        "faults": [],
         "fault_beliefs": [],
         "fault_history": [],
     }
@@ -106,7 +111,9 @@ def test_reset_makes_a_second_run_identical():
 
 def test_mission_inputs_from_the_goal():
     laps = GoalStep("laps", 2)
-    assert mission_inputs((laps, GoalStep("turn_around"), GoalStep("laps", 1), GoalStep("stop_at_start"))) == {
+    assert mission_inputs(
+        (laps, GoalStep("turn_around"), GoalStep("laps", 1), GoalStep("stop_at_start"))
+    ) == {
         "laps_before_turn": "2",
         "laps_total": "3",
     }

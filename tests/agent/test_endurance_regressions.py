@@ -67,8 +67,10 @@ def run_with_flips(tree: Path, gap_at: float, flip_at: float, sequence: list[str
     """One lap of a noiseless oval with a 25 cm gap at ``gap_at`` on its first straight; from the
     period the sensor bar reaches arc length ``flip_at``, the periods' bits are flipped as
     ``sequence`` says (one entry a period). Returns the result and how many periods were corrupted."""
-    world = load_world_from_string(oval_yaml(straight=2.0, gaps=f"[{{at: {gap_at}, length: 0.25}}]",
-                                             goal="[{laps: 1}, stop_at_start]"), source="<gap>")
+    world = load_world_from_string(
+        oval_yaml(straight=2.0, gaps=f"[{{at: {gap_at}, length: 0.25}}]", goal="[{laps: 1}, stop_at_start]"),
+        source="<gap>",
+    )
     agent = BehaviourTreeAgent(tree, challenge_inputs(world))
     ahead = world.robot.line_sensor_ahead
     state = {"s": 0.0, "played": 0}
@@ -116,8 +118,12 @@ def test_a_bit_flipped_twice_before_an_interruption_does_not_fake_a_curve():
     # to the left and spun the robot round; it drove the track backward from then on.
     gap_at = 0.5
     for tree in TREES:
-        world = load_world_from_string(oval_yaml(straight=2.0, gaps=f"[{{at: {gap_at}, length: 0.25}}]",
-                                                 goal="[{laps: 1}, stop_at_start]"), source="<gap>")
+        world = load_world_from_string(
+            oval_yaml(
+                straight=2.0, gaps=f"[{{at: {gap_at}, length: 0.25}}]", goal="[{laps: 1}, stop_at_start]"
+            ),
+            source="<gap>",
+        )
         agent = BehaviourTreeAgent(tree, challenge_inputs(world))
         ahead = world.robot.line_sensor_ahead
         state = {"s": 0.0, "flipped": 0}

@@ -55,35 +55,51 @@ def test_deep_nesting_is_refused_at_the_element_that_is_too_deep() -> None:
     # 800 nested Sequences raised RecursionError from the validator.
     (line,) = diagnostics(f'{HEAD}<BehaviorTree ID="Main">{nested(800)}</BehaviorTree></root>')
     # <root> and <BehaviorTree> are levels 1 and 2: Sequence number MAX_DEPTH - 1 is the first too deep.
-    column = len(f'{HEAD}<BehaviorTree ID="Main">') + len('<Sequence name="s" memory="true">') * (MAX_DEPTH - 2) + 1
+    column = (
+        len(f'{HEAD}<BehaviorTree ID="Main">')
+        + len('<Sequence name="s" memory="true">') * (MAX_DEPTH - 2)
+        + 1
+    )
     assert line == f"t.xml:1:{column}: error: <Sequence> is nested deeper than {MAX_DEPTH} levels"
 
 
 def test_nesting_up_to_the_limit_builds_and_ticks() -> None:
-    root = load_tree_from_string(f'{HEAD}<BehaviorTree ID="Main">{nested(MAX_DEPTH - 3)}</BehaviorTree></root>')
+    root = load_tree_from_string(
+        f'{HEAD}<BehaviorTree ID="Main">{nested(MAX_DEPTH - 3)}</BehaviorTree></root>'
+    )
     assert sum(1 for _ in root.iterate()) == MAX_DEPTH - 2
 
 
 def test_depth_through_subtrees_is_bounded_too() -> None:
     # Each file-level tree is shallow, but chained SubTrees build one tree deeper than py_trees recurses well.
-    trees = "".join(
-        f'<BehaviorTree ID="T{k}">' + nested(20, f'<SubTree ID="T{k + 1}"/>') + "</BehaviorTree>\n" for k in range(5)
-    ) + '<BehaviorTree ID="T5"><FollowLine name="f"/></BehaviorTree>\n'
+    trees = (
+        "".join(
+            f'<BehaviorTree ID="T{k}">' + nested(20, f'<SubTree ID="T{k + 1}"/>') + "</BehaviorTree>\n"
+            for k in range(5)
+        )
+        + '<BehaviorTree ID="T5"><FollowLine name="f"/></BehaviorTree>\n'
+    )
     lines = diagnostics(tree('<SubTree ID="T0"/>', extra=trees))
     assert len(lines) == 1
-    assert f"nested deeper than {MAX_DEPTH} levels once subtrees are expanded (Main -> T0 -> T1 -> T2 -> T3" in lines[0]
+    assert (
+        f"nested deeper than {MAX_DEPTH} levels once subtrees are expanded (Main -> T0 -> T1 -> T2 -> T3"
+        in lines[0]
+    )
     assert lines[0].startswith("t.xml:")
 
 
 def test_a_subtree_fan_out_that_explodes_is_refused_quickly() -> None:
     # Each tree uses the next ten times: 10**6 leaves once expanded, from a 2 kB file (py_trees alone would
     # take minutes).
-    trees = "".join(
-        f'<BehaviorTree ID="T{k}"><Sequence name="s">'
-        + "".join(f'<SubTree ID="T{k + 1}" name="u{i}"/>' for i in range(10))
-        + "</Sequence></BehaviorTree>\n"
-        for k in range(6)
-    ) + '<BehaviorTree ID="T6"><FollowLine name="f"/></BehaviorTree>\n'
+    trees = (
+        "".join(
+            f'<BehaviorTree ID="T{k}"><Sequence name="s">'
+            + "".join(f'<SubTree ID="T{k + 1}" name="u{i}"/>' for i in range(10))
+            + "</Sequence></BehaviorTree>\n"
+            for k in range(6)
+        )
+        + '<BehaviorTree ID="T6"><FollowLine name="f"/></BehaviorTree>\n'
+    )
     started = time.perf_counter()
     lines = diagnostics(tree('<SubTree ID="T0"/>', extra=trees))
     assert time.perf_counter() - started < 5.0
@@ -142,21 +158,26 @@ def test_a_byte_that_is_not_utf8_is_located(tmp_path: Path) -> None:
 
 def test_a_declared_encoding_is_honoured(tmp_path: Path) -> None:
     path = tmp_path / "latin1.xml"
-    path.write_bytes(('<?xml version="1.0" encoding="latin-1"?>\n' + tree('<FollowLine name="café"/>'))
-                     .encode("latin-1"))
+    path.write_bytes(
+        ('<?xml version="1.0" encoding="latin-1"?>\n' + tree('<FollowLine name="café"/>')).encode("latin-1")
+    )
     root = load_tree(path)
     assert root.name == "café" and isinstance(root, FollowLine)
     assert main_tree_ports(path) == frozenset()
 
 
 def test_a_declared_encoding_in_a_string_is_honoured_when_building() -> None:
-    root = load_tree_from_string('<?xml version="1.0" encoding="ISO-8859-1"?>\n' + tree('<FollowLine name="é"/>'))
+    root = load_tree_from_string(
+        '<?xml version="1.0" encoding="ISO-8859-1"?>\n' + tree('<FollowLine name="é"/>')
+    )
     assert root.name == "é"
 
 
 def test_a_declared_encoding_nobody_can_read_is_located(tmp_path: Path) -> None:
     path = tmp_path / "enc.xml"
-    path.write_bytes(b'<?xml version="1.0" encoding="no-such-encoding"?>\n' + tree('<FollowLine name="f"/>').encode())
+    path.write_bytes(
+        b'<?xml version="1.0" encoding="no-such-encoding"?>\n' + tree('<FollowLine name="f"/>').encode()
+    )
     (line,) = file_diagnostics(path)
     assert line.startswith(f"{path}:1:") and "no-such-encoding" in line
 
@@ -166,7 +187,9 @@ def test_a_nul_byte_and_an_empty_file_are_named(tmp_path: Path) -> None:
     path.write_bytes(b'<root BTCPP_format="4">\n  \0</root>')
     assert file_diagnostics(path) == [f"{path}:2:3: error: not a text file: it contains a NUL byte"]
     path.write_bytes(b"\n  \n")
-    assert file_diagnostics(path) == [f'{path}:1:1: error: file is empty: a tree file needs <root BTCPP_format="4">']
+    assert file_diagnostics(path) == [
+        f'{path}:1:1: error: file is empty: a tree file needs <root BTCPP_format="4">'
+    ]
 
 
 # ------------------------------------------------------------------------------------ values
@@ -179,7 +202,9 @@ def test_non_finite_numbers_are_refused(value: str) -> None:
 
 def test_a_non_finite_number_in_a_list_or_from_a_key_is_refused() -> None:
     lines = diagnostics(tree('<FollowLine name="f" weights="-3,-1,nan,1,3"/>'))
-    assert lines == ["t.xml:3:1: error: port 'weights' of <FollowLine> must be a finite number, got '-3,-1,nan,1,3'"]
+    assert lines == [
+        "t.xml:3:1: error: port 'weights' of <FollowLine> must be a finite number, got '-3,-1,nan,1,3'"
+    ]
     text = tree('<FollowLine name="f" kp="{gain}"/>')
     text = text.replace('<BehaviorTree ID="Main">', '<BehaviorTree ID="Main" gain="inf">')
     assert diagnostics(text) == [
@@ -188,7 +213,9 @@ def test_a_non_finite_number_in_a_list_or_from_a_key_is_refused() -> None:
 
 
 def test_a_blank_name_is_quoted_as_written() -> None:
-    assert diagnostics(tree('<FollowLine name="  "/>')) == ['t.xml:3:1: error: name="  " is empty (only blanks)']
+    assert diagnostics(tree('<FollowLine name="  "/>')) == [
+        't.xml:3:1: error: name="  " is empty (only blanks)'
+    ]
     assert diagnostics(tree('<FollowLine name=""/>')) == ['t.xml:3:1: error: name="" is empty']
 
 
@@ -237,7 +264,7 @@ def test_a_doctype_is_refused_even_without_entities() -> None:
 
 def test_an_entity_bomb_is_refused_at_its_doctype_before_any_expansion() -> None:
     entities = '<!ENTITY l0 "lol">' + "".join(f'<!ENTITY l{k} "{f"&l{k - 1};" * 10}">' for k in range(1, 10))
-    text = f'<!DOCTYPE root [{entities}]>\n' + tree('<FollowLine name="&l9;"/>')
+    text = f"<!DOCTYPE root [{entities}]>\n" + tree('<FollowLine name="&l9;"/>')
     started = time.perf_counter()
     (line,) = diagnostics(text)
     assert time.perf_counter() - started < 1.0

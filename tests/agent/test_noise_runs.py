@@ -27,7 +27,9 @@ from bt_linebot.sweep import NoiseSourceScale
 REPO = Path(__file__).resolve().parents[2]
 
 
-@pytest.mark.parametrize(("challenge", "seed", "source"), [(3, 2, "slip"), (2, 2, "line_flip"), (3, 19, "line_flip")])
+@pytest.mark.parametrize(
+    ("challenge", "seed", "source"), [(3, 2, "slip"), (2, 2, "line_flip"), (3, 19, "line_flip")]
+)
 @pytest.mark.parametrize("tree", ["seed_agent.xml", "fast_straights.xml"])
 def test_the_run_passes_at_five_times_the_noise(challenge: int, seed: int, source: str, tree: str) -> None:
     # The world as `bt-linebot sweep --noise-scale SOURCE=5` runs it; a fresh agent, as `bt-linebot run`

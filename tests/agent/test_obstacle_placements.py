@@ -85,7 +85,9 @@ CASES = {
     "just before a clockwise curve": oval("cw before", box(STRAIGHT - 0.15), turn=-1),
     "just after a counter-clockwise curve": oval("ccw after", box(STRAIGHT + ARC + 0.15)),
     "just after a clockwise curve": oval("cw after", box(STRAIGHT + ARC + 0.15), turn=-1),
-    "a circle on a curve": oval("circle", f"circle: {{at: {MIDDLE_OF_CURVE:.3f}, offset: 0.0, radius: 0.10}}"),
+    "a circle on a curve": oval(
+        "circle", f"circle: {{at: {MIDDLE_OF_CURVE:.3f}, offset: 0.0, radius: 0.10}}"
+    ),
     "5 cm inside a counter-clockwise curve": oval("ccw inside", box(MIDDLE_OF_CURVE, 0.05)),
     "5 cm outside a counter-clockwise curve": oval("ccw outside", box(MIDDLE_OF_CURVE, -0.05)),
     "5 cm inside a clockwise curve": oval("cw inside", box(MIDDLE_OF_CURVE, -0.05), turn=-1),
@@ -94,8 +96,12 @@ CASES = {
     # corner at the body's left front (the left ranger at its minimum): the wall follower must
     # turn clear of it on the spot, not steer along it nor take it for a corner to drive past.
     "centred on a tight clockwise curve": oval("cw tight", box(MIDDLE_OF_TIGHT_CURVE), -1, TIGHT_RADIUS),
-    "5 cm inside a tight clockwise curve": oval("cw tight inside", box(MIDDLE_OF_TIGHT_CURVE, -0.05), -1, TIGHT_RADIUS),
-    "centred on a tight counter-clockwise curve": oval("ccw tight", box(MIDDLE_OF_TIGHT_CURVE), 1, TIGHT_RADIUS),
+    "5 cm inside a tight clockwise curve": oval(
+        "cw tight inside", box(MIDDLE_OF_TIGHT_CURVE, -0.05), -1, TIGHT_RADIUS
+    ),
+    "centred on a tight counter-clockwise curve": oval(
+        "ccw tight", box(MIDDLE_OF_TIGHT_CURVE), 1, TIGHT_RADIUS
+    ),
 }
 
 
@@ -111,7 +117,9 @@ def test_the_fast_tree_goes_round_an_obstacle_on_a_curve(case: str) -> None:
 
 
 @pytest.mark.parametrize("seed", SEEDS)
-@pytest.mark.parametrize("case", ["centred on a tight clockwise curve", "5 cm inside a tight clockwise curve"])
+@pytest.mark.parametrize(
+    "case", ["centred on a tight clockwise curve", "5 cm inside a tight clockwise curve"]
+)
 def test_the_fast_tree_clears_a_box_inside_a_tight_curve(case: str, seed: int) -> None:
     assert_gone_round(run(CASES[case], seed, FAST_TREE))
 
@@ -129,13 +137,20 @@ def shape(kind: str, size: float, at: float, offset: float = 0.0) -> str:
 
 
 def curve_case(kind: str, size: float, where: str, radius: float, turn: int) -> str:
-    at = {"start": STRAIGHT, "middle": STRAIGHT + math.pi * radius / 2, "end": STRAIGHT + math.pi * radius}[where]
+    at = {"start": STRAIGHT, "middle": STRAIGHT + math.pi * radius / 2, "end": STRAIGHT + math.pi * radius}[
+        where
+    ]
     return oval(f"{kind} {where}", shape(kind, size, at), turn, radius)
 
 
 ANYWHERE = {
     f"{kind} {size} at the {where} of a {'counter-' if turn > 0 else ''}clockwise curve of radius {radius}": (
-        kind, size, where, radius, turn)
+        kind,
+        size,
+        where,
+        radius,
+        turn,
+    )
     for kind, size, where, radius, turn in [
         ("box", 0.20, "start", 0.3, 1),
         ("box", 0.25, "start", 0.3, -1),
@@ -160,12 +175,21 @@ def test_boxes_and_circles_at_the_start_and_end_of_curves_are_gone_round(case: s
     assert_gone_round(run(curve_case(*ANYWHERE[case]), 1))
 
 
-@pytest.mark.parametrize("case", [
-    pytest.param("circle 0.25 at the start of a counter-clockwise curve of radius 0.3", marks=pytest.mark.xfail(
-        strict=True, reason="not solved: the trees confirm the line beyond an obstacle over 10 mm (three flipped "
-        "bits at 5x line flips were taken for it); at the fast tree's speed this rejoin needs under 6 mm")),
-    "box 0.2 at the end of a counter-clockwise curve of radius 0.3",
-])
+@pytest.mark.parametrize(
+    "case",
+    [
+        pytest.param(
+            "circle 0.25 at the start of a counter-clockwise curve of radius 0.3",
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="not solved: the trees confirm the line beyond an obstacle over 10 mm (three flipped "
+                "bits at 5x line flips were taken for it); at the fast tree's speed this rejoin needs "
+                "under 6 mm",
+            ),
+        ),
+        "box 0.2 at the end of a counter-clockwise curve of radius 0.3",
+    ],
+)
 def test_the_fast_tree_goes_round_at_the_start_and_end_of_curves(case: str) -> None:
     assert_gone_round(run(curve_case(*ANYWHERE[case]), 2, FAST_TREE))
 
@@ -207,8 +231,13 @@ def gap_case(kind: str, size: float, where: str, clearance: float) -> str:
         gap_at = GAP_OBSTACLE_AT - size / 2 - clearance - GAP_LENGTH
     else:
         gap_at = GAP_OBSTACLE_AT + size / 2 + clearance
-    return GAP_OVAL.format(name=f"{kind} gap {where}", straight=GAP_STRAIGHT, gap_at=gap_at, gap_length=GAP_LENGTH,
-                           obstacle=shape(kind, size, GAP_OBSTACLE_AT))
+    return GAP_OVAL.format(
+        name=f"{kind} gap {where}",
+        straight=GAP_STRAIGHT,
+        gap_at=gap_at,
+        gap_length=GAP_LENGTH,
+        obstacle=shape(kind, size, GAP_OBSTACLE_AT),
+    )
 
 
 NEAR_A_GAP = {
@@ -252,7 +281,9 @@ def test_an_obstacle_just_after_a_gap_is_gone_round(case: str, seed: int) -> Non
 
 @pytest.mark.parametrize("seed", SEEDS)
 @pytest.mark.parametrize("case", AFTER_A_GAP)
-def test_with_near_gaps_an_obstacle_just_before_a_gap_is_gone_round(case: str, seed: int, tmp_path: Path) -> None:
+def test_with_near_gaps_an_obstacle_just_before_a_gap_is_gone_round(
+    case: str, seed: int, tmp_path: Path
+) -> None:
     # Opt-in (not in the shipped trees): with it on, the fast tree lost a circle at the start of a
     # counter-clockwise curve (seed 2), whose rejoin relied on the sweep kept in the ground history.
     tree = near_gaps_tree(tmp_path, case in HIDDEN_BY_THE_GAP)
@@ -261,13 +292,17 @@ def test_with_near_gaps_an_obstacle_just_before_a_gap_is_gone_round(case: str, s
 
 #: Solved by the shipped seed tree too (since the line beyond is confirmed over 10 mm, not 4).
 SOLVED_AFTER_A_GAP = ("circle 0.2 with a gap 0.45 m after it",)
-_NOT_SOLVED = pytest.mark.xfail(strict=True, reason="not solved by the shipped trees: the rejoin's sweep in the "
-                                "ground history, the search past a line met beside a gap, or the line hidden by "
-                                "the gap (near_gaps and gap_margin are opt-in)")
+_NOT_SOLVED = pytest.mark.xfail(
+    strict=True,
+    reason="not solved by the shipped trees: the rejoin's sweep in the "
+    "ground history, the search past a line met beside a gap, or the line hidden by "
+    "the gap (near_gaps and gap_margin are opt-in)",
+)
 
 
-@pytest.mark.parametrize("case", [c if c in SOLVED_AFTER_A_GAP else pytest.param(c, marks=_NOT_SOLVED)
-                                  for c in AFTER_A_GAP])
+@pytest.mark.parametrize(
+    "case", [c if c in SOLVED_AFTER_A_GAP else pytest.param(c, marks=_NOT_SOLVED) for c in AFTER_A_GAP]
+)
 def test_the_seed_tree_and_an_obstacle_just_before_a_gap(case: str) -> None:
     assert_gone_round(run(gap_case(*NEAR_A_GAP[case]), 1))
 
@@ -276,7 +311,12 @@ def test_the_seed_tree_and_an_obstacle_just_before_a_gap(case: str) -> None:
 # middle of curves both ways, and boxes and circles of 0.15 and 0.25 m on a straight.
 MORE_PLACES = {
     f"{kind} {size} at the {where} of a {'counter-' if turn > 0 else ''}clockwise curve of radius {radius}": (
-        kind, size, where, radius, turn)
+        kind,
+        size,
+        where,
+        radius,
+        turn,
+    )
     for kind, size, where, radius, turn in [
         ("circle", 0.15, "end", 0.3, -1),
         ("circle", 0.20, "end", 0.4, -1),
@@ -286,8 +326,10 @@ MORE_PLACES = {
         ("box", 0.15, "middle", 0.3, -1),
     ]
 }
-ON_A_STRAIGHT = {f"{kind} {size} on a straight": (kind, size) for kind, size in
-                 [("circle", 0.15), ("circle", 0.25), ("box", 0.15), ("box", 0.25)]}
+ON_A_STRAIGHT = {
+    f"{kind} {size} on a straight": (kind, size)
+    for kind, size in [("circle", 0.15), ("circle", 0.25), ("box", 0.15), ("box", 0.25)]
+}
 
 
 def more_text(case: str) -> str:
@@ -303,15 +345,26 @@ def test_circles_at_curve_ends_and_obstacles_on_straights_are_gone_round(case: s
     assert_gone_round(run(more_text(case), seed))
 
 
-@pytest.mark.parametrize("case", [c for c in [*MORE_PLACES, *ON_A_STRAIGHT]
-                                  if c != "circle 0.15 at the end of a clockwise curve of radius 0.3"])
+@pytest.mark.parametrize(
+    "case",
+    [
+        c
+        for c in [*MORE_PLACES, *ON_A_STRAIGHT]
+        if c != "circle 0.15 at the end of a clockwise curve of radius 0.3"
+    ],
+)
 def test_the_fast_tree_goes_round_circles_at_curve_ends_and_obstacles_on_straights(case: str) -> None:
     assert_gone_round(run(more_text(case), 3, FAST_TREE))
 
 
-@pytest.mark.xfail(strict=True, reason="not solved: met coming off the curve, the small circle stays out of the "
-                   "front ranger's single ray until it reads its minimum (8 cm), and the fast tree, not slowed "
-                   "down (nothing seen under slow_range), touches it while stopping")
+@pytest.mark.xfail(
+    strict=True,
+    reason="not solved: met coming off the curve, the small circle stays out of the "
+    "front ranger's single ray until it reads its minimum (8 cm), and the fast tree, not slowed "
+    "down (nothing seen under slow_range), touches it while stopping",
+)
 @pytest.mark.parametrize("seed", [1, 2])
 def test_the_fast_tree_and_a_small_circle_at_the_end_of_a_tight_clockwise_curve(seed: int) -> None:
-    assert_gone_round(run(more_text("circle 0.15 at the end of a clockwise curve of radius 0.3"), seed, FAST_TREE))
+    assert_gone_round(
+        run(more_text("circle 0.15 at the end of a clockwise curve of radius 0.3"), seed, FAST_TREE)
+    )

@@ -93,11 +93,14 @@ def random_tree(seed: int, script: Script) -> py_trees.behaviour.Behaviour:
         if kind == "sequence":
             return py_trees.composites.Sequence(name=name, memory=rng.random() < 0.5, children=children)
         if kind == "parallel":
-            policy = rng.choice((
-                ParallelPolicy.SuccessOnOne(), ParallelPolicy.SuccessOnAll(synchronise=False),
-                ParallelPolicy.SuccessOnAll(synchronise=True),
-                ParallelPolicy.SuccessOnSelected(children=children[:1], synchronise=rng.random() < 0.5),
-            ))
+            policy = rng.choice(
+                (
+                    ParallelPolicy.SuccessOnOne(),
+                    ParallelPolicy.SuccessOnAll(synchronise=False),
+                    ParallelPolicy.SuccessOnAll(synchronise=True),
+                    ParallelPolicy.SuccessOnSelected(children=children[:1], synchronise=rng.random() < 0.5),
+                )
+            )
             return py_trees.composites.Parallel(name=name, policy=policy, children=children)
         return py_trees.decorators.Inverter(name=name, child=children[0])
 

@@ -144,7 +144,9 @@ def test_turn_around_then_lap_back_and_stop():
 
 def test_the_fast_tree_passes_the_same_gap_loop():
     extra = "  gaps:\n    - {at: 0.5, length: 0.25}\n"
-    result = run(OVAL.format(name="gap", extra=extra, goal=ONE_LAP), tree=REPO / "trees" / "fast_straights.xml")
+    result = run(
+        OVAL.format(name="gap", extra=extra, goal=ONE_LAP), tree=REPO / "trees" / "fast_straights.xml"
+    )
     assert failures(result) == []
 
 

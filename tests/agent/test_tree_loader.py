@@ -40,7 +40,9 @@ def find(root: py_trees.behaviour.Behaviour, cls: type) -> object:
 
 # ------------------------------------------------------------------ what builds
 def test_constant_ports_are_converted_to_the_port_type():
-    root = load_tree_from_string(tree('<FollowLine name="follow" kp="19" base_speed="55.5" weights="-2,-1,0,1,2"/>'))
+    root = load_tree_from_string(
+        tree('<FollowLine name="follow" kp="19" base_speed="55.5" weights="-2,-1,0,1,2"/>')
+    )
     node = find(root, FollowLine)
     node.load_ports()
     assert node.p.kp == 19.0 and isinstance(node.p.kp, float)
@@ -86,7 +88,9 @@ def test_composites_decorators_and_subtrees_build():
 
 
 def test_a_single_tree_needs_no_main_tree_attribute():
-    node = load_tree_from_string('<root BTCPP_format="4"><BehaviorTree ID="Only"><FollowLine name="f"/></BehaviorTree></root>')
+    node = load_tree_from_string(
+        '<root BTCPP_format="4"><BehaviorTree ID="Only"><FollowLine name="f"/></BehaviorTree></root>'
+    )
     assert isinstance(node, FollowLine)
 
 
@@ -101,8 +105,10 @@ def test_the_shipped_trees_load(name):
 
 # ------------------------------------------------------------------ located errors
 def test_an_unclosed_element_is_reported_where_it_was_opened_and_where_its_parent_closed():
-    text = ('<root BTCPP_format="4">\n  <BehaviorTree ID="Main">\n    <FollowLine name="x">\n'
-            '  </BehaviorTree>\n</root>\n')
+    text = (
+        '<root BTCPP_format="4">\n  <BehaviorTree ID="Main">\n    <FollowLine name="x">\n'
+        "  </BehaviorTree>\n</root>\n"
+    )
     (message,) = errors(text)
     assert message == (
         't.xml:3:5: error: <FollowLine name="x"> is never closed: the </BehaviorTree> at 4:3 closes '
@@ -112,8 +118,10 @@ def test_an_unclosed_element_is_reported_where_it_was_opened_and_where_its_paren
 
 def test_an_element_open_at_the_end_of_the_file_is_reported_where_it_was_opened():
     (message,) = errors('<root BTCPP_format="4">\n  <BehaviorTree ID="Main">\n    <FollowLine name="x"/>\n')
-    assert message == ('t.xml:2:3: error: <BehaviorTree ID="Main"> is never closed: the file ends at 4:1 '
-                       'before its </BehaviorTree>')
+    assert message == (
+        't.xml:2:3: error: <BehaviorTree ID="Main"> is never closed: the file ends at 4:1 '
+        "before its </BehaviorTree>"
+    )
 
 
 def test_a_closing_tag_that_matches_nothing_open_is_malformed_xml():
@@ -147,8 +155,16 @@ def test_wrong_number_of_weights():
 
 
 def test_an_unknown_subtree_id():
-    (message,) = errors(tree('<SubTree ID="WallFolow" name="w"/>', extra='  <BehaviorTree ID="WallFollow"><FollowWall name="f"/></BehaviorTree>\n'))
-    assert message == "t.xml:3:5: error: <SubTree ID=\"WallFolow\"> names no <BehaviorTree> (did you mean 'WallFollow'?)"
+    (message,) = errors(
+        tree(
+            '<SubTree ID="WallFolow" name="w"/>',
+            extra='  <BehaviorTree ID="WallFollow"><FollowWall name="f"/></BehaviorTree>\n',
+        )
+    )
+    assert (
+        message
+        == "t.xml:3:5: error: <SubTree ID=\"WallFolow\"> names no <BehaviorTree> (did you mean 'WallFollow'?)"
+    )
 
 
 def test_an_unknown_subtree_port():
@@ -167,12 +183,23 @@ def test_a_subtree_that_includes_itself():
 @pytest.mark.parametrize(
     ("text", "expected"),
     [
-        ('<tree BTCPP_format="4"/>', "t.xml:1:1: error: the document element must be <root BTCPP_format=\"4\">, not <tree>"),
-        ('<root><BehaviorTree ID="M"><FollowLine/></BehaviorTree></root>', "t.xml:1:1: error: <root> needs BTCPP_format=\"4\""),
-        ('<root BTCPP_format="3"><BehaviorTree ID="M"><FollowLine/></BehaviorTree></root>', "t.xml:1:1: error: BTCPP_format=\"3\" is not supported"),
-        ('<root BTCPP_format="4" main_tree_to_execute="Mian"><BehaviorTree '
-         'ID="Main"><FollowLine/></BehaviorTree></root>',
-         "t.xml:1:1: error: main_tree_to_execute=\"Mian\" names no <BehaviorTree> (did you mean 'Main'?)"),
+        (
+            '<tree BTCPP_format="4"/>',
+            't.xml:1:1: error: the document element must be <root BTCPP_format="4">, not <tree>',
+        ),
+        (
+            '<root><BehaviorTree ID="M"><FollowLine/></BehaviorTree></root>',
+            't.xml:1:1: error: <root> needs BTCPP_format="4"',
+        ),
+        (
+            '<root BTCPP_format="3"><BehaviorTree ID="M"><FollowLine/></BehaviorTree></root>',
+            't.xml:1:1: error: BTCPP_format="3" is not supported',
+        ),
+        (
+            '<root BTCPP_format="4" main_tree_to_execute="Mian"><BehaviorTree '
+            'ID="Main"><FollowLine/></BehaviorTree></root>',
+            "t.xml:1:1: error: main_tree_to_execute=\"Mian\" names no <BehaviorTree> (did you mean 'Main'?)",
+        ),
     ],
 )
 def test_a_wrong_root(text, expected):
@@ -194,11 +221,15 @@ def test_the_timeout_takes_bt_cpp_milliseconds_not_py_trees_seconds():
 
 def test_an_undefined_key_is_not_a_silent_default():
     (message,) = errors(tree('<TurnAround name="turn" laps_before_turn="{laps}"/>'))
-    assert message.startswith("t.xml:3:5: error: port 'laps_before_turn' of <TurnAround> refers to {laps}, which nothing defines")
+    assert message.startswith(
+        "t.xml:3:5: error: port 'laps_before_turn' of <TurnAround> refers to {laps}, which nothing defines"
+    )
 
 
 def test_a_mission_input_the_tree_does_not_declare():
-    (message,) = errors(tree('<FollowLine name="f"/>', attrs=' laps_total="2"'), input_mappings={"laps_totl": "2"})
+    (message,) = errors(
+        tree('<FollowLine name="f"/>', attrs=' laps_total="2"'), input_mappings={"laps_totl": "2"}
+    )
     assert message.startswith("t.xml:2:3: error: the mission input 'laps_totl' is not a port of tree 'Main'")
     assert "did you mean 'laps_total'?" in message
 
@@ -217,14 +248,18 @@ def test_composite_and_decorator_attributes_are_checked():
 
 
 def test_several_problems_are_reported_at_once_each_at_its_line():
-    text = tree('<Sequence name="s" memory="false">\n      <FolowLine name="a"/>\n      <FollowLine '
-                'name="b" kp="x"/>\n    </Sequence>')
+    text = tree(
+        '<Sequence name="s" memory="false">\n      <FolowLine name="a"/>\n      <FollowLine '
+        'name="b" kp="x"/>\n    </Sequence>'
+    )
     messages = errors(text)
     assert [m.split(": error")[0] for m in messages] == ["t.xml:4:7", "t.xml:5:7"]
 
 
 def test_sibling_names_must_differ():
-    (message,) = errors(tree('<Sequence name="s" memory="false"><FollowLine name="a"/><GapCrossing name="a"/></Sequence>'))
+    (message,) = errors(
+        tree('<Sequence name="s" memory="false"><FollowLine name="a"/><GapCrossing name="a"/></Sequence>')
+    )
     assert "both named 'a'" in message
 
 
@@ -241,11 +276,15 @@ def test_the_command_line_reports_a_bad_tree_and_exits_2(tmp_path, capsys):
     bad.write_text(tree('<FollowLine name="follow" kp="fast"/>'))
     status = main(["run", str(REPO / "scenarios" / "challenge3.yaml"), "--tree", str(bad), "--quiet"])
     assert status == 2
-    assert f"{bad}:3:5: error: port 'kp' of <FollowLine> expects a number, got 'fast'" in capsys.readouterr().err
+    assert (
+        f"{bad}:3:5: error: port 'kp' of <FollowLine> expects a number, got 'fast'" in capsys.readouterr().err
+    )
 
 
 def test_groot_node_models_are_ignored():
-    text = tree('<FollowLine name="f"/>', extra='  <TreeNodesModel><Action ID="FollowLine"/></TreeNodesModel>\n')
+    text = tree(
+        '<FollowLine name="f"/>', extra='  <TreeNodesModel><Action ID="FollowLine"/></TreeNodesModel>\n'
+    )
     assert isinstance(load_tree_from_string(text), FollowLine)
 
 

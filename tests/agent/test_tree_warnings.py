@@ -68,8 +68,13 @@ def test_a_node_that_never_fails_shadows_every_node_after_it(tmp_path: Path) -> 
     ]
 
 
-def test_the_tree_command_prints_warnings_and_exits_0(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_the_tree_command_prints_warnings_and_exits_0(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     path = tree(tmp_path, SEED.replace(GAP, "").replace(CURVE, GAP + CURVE))
     assert main(["tree", str(path)]) == 0
     err = capsys.readouterr().err
-    assert err.startswith(f"{path}:") and ": warning: `tight-curve recovery` (TightCurveRecovery) can never run" in err
+    assert (
+        err.startswith(f"{path}:")
+        and ": warning: `tight-curve recovery` (TightCurveRecovery) can never run" in err
+    )

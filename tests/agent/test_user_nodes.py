@@ -41,15 +41,31 @@ def test_a_node_from_a_file_outside_the_repository_drives_a_run_from_xml(outside
 
 
 def test_run_with_nodes_on_the_command_line(outside, capsys):
-    status = main(["run", str(SCENARIOS / "challenge1.yaml"), "--tree", str(outside / "gentle_seed_agent.xml"),
-                   "--nodes", str(outside / "gentle_start.py"), "--quiet", "--json", "-"])
+    status = main(
+        [
+            "run",
+            str(SCENARIOS / "challenge1.yaml"),
+            "--tree",
+            str(outside / "gentle_seed_agent.xml"),
+            "--nodes",
+            str(outside / "gentle_start.py"),
+            "--quiet",
+            "--json",
+            "-",
+        ]
+    )
     assert status == 0
     assert '"passed": true' in capsys.readouterr().out
 
 
 def test_the_tutorial_s_own_test_passes_where_a_user_would_run_it(outside):
-    done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "test_gentle_start.py"],
-                          cwd=outside, capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "test_gentle_start.py"],
+        cwd=outside,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert done.returncode == 0, done.stdout + done.stderr
     assert "3 passed" in done.stdout
 
@@ -61,12 +77,18 @@ def test_docs_agent_md_shows_the_example_files_as_they_are():
 
 
 def test_tree_and_models_know_the_user_node(outside, capsys):
-    assert main(["tree", str(outside / "gentle_seed_agent.xml"), "--nodes", str(outside / "gentle_start.py")]) == 0
+    assert (
+        main(["tree", str(outside / "gentle_seed_agent.xml"), "--nodes", str(outside / "gentle_start.py")])
+        == 0
+    )
     assert "gentle start · ramp_time = 1, start_scale = 0.3" in capsys.readouterr().out
     assert main(["models", "--nodes", str(outside / "gentle_start.py")]) == 0
     out = capsys.readouterr().out
     assert '<Action ID="GentleStart">' in out
-    assert '<input_port name="ramp_time" type="double" default="1.0">Seconds (sim time) to reach full commands.' in out
+    assert (
+        '<input_port name="ramp_time" type="double" default="1.0">Seconds (sim time) to reach full commands.'
+        in out
+    )
 
 
 def test_without_nodes_the_tree_s_user_node_is_unknown(outside, capsys):
@@ -91,7 +113,10 @@ from py_trees.ports import PortInformation
 
 
 def test_rule_breaking_nodes_get_located_errors_in_their_own_file(tmp_path):
-    messages = bad_nodes(tmp_path, HEAD + '''\
+    messages = bad_nodes(
+        tmp_path,
+        HEAD
+        + """\
 class NoName(LinebotBehaviour):
     INPUT_PORTS = {}
 
@@ -122,7 +147,8 @@ class Untyped(LinebotBehaviour):
 
 class NoStep(LinebotBehaviour):
     INPUT_PORTS = {}
-''')
+""",
+    )
     assert messages == [
         "bad_nodes.py:8:1: error: NoName.__init__ must take name= and pass it on "
         "(super().__init__(name=name)): every node in a tree is named",
@@ -137,21 +163,29 @@ class NoStep(LinebotBehaviour):
 
 
 def test_a_node_named_like_a_built_in_one_is_refused(tmp_path):
-    (message,) = bad_nodes(tmp_path, HEAD + '''\
+    (message,) = bad_nodes(
+        tmp_path,
+        HEAD
+        + """\
 class FollowLine(LinebotBehaviour):
     INPUT_PORTS = {}
 
     def step(self):
         return Status.SUCCESS
-''')
-    assert message == ('bad_nodes.py:5:1: error: node <FollowLine> is already defined in bt_linebot: give the class '
-                       'another name (or set TAG = "...")')
+""",
+    )
+    assert message == (
+        "bad_nodes.py:5:1: error: node <FollowLine> is already defined in bt_linebot: give the class "
+        'another name (or set TAG = "...")'
+    )
 
 
 def test_a_node_file_that_fails_to_import_is_located_at_the_failing_line(tmp_path):
     (message,) = bad_nodes(tmp_path, HEAD + "import no_such_module_here\n")
-    assert message == ("bad_nodes.py:5:1: error: cannot import the node file: ModuleNotFoundError: "
-                       "No module named 'no_such_module_here'")
+    assert message == (
+        "bad_nodes.py:5:1: error: cannot import the node file: ModuleNotFoundError: "
+        "No module named 'no_such_module_here'"
+    )
 
 
 def test_a_missing_node_file_is_a_located_error_on_the_command_line(tmp_path, capsys):
@@ -174,9 +208,23 @@ def test_packages_register_nodes_under_the_entry_point_group(outside, monkeypatc
 
 
 def test_sweep_loads_the_user_nodes_in_its_workers(outside, capsys):
-    status = main(["sweep", str(SCENARIOS / "challenge1.yaml"), "--tree", str(outside / "gentle_seed_agent.xml"),
-                   "--nodes", str(outside / "gentle_start.py"), "--seeds", "1", "--workers", "1",
-                   "--results", str(outside / "results.jsonl"), "--quiet"])
+    status = main(
+        [
+            "sweep",
+            str(SCENARIOS / "challenge1.yaml"),
+            "--tree",
+            str(outside / "gentle_seed_agent.xml"),
+            "--nodes",
+            str(outside / "gentle_start.py"),
+            "--seeds",
+            "1",
+            "--workers",
+            "1",
+            "--results",
+            str(outside / "results.jsonl"),
+            "--quiet",
+        ]
+    )
     assert status == 0, capsys.readouterr()
     import json
 
@@ -185,6 +233,17 @@ def test_sweep_loads_the_user_nodes_in_its_workers(outside, capsys):
 
 
 def test_sweep_passes_a_challenge_s_mission_to_trees_that_declare_it_in_their_model(tmp_path, capsys):
-    status = main(["sweep", str(SCENARIOS / "challenge3.yaml"), "--seeds", "1", "--workers", "1",
-                   "--results", str(tmp_path / "results.jsonl"), "--quiet"])
+    status = main(
+        [
+            "sweep",
+            str(SCENARIOS / "challenge3.yaml"),
+            "--seeds",
+            "1",
+            "--workers",
+            "1",
+            "--results",
+            str(tmp_path / "results.jsonl"),
+            "--quiet",
+        ]
+    )
     assert status == 0, capsys.readouterr()

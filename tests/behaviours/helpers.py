@@ -48,7 +48,9 @@ def tick(node: py_trees.behaviour.Behaviour) -> py_trees.common.Status:
     return node.status
 
 
-def spin(board: Board, node: py_trees.behaviour.Behaviour, omega: float, steps: int, dt: float = 0.01) -> None:
+def spin(
+    board: Board, node: py_trees.behaviour.Behaviour, omega: float, steps: int, dt: float = 0.01
+) -> None:
     """Tick ``node`` ``steps`` times while the odometry heading turns at ``omega`` rad/s."""
     import math
 
@@ -70,7 +72,9 @@ def advance(board: Board, metres: float, v: float = 0.25) -> None:
     board[keys.SPEED] = (v, 0.0)
 
 
-def spin_until_done(board: Board, node: py_trees.behaviour.Behaviour, omega: float, limit: int = 1000) -> float:
+def spin_until_done(
+    board: Board, node: py_trees.behaviour.Behaviour, omega: float, limit: int = 1000
+) -> float:
     """Spin (see :func:`spin`) until ``node`` stops running; return the heading change in radians."""
     turned = 0.0
     for _ in range(limit):

@@ -16,7 +16,9 @@ def test_copies_the_command(board, make_node):
     assert board[keys.OUTPUT] == (42.0, -17.5)
 
 
-@pytest.mark.parametrize(("command", "output"), [((250.0, -513.0), (100.0, -100.0)), ((101.0, 99.0), (100.0, 99.0))])
+@pytest.mark.parametrize(
+    ("command", "output"), [((250.0, -513.0), (100.0, -100.0)), ((101.0, 99.0), (100.0, 99.0))]
+)
 def test_clips_to_the_robots_range(board, make_node, command, output):
     node = make_node("ApplyMotors")
     board[keys.COMMAND] = command

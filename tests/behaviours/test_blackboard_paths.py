@@ -97,7 +97,11 @@ def test_a_node_set_up_under_an_activity_stream_is_tracked_under_its_own_name(bo
         node.tick_once()
         stream = py_trees.blackboard.Blackboard.activity_stream
         assert stream is not None
-        mine = {(item.key, item.activity_type) for item in stream.data if item.client_name == "node under test/keys"}
+        mine = {
+            (item.key, item.activity_type)
+            for item in stream.data
+            if item.client_name == "node under test/keys"
+        }
     finally:
         py_trees.blackboard.Blackboard.disable_activity_stream()
     assert (keys.LINE, "READ") in mine

@@ -191,17 +191,24 @@ def test_a_curve_that_begins_under_the_obstacle_is_accepted_within_bend(board, m
     # 0.35 m ahead and 0.15 m right: on an arc of radius 0.48 m turning right (the line beyond a box
     # at the start of a clockwise curve), crossed heading east: 45 degrees clockwise of the robot.
     met_on_a_straight(board)
-    assert confirm(board, make_node("FindRememberedLine"), 0.35, -0.15, 0.0) is Status.FAILURE  # the tangent only
+    assert (
+        confirm(board, make_node("FindRememberedLine"), 0.35, -0.15, 0.0) is Status.FAILURE
+    )  # the tangent only
     met_on_a_straight(board)
     assert confirm(board, make_node("FindRememberedLine", bend="5"), 0.35, -0.15, 0.0) is Status.SUCCESS
-    assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(-0.5 * math.pi)  # admitted by bend only: square across
+    assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(
+        -0.5 * math.pi
+    )  # admitted by bend only: square across
 
 
 def test_a_line_crossed_the_wrong_way_runs_toward_the_obstacle(board, make_node):
     # The same place, crossed heading west-south-west: the arc there would run nearly opposite the
     # robot (125 degrees anticlockwise of it), as the other line of an obstacle over two lines does.
     met_on_a_straight(board)
-    assert confirm(board, make_node("FindRememberedLine", bend="5"), 0.35, -0.15, math.radians(-170)) is Status.FAILURE
+    assert (
+        confirm(board, make_node("FindRememberedLine", bend="5"), 0.35, -0.15, math.radians(-170))
+        is Status.FAILURE
+    )
 
 
 def test_the_other_of_two_parallel_lines_crossed_steeply_is_not_the_one(board, make_node):
@@ -210,7 +217,10 @@ def test_the_other_of_two_parallel_lines_crossed_steeply_is_not_the_one(board, m
     # (radius 0.65 m) puts a line there running 130 degrees clockwise of the robot: only the bend
     # places it, and that steep a crossing is not a curve that began under the obstacle (55-100).
     met_on_a_straight(board)
-    assert confirm(board, make_node("FindRememberedLine", bend="5"), 0.55, -0.30, math.radians(75)) is Status.FAILURE
+    assert (
+        confirm(board, make_node("FindRememberedLine", bend="5"), 0.55, -0.30, math.radians(75))
+        is Status.FAILURE
+    )
     met_on_a_straight(board)  # the limit for lines the measured arcs place is wider: this one passed it
     node = make_node("FindRememberedLine", bend="5", bend_max_crossing="135")
     assert confirm(board, node, 0.55, -0.30, math.radians(75)) is Status.SUCCESS
@@ -241,7 +251,11 @@ def test_the_match_does_not_depend_on_which_way_the_map_is_drawn(board, make_nod
     node = make_node("FindRememberedLine", bend="5")
     assert confirm(board, node, *turned_by(angle, on_the_curve(1.4)), math.pi + angle) is Status.SUCCESS
     assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(1.4 + angle, abs=0.05)
-    for point, heading in (((0.50, -0.20), math.pi / 2), ((-0.20, 0.0), math.pi / 2), ((0.15, 0.0), math.pi / 2)):
+    for point, heading in (
+        ((0.50, -0.20), math.pi / 2),
+        ((-0.20, 0.0), math.pi / 2),
+        ((0.15, 0.0), math.pi / 2),
+    ):
         met_turned()  # right of the tangent, behind the meeting point, short of min_ahead
         node = make_node("FindRememberedLine")
         assert confirm(board, node, *turned_by(angle, point), heading + angle) is Status.FAILURE
@@ -263,19 +277,27 @@ def test_on_a_straight_a_line_left_of_the_tangent_is_not_the_one(board, make_nod
     met_on_a_straight(board)
     assert confirm(board, make_node("FindRememberedLine"), 0.60, 0.15, math.pi / 2) is Status.FAILURE
     met_on_a_straight(board)
-    assert confirm(board, make_node("FindRememberedLine", bend="5"), 0.60, 0.15, math.pi / 2) is Status.SUCCESS
+    assert (
+        confirm(board, make_node("FindRememberedLine", bend="5"), 0.60, 0.15, math.pi / 2) is Status.SUCCESS
+    )
     assert board[keys.OBSTACLE_LINE_HEADING] == pytest.approx(0.0)  # admitted by bend only: square across
 
 
 def test_the_bar_right_over_the_meeting_point_is_not_the_line(board, make_node):
     met_on_a_straight(board)
-    assert confirm(board, make_node("FindRememberedLine", min_ahead="0"), 0.0, 0.0, -math.pi / 2) is Status.FAILURE
+    assert (
+        confirm(board, make_node("FindRememberedLine", min_ahead="0"), 0.0, 0.0, -math.pi / 2)
+        is Status.FAILURE
+    )
 
 
 def test_armed_from_the_min_corners_th_corner(board, make_node):
     met_heading_west(board)
     board[keys.OBSTACLE_CORNERS] = 1
-    assert confirm(board, make_node("FindRememberedLine", min_corners="1"), -0.20, 1.21, -math.pi / 2) is Status.SUCCESS
+    assert (
+        confirm(board, make_node("FindRememberedLine", min_corners="1"), -0.20, 1.21, -math.pi / 2)
+        is Status.SUCCESS
+    )
 
 
 def test_a_line_on_the_measured_arc_may_be_crossed_up_to_max_crossing(board, make_node):
@@ -336,7 +358,9 @@ def test_confirmed_after_exactly_confirm_distance(board, make_node):
 
 
 # ------------------------------------------------------------------ a gap just beyond the obstacle
-def cross_southward(board, node, x: float, lit=lambda y: False, heading: float = -math.pi / 2) -> list[Status]:
+def cross_southward(
+    board, node, x: float, lit=lambda y: False, heading: float = -math.pi / 2
+) -> list[Status]:
     """Move the bar south across y = 1.20 (the remembered line, met heading west) at ``x``, every 5 mm."""
     statuses = []
     for i in range(31):
@@ -371,8 +395,9 @@ def test_a_line_found_is_not_a_gap(board, make_node):
     assert board[keys.OBSTACLE_GAP] is False
 
 
-@pytest.mark.parametrize("case", ["off", "behind the meeting point", "crossed the wrong way", "on a curve",
-                                  "a line seen near"])
+@pytest.mark.parametrize(
+    "case", ["off", "behind the meeting point", "crossed the wrong way", "on a curve", "a line seen near"]
+)
 def test_no_gap_where_the_line_cannot_be_one(board, make_node, case: str):
     ports = {"gap_margin": "0.0" if case == "off" else "0.03"}
     if case == "a line seen near":

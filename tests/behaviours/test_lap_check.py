@@ -101,8 +101,13 @@ def test_a_line_crossed_another_way_is_a_cross_not_the_start_line(board, make_no
     """A diagonal crossing (45/135 degrees), a bar on a side of the track or the start line crossed the
     wrong way: not a lap, however close the odometry puts it to the start line."""
     node = make_node("LapCheck")
-    cross_bar(board, x=-0.10 - AHEAD * math.cos(heading), y=-AHEAD * math.sin(heading), heading=heading,
-              travelled=7.0)
+    cross_bar(
+        board,
+        x=-0.10 - AHEAD * math.cos(heading),
+        y=-AHEAD * math.sin(heading),
+        heading=heading,
+        travelled=7.0,
+    )
     tick(node)
     assert board[keys.LAPS] == 0
 
@@ -168,7 +173,9 @@ def test_the_ground_history_moves_with_the_re_anchored_pose(board, make_node):
     # 10 cm of travel along the old heading, then the bar.
     for i in range(20):
         back = 0.10 - 0.005 * i
-        history.push(bits("00100"), x - back * math.cos(heading), y - back * math.sin(heading), 6.38 + 0.005 * i)
+        history.push(
+            bits("00100"), x - back * math.cos(heading), y - back * math.sin(heading), 6.38 + 0.005 * i
+        )
     cross_bar(board, x=x, y=y, heading=heading, travelled=6.5)
     before = history.position_back(0.10)
     assert before is not None
@@ -177,7 +184,10 @@ def test_the_ground_history_moves_with_the_re_anchored_pose(board, make_node):
     assert new_heading == 0.0
     turn = new_heading - heading
     rx, ry = before[0] - x, before[1] - y
-    expected = (new_x + rx * math.cos(turn) - ry * math.sin(turn), new_y + rx * math.sin(turn) + ry * math.cos(turn))
+    expected = (
+        new_x + rx * math.cos(turn) - ry * math.sin(turn),
+        new_y + rx * math.sin(turn) + ry * math.cos(turn),
+    )
     assert history.position_back(0.10) == pytest.approx(expected, abs=1e-9)
     assert expected != pytest.approx(before, abs=1e-3)  # the frame did move
 
@@ -204,8 +214,13 @@ def test_a_sharp_corner_swept_with_flipped_bits_is_not_a_perpendicular_line(boar
 def test_the_heading_must_be_within_30_degrees_of_the_start_lines_normal(board, make_node):
     node = make_node("LapCheck")
     heading = math.radians(40)  # mid-turn out of a corner: not how the start line is crossed
-    cross_bar(board, x=-0.10 - AHEAD * math.cos(heading), y=-AHEAD * math.sin(heading), heading=heading,
-              travelled=7.0)
+    cross_bar(
+        board,
+        x=-0.10 - AHEAD * math.cos(heading),
+        y=-AHEAD * math.sin(heading),
+        heading=heading,
+        travelled=7.0,
+    )
     tick(node)
     assert board[keys.LAPS] == 0
     node = make_node("LapCheck", heading_tolerance="45")

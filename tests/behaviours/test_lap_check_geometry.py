@@ -29,8 +29,9 @@ def bar_over(board, bar: tuple[float, float], heading: float, travelled: float) 
 def test_a_lap_at_a_heading_off_the_start_direction_places_the_bar_by_that_heading(board, make_node):
     # Heading 1 rad (more than snap_heading off; heading_tolerance widened to let it count): the
     # bar, 8 cm ahead along it, is on the start line.
-    node = make_node("LapCheck", start_tolerance="0.05", drift_per_metre="0", heading_tolerance="90",
-                     snap_heading="20")
+    node = make_node(
+        "LapCheck", start_tolerance="0.05", drift_per_metre="0", heading_tolerance="90", snap_heading="20"
+    )
     bar_over(board, START, 1.0, 6.5)
     assert tick(node) is Status.SUCCESS
     assert board[keys.LAPS] == 1

@@ -39,7 +39,9 @@ def test_it_sees_the_environments_arrays_with_encoder_counts_per_period(board, m
     policies.SEEN.clear()
     node = make_node("Policy", callable="behaviours.policies:recording")
     for time, encoders in ((0.0, (100, 90)), (0.01, (120, 100)), (0.02, (150, 101))):
-        board[keys.OBSERVATION] = observation(time=time, line=bits("00100"), ranges=(80, 33, 80), encoders=encoders)
+        board[keys.OBSERVATION] = observation(
+            time=time, line=bits("00100"), ranges=(80, 33, 80), encoders=encoders
+        )
         tick(node)
     first, second, third = policies.SEEN
     assert first["line"].tolist() == [0, 0, 1, 0, 0] and first["line"].dtype == np.int8
@@ -67,7 +69,9 @@ def test_a_callable_in_a_file(board, make_node, tmp_path, monkeypatch):
 def test_a_bad_answer_is_named(board, make_node):
     node = make_node("Policy", callable="behaviours.policies:broken")
     board[keys.OBSERVATION] = observation()
-    with pytest.raises(ValueError, match=r"behaviours.policies:broken must return \(left, right\) or None, got 'fast'"):
+    with pytest.raises(
+        ValueError, match=r"behaviours.policies:broken must return \(left, right\) or None, got 'fast'"
+    ):
         tick(node)
 
 
@@ -75,12 +79,24 @@ def test_a_bad_answer_is_named(board, make_node):
     ("spec", "message"),
     [
         ("nocolon", "port 'callable': expected module:function or file.py:function, got 'nocolon'"),
-        ("no_such_module_xyz:f", "port 'callable': cannot import module 'no_such_module_xyz': ModuleNotFoundError"),
+        (
+            "no_such_module_xyz:f",
+            "port 'callable': cannot import module 'no_such_module_xyz': ModuleNotFoundError",
+        ),
         ("behaviours.policies:missing", "port 'callable': 'behaviours.policies' has no 'missing'"),
-        ("behaviours.policies:NOT_CALLABLE", "port 'callable': behaviours.policies:NOT_CALLABLE is not callable"),
+        (
+            "behaviours.policies:NOT_CALLABLE",
+            "port 'callable': behaviours.policies:NOT_CALLABLE is not callable",
+        ),
         ("nowhere/p.py:f", "port 'callable': no such file 'nowhere/p.py'"),
-        (":proportional", "port 'callable': expected module:function or file.py:function, got ':proportional'"),
-        ("behaviours.policies:", "port 'callable': expected module:function or file.py:function, got 'behaviours.policies:'"),
+        (
+            ":proportional",
+            "port 'callable': expected module:function or file.py:function, got ':proportional'",
+        ),
+        (
+            "behaviours.policies:",
+            "port 'callable': expected module:function or file.py:function, got 'behaviours.policies:'",
+        ),
     ],
 )
 def test_a_callable_that_cannot_be_found_is_a_located_error(spec, message):
@@ -96,8 +112,10 @@ def test_a_callable_that_cannot_be_found_is_a_located_error(spec, message):
 
 
 def test_the_callable_port_is_required():
-    xml = ('<root BTCPP_format="4" main_tree_to_execute="T">'
-           '<BehaviorTree ID="T"><Policy name="p"/></BehaviorTree></root>')
+    xml = (
+        '<root BTCPP_format="4" main_tree_to_execute="T">'
+        '<BehaviorTree ID="T"><Policy name="p"/></BehaviorTree></root>'
+    )
     with pytest.raises(TreeError, match="<Policy> needs its port 'callable' \\(text\\)"):
         load_tree_from_string(xml, source="t.xml")
 
@@ -105,7 +123,9 @@ def test_the_callable_port_is_required():
 def test_a_non_finite_command_is_refused(board, make_node):
     node = make_node("Policy", callable="behaviours.policies:runaway")
     board[keys.OBSERVATION] = observation()
-    with pytest.raises(ValueError, match=r"behaviours.policies:runaway returned non-finite commands \(30.0, inf\)"):
+    with pytest.raises(
+        ValueError, match=r"behaviours.policies:runaway returned non-finite commands \(30.0, inf\)"
+    ):
         tick(node)
 
 

@@ -202,7 +202,10 @@ def test_a_gap_found_beyond_the_obstacle_is_turned_onto_and_no_further(board, ma
     assert board[keys.OBSTACLE_ACTIVE] is False
 
 
-@pytest.mark.parametrize(("line_turn", "command"), [(math.pi / 2, (-40.0, 40.0)), (-math.pi / 2, (40.0, -40.0)), (math.radians(45), (-40.0, 40.0))])
+@pytest.mark.parametrize(
+    ("line_turn", "command"),
+    [(math.pi / 2, (-40.0, 40.0)), (-math.pi / 2, (40.0, -40.0)), (math.radians(45), (-40.0, 40.0))],
+)
 def test_the_way_to_turn_is_the_line_heading_seen_from_the_robots(board, make_node, line_turn, command):
     # Heading north-west (2 rad): a line found running 90 degrees anticlockwise of that turns it left.
     node = make_node("RejoinLine", forward="0")
@@ -261,7 +264,9 @@ def test_a_line_still_under_the_bar_but_moving_fast_across_it_is_turned_onto(boa
     assert 72.0 <= turn_until_given_up(board, node, -1.0) <= 80.0
 
 
-@pytest.mark.parametrize(("line_heading", "right", "low", "high"), [(-30.0, True, 58.0, 80.0), (120.0, False, 100.0, 122.0)])
+@pytest.mark.parametrize(
+    ("line_heading", "right", "low", "high"), [(-30.0, True, 58.0, 80.0), (120.0, False, 100.0, 122.0)]
+)
 def test_a_slanted_line_is_turned_onto_by_its_slant(board, make_node, line_heading, right, low, high):
     # A line 75 degrees clockwise of the heading, crossing the bar from left to right: it runs
     # forward-right (a right turn of about its slant) or backward-left (a left turn of the rest of

@@ -10,8 +10,16 @@ from py_trees.common import Status
 from behaviours.helpers import bits, tick
 from bt_linebot.agent import blackboard_keys as keys
 
-PORTS = {"straight_scale": "1.6", "curve_scale": "1.2", "sharp_scale": "0.8", "curvature": "4",
-         "sharp_curvature": "8", "brake_distance": "0.35", "straight_distance": "0.30", "settle_distance": "0.05"}
+PORTS = {
+    "straight_scale": "1.6",
+    "curve_scale": "1.2",
+    "sharp_scale": "0.8",
+    "curvature": "4",
+    "sharp_curvature": "8",
+    "brake_distance": "0.35",
+    "straight_distance": "0.30",
+    "settle_distance": "0.05",
+}
 STEP = 0.01
 
 

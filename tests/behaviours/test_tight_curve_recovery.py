@@ -94,7 +94,9 @@ def test_no_clear_side_is_not_a_curve(board, make_node):
 def test_a_start_line_crossed_just_before_a_curve_does_not_hide_it(board, make_node):
     # Both outer sensors saw the start line: that weighs on neither side, so the curve just after counts.
     node = make_node("TightCurveRecovery")
-    record(board, ["00100"] * 5 + ["11111"] * 6 + ["00100"] * 5 + ["01100", "11000", "10000", "10000", "00000"])
+    record(
+        board, ["00100"] * 5 + ["11111"] * 6 + ["00100"] * 5 + ["01100", "11000", "10000", "10000", "00000"]
+    )
     assert tick(node) is Status.RUNNING
     assert board[keys.COMMAND][0] < board[keys.COMMAND][1]  # turning left
 

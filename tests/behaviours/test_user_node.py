@@ -82,7 +82,8 @@ def test_the_ends_of_a_ports_range_are_usable(board, make_node, node_file):
 
 def test_a_step_that_returns_no_status_leaves_the_node_invalid(tmp_path, make_node):
     path = tmp_path / "broken.py"
-    path.write_text(textwrap.dedent('''
+    path.write_text(
+        textwrap.dedent("""
         from bt_linebot.agent.behaviours.base import LinebotBehaviour, Status
 
         class Forgetful(LinebotBehaviour):
@@ -90,14 +91,16 @@ def test_a_step_that_returns_no_status_leaves_the_node_invalid(tmp_path, make_no
 
             def step(self) -> Status:
                 return None  # forgot to return a status
-    '''))
+    """)
+    )
     node = make_node("Forgetful", nodes=[str(path)])
     assert tick(node) is Status.INVALID
 
 
 def test_a_node_that_cleans_up_is_told_how_it_ended(tmp_path, make_node):
     path = tmp_path / "tidy.py"
-    path.write_text(textwrap.dedent('''
+    path.write_text(
+        textwrap.dedent("""
         from bt_linebot.agent.behaviours.base import LinebotBehaviour, Status
 
         ENDINGS = []
@@ -110,7 +113,8 @@ def test_a_node_that_cleans_up_is_told_how_it_ended(tmp_path, make_node):
 
             def terminate(self, new_status: Status) -> None:
                 ENDINGS.append(new_status)
-    '''))
+    """)
+    )
     node = make_node("Tidy", nodes=[str(path)])
     tick(node)
     node.stop(Status.INVALID)
@@ -125,17 +129,21 @@ def test_the_ports_describe_themselves(node_file):
     assert not any(info.required for info in ports.values())
 
 
-@pytest.mark.parametrize(("declaration", "refused"), [
-    ('port(float, 0.5, "A gain.")', True),
-    ('port(int, 3, "A count.")', True),
-    ('port(list[float], [1.0], "Gains.")', True),
-    ('port(str, "x", "A name.")', False),
-    ('port(bool, True, "A switch.")', False),
-    ('port(list[str], ["a"], "Names.")', False),
-])
+@pytest.mark.parametrize(
+    ("declaration", "refused"),
+    [
+        ('port(float, 0.5, "A gain.")', True),
+        ('port(int, 3, "A count.")', True),
+        ('port(list[float], [1.0], "Gains.")', True),
+        ('port(str, "x", "A name.")', False),
+        ('port(bool, True, "A switch.")', False),
+        ('port(list[str], ["a"], "Names.")', False),
+    ],
+)
 def test_a_number_needs_a_range(tmp_path, declaration, refused):
     path = tmp_path / "mine.py"
-    path.write_text(textwrap.dedent(f'''
+    path.write_text(
+        textwrap.dedent(f"""
         from bt_linebot.agent.behaviours.base import LinebotBehaviour, Status, port
 
         class Mine(LinebotBehaviour):
@@ -143,7 +151,8 @@ def test_a_number_needs_a_range(tmp_path, declaration, refused):
 
             def step(self) -> Status:
                 return Status.SUCCESS
-    '''))
+    """)
+    )
     if refused:
         with pytest.raises(NodeFileError, match="port 'value' of Mine is a number without a range"):
             load_registry([str(path)], entry_points=False)

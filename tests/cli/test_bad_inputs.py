@@ -183,9 +183,7 @@ def test_exponent_without_a_dot_is_a_number(tmp_path: Path, capsys: pytest.Captu
 
 # ------------------------------------------------------------------------------------ tree XML
 def test_billion_laughs_tree_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    entities = '<!ENTITY l0 "lol">' + "".join(
-        f'<!ENTITY l{k} "{f"&l{k - 1};" * 10}">' for k in range(1, 10)
-    )
+    entities = '<!ENTITY l0 "lol">' + "".join(f'<!ENTITY l{k} "{f"&l{k - 1};" * 10}">' for k in range(1, 10))
     text = (
         f'<?xml version="1.0"?><!DOCTYPE root [{entities}]>'
         '<root BTCPP_format="4" main_tree_to_execute="Main"><BehaviorTree ID="Main">'
@@ -203,7 +201,11 @@ def test_billion_laughs_tree_is_refused(tmp_path: Path, capsys: pytest.CaptureFi
 def test_python_dash_m_reports_bad_input_like_the_command(tmp_path: Path) -> None:
     path = scenario(tmp_path, "track: [1\n")
     done = subprocess.run(
-        [sys.executable, "-m", "bt_linebot", "check", path], capture_output=True, text=True, timeout=60, check=False
+        [sys.executable, "-m", "bt_linebot", "check", path],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
     )
     assert done.returncode == 2
     assert "Traceback" not in done.stderr
@@ -227,10 +229,16 @@ def test_a_fifo_scenario_with_no_writer_is_refused_not_waited_on(tmp_path: Path)
         extra = ["-o", str(tmp_path / "t.png")] if command == "plot" else []
         done = subprocess.run(
             [sys.executable, "-m", "bt_linebot", command, str(fifo), *extra],
-            capture_output=True, text=True, timeout=60, check=False,
+            capture_output=True,
+            text=True,
+            timeout=60,
+            check=False,
         )
         assert done.returncode == 2, command
-        assert done.stderr.splitlines()[-1] == f"{fifo}:0:0: error: is not a regular file (a pipe), not a scenario file"
+        assert (
+            done.stderr.splitlines()[-1]
+            == f"{fifo}:0:0: error: is not a regular file (a pipe), not a scenario file"
+        )
 
 
 @pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
@@ -238,8 +246,12 @@ def test_a_fifo_scenario_with_no_writer_is_refused_not_waited_on(tmp_path: Path)
 def test_a_full_stdout_is_reported_not_a_traceback(argv: list[str]) -> None:
     with open("/dev/full", "w", encoding="utf-8") as full:
         done = subprocess.run(
-            [sys.executable, "-m", "bt_linebot", *argv], stdout=full, stderr=subprocess.PIPE, text=True,
-            timeout=60, check=False,
+            [sys.executable, "-m", "bt_linebot", *argv],
+            stdout=full,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=60,
+            check=False,
         )
     assert "Traceback" not in done.stderr
     assert done.returncode == 2
@@ -252,12 +264,26 @@ def test_a_corner_that_almost_reverses_prints_no_numpy_warning(
     # Found by mutating track2.yaml: GEOS divides by ~0 on the mitre of `turn: -179.9`, and numpy
     # printed two RuntimeWarnings on stderr (not located) although the paint is valid.
     segments = [
-        "straight: 0.5", "arc: {radius: 0.15, angle: 45}", "straight: 1.0", "arc: {radius: 0.15, angle: -45}",
-        "straight: 1.0", "turn: -179.9", "straight: 0.795", "turn: -90", "straight: 1.0",
-        "arc: {radius: 0.15, angle: -45}", "straight: 1.0", "arc: {radius: 0.15, angle: 45}", "straight: 1.0",
-        "turn: 90", "turn: 90", "straight: 0.5",
+        "straight: 0.5",
+        "arc: {radius: 0.15, angle: 45}",
+        "straight: 1.0",
+        "arc: {radius: 0.15, angle: -45}",
+        "straight: 1.0",
+        "turn: -179.9",
+        "straight: 0.795",
+        "turn: -90",
+        "straight: 1.0",
+        "arc: {radius: 0.15, angle: -45}",
+        "straight: 1.0",
+        "arc: {radius: 0.15, angle: 45}",
+        "straight: 1.0",
+        "turn: 90",
+        "turn: 90",
+        "straight: 0.5",
     ]
-    path = scenario(tmp_path, "version: 1\ntrack:\n  closed: false\n  path:\n" + "".join(f"    - {s}\n" for s in segments))
+    path = scenario(
+        tmp_path, "version: 1\ntrack:\n  closed: false\n  path:\n" + "".join(f"    - {s}\n" for s in segments)
+    )
     assert main(["check", path]) == 0
     assert capsys.readouterr().err == ""
 
@@ -279,7 +305,9 @@ def test_empty_file_names(argv: list[str], message: str, capsys: pytest.CaptureF
 
 def test_gaps_over_the_whole_path(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     # Accepted before: a track with no paint left but the start line.
-    text = "version: 1\ntrack:\n  closed: false\n  path: [{straight: 1.0}]\n  gaps: [{at: 0.0, length: 1.0}]\n"
+    text = (
+        "version: 1\ntrack:\n  closed: false\n  path: [{straight: 1.0}]\n  gaps: [{at: 0.0, length: 1.0}]\n"
+    )
     path = scenario(tmp_path, text)
     (line,) = invalid(["check", path], capsys)
     assert line == f"{path}:5:3: error: the gaps cover the whole path: no line is left to follow"
@@ -289,9 +317,18 @@ def test_gaps_over_the_whole_path(tmp_path: Path, capsys: pytest.CaptureFixture[
     ("argv", "message"),
     [
         # argparse kept the last one silently: which seed did the run use?
-        (["run", CHALLENGE, "--seed", "1", "--seed", "2"], "--seed:0:0: error: given twice (1 and 2); give it once"),
-        (["plot", CHALLENGE, "-o", "a.png", "--output", "b.png"], "--output:0:0: error: given twice (a.png and b.png)"),
-        (["tree", CHALLENGE, "--format", "dot", "--format=ascii"], "--format:0:0: error: given twice (dot and ascii)"),
+        (
+            ["run", CHALLENGE, "--seed", "1", "--seed", "2"],
+            "--seed:0:0: error: given twice (1 and 2); give it once",
+        ),
+        (
+            ["plot", CHALLENGE, "-o", "a.png", "--output", "b.png"],
+            "--output:0:0: error: given twice (a.png and b.png)",
+        ),
+        (
+            ["tree", CHALLENGE, "--format", "dot", "--format=ascii"],
+            "--format:0:0: error: given twice (dot and ascii)",
+        ),
     ],
 )
 def test_an_option_given_twice(argv: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:
@@ -302,8 +339,10 @@ def test_an_option_given_twice(argv: list[str], message: str, capsys: pytest.Cap
 def test_plot_of_a_very_long_track(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     # A 300 m track made matplotlib generate thousands of grid ticks (warnings on stderr, ~10 s), and
     # the default 0.5 m spacing drew 600 overlapping labels.
-    text = ("version: 1\ntrack:\n  closed: false\n"
-            "  path: [{straight: 100}, {turn: 90}, {straight: 100}, {straight: 100}]\n")
+    text = (
+        "version: 1\ntrack:\n  closed: false\n"
+        "  path: [{straight: 100}, {turn: 90}, {straight: 100}, {straight: 100}]\n"
+    )
     out = tmp_path / "long.png"
     assert main(["plot", scenario(tmp_path, text), "-o", str(out)]) == 0
     assert capsys.readouterr().err == f"wrote {out}\n"
@@ -326,7 +365,10 @@ def test_scenario_names_are_not_rich_markup(tmp_path: Path, capsys: pytest.Captu
     [
         # The scenario's `seed:` refuses these; --seed accepted them (and numpy took them modulo 2**64?).
         ("9223372036854775808", "--seed:0:0: error: must be < 9223372036854775808 (got 9223372036854775808)"),
-        ("9" * 5000, "--seed:0:0: error: must be < 9223372036854775808 (got 99999999999999999999... (5000 digits))"),
+        (
+            "9" * 5000,
+            "--seed:0:0: error: must be < 9223372036854775808 (got 99999999999999999999... (5000 digits))",
+        ),
         # int() took all three.
         (" 7", "--seed:0:0: error: expected a whole number of digits 0-9, got ' 7'"),
         ("1_000", "--seed:0:0: error: expected a whole number of digits 0-9, got '1_000'"),
@@ -367,7 +409,9 @@ def test_a_tree_that_is_a_device(capsys: pytest.CaptureFixture[str]) -> None:
         (".", ".:0:0: error: is a directory, not a tree file"),
     ],
 )
-def test_tree_command_names_unusable_files(name: str, message: str, capsys: pytest.CaptureFixture[str]) -> None:
+def test_tree_command_names_unusable_files(
+    name: str, message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
     assert invalid(["tree", name], capsys) == [message]
     (line,) = invalid(["run", CHALLENGE, "--tree", name], capsys)
     assert line == message.replace("error: ", "error: --tree: ")
@@ -377,19 +421,27 @@ def test_tree_command_refuses_deep_nesting(tmp_path: Path, capsys: pytest.Captur
     # 800 nested Sequences: a RecursionError traceback.
     body = '<Sequence name="s" memory="true">' * 800 + '<FollowLine name="f"/>' + "</Sequence>" * 800
     path = tmp_path / "deep.xml"
-    path.write_text(f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>', encoding="utf-8")
+    path.write_text(
+        f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>', encoding="utf-8"
+    )
     (line,) = invalid(["tree", str(path)], capsys)
-    assert line.startswith(f"{path}:1:") and line.endswith("error: <Sequence> is nested deeper than 64 levels")
+    assert line.startswith(f"{path}:1:") and line.endswith(
+        "error: <Sequence> is nested deeper than 64 levels"
+    )
 
 
 def test_tree_command_locates_a_bad_byte(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     path = tmp_path / "bin.xml"
     path.write_bytes(b'<root BTCPP_format="4">\n  <\xff/></root>')
-    assert invalid(["tree", str(path)], capsys) == [f"{path}:2:4: error: not a text file: byte 0xff is not valid UTF-8"]
+    assert invalid(["tree", str(path)], capsys) == [
+        f"{path}:2:4: error: not a text file: byte 0xff is not valid UTF-8"
+    ]
 
 
 # ------------------------------------------------------------------------------------ --snapshots
-def test_an_invalid_scenario_leaves_no_snapshot_directory(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_an_invalid_scenario_leaves_no_snapshot_directory(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     # The directory was created before the scenario was read, and stayed behind.
     bad = scenario(tmp_path, "track: [1\n")
     snaps = tmp_path / "snaps" / "deeper"
@@ -409,7 +461,11 @@ def test_a_snapshot_directory_that_cannot_be_created(
     file.write_text("x", encoding="utf-8")
     target = file / "snaps" if under_a_file else file
     (line,) = invalid(["run", CHALLENGE, "--snapshots", str(target)], capsys)
-    reason = f"cannot create directory: {file} is not a directory" if under_a_file else "exists and is not a directory"
+    reason = (
+        f"cannot create directory: {file} is not a directory"
+        if under_a_file
+        else "exists and is not a directory"
+    )
     assert line == f"{target}:0:0: error: --snapshots: {reason}"
 
 
@@ -425,14 +481,18 @@ SCENARIO_AS_TREE = (
 
 
 @pytest.mark.parametrize("command", ["run", "check", "plot"])
-def test_a_tree_given_as_the_scenario_says_so(command: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_tree_given_as_the_scenario_says_so(
+    command: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     tree = str(REPO / "trees" / "seed_agent.xml")
     extra = ["-o", str(tmp_path / "t.png")] if command == "plot" else []
     assert invalid([command, tree, *extra], capsys) == [f"{tree}:1:1: error: {TREE_AS_SCENARIO}"]
 
 
 def test_a_scenario_given_as_the_tree_says_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert invalid(["run", CHALLENGE, "--tree", CHALLENGE], capsys) == [f"{CHALLENGE}:1:1: error: {SCENARIO_AS_TREE}"]
+    assert invalid(["run", CHALLENGE, "--tree", CHALLENGE], capsys) == [
+        f"{CHALLENGE}:1:1: error: {SCENARIO_AS_TREE}"
+    ]
     assert invalid(["tree", CHALLENGE], capsys) == [f"{CHALLENGE}:1:1: error: {SCENARIO_AS_TREE}"]
     named = scenario(tmp_path, f"{TRACK}agent: {{tree: {CHALLENGE}}}\n")
     assert invalid(["run", named], capsys) == [f"{CHALLENGE}:1:1: error: {SCENARIO_AS_TREE}"]

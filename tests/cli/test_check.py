@@ -38,7 +38,17 @@ def test_json_summary(capsys: pytest.CaptureFixture[str]) -> None:
     records = json.loads(capsys.readouterr().out)
     assert [r["name"] for r in records] == ["challenge1", "challenge2", "challenge3", "challenge4"]
     for record in records:
-        required = {"file", "name", "valid", "track_length", "crosses", "gaps", "obstacles", "bounds", "errors"}
+        required = {
+            "file",
+            "name",
+            "valid",
+            "track_length",
+            "crosses",
+            "gaps",
+            "obstacles",
+            "bounds",
+            "errors",
+        }
         assert required <= set(record)
         assert record["valid"] is True and record["errors"] == []
         assert len(record["bounds"]) == 4
@@ -77,7 +87,10 @@ def test_console_script_prints_no_traceback(tmp_path: Path) -> None:
     garbage = tmp_path / "garbage.yaml"
     garbage.write_bytes(b"\x00\x01\x02\xff binary")
     done = subprocess.run(
-        [sys.executable, "-m", "bt_linebot", "check", str(garbage)], capture_output=True, text=True, check=False
+        [sys.executable, "-m", "bt_linebot", "check", str(garbage)],
+        capture_output=True,
+        text=True,
+        check=False,
     )
     assert done.returncode == 2
     assert done.stderr.startswith(f"{garbage}:1:4: error: not a text file: byte 0xff")

@@ -38,7 +38,9 @@ def refused(argv: list[str], capsys: pytest.CaptureFixture[str]) -> list[str]:
 
 def test_json_onto_the_scenario_is_refused_and_the_scenario_kept(files: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     before = (files / "s.yaml").read_bytes()
-    assert refused(["run", "s.yaml", "--json", "s.yaml"], capsys) == [f"s.yaml:0:0: error: --json: this is the scenario{DESTROY}"]
+    assert refused(["run", "s.yaml", "--json", "s.yaml"], capsys) == [
+        f"s.yaml:0:0: error: --json: this is the scenario{DESTROY}"
+    ]
     assert (files / "s.yaml").read_bytes() == before
 
 
@@ -78,9 +80,13 @@ def test_a_link_to_an_input_is_the_input(files: Path, capsys) -> None:  # type: 
     ("option", "name"),
     [("--plot", "s.png"), ("--gif", "s.gif"), ("--html", "s.html"), ("--btlog", "s.btlog")],
 )
-def test_every_picture_and_log_of_run_is_refused_onto_an_input(files: Path, capsys, option: str, name: str) -> None:  # type: ignore[no-untyped-def]
+def test_every_picture_and_log_of_run_is_refused_onto_an_input(
+    files: Path, capsys, option: str, name: str
+) -> None:  # type: ignore[no-untyped-def]
     os.link(files / "s.yaml", files / name)  # the scenario under a name the option accepts
-    assert refused(["run", "s.yaml", option, name], capsys) == [f"{name}:0:0: error: {option}: this is the scenario{DESTROY}"]
+    assert refused(["run", "s.yaml", option, name], capsys) == [
+        f"{name}:0:0: error: {option}: this is the scenario{DESTROY}"
+    ]
     assert (files / "s.yaml").read_text() == "extends: base.yaml\nseed: 2\n"
 
 
@@ -160,7 +166,9 @@ def test_an_interrupted_write_leaves_the_old_file_and_no_partial_one(
     monkeypatch.setattr("bt_linebot.render.output.os.replace", interrupted)
     assert main([part.replace("{out}", out) for part in argv]) == 130
     assert target.read_text() == "the old file"
-    assert sorted(p.name for p in target.parent.iterdir() if p.name.startswith(".")) == []  # no temporary left
+    assert (
+        sorted(p.name for p in target.parent.iterdir() if p.name.startswith(".")) == []
+    )  # no temporary left
     monkeypatch.undo()
     monkeypatch.chdir(files)
     assert main([part.replace("{out}", out) for part in argv]) in (0, 1)

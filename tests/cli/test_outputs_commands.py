@@ -54,20 +54,40 @@ def refused(argv: list[str], capsys: pytest.CaptureFixture[str]) -> list[str]:
     ("argv", "expected"),
     [
         (["--results", "s.yaml"], f"s.yaml:0:0: error: --results: this is a scenario{DESTROY}"),
-        (["--json", "base.yaml"], f"base.yaml:0:0: error: --json: this is a file a scenario extends{DESTROY}"),
-        (["--tree", "tree.xml", "--junit", "tree.xml"], f"tree.xml:0:0: error: --junit: this is a behaviour tree{DESTROY}"),
+        (
+            ["--json", "base.yaml"],
+            f"base.yaml:0:0: error: --json: this is a file a scenario extends{DESTROY}",
+        ),
+        (
+            ["--tree", "tree.xml", "--junit", "tree.xml"],
+            f"tree.xml:0:0: error: --junit: this is a behaviour tree{DESTROY}",
+        ),
         (["--results", "r.jsonl", "--json", "r.jsonl"], f"r.jsonl:0:0: error: --json: --results {TWICE}"),
         (["--json", "out.xml", "--junit", "./out.xml"], f"./out.xml:0:0: error: --junit: --json {TWICE}"),
-        (["--html", "pages", "--json", "pages/index.html"],
-         "pages/index.html:0:0: error: --json: --html pages writes a file of this name; give another "
-         "file name"),
-        (["--html", "pages", "--junit", "pages/runs/a.html"],
-         "pages/runs/a.html:0:0: error: --junit: --html pages/runs writes a file of this name; give "
-         "another file name"),
+        (
+            ["--html", "pages", "--json", "pages/index.html"],
+            "pages/index.html:0:0: error: --json: --html pages writes a file of this name; give another "
+            "file name",
+        ),
+        (
+            ["--html", "pages", "--junit", "pages/runs/a.html"],
+            "pages/runs/a.html:0:0: error: --junit: --html pages/runs writes a file of this name; give "
+            "another file name",
+        ),
     ],
-    ids=["results-scenario", "json-base", "junit-tree", "json-results", "json-junit", "html-index", "html-replay"],
+    ids=[
+        "results-scenario",
+        "json-base",
+        "junit-tree",
+        "json-results",
+        "json-junit",
+        "html-index",
+        "html-replay",
+    ],
 )
-def test_sweep_outputs_are_refused_onto_inputs_and_each_other(files: Path, capsys, argv: list[str], expected: str) -> None:  # type: ignore[no-untyped-def]
+def test_sweep_outputs_are_refused_onto_inputs_and_each_other(
+    files: Path, capsys, argv: list[str], expected: str
+) -> None:  # type: ignore[no-untyped-def]
     (files / "pages" / "runs").mkdir(parents=True)
     assert refused(["sweep", "s.yaml", *argv], capsys) == [expected]
     assert not (files / "r.jsonl").exists() and not (files / "sweep-results.jsonl").exists()
@@ -78,7 +98,9 @@ def test_sweep_html_is_refused_where_it_would_overwrite_an_input(files: Path, ca
     (files / "runs" / "mine.html").write_text("<p>notes</p>")  # harmless: not an input
     os.link(files / "s.yaml", files / "index.html")
     assert refused(["sweep", "s.yaml", "--html", "."], capsys) == [
-        ".:0:0: error: --html: would overwrite a scenario (" + str(files / "s.yaml") + "); give another directory"
+        ".:0:0: error: --html: would overwrite a scenario ("
+        + str(files / "s.yaml")
+        + "); give another directory"
     ]
 
 
@@ -87,21 +109,28 @@ def test_sweep_html_is_refused_where_it_would_overwrite_an_input(files: Path, ca
     ("argv", "expected"),
     [
         (["-o", "tree.xml"], f"tree.xml:0:0: error: -o: this is a behaviour tree{DESTROY}"),
-        (["-o", "t.xml", "--storage", "oval.yaml"], f"oval.yaml:0:0: error: --storage: this is a scenario{DESTROY}"),
-        (["-o", "t.xml", "--storage", "sqlite:///tree.xml"],
-         f"tree.xml:0:0: error: --storage: this is a behaviour tree{DESTROY}"),
+        (
+            ["-o", "t.xml", "--storage", "oval.yaml"],
+            f"oval.yaml:0:0: error: --storage: this is a scenario{DESTROY}",
+        ),
+        (
+            ["-o", "t.xml", "--storage", "sqlite:///tree.xml"],
+            f"tree.xml:0:0: error: --storage: this is a behaviour tree{DESTROY}",
+        ),
         (["-o", "t.xml", "--storage", "t.xml"], f"t.xml:0:0: error: --storage: -o {TWICE}"),
     ],
     ids=["o-tree", "storage-scenario", "storage-url-tree", "storage-o"],
 )
-def test_tune_outputs_are_refused_onto_inputs_and_each_other(files: Path, capsys, argv: list[str], expected: str) -> None:  # type: ignore[no-untyped-def]
+def test_tune_outputs_are_refused_onto_inputs_and_each_other(
+    files: Path, capsys, argv: list[str], expected: str
+) -> None:  # type: ignore[no-untyped-def]
     assert refused(["tune", "oval.yaml", "--tree", "tree.xml", *TUNE, *argv], capsys) == [expected]
 
 
 def test_tune_storage_is_refused_onto_a_file_the_scenario_extends(files: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    assert refused(["tune", "s.yaml", "--tree", "tree.xml", *TUNE, "-o", "t.xml", "--storage", "base.yaml"], capsys) == [
-        f"base.yaml:0:0: error: --storage: this is a file a scenario extends{DESTROY}"
-    ]
+    assert refused(
+        ["tune", "s.yaml", "--tree", "tree.xml", *TUNE, "-o", "t.xml", "--storage", "base.yaml"], capsys
+    ) == [f"base.yaml:0:0: error: --storage: this is a file a scenario extends{DESTROY}"]
 
 
 @pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
@@ -110,7 +139,9 @@ def test_a_storage_that_is_a_pipe_is_refused_not_waited_on(files: Path, capsys, 
     # Optuna read the journal first: a FIFO with no writer blocked `tune` forever (issue 14, point 14).
     name = storage.removeprefix("sqlite:///")
     os.mkfifo(files / name)
-    assert refused(["tune", "oval.yaml", "--tree", "tree.xml", *TUNE, "-o", "t.xml", "--storage", storage], capsys) == [
+    assert refused(
+        ["tune", "oval.yaml", "--tree", "tree.xml", *TUNE, "-o", "t.xml", "--storage", storage], capsys
+    ) == [
         f"{name}:0:0: error: --storage: is not a regular file (a pipe), not a study's storage; give a "
         ".db file or a journal file"
     ]
@@ -121,7 +152,9 @@ def test_a_storage_that_is_a_pipe_is_refused_not_waited_on(files: Path, capsys, 
     ("target", "what"),
     [("s.yaml", "the scenario"), ("base.yaml", "a file the scenario extends")],
 )
-def test_shrink_never_replaces_its_inputs_even_with_force(files: Path, capsys, target: str, what: str) -> None:  # type: ignore[no-untyped-def]
+def test_shrink_never_replaces_its_inputs_even_with_force(
+    files: Path, capsys, target: str, what: str
+) -> None:  # type: ignore[no-untyped-def]
     argv = ["shrink", "s.yaml", "--seed", "2", "--workers", "1", "-o", target, "--force"]
     assert refused(argv, capsys) == [f"{target}:0:0: error: -o: this is {what}{DESTROY}"]
 
@@ -149,7 +182,10 @@ OUTPUTS = [
     (["sweep", "oval.yaml", "--quiet", "--html-all", "--html", "{out}"], "pages/index.html"),
     (["sweep", "oval.yaml", "--quiet", "--html-all", "--html", "{out}"], "pages/runs/*.html"),
     (["tune", "oval.yaml", "--tree", "tree.xml", *TUNE, "--quiet", "-o", "{out}"], "tuned.xml"),
-    (["shrink", "s.yaml", "--seed", "2", "--workers", "1", "--quiet", "--force", "-o", "{out}"], "small.yaml"),
+    (
+        ["shrink", "s.yaml", "--seed", "2", "--workers", "1", "--quiet", "--force", "-o", "{out}"],
+        "small.yaml",
+    ),
     (["models", "-o", "{out}"], "models.xml"),
     (["generate", "--seed", "3", "--count", "1", "--force", "--out", "{out}"], "gen/gen-s3-0000.yaml"),
 ]
@@ -157,7 +193,11 @@ OUTPUTS = [
 
 @pytest.mark.parametrize(("argv", "name"), OUTPUTS, ids=[f"{a[0]} {name}" for a, name in OUTPUTS])
 def test_an_interrupted_write_leaves_the_old_file_and_no_partial_one(
-    files: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str], argv: list[str], name: str
+    files: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+    argv: list[str],
+    name: str,
 ) -> None:
     directory = name.startswith(("pages/", "gen/"))
     out = name.split("/")[0] if directory else name
@@ -184,8 +224,9 @@ def test_an_interrupted_write_leaves_the_old_file_and_no_partial_one(
     assert target.read_bytes() != b"the old file"
 
 
-def test_an_interrupted_sweep_leaves_whole_results_lines_and_resumes(files: Path, monkeypatch: pytest.MonkeyPatch,
-                                                                      capsys: pytest.CaptureFixture[str]) -> None:
+def test_an_interrupted_sweep_leaves_whole_results_lines_and_resumes(
+    files: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
     """The results file is appended, not replaced: Ctrl-C (or a kill in the middle of a line) loses only
     the run it was writing; every line left is a whole record and ``--resume`` runs the rest."""
     from bt_linebot.sweep import results
@@ -208,5 +249,9 @@ def test_an_interrupted_sweep_leaves_whole_results_lines_and_resumes(files: Path
     monkeypatch.setattr(results.ResultsWriter, "write", write)
     assert main([*argv, "--resume", "--json", "-"]) == 0
     lines = (files / "r.jsonl").read_text().splitlines()
-    assert [json.loads(line)["seed"] for line in lines] == [1, 2, 3]  # the cut line dropped, seeds 2-3 run again
+    assert [json.loads(line)["seed"] for line in lines] == [
+        1,
+        2,
+        3,
+    ]  # the cut line dropped, seeds 2-3 run again
     assert json.loads(capsys.readouterr().out)["groups"][0]["runs"] == 3

@@ -42,7 +42,9 @@ def test_svg_output(tmp_path: Path) -> None:
         (["-o", "{tmp}/t.png", "--tick-every", "0"], "--tick-every"),
     ],
 )
-def test_bad_options_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str], message: str) -> None:
+def test_bad_options_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str], message: str
+) -> None:
     argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
     assert main(["plot", str(SCENARIOS[0]), *argv]) == 2
     err = capsys.readouterr().err

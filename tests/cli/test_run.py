@@ -80,7 +80,9 @@ class MiscountingFollower(ProportionalLineFollower):
         return {"laps": 5}
 
 
-def test_an_agent_that_miscounts_its_laps_is_shown_disagreeing(scenario, tmp_path: Path, capsys, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+def test_an_agent_that_miscounts_its_laps_is_shown_disagreeing(
+    scenario, tmp_path: Path, capsys, monkeypatch
+) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.setattr(run_command, "make_agent", lambda world, tree: MiscountingFollower())
     report = tmp_path / "out.json"
     junit = tmp_path / "junit.xml"
@@ -145,7 +147,9 @@ def test_junit_has_one_testcase_per_criterion_with_failures(scenario, tmp_path: 
         (["--junit", "/no/such/dir/out.xml"], "error: --junit: directory '/no/such/dir' does not exist"),
     ],
 )
-def test_invalid_options_exit_2_with_a_located_message(scenario, capsys, extra: list[str], message: str) -> None:  # type: ignore[no-untyped-def]
+def test_invalid_options_exit_2_with_a_located_message(
+    scenario, capsys, extra: list[str], message: str
+) -> None:  # type: ignore[no-untyped-def]
     code = main(["run", str(scenario(TOO_SHORT)), *extra])
     err = capsys.readouterr().err
     assert code == 2
@@ -225,8 +229,10 @@ def test_quiet_prints_only_the_one_line_verdict(scenario, capsys) -> None:  # ty
         "complete at 2 s (expected goal complete within 2 s)\n"
     )
     # Warnings are about the input, like errors: --quiet keeps them (this time limit cannot be met).
-    assert captured.err.endswith(": warning: challenge.time_limit is 2 s, less than the ideal time of 6.1 s (1 lap of "
-                                 "the 3.88 m path at full speed, 0.633 m/s): no robot can finish in time\n")
+    assert captured.err.endswith(
+        ": warning: challenge.time_limit is 2 s, less than the ideal time of 6.1 s (1 lap of "
+        "the 3.88 m path at full speed, 0.633 m/s): no robot can finish in time\n"
+    )
     assert captured.err.count("\n") == 1
 
 
@@ -241,32 +247,51 @@ def test_the_table_is_not_padded_when_stdout_is_not_a_terminal(scenario, capsys)
 
 def test_no_report_holds_nan_or_infinity(scenario, capsys) -> None:  # type: ignore[no-untyped-def]
     # No start line: the distance to it was NaN, and `--json` wrote `"stop_error": NaN` (not JSON).
-    text = "version: 1\ntrack:\n  closed: false\n  start_line: null\n  path: [{straight: 1}]\n" \
-           "robot: {start: {at: 0}}\nchallenge: {time_limit: 1}\n"
+    text = (
+        "version: 1\ntrack:\n  closed: false\n  start_line: null\n  path: [{straight: 1}]\n"
+        "robot: {start: {at: 0}}\nchallenge: {time_limit: 1}\n"
+    )
     assert main(["run", str(scenario(text)), "--json", "-", "--quiet"]) == 1
     out = capsys.readouterr().out
     assert "NaN" not in out and "Infinity" not in out
-    assert json.loads(out, parse_constant=lambda name: pytest.fail(f"{name} in the report"))["metrics"]["stop_error"] is None
+    assert (
+        json.loads(out, parse_constant=lambda name: pytest.fail(f"{name} in the report"))["metrics"][
+            "stop_error"
+        ]
+        is None
+    )
 
 
 def test_the_json_report_turns_any_non_finite_number_into_null() -> None:
     from bt_linebot.referee.report import finite
 
     assert finite({"a": [1.0, float("nan"), {"b": float("-inf")}], "c": 2, "d": "x"}) == {
-        "a": [1.0, None, {"b": None}], "c": 2, "d": "x"}
+        "a": [1.0, None, {"b": None}],
+        "c": 2,
+        "d": "x",
+    }
 
 
 @pytest.mark.parametrize(
     ("argv", "message"),
     [
-        (["--gif", "x.gif", "--gif-width", "50"], "--gif-width:0:0: error: must be a whole number of pixels from 200 "
-                                                  "to 4000, got 50"),
-        (["--gif", "x.gif", "--gif-width", "wide"], "--gif-width:0:0: error: must be a whole number of pixels from "
-                                                    "200 to 4000, got wide"),
-        (["--gif-width", "800"], "--gif-width:0:0: error: sets the width of the --gif animation: give --gif FILE too"),
+        (
+            ["--gif", "x.gif", "--gif-width", "50"],
+            "--gif-width:0:0: error: must be a whole number of pixels from 200 to 4000, got 50",
+        ),
+        (
+            ["--gif", "x.gif", "--gif-width", "wide"],
+            "--gif-width:0:0: error: must be a whole number of pixels from 200 to 4000, got wide",
+        ),
+        (
+            ["--gif-width", "800"],
+            "--gif-width:0:0: error: sets the width of the --gif animation: give --gif FILE too",
+        ),
     ],
 )
-def test_gif_width_is_checked_before_the_run(scenario, tmp_path: Path, capsys, argv: list[str], message: str) -> None:  # type: ignore[no-untyped-def]
+def test_gif_width_is_checked_before_the_run(
+    scenario, tmp_path: Path, capsys, argv: list[str], message: str
+) -> None:  # type: ignore[no-untyped-def]
     argv = [a.replace("x.gif", str(tmp_path / "x.gif")) for a in argv]
     assert main(["run", str(scenario(TOO_SHORT)), *argv]) == 2
     assert capsys.readouterr().err.splitlines() == [message]

@@ -53,10 +53,23 @@ def test_schema_forbids_unknown_keys_everywhere(capsys: pytest.CaptureFixture[st
 def test_schema_names_every_contract_key(capsys: pytest.CaptureFixture[str]) -> None:
     printed = schema(capsys)
     top = set(printed["properties"])
-    assert {"version", "name", "description", "seed", "extends", "track", "obstacles", "robot", "agent",
-            "challenge", "noise"} <= top
+    assert {
+        "version",
+        "name",
+        "description",
+        "seed",
+        "extends",
+        "track",
+        "obstacles",
+        "robot",
+        "agent",
+        "challenge",
+        "noise",
+    } <= top
     defs = printed["$defs"]
-    assert {"line_width", "start", "path", "closed", "start_line", "gaps", "marks"} <= set(defs["Track"]["properties"])
+    assert {"line_width", "start", "path", "closed", "start_line", "gaps", "marks"} <= set(
+        defs["Track"]["properties"]
+    )
     assert {"straight", "arc", "turn"} == set(defs["Segment"]["properties"])
     assert {"box", "circle", "polygon"} == set(defs["ObstacleItem"]["properties"])
     assert {"time_limit", "goal"} <= set(defs["Challenge"]["properties"])
@@ -91,9 +104,23 @@ def test_schema_accepts_every_shipped_scenario(capsys: pytest.CaptureFixture[str
 
 @pytest.mark.parametrize(
     "name",
-    ["unknown_key_deep", "unknown_key_top", "wrong_type_string", "negative_length", "absurd_size", "zero_radius",
-     "segment_two_kinds", "obstacle_no_shape", "obstacle_two_shapes", "goal_laps_zero", "unknown_goal_mapping",
-     "robot_override_typo", "noise_negative", "noise_bad", "unsupported_version"],
+    [
+        "unknown_key_deep",
+        "unknown_key_top",
+        "wrong_type_string",
+        "negative_length",
+        "absurd_size",
+        "zero_radius",
+        "segment_two_kinds",
+        "obstacle_no_shape",
+        "obstacle_two_shapes",
+        "goal_laps_zero",
+        "unknown_goal_mapping",
+        "robot_override_typo",
+        "noise_negative",
+        "noise_bad",
+        "unsupported_version",
+    ],
 )
 def test_schema_rejects_what_the_validator_rejects(name: str, capsys: pytest.CaptureFixture[str]) -> None:
     validator = _validator(capsys)

@@ -75,7 +75,9 @@ def test_png_is_a_valid_image(tmp_path: Path) -> None:
         (["-o", "{tmp}"], "is a directory"),
     ],
 )
-def test_bad_options_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str], message: str) -> None:
+def test_bad_options_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str], message: str
+) -> None:
     argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
     assert main(["tree", str(SEED_TREE), *argv]) == 2
     err = capsys.readouterr().err
@@ -85,8 +87,10 @@ def test_bad_options_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str], 
 
 def test_bad_tree_file_is_located(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     bad = tmp_path / "bad.xml"
-    bad.write_text('<root BTCPP_format="4" main_tree_to_execute="M">\n'
-                   '  <BehaviorTree ID="M">\n    <NoSuchNode name="x"/>\n  </BehaviorTree>\n</root>\n')
+    bad.write_text(
+        '<root BTCPP_format="4" main_tree_to_execute="M">\n'
+        '  <BehaviorTree ID="M">\n    <NoSuchNode name="x"/>\n  </BehaviorTree>\n</root>\n'
+    )
     assert main(["tree", str(bad)]) == 2
     err = capsys.readouterr().err
     assert f"{bad}:3:" in err

@@ -57,7 +57,7 @@ def test_features_off_are_absent(tmp_path: Path) -> None:
 
 def test_existing_files_need_force(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert _generate(tmp_path, "--count", "2") == 0
-    first = (tmp_path / "gen-s5-0000.yaml")
+    first = tmp_path / "gen-s5-0000.yaml"
     first.write_text("# mine\n")
     capsys.readouterr()
     assert _generate(tmp_path, "--count", "2") == 2
@@ -79,14 +79,24 @@ def test_existing_files_need_force(tmp_path: Path, capsys: pytest.CaptureFixture
         (["--count", "2", "--length", "3-4"], "--length:0:0: error: 3-4 m is too short"),
         (["--count", "2", "--length", "5-50"], "--length:0:0: error: must lie within"),
         (["--count", "2", "--length", "five"], "--length:0:0: error: expected A-B"),
-        (["--count", "2", "--features", "gapz=on"], "--features:0:0: error: unknown feature `gapz`; did you mean `gap`?"),
-        (["--count", "2", "--features", "GAP=on"], "--features:0:0: error: unknown feature `GAP`; did you mean `gap`?"),
-        (["--count", "2", "--features", "gap=2"], "--features:0:0: error: feature `gap`: expected on, off or a probability"),
+        (
+            ["--count", "2", "--features", "gapz=on"],
+            "--features:0:0: error: unknown feature `gapz`; did you mean `gap`?",
+        ),
+        (
+            ["--count", "2", "--features", "GAP=on"],
+            "--features:0:0: error: unknown feature `GAP`; did you mean `gap`?",
+        ),
+        (
+            ["--count", "2", "--features", "gap=2"],
+            "--features:0:0: error: feature `gap`: expected on, off or a probability",
+        ),
         (["--count", "2", "--seed", "x"], "--seed"),
     ],
 )
-def test_bad_input_is_located_and_writes_nothing(tmp_path: Path, capsys: pytest.CaptureFixture[str],
-                                                 args: list[str], message: str) -> None:
+def test_bad_input_is_located_and_writes_nothing(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str], message: str
+) -> None:
     out = tmp_path / "out"
     argv = ["generate", "--out", str(out), *args]
     if "--seed" not in args:

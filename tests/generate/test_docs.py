@@ -38,7 +38,9 @@ def test_the_documented_generate_runs(tmp_path: Path, capsys: pytest.CaptureFixt
 def test_the_guide_names_every_option(command: str) -> None:
     parser = build_parser()
     sub = parser._subparsers._group_actions[0].choices[command]  # type: ignore[union-attr]
-    options = {o for action in sub._actions for o in action.option_strings if o.startswith("--") and o != "--help"}
+    options = {
+        o for action in sub._actions for o in action.option_strings if o.startswith("--") and o != "--help"
+    }
     missing = sorted(o for o in options if o not in DOC and o != "--quiet")
     assert not missing
 

@@ -16,14 +16,18 @@ from bt_linebot.scenario.geometry import pose_at
 from bt_linebot.scenario.world import World
 
 DEFAULTS = parse_features(None)
-EVERYTHING = parse_features("crossing=0.5,tight_curve=0.5,turn90=0.5,s_bend=0.5,gap=on,mark=on,obstacle=on,"
-                            "obstacle_on_curve=0.5,laps=0.5,turn_around=0.5,stop=0.5")
+EVERYTHING = parse_features(
+    "crossing=0.5,tight_curve=0.5,turn90=0.5,s_bend=0.5,gap=on,mark=on,obstacle=on,"
+    "obstacle_on_curve=0.5,laps=0.5,turn_around=0.5,stop=0.5"
+)
 
 
 def _samples(world: World, step: float = 0.02) -> tuple[np.ndarray, np.ndarray]:
     s = np.arange(0.0, world.length, step)
     line = world.centerline
-    xy = np.column_stack([np.interp(s, world.cumulative_s, line[:, 0]), np.interp(s, world.cumulative_s, line[:, 1])])
+    xy = np.column_stack(
+        [np.interp(s, world.cumulative_s, line[:, 0]), np.interp(s, world.cumulative_s, line[:, 1])]
+    )
     return s, xy
 
 
@@ -62,8 +66,10 @@ def check_world(world: World, features: dict[str, bool], length: tuple[float, fl
     assert not close.any(), "two parts of the line are closer than 0.30 m"
     # Gaps on straights, clear of arcs and corners.
     for at, gap_length in world.gaps:
-        assert any(p.kind == "straight" and p.s0 + 0.2 <= at and at + gap_length <= p.s1 - 0.2
-                   for p in world.primitives)
+        assert any(
+            p.kind == "straight" and p.s0 + 0.2 <= at and at + gap_length <= p.s1 - 0.2
+            for p in world.primitives
+        )
     goal = world.challenge.goal
     assert goal[0].kind == "laps"
     laps = sum(g.count for g in goal if g.kind == "laps")

@@ -16,7 +16,12 @@ from bt_linebot.generate.spacing import (
 
 
 def _stadium(radius: float, side: float = 1.0) -> list[Piece]:
-    return [Piece("straight", side), Piece("arc", radius, 180.0), Piece("straight", side), Piece("arc", radius, 180.0)]
+    return [
+        Piece("straight", side),
+        Piece("arc", radius, 180.0),
+        Piece("straight", side),
+        Piece("arc", radius, 180.0),
+    ]
 
 
 @pytest.mark.parametrize(("radius", "ok"), [(0.12, False), (0.145, False), (0.16, True), (0.3, True)])
@@ -27,11 +32,25 @@ def test_parallel_straights_must_be_told_apart(radius: float, ok: bool) -> None:
 
 def test_a_figure_eight_crosses_once_and_is_spaced_outside_its_zone() -> None:
     # Track two of the paper: diagonals crossing at 90 degrees.
-    pieces = [Piece("straight", 0.5), Piece("arc", 0.15, 45), Piece("straight", 1.0), Piece("arc", 0.15, -45),
-              Piece("straight", 1.0), Piece("turn", 0, -90), Piece("straight", 0.795), Piece("turn", 0, -90),
-              Piece("straight", 1.0), Piece("arc", 0.15, -45), Piece("straight", 1.0), Piece("arc", 0.15, 45),
-              Piece("straight", 1.0), Piece("turn", 0, 90), Piece("straight", 0.795), Piece("turn", 0, 90),
-              Piece("straight", 0.5)]
+    pieces = [
+        Piece("straight", 0.5),
+        Piece("arc", 0.15, 45),
+        Piece("straight", 1.0),
+        Piece("arc", 0.15, -45),
+        Piece("straight", 1.0),
+        Piece("turn", 0, -90),
+        Piece("straight", 0.795),
+        Piece("turn", 0, -90),
+        Piece("straight", 1.0),
+        Piece("arc", 0.15, -45),
+        Piece("straight", 1.0),
+        Piece("arc", 0.15, 45),
+        Piece("straight", 1.0),
+        Piece("turn", 0, 90),
+        Piece("straight", 0.795),
+        Piece("turn", 0, 90),
+        Piece("straight", 0.5),
+    ]
     samples = Samples(pieces)
     found = crossings(samples)
     assert len(found) == 1

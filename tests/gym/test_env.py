@@ -141,9 +141,11 @@ def test_reward_weights_are_parameters():
 
 @pytest.mark.parametrize(
     ("reward", "message"),
-    [({"progres": 1.0}, "unknown weight 'progres'; expected one of: progress,"),
-     ({"progress": "fast"}, "progress must be a finite number, got 'fast'"),
-     ({"collision": float("nan")}, "collision must be a finite number")],
+    [
+        ({"progres": 1.0}, "unknown weight 'progres'; expected one of: progress,"),
+        ({"progress": "fast"}, "progress must be a finite number, got 'fast'"),
+        ({"collision": float("nan")}, "collision must be a finite number"),
+    ],
 )
 def test_bad_reward_weights_are_refused_when_the_env_is_made(reward, message):
     with pytest.raises(ValueError, match=message):
@@ -198,14 +200,20 @@ def test_an_invalid_scenario_is_the_located_scenario_error(tmp_path):
     bad.write_text("version: 1\nname: bad\ntrack:\n  line_widht: 0.02\n")
     with pytest.raises(ScenarioError) as caught:
         gymnasium.make(ENV_ID, scenario=str(bad))
-    assert any("bad.yaml:4:3: error: unknown key `line_widht`" in d.format() for d in caught.value.diagnostics)
+    assert any(
+        "bad.yaml:4:3: error: unknown key `line_widht`" in d.format() for d in caught.value.diagnostics
+    )
 
 
 @pytest.mark.parametrize(
     ("noise", "message"),
-    [(-1.0, "a scale must be a finite number >= 0"), ({"slipp": 0.1}, "unknown source 'slipp'"), ("loud", "expected None"),
-     (600, "600 makes the line-flip probability 1.2, more than 1"),
-     ({"line_flip": 5}, "makes the line-flip probability 5, more than 1")],
+    [
+        (-1.0, "a scale must be a finite number >= 0"),
+        ({"slipp": 0.1}, "unknown source 'slipp'"),
+        ("loud", "expected None"),
+        (600, "600 makes the line-flip probability 1.2, more than 1"),
+        ({"line_flip": 5}, "makes the line-flip probability 5, more than 1"),
+    ],
 )
 def test_bad_noise_is_refused(noise, message):
     with pytest.raises(ValueError, match=message):

@@ -15,7 +15,8 @@ REPO = Path(__file__).resolve().parents[2]
 def test_a_policy_as_the_line_follower_passes_challenge_one(tmp_path):
     seed_tree = (REPO / "trees" / "seed_agent.xml").read_text(encoding="utf-8")
     tree, replaced = re.subn(
-        r"<FollowLine [^>]*/>", '<Policy name="learned line follower" callable="behaviours.policies:proportional"/>',
+        r"<FollowLine [^>]*/>",
+        '<Policy name="learned line follower" callable="behaviours.policies:proportional"/>',
         seed_tree,
     )
     assert replaced == 1

@@ -30,7 +30,11 @@ def factory(registry: NodeRegistry, outcome: Callable[[str], object] | None = No
     made = bt.BehaviorTreeFactory()
     for tag in registry:
         status = outcome(tag) if outcome else bt.NodeStatus.SUCCESS
-        register = made.register_simple_condition if registry[tag].NODE_TYPE == "Condition" else made.register_simple_action
+        register = (
+            made.register_simple_condition
+            if registry[tag].NODE_TYPE == "Condition"
+            else made.register_simple_action
+        )
         register(tag, lambda node, status=status: status)
     for tag, kind in vocab.KINDS.items():
         if not kind.btcpp:

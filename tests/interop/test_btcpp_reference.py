@@ -32,8 +32,10 @@ def test_our_trees_exported_in_bt_cpp_form_build_in_bt_cpp_with_the_same_nodes_u
     ours = instance_xml(tree)
 
     def strip(nodes):  # our nodes went without their ports (without_custom_ports): name and uid only
-        return [(tag, {k: v for k, v in a.items() if not (tag in REGISTRY and k not in ("name", "_uid"))})
-                for tag, a in nodes]
+        return [
+            (tag, {k: v for k, v in a.items() if not (tag in REGISTRY and k not in ("name", "_uid"))})
+            for tag, a in nodes
+        ]
 
     assert strip(tree_nodes(ours)) == strip(tree_nodes(theirs))
     assert len(tree_nodes(ours)) == 2 + len(tree.nodes()) + 1  # root, main tree, nodes, the subtree's tree

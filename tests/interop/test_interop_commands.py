@@ -55,7 +55,9 @@ def test_tree_format_btcpp_writes_the_canonical_form_with_the_palette(tmp_path, 
     assert '<ReactiveFallback name="drive">' in text and '<Action ID="FollowLine">' in text
     assert main(["tree", str(TREES / "seed_agent.xml"), "--format", "btcpp"]) == 0
     assert capsys.readouterr().out == text
-    assert [s.tag for s in TreeFile.read(target).nodes()] == [s.tag for s in TreeFile.read(TREES / "seed_agent.xml").nodes()]
+    assert [s.tag for s in TreeFile.read(target).nodes()] == [
+        s.tag for s in TreeFile.read(TREES / "seed_agent.xml").nodes()
+    ]
 
 
 def test_the_model_in_trees_files_is_the_registry_s(capsys):

@@ -115,7 +115,10 @@ def test_a_reversal_the_goal_did_not_ask_for_fails_and_ends_the_run() -> None:
     turn = direction.events[0]
     assert turn["time"] == pytest.approx(2.0, abs=0.1)
     assert turn["x"] == pytest.approx(0.10 + 2.0 * 0.5 * 0.633, abs=0.02) and abs(turn["y"]) < 0.01
-    assert direction.actual == f"reversed at {turn['time']:.2f} s ({turn['x']:.3f}, {turn['y']:.3f}) during goal1_laps"
+    assert (
+        direction.actual
+        == f"reversed at {turn['time']:.2f} s ({turn['x']:.3f}, {turn['y']:.3f}) during goal1_laps"
+    )
     assert "the goal did not ask for" in turn["what"] and turn["what"].startswith("turned around")
     # Final: the run ends once 0.15 m of travel back confirms it (about half a second at 0.32 m/s).
     assert result.metrics["end_reason"] == "reversed"
@@ -167,9 +170,20 @@ def test_going_around_the_obstacle_over_two_lines_and_rejoining_the_first_is_not
     world = load_world_from_string(TWO_LINES, source="two_lines.yaml")
     # Square detours around the box on either line, crossing the other line on the way out and back.
     loop = [
-        (0.42, 0.0), (0.42, -0.62), (0.98, -0.62), (0.98, 0.0), (1.4, 0.0), *end_curve(1.4, 1),
-        (1.4, -0.3), (0.98, -0.3), (0.98, -0.62), (0.42, -0.62), (0.42, -0.3), (0.0, -0.3),
-        *end_curve(0.0, -1), (0.0, 0.0),
+        (0.42, 0.0),
+        (0.42, -0.62),
+        (0.98, -0.62),
+        (0.98, 0.0),
+        (1.4, 0.0),
+        *end_curve(1.4, 1),
+        (1.4, -0.3),
+        (0.98, -0.3),
+        (0.98, -0.62),
+        (0.42, -0.62),
+        (0.42, -0.3),
+        (0.0, -0.3),
+        *end_curve(0.0, -1),
+        (0.0, 0.0),
     ]
     result = run_truth(world, PolylineDriver(world, [(0.1, 0.0), *loop, *loop[:-1], (0.02, 0.0)]))
     assert result.passed, [f"{c.name}: {c.actual}" for c in result.criteria if not c.passed]

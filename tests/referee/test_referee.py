@@ -139,7 +139,11 @@ def test_driver_that_turns_around_laps_back_and_stops_on_the_start_line() -> Non
     assert m["stop_error"] <= 0.10
     assert m["end_reason"] == "goal complete"
     assert result.events == sorted(result.events, key=lambda e: e["time"])
-    assert {e["criterion"] for e in result.events} >= {"goal1_laps", "goal2_turn_around", "goal4_stop_at_start"}
+    assert {e["criterion"] for e in result.events} >= {
+        "goal1_laps",
+        "goal2_turn_around",
+        "goal4_stop_at_start",
+    }
 
 
 def test_driver_that_stops_on_the_start_line() -> None:

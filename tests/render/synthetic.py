@@ -20,11 +20,15 @@ def oval_centerline(straight: float = 1.2, radius: float = 0.4, step: float = 0.
     n_straight = int(straight / step)
     n_arc = int(math.pi * radius / step)
     pts += [(i * step, 0.0) for i in range(n_straight)]
-    pts += [(straight + radius * math.sin(a), radius - radius * math.cos(a))
-            for a in np.linspace(0, math.pi, n_arc, endpoint=False)]
+    pts += [
+        (straight + radius * math.sin(a), radius - radius * math.cos(a))
+        for a in np.linspace(0, math.pi, n_arc, endpoint=False)
+    ]
     pts += [(straight - i * step, 2 * radius) for i in range(n_straight)]
-    pts += [(-radius * math.sin(a), radius + radius * math.cos(a))
-            for a in np.linspace(0, math.pi, n_arc, endpoint=False)]
+    pts += [
+        (-radius * math.sin(a), radius + radius * math.cos(a))
+        for a in np.linspace(0, math.pi, n_arc, endpoint=False)
+    ]
     pts.append((0.0, 0.0))
     return np.array(pts)
 

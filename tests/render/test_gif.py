@@ -23,7 +23,7 @@ def frames(rng: np.random.Generator, count: int, height: int = 40, width: int = 
     out = []
     for k in range(count):
         frame = background.copy()
-        frame[5:15, 2 + 3 * k: 12 + 3 * k] = 250
+        frame[5:15, 2 + 3 * k : 12 + 3 * k] = 250
         out.append(frame)
     out.append(out[-1].copy())  # nothing changed
     out.append(rng.integers(0, 255, size=(height, width), dtype=np.uint8))  # everything changed

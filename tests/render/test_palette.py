@@ -14,18 +14,30 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_colour_depends_on_the_name_not_the_order() -> None:
-    first = dict(zip(["follow line", "approach", "corner", "my own step"],
-                     label_colours(["follow line", "approach", "corner", "my own step"]), strict=True))
-    second = dict(zip(["my own step", "corner", "follow line"],
-                      label_colours(["my own step", "corner", "follow line"]), strict=True))
+    first = dict(
+        zip(
+            ["follow line", "approach", "corner", "my own step"],
+            label_colours(["follow line", "approach", "corner", "my own step"]),
+            strict=True,
+        )
+    )
+    second = dict(
+        zip(
+            ["my own step", "corner", "follow line"],
+            label_colours(["my own step", "corner", "follow line"]),
+            strict=True,
+        )
+    )
     assert all(first[name] == colour for name, colour in second.items())
     assert label_colour("corner") == KNOWN["corner"] != label_colour("follow line")
 
 
 def test_unknown_names_are_hashed_the_same_in_every_process() -> None:
     code = "from bt_linebot.render.palette import label_colour; print(label_colour('weave between cones'))"
-    runs = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-            for _ in range(2)}
+    runs = {
+        subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+        for _ in range(2)
+    }
     assert len(runs) == 1
     colour = runs.pop().strip()
     assert re.fullmatch(r"#[0-9a-f]{6}", colour)
@@ -39,8 +51,11 @@ def test_every_driving_behaviour_of_the_shipped_trees_has_its_own_fixed_colour()
     names: set[str] = set()
     for path in sorted((ROOT / "trees").glob("*.xml")):
         root = load_tree(path)
-        names |= {n.name.rsplit(".", 1)[-1] for n in root.iterate()
-                  if isinstance(n, LinebotBehaviour) and not n.SERVICE}
+        names |= {
+            n.name.rsplit(".", 1)[-1]
+            for n in root.iterate()
+            if isinstance(n, LinebotBehaviour) and not n.SERVICE
+        }
     assert names <= set(KNOWN), f"give these a colour in palette.KNOWN: {sorted(names - set(KNOWN))}"
     colours = [KNOWN[name] for name in names]
     assert len(set(colours)) == len(colours)

@@ -48,7 +48,9 @@ def wall_follow_steps() -> tuple[str, str]:
     return names[id(wall.node.children[0])], names[id(wall.node.children[-1])]
 
 
-def test_snapshots_show_the_wall_follow_subtree_entered_and_left(short_scenario: Path, tmp_path: Path) -> None:
+def test_snapshots_show_the_wall_follow_subtree_entered_and_left(
+    short_scenario: Path, tmp_path: Path
+) -> None:
     out = tmp_path / "snaps"
     status = main(["run", str(short_scenario), "--quiet", "--snapshots", str(out)])
     assert status in (0, 1)  # the verdict does not matter here (the run is cut short)

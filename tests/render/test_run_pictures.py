@@ -38,7 +38,9 @@ def test_verdict_title_names_failed_criteria() -> None:
     failed = verdict_title("c2", False, criteria, 3)
     assert failed.startswith("c2 (seed 3): FAILED: goal1_laps: 1 lap (expected 2 laps)")
     assert "collisions" not in failed
-    later = [SimpleNamespace(name=f"goal{i}", expected="x", actual="not reached", passed=False) for i in (2, 3)]
+    later = [
+        SimpleNamespace(name=f"goal{i}", expected="x", actual="not reached", passed=False) for i in (2, 3)
+    ]
     assert verdict_title("c2", False, [criteria[0], *later]).endswith("; 2 later goal steps not reached")
 
 
@@ -94,8 +96,9 @@ def test_gif_frames_change_as_the_robot_moves(tmp_path: Path) -> None:
     assert (first != last).any(axis=2).sum() > 100
 
 
-@pytest.mark.parametrize(("name", "message"), [("run.avi", "cannot tell the picture format"),
-                                               ("nope/run.gif", "does not exist")])
+@pytest.mark.parametrize(
+    ("name", "message"), [("run.avi", "cannot tell the picture format"), ("nope/run.gif", "does not exist")]
+)
 def test_bad_animation_targets(tmp_path: Path, name: str, message: str) -> None:
     with pytest.raises(InputError, match=message):
         check_animation_target(tmp_path / name)
@@ -162,7 +165,10 @@ def test_laps_on_the_start_line_get_one_label(tmp_path: Path, monkeypatch: pytes
 
     monkeypatch.setattr(Axes, "annotate", record)
     world = oval_world()
-    laps = [{"time": 12.0 * k, "x": 0.002 * k, "y": 0.0, "what": f"lap {k} (forward) in 12.0 s"} for k in (1, 2, 3)]
+    laps = [
+        {"time": 12.0 * k, "x": 0.002 * k, "y": 0.0, "what": f"lap {k} (forward) in 12.0 s"}
+        for k in (1, 2, 3)
+    ]
     plot_run(world, oval_trace(world, 40.0), tmp_path / "run.png", passed=True, events=laps, seed=1)
     assert [t for t in texts if t.startswith("lap")] == ["laps 1, 2, 3"]
 

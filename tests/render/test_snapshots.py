@@ -52,7 +52,10 @@ def test_write_text_svg_and_index(tmp_path: Path) -> None:
     with (out / "index.csv").open(encoding="utf-8") as handle:
         table = list(csv.DictReader(handle))
     assert [r["active_path"] for r in table] == [
-        "root > follow line", "root > wall follow.avoid > turn right", "root > follow line"]
+        "root > follow line",
+        "root > wall follow.avoid > turn right",
+        "root > follow line",
+    ]
     index = json.loads((out / "index.json").read_text(encoding="utf-8"))
     assert index["recorded"] == 3 and index["dropped"] == 0
     text = (out / "0002.txt").read_text(encoding="utf-8")
@@ -98,8 +101,19 @@ def test_rewriting_a_directory_removes_an_earlier_runs_extra_snapshots(tmp_path:
     (out / "0008.png").write_text("old")
     scripted_run().write(out)
     assert sorted(p.name for p in out.iterdir()) == [
-        "0001.png", "0001.svg", "0001.txt", "0002.png", "0002.svg", "0002.txt", "0003.png", "0003.svg", "0003.txt",
-        "index.csv", "index.json", "notes.txt"]
+        "0001.png",
+        "0001.svg",
+        "0001.txt",
+        "0002.png",
+        "0002.svg",
+        "0002.txt",
+        "0003.png",
+        "0003.svg",
+        "0003.txt",
+        "index.csv",
+        "index.json",
+        "notes.txt",
+    ]
 
 
 def test_snapshots_are_written_as_png_too(tmp_path: Path) -> None:

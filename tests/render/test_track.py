@@ -48,7 +48,11 @@ def test_title_counts() -> None:
 
 @pytest.mark.parametrize(
     ("name", "message"),
-    [("track.jpg", "cannot tell the picture format"), ("missing/track.png", "does not exist"), (".", "directory")],
+    [
+        ("track.jpg", "cannot tell the picture format"),
+        ("missing/track.png", "does not exist"),
+        (".", "directory"),
+    ],
 )
 def test_bad_output_paths(tmp_path: Path, name: str, message: str) -> None:
     with pytest.raises(InputError, match=message):

@@ -21,7 +21,11 @@ def test_ports_show_constants_keys_and_defaults() -> None:
     follow = {view.name: view for view in describe_ports(by_name["follow line"])}
     assert (follow["kp"].kind, follow["kp"].text) == ("value", "19")
     assert (follow["base"].kind, follow["base"].text) == ("default", "60")
-    assert (follow["error"].kind, follow["error"].text, follow["error"].direction) == ("key", "{/error}", "out")
+    assert (follow["error"].kind, follow["error"].text, follow["error"].direction) == (
+        "key",
+        "{/error}",
+        "out",
+    )
     close = {view.name: view for view in describe_ports(by_name["obstacle close"])}
     assert close["distance"].label() == "distance ← {/front}"
     assert close["threshold"].label() == "threshold = 0.11"
@@ -47,8 +51,12 @@ def test_ascii_text_is_ascii() -> None:
 def test_text_with_statuses_marks_only_visited_nodes() -> None:
     root = small_tree()
     nodes = {info.short_name: info.node for info in preorder(root)}
-    statuses = {nodes["root"].id: Status.RUNNING, nodes["wall follow.avoid"].id: Status.FAILURE,
-                nodes["obstacle close"].id: Status.FAILURE, nodes["follow line"].id: Status.RUNNING}
+    statuses = {
+        nodes["root"].id: Status.RUNNING,
+        nodes["wall follow.avoid"].id: Status.FAILURE,
+        nodes["obstacle close"].id: Status.FAILURE,
+        nodes["follow line"].id: Status.RUNNING,
+    }
     before = {node.name: node.status for node in root.iterate()}
     lines = tree_text(root, statuses=statuses).splitlines()
     assert "obstacle close [✕]" in lines[2]
@@ -86,11 +94,17 @@ def test_snapshot_colours_and_reused_layout() -> None:
     root = small_tree()
     nodes = {info.short_name: info.node for info in preorder(root)}
     graph = TreeGraph(root)
-    first = graph.draw("svg", statuses={nodes["root"].id: Status.RUNNING, nodes["follow line"].id: Status.RUNNING},
-                       active=[nodes["root"].id, nodes["follow line"].id], title="t = 0.00 s").decode()
-    second = graph.draw("svg", statuses={nodes["root"].id: Status.RUNNING,
-                                         nodes["obstacle close"].id: Status.FAILURE},
-                        title="t = 1.00 s").decode()
+    first = graph.draw(
+        "svg",
+        statuses={nodes["root"].id: Status.RUNNING, nodes["follow line"].id: Status.RUNNING},
+        active=[nodes["root"].id, nodes["follow line"].id],
+        title="t = 0.00 s",
+    ).decode()
+    second = graph.draw(
+        "svg",
+        statuses={nodes["root"].id: Status.RUNNING, nodes["obstacle close"].id: Status.FAILURE},
+        title="t = 1.00 s",
+    ).decode()
     assert "#8cbcf2" in first and "#ececec" in first  # running blue, not visited grey
     assert "#f29a9a" in second  # failure red
     assert "t = 1.00 s" in second

@@ -50,7 +50,11 @@ class RenderTestTurn(BehaviourWithPorts, register=False):
         return Status.RUNNING
 
 
-REGISTRY = {"RenderTestFollow": RenderTestFollow, "RenderTestClose": RenderTestClose, "RenderTestTurn": RenderTestTurn}
+REGISTRY = {
+    "RenderTestFollow": RenderTestFollow,
+    "RenderTestClose": RenderTestClose,
+    "RenderTestTurn": RenderTestTurn,
+}
 
 
 def small_tree() -> py_trees.behaviour.Behaviour:

@@ -97,7 +97,9 @@ def test_challenge3_parts_of_the_track_keep_apart_except_at_crosses() -> None:
     along = np.abs(s[:, None] - s[None, :])
     along = np.minimum(along, world.length - along)
     crosses = np.array([(c.x, c.y) for c in world.crosses])
-    near_cross = np.min(np.hypot(xy[:, None, 0] - crosses[None, :, 0], xy[:, None, 1] - crosses[None, :, 1]), axis=1)
+    near_cross = np.min(
+        np.hypot(xy[:, None, 0] - crosses[None, :, 0], xy[:, None, 1] - crosses[None, :, 1]), axis=1
+    )
     far_apart_along = along > 0.6
     away = (near_cross > 0.35)[:, None] & (near_cross > 0.35)[None, :]
     assert gap[far_apart_along & away].min() >= 0.30

@@ -32,8 +32,14 @@ def test_every_device_compiles_to_a_fault_record_in_file_order() -> None:
 """
     )
     assert [f.label for f in world.faults] == [
-        "line_sensor[4] stuck 0", "ranger[1] stuck min", "ranger[0] dropout 0.1", "motor left gain 0.8",
-        "motor right deadband 15", "wheel right slip 0.05", "encoder left dead", "encoder right missed 0.01",
+        "line_sensor[4] stuck 0",
+        "ranger[1] stuck min",
+        "ranger[0] dropout 0.1",
+        "motor left gain 0.8",
+        "motor right deadband 15",
+        "wheel right slip 0.05",
+        "encoder left dead",
+        "encoder right missed 0.01",
         "line_sensor[0] flip_rate 0.05",
     ]
     assert world.faults[1] == Fault("ranger", 1, "stuck", "min", 20.0, 40.0)
@@ -66,8 +72,13 @@ def test_the_json_schema_describes_faults() -> None:
 
 
 def test_a_fault_as_a_command_line_item() -> None:
-    assert parse_fault("{from: 3, encoder: {side: left, dead: true}}") == Fault("encoder", "left", "dead", True, 3.0)
+    assert parse_fault("{from: 3, encoder: {side: left, dead: true}}") == Fault(
+        "encoder", "left", "dead", True, 3.0
+    )
     with pytest.raises(ScenarioError) as caught:
         parse_fault("ranger: {index: 1, stuck: far}")
     (d,) = caught.value.diagnostics
-    assert d.format().startswith("--fault:1:") and "`stuck` of a ranger must be `max`, `min` or whole cm" in d.message
+    assert (
+        d.format().startswith("--fault:1:")
+        and "`stuck` of a ranger must be `max`, `min` or whole cm" in d.message
+    )

@@ -188,8 +188,9 @@ def test_paint_has_line_width_and_flat_ends() -> None:
 
 
 def test_sharp_turn_has_mitred_corner() -> None:
-    w = world("track: {path: [{straight: 1.0}, {turn: 90}, {straight: 1.0}], closed: false, "
-              "start_line: null}")
+    w = world(
+        "track: {path: [{straight: 1.0}, {turn: 90}, {straight: 1.0}], closed: false, start_line: null}"
+    )
     # The outer corner of a square (mitred) join; a round join would leave it unpainted.
     assert painted(w, 1.0099, -0.0099)
     assert w.length == pytest.approx(2.0, abs=1e-12)
@@ -288,12 +289,16 @@ obstacles:
 
 
 def test_robot_start_along_the_path_and_absolute() -> None:
-    w = world("track: {path: [{straight: 1.0}, {turn: 90}, {straight: 1.0}], closed: false}\nrobot: "
-              "{start: {at: 1.5}}")
+    w = world(
+        "track: {path: [{straight: 1.0}, {turn: 90}, {straight: 1.0}], closed: false}\nrobot: "
+        "{start: {at: 1.5}}"
+    )
     assert w.robot_start == pytest.approx((1.0, 0.5, math.pi / 2))
     default = world("track: {path: [{straight: 1.0}], closed: false}")
     assert default.robot_start == pytest.approx((0.10, 0.0, 0.0))
-    absolute = world("track: {path: [{straight: 1.0}], closed: false}\nrobot: {start: {x: 0.5, y: 0.1, heading: 180}}")
+    absolute = world(
+        "track: {path: [{straight: 1.0}], closed: false}\nrobot: {start: {x: 0.5, y: 0.1, heading: 180}}"
+    )
     assert absolute.robot_start == pytest.approx((0.5, 0.1, math.pi))
 
 
@@ -323,4 +328,6 @@ def test_world_is_immutable_and_pickles_prepared() -> None:
     copy = pickle.loads(pickle.dumps(w))
     assert shapely.is_prepared(copy.paint)
     assert copy.crosses == w.crosses
-    assert project(copy, 0.0, 0.0, s_hint=SECOND_PASS) == pytest.approx(project(w, 0.0, 0.0, s_hint=SECOND_PASS))
+    assert project(copy, 0.0, 0.0, s_hint=SECOND_PASS) == pytest.approx(
+        project(w, 0.0, 0.0, s_hint=SECOND_PASS)
+    )

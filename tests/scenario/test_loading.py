@@ -51,7 +51,8 @@ def test_noise_off(text: str) -> None:
 
 def test_noise_levels_and_robot_overrides() -> None:
     w = load_world_from_string(
-        LINE + "noise: {motor: 0.05, line_flip: 0}\nrobot:\n  wheel_base: 0.2\n  ranger_angles: [60, 0, -60]\n"
+        LINE
+        + "noise: {motor: 0.05, line_flip: 0}\nrobot:\n  wheel_base: 0.2\n  ranger_angles: [60, 0, -60]\n"
     )
     assert w.noise == NoiseConfig(motor=0.05, line_flip=0.0)
     assert w.robot.wheel_base == 0.2
@@ -201,7 +202,9 @@ def test_scenario_error_carries_diagnostics_for_callers() -> None:
 def test_the_example_in_the_docs_is_valid() -> None:
     docs = (Path(__file__).resolve().parents[2] / "docs" / "scenarios.md").read_text(encoding="utf-8")
     example = docs.split("```yaml\n", 1)[1].split("```", 1)[0]
-    w = load_world_from_string(example, source="docs.yaml", base_dir=Path(__file__).resolve().parents[2] / "scenarios")
+    w = load_world_from_string(
+        example, source="docs.yaml", base_dir=Path(__file__).resolve().parents[2] / "scenarios"
+    )
     assert w.name == "stadium"
     assert w.length == pytest.approx(4.913, abs=5e-4)
     assert (len(w.crosses), len(w.gaps), len(w.obstacles)) == (1, 1, 2)

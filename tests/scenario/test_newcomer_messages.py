@@ -109,7 +109,9 @@ challenge: {time_limit: "2 min"}
 
 
 def test_a_broken_path_leaves_no_geometry_to_check(tmp_path: Path) -> None:
-    text = "version: 1\ntrack:\n  closed: false\n  path:\n    - straight: long\n  gaps: [{at: 5, length: 0.2}]\n"
+    text = (
+        "version: 1\ntrack:\n  closed: false\n  path:\n    - straight: long\n  gaps: [{at: 5, length: 0.2}]\n"
+    )
     assert messages(write(tmp_path / "p.yaml", text)) == [
         "p.yaml:5:17: error: track.path[0].straight must be a number, not the string 'long'"
     ]
@@ -126,7 +128,9 @@ def test_extends_without_name_is_named_after_its_own_file(tmp_path: Path) -> Non
 
 def test_a_box_on_an_inherited_start_is_reported_where_the_box_was_written(tmp_path: Path) -> None:
     write(tmp_path / "base.yaml", OVAL + "robot: {start: {at: 0.3}}\n")
-    child = write(tmp_path / "child.yaml", "extends: base.yaml\nobstacles:\n  - box: {at: 0.3, size: [0.2, 0.2]}\n")
+    child = write(
+        tmp_path / "child.yaml", "extends: base.yaml\nobstacles:\n  - box: {at: 0.3, size: [0.2, 0.2]}\n"
+    )
     assert messages(child) == ["child.yaml:3:5: error: the robot starts inside obstacle 1 (a box)"]
 
 
@@ -144,9 +148,11 @@ def test_a_start_written_onto_an_inherited_box_is_reported_at_the_start(tmp_path
 # ------------------------------------------------------------------- 12. below a millimetre
 @pytest.mark.parametrize(
     ("segment", "column", "name", "value"),
-    [("straight: 1e-300", 17, "track.path[0].straight", "1e-300"),
-     ("arc: {radius: 1.0e-300, angle: 90}", 21, "track.path[0].arc.radius", "1e-300"),
-     ("straight: 0.0009", 17, "track.path[0].straight", "0.0009")],
+    [
+        ("straight: 1e-300", 17, "track.path[0].straight", "1e-300"),
+        ("arc: {radius: 1.0e-300, angle: 90}", 21, "track.path[0].arc.radius", "1e-300"),
+        ("straight: 0.0009", 17, "track.path[0].straight", "0.0009"),
+    ],
 )
 def test_sizes_below_a_millimetre_are_located_errors(
     tmp_path: Path, segment: str, column: int, name: str, value: str

@@ -59,8 +59,11 @@ def test_an_obstacle_on_an_arc_too_tight_to_go_round_is_a_warning(tmp_path: Path
 
 def test_radians_on_an_open_path_are_a_warning(tmp_path: Path) -> None:
     path = tmp_path / "open.yaml"
-    path.write_text("version: 1\ntrack:\n  closed: false\n  path:\n    - straight: 1\n    - turn: 1.57\n"
-                    "    - straight: 1\n", encoding="utf-8")
+    path.write_text(
+        "version: 1\ntrack:\n  closed: false\n  path:\n    - straight: 1\n    - turn: 1.57\n"
+        "    - straight: 1\n",
+        encoding="utf-8",
+    )
     assert warnings_of(path) == [
         "open.yaml:6:13: warning: track.path[1].turn is 1.57: angles are in degrees, and 1.57 looks like "
         "pi/2 radians; for 90 degrees write `turn: 90`"

@@ -73,7 +73,9 @@ def test_random_valid_paths_compile(path: list[dict[str, Any]], heading: float, 
     assert world.length == pytest.approx(length, rel=1e-9, abs=1e-9)
     end = pose_at(world, world.length)
     assert (end.x, end.y) == pytest.approx((x, y), abs=1e-6)
-    assert math.remainder(end.heading - h, 2 * math.pi) == pytest.approx(0.0, abs=1e-6) or path[-1].get("turn")
+    assert math.remainder(end.heading - h, 2 * math.pi) == pytest.approx(0.0, abs=1e-6) or path[-1].get(
+        "turn"
+    )
     assert world.paint.is_valid and not world.paint.is_empty
     for cross in world.crosses:
         assert cross.kind == "self" and len(cross.s) >= 2
@@ -96,7 +98,9 @@ JUNK = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True),
     st.text(max_size=8),
     st.lists(st.floats(-5, 5), max_size=3),
-    st.dictionaries(st.sampled_from(["at", "length", "radius", "x", "laps", "bogus"]), st.floats(-3, 30), max_size=2),
+    st.dictionaries(
+        st.sampled_from(["at", "length", "radius", "x", "laps", "bogus"]), st.floats(-3, 30), max_size=2
+    ),
 )
 
 
@@ -134,8 +138,9 @@ def run_briefly(world: Any) -> None:
     from bt_linebot.runner import run_episode
     from bt_linebot.scenario.world import Challenge
 
-    short = dataclasses.replace(world, challenge=Challenge(min(world.challenge.time_limit, RUN_FOR),
-                                                           world.challenge.goal))
+    short = dataclasses.replace(
+        world, challenge=Challenge(min(world.challenge.time_limit, RUN_FOR), world.challenge.goal)
+    )
     try:
         tree = resolve_tree(None, short)
         key = (tree, world.challenge.goal, world.robot_start, world.start_pose)

@@ -43,7 +43,9 @@ def test_the_s_bend_case_fails_reversed() -> None:
     assert cause == "direction"
 
 
-def test_shrinking_the_s_bend_case_keeps_the_failure(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_shrinking_the_s_bend_case_keeps_the_failure(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     """Candidates run on two sweep workers (the default); the result fails the same way on its own."""
     out = tmp_path / "small.yaml"
     assert main(["shrink", str(S_BEND), "--seed", "1", "-o", str(out)]) == 0
@@ -78,13 +80,28 @@ def test_bad_input_exits_2_before_any_run(tmp_path: Path, capsys: pytest.Capture
     assert main(["shrink", str(S_BEND), "--seed", "1", "-o", str(out)]) == 2
     assert f"{out}:0:0: error: -o: the file exists; give --force" in capsys.readouterr().err
     assert out.read_text() == "# keep me\n"
-    assert main(["shrink", str(tmp_path / "missing.yaml"), "--seed", "1", "-o", str(tmp_path / "x.yaml")]) == 2
+    assert (
+        main(["shrink", str(tmp_path / "missing.yaml"), "--seed", "1", "-o", str(tmp_path / "x.yaml")]) == 2
+    )
     assert "no such file" in capsys.readouterr().err
     assert main(["shrink", str(S_BEND), "--seed", "-4", "-o", str(tmp_path / "x.yaml")]) == 2
     assert main(["shrink", str(S_BEND), "--seed", "1", "-o", str(tmp_path / "x.txt")]) == 2
     assert main(["shrink", str(S_BEND), "--seed", "1", "--workers", "0", "-o", str(tmp_path / "x.yaml")]) == 2
-    assert main(["shrink", str(S_BEND), "--seed", "1", "--tree", str(tmp_path / "no.xml"),
-                 "-o", str(tmp_path / "x.yaml")]) == 2
+    assert (
+        main(
+            [
+                "shrink",
+                str(S_BEND),
+                "--seed",
+                "1",
+                "--tree",
+                str(tmp_path / "no.xml"),
+                "-o",
+                str(tmp_path / "x.yaml"),
+            ]
+        )
+        == 2
+    )
     assert not (tmp_path / "x.yaml").exists()
 
 
@@ -100,10 +117,20 @@ def test_simpler_goals_come_simplest_first() -> None:
 
 def test_a_cut_across_the_start_is_a_valid_open_track() -> None:
     world = load_world_from_string(PASSING, source="easy.yaml")
-    data = {"version": 1, "name": "easy", "track": {"path": [{"straight": 0.8}, {"arc": {"radius": 0.35, "angle": 180}},
-                                                              {"straight": 0.8}, {"arc": {"radius": 0.35, "angle": 180}}],
-                                                     "gaps": [{"at": 0.3, "length": 0.2}]},
-            "obstacles": [{"box": {"at": 1.2, "offset": 0.0, "size": [0.1, 0.1]}}]}
+    data = {
+        "version": 1,
+        "name": "easy",
+        "track": {
+            "path": [
+                {"straight": 0.8},
+                {"arc": {"radius": 0.35, "angle": 180}},
+                {"straight": 0.8},
+                {"arc": {"radius": 0.35, "angle": 180}},
+            ],
+            "gaps": [{"at": 0.3, "length": 0.2}],
+        },
+        "obstacles": [{"box": {"at": 1.2, "offset": 0.0, "size": [0.1, 0.1]}}],
+    }
     new, removed = cut(data, world, -1.0, 0.7)  # wraps round s = 0
     import yaml
 
@@ -116,4 +143,7 @@ def test_a_cut_across_the_start_is_a_valid_open_track() -> None:
     from bt_linebot.scenario.geometry import pose_at
 
     old = pose_at(world, world.length - 1.0)
-    assert (small.start_pose.x, small.start_pose.y) == (pytest.approx(old.x, abs=1e-5), pytest.approx(old.y, abs=1e-5))
+    assert (small.start_pose.x, small.start_pose.y) == (
+        pytest.approx(old.x, abs=1e-5),
+        pytest.approx(old.y, abs=1e-5),
+    )

@@ -74,9 +74,16 @@ def test_driving_obliquely_into_a_wall_slides_along_it(world) -> None:
 
 @pytest.mark.parametrize(
     ("start", "heading"),
-    [((-0.5, -0.4), -math.pi / 2), ((-0.1, -0.8), math.pi), ((1.7, -0.6), -math.pi / 2), ((2.3, -0.8), math.pi)],
+    [
+        ((-0.5, -0.4), -math.pi / 2),
+        ((-0.1, -0.8), math.pi),
+        ((1.7, -0.6), -math.pi / 2),
+        ((2.3, -0.8), math.pi),
+    ],
 )
-def test_the_body_never_overlaps_circles_or_concave_polygons(world, start: tuple[float, float], heading: float) -> None:
+def test_the_body_never_overlaps_circles_or_concave_polygons(
+    world, start: tuple[float, float], heading: float
+) -> None:
     sim = Simulation(world)
     sim.reset(Pose(*start, heading))
     hit = False
@@ -104,7 +111,9 @@ def field(world) -> ObstacleField:  # type: ignore[no-untyped-def]
 
 @settings(max_examples=300, deadline=None)
 @given(x=st.floats(-1.5, 3.0), y=st.floats(-2.0, 1.0))
-def test_the_broad_phase_grid_never_misses_a_nearby_obstacle(world, field: ObstacleField, x: float, y: float) -> None:
+def test_the_broad_phase_grid_never_misses_a_nearby_obstacle(
+    world, field: ObstacleField, x: float, y: float
+) -> None:
     d = clearance(world, x, y)
     flags = field.flags(x, y)
     if d <= R + CONTACT_TOLERANCE + 0.005:
@@ -117,7 +126,7 @@ def test_a_robot_pinched_between_obstacles_does_not_move_into_them() -> None:
     # A corridor narrower than the body: pushing out of one wall would push into the other.
     world = oval_world(
         obstacles="[{box: {center: [0.5, -0.40], size: [1.0, 0.1]}}, {box: {center: [0.5, -0.62], size: "
-                  "[1.0, 0.1]}}]"
+        "[1.0, 0.1]}}]"
     )
     sim = Simulation(world)
     sim.reset(Pose(-0.2, -0.51, 0.0))

@@ -62,8 +62,23 @@ def test_separate_processes_agree_bit_for_bit(tmp_path: Path) -> None:
     def run(seed: int, hash_seed: str) -> dict[str, object]:
         env = {**os.environ, "PYTHONHASHSEED": hash_seed}
         done = subprocess.run(
-            [sys.executable, "-m", "bt_linebot", "run", str(scenario), "--seed", str(seed), "--quiet", "--json", "-"],
-            capture_output=True, text=True, env=env, timeout=120, check=False,
+            [
+                sys.executable,
+                "-m",
+                "bt_linebot",
+                "run",
+                str(scenario),
+                "--seed",
+                str(seed),
+                "--quiet",
+                "--json",
+                "-",
+            ],
+            capture_output=True,
+            text=True,
+            env=env,
+            timeout=120,
+            check=False,
         )
         assert done.returncode in (0, 1), done.stderr
         return json.loads(done.stdout)  # type: ignore[no-any-return]

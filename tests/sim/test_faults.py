@@ -142,7 +142,10 @@ def test_random_faults_draw_from_a_child_generator_so_the_noise_is_unchanged() -
 def test_the_trace_and_the_report_say_when_each_fault_acted() -> None:
     world = with_faults(
         oval_world(noise=NOISY, time_limit=3.0),
-        [parse_fault("{from: 1, until: 2, line_sensor: {index: 0, stuck: 1}}"), parse_fault("motor: {side: left, gain: 0.9}")],
+        [
+            parse_fault("{from: 1, until: 2, line_sensor: {index: 0, stuck: 1}}"),
+            parse_fault("motor: {side: left, gain: 0.9}"),
+        ],
     )
     result = run_episode(world, ProportionalLineFollower(), 1)
     active = result.trace.fault_active

@@ -104,7 +104,9 @@ def test_nan_commands_are_refused(world) -> None:
 
 
 @pytest.mark.parametrize(("left", "right", "seconds"), [(50, 50, 2.0), (-70, 30, 1.3), (100, -100, 0.77)])
-def test_encoders_count_the_wheel_travel_within_one_count(world, left: float, right: float, seconds: float) -> None:
+def test_encoders_count_the_wheel_travel_within_one_count(
+    world, left: float, right: float, seconds: float
+) -> None:
     sim = Simulation(world)
     sim.reset(Pose(0.0, -1.0, 0.0))
     drive(sim, left, right, seconds)
@@ -170,7 +172,9 @@ def test_at_rest_speed_is_zero_and_moving_speed_counts_rotation(world) -> None:
 
 
 def test_scenario_robot_overrides_reach_the_kinematics() -> None:
-    world = oval_world(robot="  wheel_base: 0.20\n  speed_at_100: 0.40\n  motor_time_constant: 0.05\n  physics_substeps: 4\n")
+    world = oval_world(
+        robot="  wheel_base: 0.20\n  speed_at_100: 0.40\n  motor_time_constant: 0.05\n  physics_substeps: 4\n"
+    )
     assert world.robot.wheel_base == 0.20 and world.robot.physics_substeps == 4
     sim = Simulation(world)
     sim.reset(Pose(0.0, -1.0, 0.0))

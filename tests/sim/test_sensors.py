@@ -16,7 +16,7 @@ from bt_linebot.pose import Pose
 from bt_linebot.sim.simulation import Simulation
 
 BOX = "[{box: {center: [0.5, -0.6], size: [1.0, 0.2]}}]"
-GAPS = "[{at: 0.25, length: 0.10}]"          # no paint for x in [0.25, 0.35]
+GAPS = "[{at: 0.25, length: 0.10}]"  # no paint for x in [0.25, 0.35]
 MARKS = "[{at: 0.42, length: 0.30, angle: 90}]"  # a bar across the path at x = 0.42
 AHEAD = 0.08
 D = 0.012
@@ -38,14 +38,16 @@ def test_centre_sensor_sees_the_line_when_the_robot_is_on_it(sim: Simulation) ->
 @pytest.mark.parametrize(
     ("shift", "expected"),
     [
-        (D, (False, False, False, True, False)),       # robot left of the line: the line is on its right
+        (D, (False, False, False, True, False)),  # robot left of the line: the line is on its right
         (3 * D, (False, False, False, False, True)),
         (-D, (False, True, False, False, False)),
         (-3 * D, (True, False, False, False, False)),
-        (0.1, (False, False, False, False, False)),     # far off the line
+        (0.1, (False, False, False, False, False)),  # far off the line
     ],
 )
-def test_each_sensor_sits_at_its_lateral_offset(sim: Simulation, shift: float, expected: tuple[bool, ...]) -> None:
+def test_each_sensor_sits_at_its_lateral_offset(
+    sim: Simulation, shift: float, expected: tuple[bool, ...]
+) -> None:
     assert line_at(sim, 0.1 - AHEAD, shift) == expected
 
 

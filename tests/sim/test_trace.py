@@ -10,8 +10,15 @@ from bt_linebot.sim.trace import FLUSH_ROWS, Trace
 def fill(trace: Trace, n: int, label_every: int = 7) -> None:
     for i in range(n):
         trace.append(
-            i * 0.01, i * 1e-3, -i * 1e-3, 0.1, 60.0, 40.0, (i % 2 == 0, False, True, False, i % 3 == 0),
-            (80, 8 + i % 70, 80), f"label{i // label_every % 3}",
+            i * 0.01,
+            i * 1e-3,
+            -i * 1e-3,
+            0.1,
+            60.0,
+            40.0,
+            (i % 2 == 0, False, True, False, i % 3 == 0),
+            (80, 8 + i % 70, 80),
+            f"label{i // label_every % 3}",
         )
 
 

@@ -23,8 +23,12 @@ SHORT = 2.0
 def _digests(results: Path) -> dict[tuple[object, ...], str]:
     lines = [json.loads(line) for line in results.read_text(encoding="utf-8").splitlines()]
     assert all(line["error"] is None for line in lines), [line["error"] for line in lines]
-    return {(line["scenario"], line["seed"], json.dumps(line["settings"]), line["noise_scale"]): line["trace_digest"]
-            for line in lines}
+    return {
+        (line["scenario"], line["seed"], json.dumps(line["settings"]), line["noise_scale"]): line[
+            "trace_digest"
+        ]
+        for line in lines
+    }
 
 
 def test_the_same_matrix_gives_the_same_traces_with_1_or_2_workers_and_on_dask(
@@ -68,10 +72,15 @@ def test_raising_runs_and_dead_workers_become_error_records_and_the_sweep_goes_o
     with LocalBackend(workers=2) as backend:
         records = {r.seed: r for r in run_specs(specs, backend)}
     assert sorted(records) == [1, 2, 3, 4, 5]
-    judged = {seed for seed, r in records.items() if r.error is None and r.cause == "time_limit" and r.trace_digest}
+    judged = {
+        seed for seed, r in records.items() if r.error is None and r.cause == "time_limit" and r.trace_digest
+    }
     assert judged == {1, 4, 5}  # run to the end and judged by the referee (a short time limit ends them)
     assert records[2].error is not None and records[2].error.startswith("RuntimeError: boom in the worker")
-    assert records[3].error == "the worker process running it died, and died again when the run was retried alone"
+    assert (
+        records[3].error
+        == "the worker process running it died, and died again when the run was retried alone"
+    )
     # Seed 4 died once, was retried, and ran to the end.
     assert (tmp_path / "killed-once").exists()
     assert not records[2].passed and not records[3].passed
@@ -83,9 +92,14 @@ def test_noise_scale_multiplies_every_noise_source(oval: Path) -> None:
     world = load_world(oval)
     scaled = NoiseScale(2.5).apply(world).noise
     for name in ("motor", "slip", "line_flip", "range_sigma"):
-        assert getattr(scaled, name) == pytest.approx(2.5 * getattr(world.noise, name)) and getattr(scaled, name) > 0
+        assert (
+            getattr(scaled, name) == pytest.approx(2.5 * getattr(world.noise, name))
+            and getattr(scaled, name) > 0
+        )
     assert not NoiseScale(0).apply(world).noise.enabled
-    quiet, loud = run_specs([RunSpec(str(oval), seed=1, noise_scale=0), RunSpec(str(oval), seed=1, noise_scale=3)])
+    quiet, loud = run_specs(
+        [RunSpec(str(oval), seed=1, noise_scale=0), RunSpec(str(oval), seed=1, noise_scale=3)]
+    )
     assert quiet.trace_digest != loud.trace_digest and quiet.noise_scale == 0.0
 
 
@@ -99,8 +113,9 @@ def test_a_noise_source_scale_multiplies_that_source_only(oval: Path) -> None:
         assert getattr(scaled, name) == getattr(world.noise, name)
     with pytest.raises(ValueError, match="no noise source 'grip'"):
         NoiseSourceScale("grip", 2)
-    plain, slippery = run_specs([RunSpec(str(oval), seed=1), RunSpec(str(oval), seed=1,
-                                                                     modifiers=(NoiseSourceScale("slip", 5),))])
+    plain, slippery = run_specs(
+        [RunSpec(str(oval), seed=1), RunSpec(str(oval), seed=1, modifiers=(NoiseSourceScale("slip", 5),))]
+    )
     assert plain.trace_digest != slippery.trace_digest
     assert slippery.noise_scale == 1.0 and slippery.modifiers == ["slip x5"]
 
@@ -126,4 +141,5 @@ def test_dask_missing_is_a_located_error_naming_the_extra(monkeypatch: pytest.Mo
     with pytest.raises(InputError) as caught:
         DaskBackend("local")
     assert caught.value.diagnostics[0].format() == (
-        "--dask:0:0: error: Dask is not installed: pip install 'bt-linebot[dask]'")
+        "--dask:0:0: error: Dask is not installed: pip install 'bt-linebot[dask]'"
+    )

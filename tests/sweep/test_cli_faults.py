@@ -17,8 +17,23 @@ def test_a_fault_is_added_to_every_run_and_named_in_the_results(
 ) -> None:
     oval = write_oval(tmp_path)
     results = tmp_path / "r.jsonl"
-    status = main(["sweep", str(oval), "--seeds", "1-2", "--workers", "1", "--results", str(results),
-                   "--fault", "motor: {side: left, gain: 0}", "--json", str(tmp_path / "s.json"), "--quiet"])
+    status = main(
+        [
+            "sweep",
+            str(oval),
+            "--seeds",
+            "1-2",
+            "--workers",
+            "1",
+            "--results",
+            str(results),
+            "--fault",
+            "motor: {side: left, gain: 0}",
+            "--json",
+            str(tmp_path / "s.json"),
+            "--quiet",
+        ]
+    )
     assert status == 1  # a dead left motor: the robot spins on the spot
     lines = [json.loads(line) for line in results.read_text().splitlines()]
     assert len(lines) == 2 and all(not line["passed"] for line in lines)
@@ -41,8 +56,18 @@ def test_a_fault_the_tree_lives_with_passes_and_resume_knows_it_from_the_plain_r
 def test_bad_faults_are_located_and_nothing_runs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     oval = write_oval(tmp_path)
     results = tmp_path / "r.jsonl"
-    status = main(["sweep", str(oval), "--results", str(results), "--fault", "line_sensor: {index: 7, stuck: 0}",
-                   "--fault", "motr: {side: left}"])
+    status = main(
+        [
+            "sweep",
+            str(oval),
+            "--results",
+            str(results),
+            "--fault",
+            "line_sensor: {index: 7, stuck: 0}",
+            "--fault",
+            "motr: {side: left}",
+        ]
+    )
     assert status == 2 and not results.exists()
     err = capsys.readouterr().err
     assert "--fault:1:22: error: faults[0].line_sensor.index must be <= 4 (got 7)" in err

@@ -25,8 +25,23 @@ def test_a_directory_sweep_reports_every_group_and_exits_1_when_a_run_fails(
     write_oval(folder, "b_too_short", time_limit=4)  # a lap takes about 8 s
     out = tmp_path / "out"
     out.mkdir()
-    status = main(["sweep", str(folder), "--seeds", "1-2", "--workers", "2", "--results", str(out / "r.jsonl"),
-                   "--json", str(out / "summary.json"), "--junit", str(out / "junit.xml"), "--quiet"])
+    status = main(
+        [
+            "sweep",
+            str(folder),
+            "--seeds",
+            "1-2",
+            "--workers",
+            "2",
+            "--results",
+            str(out / "r.jsonl"),
+            "--json",
+            str(out / "summary.json"),
+            "--junit",
+            str(out / "junit.xml"),
+            "--quiet",
+        ]
+    )
     assert status == 1
     table = capsys.readouterr().out
     assert "sweep: 2 of 4 runs passed" in table and "a_oval.yaml" in table and "time_limit" in table
@@ -41,8 +56,19 @@ def test_a_directory_sweep_reports_every_group_and_exits_1_when_a_run_fails(
     summary = json.loads((out / "summary.json").read_text())
     assert (summary["runs"], summary["passed"]) == (4, 2)
     good, bad = summary["groups"]
-    assert set(good) >= {"scenario", "tree", "settings", "noise_scale", "runs", "passed", "pass_rate", "ci95",
-                         "lap_time", "lap_ratio", "top_cause"}
+    assert set(good) >= {
+        "scenario",
+        "tree",
+        "settings",
+        "noise_scale",
+        "runs",
+        "passed",
+        "pass_rate",
+        "ci95",
+        "lap_time",
+        "lap_ratio",
+        "top_cause",
+    }
     assert good["pass_rate"] == 1.0 and good["ci95"][1] == 1.0 and 1.0 < good["lap_ratio"] < 3.0
     assert good["lap_time"]["min"] <= good["lap_time"]["median"] <= good["lap_time"]["max"]
     assert bad["pass_rate"] == 0.0 and bad["top_cause"] == "time_limit" and bad["lap_time"]["median"] is None
@@ -51,8 +77,9 @@ def test_a_directory_sweep_reports_every_group_and_exits_1_when_a_run_fails(
     assert len(cases) == 4 and sum(1 for c in cases if c.find("failure") is not None) == 2
 
 
-def test_json_to_stdout_moves_the_table_to_stderr(oval: Path, tmp_path: Path,
-                                                  capsys: pytest.CaptureFixture[str]) -> None:
+def test_json_to_stdout_moves_the_table_to_stderr(
+    oval: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     assert main(["sweep", str(oval), "--results", str(tmp_path / "r.jsonl"), "--json", "-", "--quiet"]) == 0
     captured = capsys.readouterr()
     summary = json.loads(captured.out)
@@ -60,16 +87,36 @@ def test_json_to_stdout_moves_the_table_to_stderr(oval: Path, tmp_path: Path,
     assert "sweep: 1 of 1 runs passed" in captured.err
 
 
-def test_resume_skips_the_runs_already_in_the_file(oval: Path, tmp_path: Path,
-                                                   capsys: pytest.CaptureFixture[str]) -> None:
+def test_resume_skips_the_runs_already_in_the_file(
+    oval: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     results = tmp_path / "r.jsonl"
-    assert main(["sweep", str(oval), "--seeds", "1-2", "--results", str(results), "--workers", "1", "--quiet"]) == 0
+    assert (
+        main(["sweep", str(oval), "--seeds", "1-2", "--results", str(results), "--workers", "1", "--quiet"])
+        == 0
+    )
     first = results.read_text().splitlines()
     # A sweep killed while writing its third line left half of it.
     results.write_text("\n".join(first) + "\n" + first[0][:40])
     capsys.readouterr()
-    assert main(["sweep", str(oval), "--seeds", "1-3", "--results", str(results), "--resume", "--workers", "1",
-                 "--json", "-"]) == 0
+    assert (
+        main(
+            [
+                "sweep",
+                str(oval),
+                "--seeds",
+                "1-3",
+                "--results",
+                str(results),
+                "--resume",
+                "--workers",
+                "1",
+                "--json",
+                "-",
+            ]
+        )
+        == 0
+    )
     captured = capsys.readouterr()
     assert "resuming: 2 of 3 runs already in" in captured.err
     assert json.loads(captured.out)["runs"] == 3  # the summary covers the whole matrix
@@ -83,8 +130,21 @@ def test_resume_skips_the_runs_already_in_the_file(oval: Path, tmp_path: Path,
 
 def test_several_trees_are_ranked(oval: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     trees = [str(REPO / "trees" / "seed_agent.xml"), str(REPO / "trees" / "fast_straights.xml")]
-    status = main(["sweep", str(oval), "--tree", trees[0], "--tree", trees[1], "--results", str(tmp_path / "r.jsonl"),
-                   "--json", str(tmp_path / "s.json"), "--quiet"])
+    status = main(
+        [
+            "sweep",
+            str(oval),
+            "--tree",
+            trees[0],
+            "--tree",
+            trees[1],
+            "--results",
+            str(tmp_path / "r.jsonl"),
+            "--json",
+            str(tmp_path / "s.json"),
+            "--quiet",
+        ]
+    )
     assert status == 0
     assert "leaderboard" in capsys.readouterr().out
     summary = json.loads((tmp_path / "s.json").read_text())
@@ -104,18 +164,33 @@ def test_the_progress_bar_shows_runs_and_eta_on_stderr_unless_quiet(
     assert main(["sweep", str(oval), "--workers", "1", "--results", str(tmp_path / "r.jsonl")]) == 0
     shown = capsys.readouterr()
     assert "ETA" in shown.err and "1/1" in shown.err
-    assert main(["sweep", str(oval), "--workers", "1", "--results", str(tmp_path / "r.jsonl"), "--quiet"]) == 0
+    assert (
+        main(["sweep", str(oval), "--workers", "1", "--results", str(tmp_path / "r.jsonl"), "--quiet"]) == 0
+    )
     assert capsys.readouterr().err == ""
 
 
-def test_one_noise_source_scaled_from_the_command_line(oval: Path, tmp_path: Path,
-                                                       capsys: pytest.CaptureFixture[str]) -> None:
+def test_one_noise_source_scaled_from_the_command_line(
+    oval: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     results = tmp_path / "r.jsonl"
-    argv = ["sweep", str(oval), "--noise-scale", "1,slip=5,line_flip=0", "--results", str(results), "--workers", "1"]
+    argv = [
+        "sweep",
+        str(oval),
+        "--noise-scale",
+        "1,slip=5,line_flip=0",
+        "--results",
+        str(results),
+        "--workers",
+        "1",
+    ]
     assert main([*argv, "--json", "-", "--quiet"]) == 0
     summary = json.loads(capsys.readouterr().out)
     assert [(g["noise_scale"], g.get("modifiers")) for g in summary["groups"]] == [
-        (1.0, None), (1.0, ["slip x5"]), (1.0, ["line_flip x0"])]
+        (1.0, None),
+        (1.0, ["slip x5"]),
+        (1.0, ["line_flip x0"]),
+    ]
     lines = [json.loads(line) for line in results.read_text().splitlines()]
     assert [line["modifiers"] for line in lines] == [[], ["slip x5"], ["line_flip x0"]]
     assert len({line["trace_digest"] for line in lines}) == 3  # three different runs

@@ -18,7 +18,11 @@ DOC = (REPO / "docs" / "sweeps.md").read_text(encoding="utf-8")
 
 def documented_sweeps() -> list[str]:
     blocks = re.findall(r"```bash\n(.*?)\n```", DOC, flags=re.S)
-    commands = [re.sub(r"\s+#.*$", "", line).strip() for block in blocks for line in block.replace("\\\n", " ").splitlines()]
+    commands = [
+        re.sub(r"\s+#.*$", "", line).strip()
+        for block in blocks
+        for line in block.replace("\\\n", " ").splitlines()
+    ]
     return [c for c in commands if c.startswith("bt-linebot sweep") and "$(" not in c]
 
 
@@ -32,7 +36,9 @@ def test_documented_command_is_valid(command: str, tmp_path: Path, monkeypatch: 
     if args.results == "sweep-results.jsonl" or not os.path.isabs(args.results):
         args.results = str(tmp_path / Path(args.results).name)
     args.resume = False
-    the_plan = plan(args)  # compiles, validates trees and --set values, checks outputs: everything but running
+    the_plan = plan(
+        args
+    )  # compiles, validates trees and --set values, checks outputs: everything but running
     assert the_plan.prepared.tasks
 
 
@@ -44,5 +50,7 @@ def test_the_readme_links_the_sweep_guide() -> None:
 def test_the_guide_names_every_option_of_the_command() -> None:
     parser = build_parser()
     sweep = next(a for a in parser._subparsers._group_actions[0].choices.items() if a[0] == "sweep")[1]  # type: ignore[union-attr]
-    options = {o for action in sweep._actions for o in action.option_strings if o.startswith("--") and o != "--help"}
+    options = {
+        o for action in sweep._actions for o in action.option_strings if o.startswith("--") and o != "--help"
+    }
     assert options and all(f"`{o}" in DOC or f" {o} " in DOC for o in options), sorted(options)

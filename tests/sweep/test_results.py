@@ -26,11 +26,15 @@ def test_each_line_is_flushed_as_it_is_written(oval: Path, tmp_path: Path) -> No
 
 def test_the_run_ending_cause_comes_before_the_first_failed_criterion() -> None:
     def result(end_reason: str, failed: list[str]) -> SimpleNamespace:
-        criteria = [SimpleNamespace(name=n, passed=n not in failed)
-                    for n in ("goal1_laps", "direction", "collisions", "stay_on_track", "progress", "time_limit")]
+        criteria = [
+            SimpleNamespace(name=n, passed=n not in failed)
+            for n in ("goal1_laps", "direction", "collisions", "stay_on_track", "progress", "time_limit")
+        ]
         return SimpleNamespace(criteria=criteria, metrics={"end_reason": end_reason})
 
-    assert cause_of(result("left the track", ["goal1_laps", "collisions", "stay_on_track"])) == "stay_on_track"
+    assert (
+        cause_of(result("left the track", ["goal1_laps", "collisions", "stay_on_track"])) == "stay_on_track"
+    )
     assert cause_of(result("no progress", ["goal1_laps", "progress"])) == "progress"
     assert cause_of(result("time limit", ["goal1_laps", "time_limit"])) == "time_limit"
     assert cause_of(result("reversed", ["goal1_laps", "direction"])) == "direction"

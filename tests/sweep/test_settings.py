@@ -39,14 +39,19 @@ def test_the_run_gets_the_value(oval: Path) -> None:
     assert task.tree_digest == prepare([RunSpec(str(oval), seed=1)]).tasks[0].tree_digest  # the file's digest
 
 
-@pytest.mark.parametrize(("setting", "message"), [
-    (("nosuch.kp", "1"), "no node named or of type `nosuch`"),
-    (("FolowLine.kp", "1"), "did you mean `FollowLine`"),
-    (("FOLLOW LINE.kp", "1"), "FOLLOW LINE.kp: no node named or of type `FOLLOW LINE` in {tree}; did you mean "
-     "`follow line`?"),  # the case first, as every did-you-mean of bt_linebot.textio
-    (("FollowLine.kp", "fast"), "port 'kp' of <FollowLine> expects a number, got 'fast'"),
-    (("FollowLine.nosuch", "1"), "<FollowLine> has no port 'nosuch'"),
-])
+@pytest.mark.parametrize(
+    ("setting", "message"),
+    [
+        (("nosuch.kp", "1"), "no node named or of type `nosuch`"),
+        (("FolowLine.kp", "1"), "did you mean `FollowLine`"),
+        (
+            ("FOLLOW LINE.kp", "1"),
+            "FOLLOW LINE.kp: no node named or of type `FOLLOW LINE` in {tree}; did you mean `follow line`?",
+        ),  # the case first, as every did-you-mean of bt_linebot.textio
+        (("FollowLine.kp", "fast"), "port 'kp' of <FollowLine> expects a number, got 'fast'"),
+        (("FollowLine.nosuch", "1"), "<FollowLine> has no port 'nosuch'"),
+    ],
+)
 def test_bad_settings_are_located_at_the_option(oval: Path, setting: tuple[str, str], message: str) -> None:
     with pytest.raises(InputError) as caught:
         prepare([RunSpec(str(oval), seed=1, settings=(setting,))])

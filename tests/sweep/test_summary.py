@@ -10,12 +10,33 @@ from bt_linebot.sweep import RunRecord, summarize, wilson_interval
 from bt_linebot.sweep.report import junit_xml
 
 
-def record(tree: str = "a.xml", seed: int = 1, passed: bool = True, laps: tuple[float, ...] = (10.0,),
-           cause: str | None = None, error: str | None = None, scenario: str = "s.yaml") -> RunRecord:
-    return RunRecord(scenario=scenario, scenario_digest="d" + scenario, tree=tree, tree_digest="t" + tree, seed=seed,
-                     settings={}, noise_scale=1.0, passed=passed, failed=[] if passed else [cause or "x"],
-                     cause=cause, metrics={"lap_times": list(laps)}, trace_digest="x", wall=1.0, error=error,
-                     name="s", track_length=6.33)
+def record(
+    tree: str = "a.xml",
+    seed: int = 1,
+    passed: bool = True,
+    laps: tuple[float, ...] = (10.0,),
+    cause: str | None = None,
+    error: str | None = None,
+    scenario: str = "s.yaml",
+) -> RunRecord:
+    return RunRecord(
+        scenario=scenario,
+        scenario_digest="d" + scenario,
+        tree=tree,
+        tree_digest="t" + tree,
+        seed=seed,
+        settings={},
+        noise_scale=1.0,
+        passed=passed,
+        failed=[] if passed else [cause or "x"],
+        cause=cause,
+        metrics={"lap_times": list(laps)},
+        trace_digest="x",
+        wall=1.0,
+        error=error,
+        name="s",
+        track_length=6.33,
+    )
 
 
 def test_wilson_interval_known_values() -> None:
@@ -26,10 +47,13 @@ def test_wilson_interval_known_values() -> None:
 
 
 def test_group_figures() -> None:
-    records = [record(seed=1, laps=(9.0, 11.0)), record(seed=2, laps=(10.0,)),
-               record(seed=3, passed=False, laps=(), cause="progress"),
-               record(seed=4, passed=False, laps=(), cause="progress"),
-               record(seed=5, passed=False, laps=(), cause="time_limit")]
+    records = [
+        record(seed=1, laps=(9.0, 11.0)),
+        record(seed=2, laps=(10.0,)),
+        record(seed=3, passed=False, laps=(), cause="progress"),
+        record(seed=4, passed=False, laps=(), cause="progress"),
+        record(seed=5, passed=False, laps=(), cause="time_limit"),
+    ]
     (group,) = summarize(records).to_dict()["groups"]
     assert (group["runs"], group["passed"], group["pass_rate"]) == (5, 2, 0.4)
     assert group["lap_time"] == {"median": 10.0, "min": 9.0, "max": 11.0}
@@ -40,12 +64,18 @@ def test_group_figures() -> None:
 
 def test_several_trees_make_a_leaderboard() -> None:
     records = [record("slow.xml", s, laps=(12.0,)) for s in (1, 2)]
-    records += [record("flaky.xml", 1, laps=(8.0,)), record("flaky.xml", 2, passed=False, cause="stay_on_track")]
+    records += [
+        record("flaky.xml", 1, laps=(8.0,)),
+        record("flaky.xml", 2, passed=False, cause="stay_on_track"),
+    ]
     records += [record("fast.xml", s, laps=(9.0,)) for s in (1, 2)]
     summary = summarize(records).to_dict()
     assert [g["tree"] for g in summary["groups"]] == ["fast.xml", "slow.xml", "flaky.xml"]
-    assert [(e["rank"], e["tree"]) for e in summary["leaderboard"]] == [(1, "fast.xml"), (2, "slow.xml"),
-                                                                        (3, "flaky.xml")]
+    assert [(e["rank"], e["tree"]) for e in summary["leaderboard"]] == [
+        (1, "fast.xml"),
+        (2, "slow.xml"),
+        (3, "flaky.xml"),
+    ]
 
 
 def test_one_tree_has_no_leaderboard_and_errors_count_as_failures() -> None:

@@ -39,5 +39,7 @@ def test_documented_command_is_valid(command: str, tmp_path: Path, monkeypatch: 
 def test_the_guide_names_every_option_of_the_command() -> None:
     parser = build_parser()
     tune = parser._subparsers._group_actions[0].choices["tune"]  # type: ignore[union-attr]
-    options = {o for action in tune._actions for o in action.option_strings if o.startswith("--") and o != "--help"}
+    options = {
+        o for action in tune._actions for o in action.option_strings if o.startswith("--") and o != "--help"
+    }
     assert options and all(f"`{o}" in DOC or f" {o} " in DOC for o in options), sorted(options)

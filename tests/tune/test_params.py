@@ -25,23 +25,30 @@ def messages(texts: list[str]) -> list[str]:
 
 
 def test_a_range_by_name_and_by_type() -> None:
-    params = check_params(str(SEED_TREE), RAW, ["follow line.base_speed=50:80", "FindRememberedLine.min_corners=1:3"])
-    assert params == [Param("follow line", "base_speed", 50.0, 80.0, False),
-                      Param("FindRememberedLine", "min_corners", 1.0, 3.0, True)]
+    params = check_params(
+        str(SEED_TREE), RAW, ["follow line.base_speed=50:80", "FindRememberedLine.min_corners=1:3"]
+    )
+    assert params == [
+        Param("follow line", "base_speed", 50.0, 80.0, False),
+        Param("FindRememberedLine", "min_corners", 1.0, 3.0, True),
+    ]
     assert params[1].format(2.4) == "2" and params[0].format(66.46441234) == "66.4644"
 
 
-@pytest.mark.parametrize(("text", "message"), [
-    ("FollowLine.kp=25:10", "LOW 25 is above HIGH 10"),
-    ("FindRememberedLine.bend=0:30", "outside the range the port accepts (0..20)"),
-    ("FindRememberedLine.tolerance=-1:0.1", "outside the range the port accepts (0..1)"),
-    ("TightCurveRecovery.ignore_isolated=0:1", "is not a number (bool)"),
-    ("FollowLine.nosuch=0:1", "has no input port 'nosuch'"),
-    ("FolowLine.kp=1:2", "did you mean `FollowLine`?"),
-    ("FindRememberedLine.min_corners=0.5:2", "whole number"),
-    ("FollowLine.kp=1-2", "expected TARGET.PORT=LOW:HIGH"),
-    ("FollowLine.kp=a:2", "LOW must be a number"),
-])
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("FollowLine.kp=25:10", "LOW 25 is above HIGH 10"),
+        ("FindRememberedLine.bend=0:30", "outside the range the port accepts (0..20)"),
+        ("FindRememberedLine.tolerance=-1:0.1", "outside the range the port accepts (0..1)"),
+        ("TightCurveRecovery.ignore_isolated=0:1", "is not a number (bool)"),
+        ("FollowLine.nosuch=0:1", "has no input port 'nosuch'"),
+        ("FolowLine.kp=1:2", "did you mean `FollowLine`?"),
+        ("FindRememberedLine.min_corners=0.5:2", "whole number"),
+        ("FollowLine.kp=1-2", "expected TARGET.PORT=LOW:HIGH"),
+        ("FollowLine.kp=a:2", "LOW must be a number"),
+    ],
+)
 def test_a_range_the_port_does_not_accept_is_refused(text: str, message: str) -> None:
     found = messages([text])
     assert any(message in m for m in found), found
@@ -62,7 +69,9 @@ def test_the_tuned_tree_changes_only_the_chosen_attributes() -> None:
     assert len(changed) == 3
     assert all('66.5"' in b or 'bend="3"' in b or 'speed="55"' in b for _, b in changed)
     # And it says exactly what --set says, and loads.
-    assert ET.tostring(ET.fromstring(tuned)) == ET.tostring(ET.fromstring(apply_settings(RAW, values.items())))
+    assert ET.tostring(ET.fromstring(tuned)) == ET.tostring(
+        ET.fromstring(apply_settings(RAW, values.items()))
+    )
     validate_tree_text(tuned.decode(), "tuned.xml")
 
 

@@ -15,8 +15,9 @@ class ApplyMotors(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "max_command": port(float, 100.0, "Largest motor command magnitude (the robot's: 100).",
-                            low=0.0, high=100.0),
+        "max_command": port(
+            float, 100.0, "Largest motor command magnitude (the robot's: 100).", low=0.0, high=100.0
+        ),
     }
     READS = (keys.COMMAND,)
     WRITES = (keys.OUTPUT,)

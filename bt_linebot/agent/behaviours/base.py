@@ -74,8 +74,14 @@ def port(
         low: Least usable value of a number (or of each item of a list of numbers).
         high: Largest usable value.
     """
-    return Port(data_type=data_type, required=False, description=description, default_value=default,
-                low=low, high=high)
+    return Port(
+        data_type=data_type,
+        required=False,
+        description=description,
+        default_value=default,
+        low=low,
+        high=high,
+    )
 
 
 def is_numeric(data_type: Any) -> bool:

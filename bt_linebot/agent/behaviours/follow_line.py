@@ -20,10 +20,16 @@ class FollowLine(LinebotBehaviour):
 
     INPUT_PORTS: dict[str, PortInformation] = {
         "kp": port(float, 19.0, "Proportional gain (the paper: 19).", low=0.0, high=200.0),
-        "base_speed": port(float, 60.0, "Motor command at zero error (the paper: 60).",
-                           low=-100.0, high=100.0),
-        "weights": port(list[float], [-3.0, -1.0, 0.0, 1.0, 3.0], "Sensor weights, leftmost first.",
-                        low=-100.0, high=100.0),
+        "base_speed": port(
+            float, 60.0, "Motor command at zero error (the paper: 60).", low=-100.0, high=100.0
+        ),
+        "weights": port(
+            list[float],
+            [-3.0, -1.0, 0.0, 1.0, 3.0],
+            "Sensor weights, leftmost first.",
+            low=-100.0,
+            high=100.0,
+        ),
     }
     READS = (keys.LINE, keys.SPEED_SCALE)
     WRITES = (keys.COMMAND,)
@@ -34,7 +40,9 @@ class FollowLine(LinebotBehaviour):
         problems = super().check_ports(values)
         weights = values.get("weights")
         if isinstance(weights, list) and len(weights) != 5:
-            problems.append(f"port 'weights' needs 5 values (one per sensor, leftmost first), got {len(weights)}")
+            problems.append(
+                f"port 'weights' needs 5 values (one per sensor, leftmost first), got {len(weights)}"
+            )
         return problems
 
     def configure(self) -> None:

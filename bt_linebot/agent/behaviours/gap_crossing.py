@@ -23,10 +23,12 @@ class GapCrossing(LinebotBehaviour):
 
     INPUT_PORTS: dict[str, PortInformation] = {
         "base_speed": port(float, 60.0, "Motor command while crossing.", low=-100.0, high=100.0),
-        "kp_heading": port(float, 60.0, "Motor command difference per radian of heading error.",
-                           low=0.0, high=1000.0),
-        "lookback": port(float, 0.10, "Travel (m) over which the line's direction is measured.",
-                         low=0.0, high=2.0),
+        "kp_heading": port(
+            float, 60.0, "Motor command difference per radian of heading error.", low=0.0, high=1000.0
+        ),
+        "lookback": port(
+            float, 0.10, "Travel (m) over which the line's direction is measured.", low=0.0, high=2.0
+        ),
     }
     READS = (keys.LINE, keys.POSE, keys.GROUND_HISTORY, keys.SPEED_SCALE)
     WRITES = (keys.COMMAND,)

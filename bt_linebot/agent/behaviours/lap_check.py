@@ -38,24 +38,43 @@ class LapCheck(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "window": port(float, 0.05, "Travel (m) within which all sensors must have seen the line.",
-                       low=0.0, high=1.0),
-        "start_tolerance": port(float, 0.125, "Distance (m) from the start line's position that counts.",
-                                low=0.0, high=1.0),
-        "start_line_behind": port(float, 0.10, "How far (m) behind the starting position the start line is.",
-                                  low=-5.0, high=5.0),
+        "window": port(
+            float, 0.05, "Travel (m) within which all sensors must have seen the line.", low=0.0, high=1.0
+        ),
+        "start_tolerance": port(
+            float, 0.125, "Distance (m) from the start line's position that counts.", low=0.0, high=1.0
+        ),
+        "start_line_behind": port(
+            float, 0.10, "How far (m) behind the starting position the start line is.", low=-5.0, high=5.0
+        ),
         "min_lap_distance": port(float, 1.0, "Travel (m) needed between two laps.", low=0.0, high=1000.0),
-        "snap_heading": port(float, 45.0, "Snap the heading on a lap when within this many degrees.",
-                             low=0.0, high=180.0),
-        "heading_tolerance": port(float, 30.0, "Largest angle (degrees) between the heading and the start line's "
-                                  "normal for a line to count.", low=0.0, high=180.0),
-        "drift_per_metre": port(float, 0.05, "Growth (m per m travelled since the last lap) of the distance "
-                                "from the start line's position that counts.", low=0.0, high=1.0),
-        "max_tolerance": port(float, 0.5, "Largest distance (m) from the start line's position that counts.",
-                              low=0.0, high=5.0),
-        "min_lit": port(int, 4, "Sensors that must see the line in one reading of the window.", low=1, high=5),
-        "after_obstacle": port(float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts.",
-                               low=0.0, high=5.0),
+        "snap_heading": port(
+            float, 45.0, "Snap the heading on a lap when within this many degrees.", low=0.0, high=180.0
+        ),
+        "heading_tolerance": port(
+            float,
+            30.0,
+            "Largest angle (degrees) between the heading and the start line's normal for a line to count.",
+            low=0.0,
+            high=180.0,
+        ),
+        "drift_per_metre": port(
+            float,
+            0.05,
+            "Growth (m per m travelled since the last lap) of the distance "
+            "from the start line's position that counts.",
+            low=0.0,
+            high=1.0,
+        ),
+        "max_tolerance": port(
+            float, 0.5, "Largest distance (m) from the start line's position that counts.", low=0.0, high=5.0
+        ),
+        "min_lit": port(
+            int, 4, "Sensors that must see the line in one reading of the window.", low=1, high=5
+        ),
+        "after_obstacle": port(
+            float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts.", low=0.0, high=5.0
+        ),
     }
     READS = (keys.GROUND_HISTORY, keys.DISTANCE, keys.ROBOT, keys.TURNED, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.LAPS, keys.LAP_DISTANCE, keys.POSE)

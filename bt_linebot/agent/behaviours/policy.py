@@ -32,7 +32,9 @@ class Policy(LinebotBehaviour):
 
     INPUT_PORTS: dict[str, PortInformation] = {
         "callable": PortInformation(
-            data_type=str, required=True, description="The controller, as module:function or file.py:function."
+            data_type=str,
+            required=True,
+            description="The controller, as module:function or file.py:function.",
         ),
     }
     OUTPUT_PORTS: dict[str, PortInformation] = {}
@@ -70,7 +72,9 @@ class Policy(LinebotBehaviour):
         try:
             left, right = (float(v) for v in answer)
         except (TypeError, ValueError):
-            raise ValueError(f"{self.name}: {self.p.callable} must return (left, right) or None, got {answer!r}") from None
+            raise ValueError(
+                f"{self.name}: {self.p.callable} must return (left, right) or None, got {answer!r}"
+            ) from None
         if not (math.isfinite(left) and math.isfinite(right)):
             raise ValueError(f"{self.name}: {self.p.callable} returned non-finite commands ({left}, {right})")
         self.write(keys.COMMAND, (left, right))

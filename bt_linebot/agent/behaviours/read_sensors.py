@@ -15,8 +15,9 @@ class ReadSensors(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "history_size": port(int, 100, "Readings kept in the ground history (the paper: 100).",
-                             low=1, high=10_000),
+        "history_size": port(
+            int, 100, "Readings kept in the ground history (the paper: 100).", low=1, high=10_000
+        ),
     }
     READS = (keys.OBSERVATION, keys.POSE, keys.DISTANCE)
     WRITES = (keys.TIME, keys.LINE, keys.RANGES, keys.GROUND_HISTORY)

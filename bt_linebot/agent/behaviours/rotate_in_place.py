@@ -18,8 +18,13 @@ class RotateInPlace(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "angle": port(float, -90.0, "Rotation in degrees, counter-clockwise positive (-90: right).",
-                      low=-720.0, high=720.0),
+        "angle": port(
+            float,
+            -90.0,
+            "Rotation in degrees, counter-clockwise positive (-90: right).",
+            low=-720.0,
+            high=720.0,
+        ),
         "speed": port(float, 50.0, "Motor command magnitude while rotating.", low=0.0, high=100.0),
     }
     # Widened to any length: TurnAround extends both.

@@ -1,4 +1,4 @@
-"""Speed profile: full speed where the line is straight, braking before the curves remembered from earlier laps."""
+"""Speed profile: full speed where the line is straight, braking before curves met on earlier laps."""
 
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
 
 CELL = 0.05
-"""Side (m) of the cells of the curve map: about the sensor bar's width, finer than odometry's drift over a lap."""
+"""Side (m) of the curve map's cells: about the sensor bar's width, finer than odometry's drift in a lap."""
 CROSS_DISTANCE = 0.03
-"""Travel (m) since the other outer sensor saw the line before an outer detection means a curve, not a cross."""
+"""Travel (m) since the other outer sensor saw the line before an outer detection is a curve, not a cross."""
 
 
 class SpeedProfile(LinebotBehaviour):
@@ -44,25 +44,51 @@ class SpeedProfile(LinebotBehaviour):
 
     INPUT_PORTS: dict[str, PortInformation] = {
         "straight_scale": port(float, 1.6, "Speed multiplier on straights.", low=0.0, high=3.0),
-        "curve_scale": port(float, 1.0, "Speed multiplier in curves and before remembered curves.",
-                            low=0.0, high=3.0),
-        "sharp_scale": port(float, 0.8, "Speed multiplier before remembered sharp curves.", low=0.0, high=3.0),
-        "straight_distance": port(float, 0.30, "Travel (m) with the line centred that makes a straight.",
-                                  low=0.0, high=10.0),
-        "settle_distance": port(float, 0.05, "The same where the map remembers no curve ahead.",
-                                low=0.0, high=10.0),
-        "curvature": port(float, 2.0, "Curvature (1/m) from which the robot is in a curve.", low=0.0, high=1000.0),
-        "sharp_curvature": port(float, 8.0, "Curvature (1/m) from which a curve is sharp.", low=0.0, high=1000.0),
-        "window": port(float, 0.05, "Travel (m) over which the robot's curvature is measured.", low=0.005, high=1.0),
-        "brake_distance": port(float, 0.35, "Distance (m) ahead within which a remembered curve slows the robot.",
-                               low=0.0, high=3.0),
-        "corridor": port(float, 0.08, "Distance (m) from the axle within which a curve is remembered.",
-                         low=0.0, high=0.5),
-        "after_lap": port(float, 0.15, "Travel (m) after a lap's detection before curves are recorded.",
-                          low=0.0, high=5.0),
+        "curve_scale": port(
+            float, 1.0, "Speed multiplier in curves and before remembered curves.", low=0.0, high=3.0
+        ),
+        "sharp_scale": port(
+            float, 0.8, "Speed multiplier before remembered sharp curves.", low=0.0, high=3.0
+        ),
+        "straight_distance": port(
+            float, 0.30, "Travel (m) with the line centred that makes a straight.", low=0.0, high=10.0
+        ),
+        "settle_distance": port(
+            float, 0.05, "The same where the map remembers no curve ahead.", low=0.0, high=10.0
+        ),
+        "curvature": port(
+            float, 2.0, "Curvature (1/m) from which the robot is in a curve.", low=0.0, high=1000.0
+        ),
+        "sharp_curvature": port(
+            float, 8.0, "Curvature (1/m) from which a curve is sharp.", low=0.0, high=1000.0
+        ),
+        "window": port(
+            float, 0.05, "Travel (m) over which the robot's curvature is measured.", low=0.005, high=1.0
+        ),
+        "brake_distance": port(
+            float,
+            0.35,
+            "Distance (m) ahead within which a remembered curve slows the robot.",
+            low=0.0,
+            high=3.0,
+        ),
+        "corridor": port(
+            float, 0.08, "Distance (m) from the axle within which a curve is remembered.", low=0.0, high=0.5
+        ),
+        "after_lap": port(
+            float, 0.15, "Travel (m) after a lap's detection before curves are recorded.", low=0.0, high=5.0
+        ),
     }
-    READS = (keys.LINE, keys.GROUND_HISTORY, keys.POSE, keys.DISTANCE, keys.LAPS, keys.LAP_DISTANCE,
-             keys.OBSTACLE_ACTIVE, keys.SPEED_SCALE)
+    READS = (
+        keys.LINE,
+        keys.GROUND_HISTORY,
+        keys.POSE,
+        keys.DISTANCE,
+        keys.LAPS,
+        keys.LAP_DISTANCE,
+        keys.OBSTACLE_ACTIVE,
+        keys.SPEED_SCALE,
+    )
     WRITES = (keys.SPEED_SCALE,)
     SERVICE = True
 
@@ -70,8 +96,12 @@ class SpeedProfile(LinebotBehaviour):
         """The cell offsets a curve point marks, and the distances ahead that are looked at."""
         reach = math.ceil(self.p.corridor / CELL)
         limit = (self.p.corridor + 0.5 * CELL) ** 2
-        self._marks = [(i, j) for i in range(-reach, reach + 1) for j in range(-reach, reach + 1)
-                       if (i * CELL) ** 2 + (j * CELL) ** 2 <= limit]
+        self._marks = [
+            (i, j)
+            for i in range(-reach, reach + 1)
+            for j in range(-reach, reach + 1)
+            if (i * CELL) ** 2 + (j * CELL) ** 2 <= limit
+        ]
         steps = max(1, math.ceil(self.p.brake_distance / CELL))
         self._ahead = [k * self.p.brake_distance / steps for k in range(steps + 1)]
         self.reset_state()
@@ -113,8 +143,9 @@ class SpeedProfile(LinebotBehaviour):
         seen = self.read(keys.GROUND_HISTORY).last_seen
         # One outer sensor on the line with its inner neighbour, the other outer sensor dark for a
         # while: the line is leaving the bar to that side (both outer ones lit lately: a cross).
-        leaving = ((line[0] and line[1] and distance - seen[4] > CROSS_DISTANCE)
-                   or (line[4] and line[3] and distance - seen[0] > CROSS_DISTANCE))
+        leaving = (line[0] and line[1] and distance - seen[4] > CROSS_DISTANCE) or (
+            line[4] and line[3] and distance - seen[0] > CROSS_DISTANCE
+        )
         cell = (math.floor(x / CELL), math.floor(y / CELL))
         if cell != self._cell:
             # The neighbours too: the look ahead along a drifting heading may stray a cell aside.
@@ -122,7 +153,8 @@ class SpeedProfile(LinebotBehaviour):
             self.visited.update((cell[0] + i, cell[1] + j) for i in (-1, 0, 1) for j in (-1, 0, 1))
         turning = kappa >= self.p.curvature
         recording = not self.read(keys.OBSTACLE_ACTIVE) and (
-            laps == 0 or distance - self.read(keys.LAP_DISTANCE) >= self.p.after_lap)
+            laps == 0 or distance - self.read(keys.LAP_DISTANCE) >= self.p.after_lap
+        )
         if not recording:
             # The detour's and the turn-around's turns are not the line's: keep them out of the window.
             self._turns.clear()

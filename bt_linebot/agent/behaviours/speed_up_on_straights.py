@@ -17,8 +17,9 @@ class SpeedUpOnStraights(LinebotBehaviour):
     INPUT_PORTS: dict[str, PortInformation] = {
         "straight_scale": port(float, 1.5, "Speed multiplier on straights.", low=0.0, high=3.0),
         "curve_scale": port(float, 0.9, "Speed multiplier in curves.", low=0.0, high=3.0),
-        "straight_distance": port(float, 0.30, "Travel (m) without an outer detection that makes a straight.",
-                                  low=0.0, high=10.0),
+        "straight_distance": port(
+            float, 0.30, "Travel (m) without an outer detection that makes a straight.", low=0.0, high=10.0
+        ),
     }
     READS = (keys.GROUND_HISTORY, keys.DISTANCE)
     WRITES = (keys.SPEED_SCALE,)

@@ -17,13 +17,16 @@ class StopOnStartLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "laps_total": port(int, -1, "Laps after which to stop on the start line (-1: never).",
-                           low=-1, high=1000),
-        "stop_offset": port(float, 0.08, "Travel (m) after the lap's detection before stopping.",
-                            low=0.0, high=2.0),
+        "laps_total": port(
+            int, -1, "Laps after which to stop on the start line (-1: never).", low=-1, high=1000
+        ),
+        "stop_offset": port(
+            float, 0.08, "Travel (m) after the lap's detection before stopping.", low=0.0, high=2.0
+        ),
         "rest_speed": port(float, 0.005, "Speed (m/s) below which the robot is at rest.", low=0.0, high=1.0),
-        "min_command": port(float, 30.0, "Least forward motor command while driving on to the line.",
-                            low=0.0, high=100.0),
+        "min_command": port(
+            float, 30.0, "Least forward motor command while driving on to the line.", low=0.0, high=100.0
+        ),
     }
     READS = (keys.LAPS, keys.LAP_DISTANCE, keys.DISTANCE, keys.SPEED, keys.ROBOT, keys.COMMAND)
     WRITES = (keys.COMMAND, keys.DONE)

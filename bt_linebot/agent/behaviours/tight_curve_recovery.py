@@ -27,19 +27,26 @@ class TightCurveRecovery(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "gain": port(float, 9.0, "Error multiplier toward the heavy side (the paper: 9).",
-                     low=0.0, high=100.0),
+        "gain": port(
+            float, 9.0, "Error multiplier toward the heavy side (the paper: 9).", low=0.0, high=100.0
+        ),
         "kp": port(float, 19.0, "Proportional gain, as in follow line.", low=0.0, high=200.0),
         "base_speed": port(float, 60.0, "Base motor command, as in follow line.", low=-100.0, high=100.0),
-        "outer_weight": port(float, 3.0, "Weight of the outer sensors (the error they alone give).",
-                             low=0.0, high=10.0),
-        "min_weight": port(int, 150, "Recency weight one side needs to count as the line's side.",
-                           low=0, high=100_000),
-        "recent_distance": port(float, 0.20, "Only detections within this travel (m) count as recent.",
-                                low=0.0, high=5.0),
-        "ignore_isolated": port(bool, True, "Ignore outer detections no line leaving the bar explains (noise)."),
-        "dominance": port(float, 2.0, "How many times the other side the heavy side must weigh.",
-                          low=1.0, high=100.0),
+        "outer_weight": port(
+            float, 3.0, "Weight of the outer sensors (the error they alone give).", low=0.0, high=10.0
+        ),
+        "min_weight": port(
+            int, 150, "Recency weight one side needs to count as the line's side.", low=0, high=100_000
+        ),
+        "recent_distance": port(
+            float, 0.20, "Only detections within this travel (m) count as recent.", low=0.0, high=5.0
+        ),
+        "ignore_isolated": port(
+            bool, True, "Ignore outer detections no line leaving the bar explains (noise)."
+        ),
+        "dominance": port(
+            float, 2.0, "How many times the other side the heavy side must weigh.", low=1.0, high=100.0
+        ),
     }
     READS = (keys.LINE, keys.GROUND_HISTORY)
     WRITES = (keys.COMMAND,)

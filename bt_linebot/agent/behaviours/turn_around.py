@@ -19,9 +19,12 @@ class TurnAround(RotateInPlace):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "laps_before_turn": port(list[int], [], "Lap counts after which to turn around, in order (empty: never).",
-                                 low=0, high=1000),
-        "angle": port(float, 180.0, "Rotation in degrees, counter-clockwise positive.", low=-720.0, high=720.0),
+        "laps_before_turn": port(
+            list[int], [], "Lap counts after which to turn around, in order (empty: never).", low=0, high=1000
+        ),
+        "angle": port(
+            float, 180.0, "Rotation in degrees, counter-clockwise positive.", low=-720.0, high=720.0
+        ),
         "speed": port(float, 60.0, "Motor command magnitude while rotating.", low=0.0, high=100.0),
     }
     READS = (keys.LAPS, *RotateInPlace.READS)

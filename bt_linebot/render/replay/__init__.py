@@ -26,7 +26,14 @@ from bt_linebot.render.replay.recorder import ReplayRecorder
 
 REPLAY_SUFFIXES: tuple[str, ...] = (".html", ".htm")
 
-__all__ = ["REPLAY_SUFFIXES", "Replay", "ReplayRecorder", "check_replay_target", "replay_html", "write_replay"]
+__all__ = [
+    "REPLAY_SUFFIXES",
+    "Replay",
+    "ReplayRecorder",
+    "check_replay_target",
+    "replay_html",
+    "write_replay",
+]
 
 
 def check_replay_target(path: str | Path, option: str = "--html") -> Path:

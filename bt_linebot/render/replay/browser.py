@@ -31,7 +31,9 @@ CHROMIUM_ARGS: tuple[str, ...] = (
     "--disable-sync",
     "--no-first-run",
 )
-INSTALL_HINT = "install Debian's browser with `apt-get install chromium` (or set BT_LINEBOT_CHROMIUM=/path/to/chromium)"
+INSTALL_HINT = (
+    "install Debian's browser with `apt-get install chromium` (or set BT_LINEBOT_CHROMIUM=/path/to/chromium)"
+)
 VIEWPORT: Any = {"width": 1500, "height": 1100}
 
 
@@ -54,9 +56,12 @@ class PageProblems:
 
     def all(self) -> list[str]:
         """Every problem as one line each."""
-        return ([f"console error: {m}" for m in self.console_errors] + [f"page error: {m}" for m in self.page_errors]
-                + [f"failed request: {m}" for m in self.failed_requests]
-                + [f"network request: {m}" for m in self.network_requests])
+        return (
+            [f"console error: {m}" for m in self.console_errors]
+            + [f"page error: {m}" for m in self.page_errors]
+            + [f"failed request: {m}" for m in self.failed_requests]
+            + [f"network request: {m}" for m in self.network_requests]
+        )
 
 
 @contextmanager
@@ -73,10 +78,18 @@ def chromium(executable: str | None = None) -> Iterator[Any]:
     path = executable or find_chromium()
     if path is None:
         raise RuntimeError(f"no Chromium found: {INSTALL_HINT}")
-    with sync_playwright() as playwright, tempfile.TemporaryDirectory(prefix="bt-linebot-chromium-") as profile:
+    with (
+        sync_playwright() as playwright,
+        tempfile.TemporaryDirectory(prefix="bt-linebot-chromium-") as profile,
+    ):
         context = playwright.chromium.launch_persistent_context(
-            profile, executable_path=path, headless=True, args=list(CHROMIUM_ARGS), offline=True,
-            viewport=VIEWPORT, device_scale_factor=1,
+            profile,
+            executable_path=path,
+            headless=True,
+            args=list(CHROMIUM_ARGS),
+            offline=True,
+            viewport=VIEWPORT,
+            device_scale_factor=1,
         )
         try:
             yield context
@@ -115,8 +128,9 @@ def wait_until_drawn(page: Any, timeout_ms: float = 15000) -> dict[str, Any]:
     Raises:
         playwright's TimeoutError: the page never drew (no hook, or no frame).
     """
-    page.wait_for_function("() => window.replay !== undefined && window.replay.state().frames > 0",
-                           timeout=timeout_ms)
+    page.wait_for_function(
+        "() => window.replay !== undefined && window.replay.state().frames > 0", timeout=timeout_ms
+    )
     state: dict[str, Any] = page.evaluate("() => window.replay.state()")
     return state
 

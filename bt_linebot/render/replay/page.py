@@ -47,7 +47,7 @@ def render_page(payload: dict[str, Any]) -> str:
     report = data.pop("report")
     verdict = "PASSED" if payload["passed"] else "FAILED"
     title = f"{payload['scenario']} (seed {payload['seed']}): {verdict}"
-    script = "(function () {\n\"use strict\";\n" + "\n".join(asset(name) for name in SCRIPTS) + "\n})();\n"
+    script = '(function () {\n"use strict";\n' + "\n".join(asset(name) for name in SCRIPTS) + "\n})();\n"
     values = {
         "title": html.escape(title),
         "verdict_class": "passed" if payload["passed"] else "failed",

@@ -65,8 +65,10 @@ def world_data(world: World, points: np.ndarray) -> dict[str, Any]:
     from bt_linebot.render.track import path_between, view_limits
 
     robot = world.robot
-    gaps = [np.round(path_between(world, at, min(at + length, world.length)), _DECIMALS).ravel().tolist()
-            for at, length in world.gaps]
+    gaps = [
+        np.round(path_between(world, at, min(at + length, world.length)), _DECIMALS).ravel().tolist()
+        for at, length in world.gaps
+    ]
     xmin, xmax, ymin, ymax = view_limits(world, points)
     return {
         "name": world.name,
@@ -78,8 +80,11 @@ def world_data(world: World, points: np.ndarray) -> dict[str, Any]:
         "gaps": gaps,
         "gap_lengths": [round(length, 3) for _, length in world.gaps],
         "obstacles": [_rings(o.polygon) for o in world.obstacles],
-        "start": [round(world.start_pose.x, _DECIMALS), round(world.start_pose.y, _DECIMALS),
-                  round(world.start_pose.heading, 6)],
+        "start": [
+            round(world.start_pose.x, _DECIMALS),
+            round(world.start_pose.y, _DECIMALS),
+            round(world.start_pose.heading, 6),
+        ],
         "length": round(world.length, 4),
         "robot": {
             "body_radius": robot.body_radius,
@@ -115,8 +120,12 @@ def _status_text(statuses: bytes) -> str:
     return "".join(str(code) for code in statuses)
 
 
-def active_leaves(labels: Sequence[str], label: np.ndarray, nodes: Sequence[py_trees.behaviour.Behaviour],
-                  changes: Sequence[tuple[int, bytes]]) -> list[list[int]]:
+def active_leaves(
+    labels: Sequence[str],
+    label: np.ndarray,
+    nodes: Sequence[py_trees.behaviour.Behaviour],
+    changes: Sequence[tuple[int, bytes]],
+) -> list[list[int]]:
     """``[tick, node index]`` whenever the node that drives the robot (the trace's label) changes.
 
     The label is the name of the agent's driving leaf; when two leaves share the name, the one running
@@ -154,14 +163,16 @@ def tree_data(recording: Recording, trace: Any) -> dict[str, Any]:
     nodes = []
     for info in infos:
         node = info.node
-        nodes.append({
-            "name": node.name,
-            "short": info.short_name,
-            "parent": info.parent,
-            "kind": kind_words(node),
-            "leaf": not node.children,
-            "ports": [view.label() for view in describe_ports(node)],
-        })
+        nodes.append(
+            {
+                "name": node.name,
+                "short": info.short_name,
+                "parent": info.parent,
+                "kind": kind_words(node),
+                "leaf": not node.children,
+                "ports": [view.label() for view in describe_ports(node)],
+            }
+        )
     return {
         "svg": tree_svg(root),
         "nodes": nodes,
@@ -224,25 +235,29 @@ def events_data(result: Any, times: np.ndarray) -> list[dict[str, Any]]:
         time = float(event["time"])
         # The referee judges the pose after a step: that pose is the next row's.
         tick = min(int(np.searchsorted(times, time - 1e-9)), last) if len(times) else 0
-        out.append({
-            "time": time,
-            "tick": tick,
-            "x": float(event["x"]),
-            "y": float(event["y"]),
-            "what": str(event["what"]),
-            "criterion": str(event.get("criterion", "")),
-            "kind": event_kind(event),
-            "failure": event.get("criterion") in failed,
-            "ending": i == ending_index,
-        })
+        out.append(
+            {
+                "time": time,
+                "tick": tick,
+                "x": float(event["x"]),
+                "y": float(event["y"]),
+                "what": str(event["what"]),
+                "criterion": str(event.get("criterion", "")),
+                "kind": event_kind(event),
+                "failure": event.get("criterion") in failed,
+                "ending": i == ending_index,
+            }
+        )
     return out
 
 
 def faults_data(result: Any) -> dict[str, list[dict[str, Any]]]:
     """The scenario's faults with when each acted (the referee's view) beside what the agent believed
     broken and when (its health nodes' beliefs), each as ``{"label", "active": [[t0, t1], ...]}``."""
-    referee = [{"label": str(f["label"]), "active": [[float(a), float(b)] for a, b in f["active"]]}
-               for f in getattr(result, "faults", [])]
+    referee = [
+        {"label": str(f["label"]), "active": [[float(a), float(b)] for a, b in f["active"]]}
+        for f in getattr(result, "faults", [])
+    ]
     end = float(result.trace.t[-1]) if len(result.trace.t) else 0.0
     agent: dict[str, dict[str, Any]] = {}
     for held in result.belief.get("fault_history", []):
@@ -259,8 +274,9 @@ def report_html(result: Any) -> dict[str, str]:
     from bt_linebot.referee.report import metrics_line, verdict_table
 
     def export(renderable: Any) -> str:
-        console = Console(record=True, file=io.StringIO(), width=120, color_system="truecolor",
-                          force_terminal=True)
+        console = Console(
+            record=True, file=io.StringIO(), width=120, color_system="truecolor", force_terminal=True
+        )
         console.print(renderable)
         return console.export_html(inline_styles=True, code_format="{code}")
 

@@ -24,14 +24,29 @@ from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.render.snapshots import CODE_OF, TickWatcher
 
 BELIEF_FIELDS: tuple[str, ...] = (
-    "odom_x", "odom_y", "odom_heading", "odom_distance", "laps", "turned", "done", "obstacle", "corners",
+    "odom_x",
+    "odom_y",
+    "odom_heading",
+    "odom_distance",
+    "laps",
+    "turned",
+    "done",
+    "obstacle",
+    "corners",
     "speed_scale",
 )
 """The columns of :attr:`ReplayRecorder.beliefs`, one row per tick (NaN when the agent has no such key)."""
 
 
-_NUMBER_KEYS = (keys.DISTANCE, keys.LAPS, keys.TURNED, keys.DONE, keys.OBSTACLE_ACTIVE, keys.OBSTACLE_CORNERS,
-                keys.SPEED_SCALE)
+_NUMBER_KEYS = (
+    keys.DISTANCE,
+    keys.LAPS,
+    keys.TURNED,
+    keys.DONE,
+    keys.OBSTACLE_ACTIVE,
+    keys.OBSTACLE_CORNERS,
+    keys.SPEED_SCALE,
+)
 _NAN3 = (math.nan, math.nan, math.nan)
 
 

@@ -144,21 +144,34 @@ def index_page(summary: Any, links: dict[int, list[ReplayLink]], all_runs: bool)
         for link in links.get(number, []):
             label = html.escape(f"seed {link.seed}: {link.text}")
             css = "pass" if link.passed else "fail"
-            items.append(f'<li class="{css}"><a href="{html.escape(link.href)}">{label}</a></li>' if link.href
-                         else f'<li class="{css}">{label}</li>')
+            items.append(
+                f'<li class="{css}"><a href="{html.escape(link.href)}">{label}</a></li>'
+                if link.href
+                else f'<li class="{css}">{label}</li>'
+            )
         replays = f"<ul>{''.join(items)}</ul>" if items else "<span class=none>none failed</span>"
         rows.append(
-            "<tr>" + _cell(data["scenario"]) + _cell(data["tree"]) + _cell(settings or "-")
-            + _cell(f"{data['passed']}/{data['runs']}") + _cell(f"{100 * data['pass_rate']:.0f}%")
-            + _cell(f"{100 * lo:.0f}-{100 * hi:.0f}%") + _cell("-" if lap is None else f"{lap:.2f} s")
-            + _cell("-" if ratio is None else f"{ratio:.2f}") + _cell(data["top_cause"] or "-")
+            "<tr>"
+            + _cell(data["scenario"])
+            + _cell(data["tree"])
+            + _cell(settings or "-")
+            + _cell(f"{data['passed']}/{data['runs']}")
+            + _cell(f"{100 * data['pass_rate']:.0f}%")
+            + _cell(f"{100 * lo:.0f}-{100 * hi:.0f}%")
+            + _cell("-" if lap is None else f"{lap:.2f} s")
+            + _cell("-" if ratio is None else f"{ratio:.2f}")
+            + _cell(data["top_cause"] or "-")
             + f"<td>{replays}</td></tr>"
         )
     verdict = "every run passed" if summary.all_passed else f"{summary.runs - summary.passed} runs failed"
     which = "every run" if all_runs else "the failing runs"
     return INDEX_TEMPLATE.format(
-        runs=summary.runs, passed=summary.passed, verdict=html.escape(verdict), which=which,
-        css_class="passed" if summary.all_passed else "failed", rows="\n".join(rows),
+        runs=summary.runs,
+        passed=summary.passed,
+        verdict=html.escape(verdict),
+        which=which,
+        css_class="passed" if summary.all_passed else "failed",
+        rows="\n".join(rows),
     )
 
 

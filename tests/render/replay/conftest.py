@@ -55,8 +55,10 @@ def record(directory: Path, scenario_text: str, tree: Path | None = None, name: 
 
 def cut_challenge2(seconds: float, name: str) -> str:
     """Challenge 2 with a shorter time limit (the goal is unchanged, so the run ends on the limit)."""
-    return (f"version: 1\nextends: {REPO / 'scenarios' / 'challenge2.yaml'}\nname: {name}\n"
-            f"challenge: {{time_limit: {seconds}}}\n")
+    return (
+        f"version: 1\nextends: {REPO / 'scenarios' / 'challenge2.yaml'}\nname: {name}\n"
+        f"challenge: {{time_limit: {seconds}}}\n"
+    )
 
 
 @pytest.fixture(scope="session")

@@ -25,7 +25,13 @@ from .conftest import RecordedRun
 
 BODY_RGB = (0x5C, 0xFF, 0x8D)  # the robot's outline (world.js STYLE.body)
 START_LINE_RGB = (0xFF, 0xC2, 0x1A)  # the start line (render/track.py TrackStyle.start_line)
-WALL_FOLLOW_STEPS = ["approach", "rotate right 90", "corner", "follow the wall on the left", "rejoin the line"]
+WALL_FOLLOW_STEPS = [
+    "approach",
+    "rotate right 90",
+    "corner",
+    "follow the wall on the left",
+    "rejoin the line",
+]
 
 
 def state_of(page: Any) -> dict[str, Any]:
@@ -59,7 +65,9 @@ def assert_robot_drawn_at_trace(page: Any, run: RecordedRun, tick: int) -> dict[
     assert state["tick"] == tick
     assert state["robot"]["tick"] == tick, "the robot drawn is not the one of the tick shown"
     x, y = float(trace.x[tick]), float(trace.y[tick])
-    assert math.isclose(state["robot"]["x"], x, abs_tol=1e-5) and math.isclose(state["robot"]["y"], y, abs_tol=1e-5)
+    assert math.isclose(state["robot"]["x"], x, abs_tol=1e-5) and math.isclose(
+        state["robot"]["y"], y, abs_tol=1e-5
+    )
     found = centroid(canvas_pixels(page), BODY_RGB, 40)
     assert found is not None, "no robot body in the canvas"
     expected = to_px(state["view"], x, y)
@@ -89,7 +97,9 @@ def bypass_page(browser: Any, bypass_run: RecordedRun) -> Any:
     assert problems.all() == []
 
 
-def test_the_page_opens_offline_and_draws_with_no_error_and_no_request(browser: Any, bypass_run: RecordedRun) -> None:
+def test_the_page_opens_offline_and_draws_with_no_error_and_no_request(
+    browser: Any, bypass_run: RecordedRun
+) -> None:
     page, problems = open_replay(browser, bypass_run.html)
     state = wait_until_drawn(page)
     assert state["frames"] >= 1 and state["tick"] == 0
@@ -110,7 +120,11 @@ def test_seeking_shows_the_robot_where_the_trace_has_it_and_its_label_active(
         tick = tick_at(bypass_run, time)
         state = assert_robot_drawn_at_trace(bypass_page, bypass_run, tick)
         assert_active_node_is_trace_label(state, bypass_run, tick)
-        assert bypass_page.locator("#blackboard td[data-key='time']").inner_text().startswith(f"{state['time']:.2f} s")
+        assert (
+            bypass_page.locator("#blackboard td[data-key='time']")
+            .inner_text()
+            .startswith(f"{state['time']:.2f} s")
+        )
     # The transform itself, checked against the world: the start line is drawn where it is.
     start = bypass_run.world.start_pose
     found = centroid(canvas_pixels(bypass_page), START_LINE_RGB, 25)
@@ -134,7 +148,9 @@ def test_the_wall_follow_subtree_lights_up_node_by_node(bypass_page: Any, bypass
         assert_active_node_is_trace_label(state, bypass_run, tick)
         seen.append(state["activeNode"]["short"])
     steps = [name for name in seen if name in WALL_FOLLOW_STEPS]
-    assert [name for i, name in enumerate(steps) if i == 0 or name != steps[i - 1]][:3] == WALL_FOLLOW_STEPS[:3]
+    assert [name for i, name in enumerate(steps) if i == 0 or name != steps[i - 1]][:3] == WALL_FOLLOW_STEPS[
+        :3
+    ]
     assert set(WALL_FOLLOW_STEPS) <= set(seen)
     assert seen[-1] == "follow line"
 
@@ -211,8 +227,9 @@ def test_hovering_a_node_shows_its_ports_and_status(bypass_page: Any, bypass_run
     assert "follow line" in text and "kp = 19" in text and "running" in text and "driving the robot" in text
 
 
-def test_a_page_whose_script_never_draws_fails_the_checks(browser: Any, bypass_run: RecordedRun,
-                                                          tmp_path: Path) -> None:
+def test_a_page_whose_script_never_draws_fails_the_checks(
+    browser: Any, bypass_run: RecordedRun, tmp_path: Path
+) -> None:
     from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
     html = bypass_run.html.read_text(encoding="utf-8")
@@ -225,8 +242,12 @@ def test_a_page_whose_script_never_draws_fails_the_checks(browser: Any, bypass_r
     # The hook answers, but the robot is not painted: the pixel check must notice.
     no_robot = tmp_path / "no_robot.html"
     assert "  drawRobot(tick);\n" in html
-    no_robot.write_text(html.replace("  drawRobot(tick);\n", "  drawn.tick = tick; drawn.x = RUN.x[tick]; "
-                                     "drawn.y = RUN.y[tick];\n"), encoding="utf-8")
+    no_robot.write_text(
+        html.replace(
+            "  drawRobot(tick);\n", "  drawn.tick = tick; drawn.x = RUN.x[tick]; drawn.y = RUN.y[tick];\n"
+        ),
+        encoding="utf-8",
+    )
     page, _ = open_replay(browser, no_robot)
     wait_until_drawn(page)
     go_to_time(page, 9.4)
@@ -235,11 +256,14 @@ def test_a_page_whose_script_never_draws_fails_the_checks(browser: Any, bypass_r
     page.close()
 
 
-def test_any_request_the_page_would_make_is_caught(browser: Any, bypass_run: RecordedRun, tmp_path: Path) -> None:
+def test_any_request_the_page_would_make_is_caught(
+    browser: Any, bypass_run: RecordedRun, tmp_path: Path
+) -> None:
     html = bypass_run.html.read_text(encoding="utf-8")
     leaky = tmp_path / "leaky.html"
-    leaky.write_text(html.replace("<body>", '<body><img src="https://example.com/pixel.png" alt="">', 1),
-                     encoding="utf-8")
+    leaky.write_text(
+        html.replace("<body>", '<body><img src="https://example.com/pixel.png" alt="">', 1), encoding="utf-8"
+    )
     page, problems = open_replay(browser, leaky)
     page.wait_for_timeout(300)
     page.close()

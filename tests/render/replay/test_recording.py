@@ -78,9 +78,13 @@ def test_nothing_is_recorded_or_imported_without_html(tmp_path: Path) -> None:
     assert agent.tree.visitors == [] and agent.tree.post_tick_handlers == []
     scenario = tmp_path / "short.yaml"
     scenario.write_text(cut_challenge2(1, "short"))
-    code = ("import sys; from bt_linebot.cli import main; main(['run', sys.argv[1], '--quiet']); "
-            "print(sorted(m for m in sys.modules if m.startswith('bt_linebot.render')))")
-    out = subprocess.run([sys.executable, "-c", code, str(scenario)], capture_output=True, text=True, check=True).stdout
+    code = (
+        "import sys; from bt_linebot.cli import main; main(['run', sys.argv[1], '--quiet']); "
+        "print(sorted(m for m in sys.modules if m.startswith('bt_linebot.render')))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code, str(scenario)], capture_output=True, text=True, check=True
+    ).stdout
     assert "bt_linebot.render.replay" not in out
     assert "bt_linebot.render.output" in out  # the list is real: run's output checks are imported
 
@@ -96,7 +100,9 @@ def test_the_driving_leaf_is_the_trace_label(bypass_run: RecordedRun) -> None:
     assert bypass_run.payload["trace"]["colours"] == [label_colour(label) for label in trace.labels]
 
 
-def test_events_carry_their_row_kind_and_failure_flags(bypass_run: RecordedRun, crash_run: RecordedRun) -> None:
+def test_events_carry_their_row_kind_and_failure_flags(
+    bypass_run: RecordedRun, crash_run: RecordedRun
+) -> None:
     times = crash_run.result.trace.t
     events = crash_run.payload["events"]
     collision = next(e for e in events if e["criterion"] == "collisions")
@@ -139,7 +145,9 @@ def test_the_same_run_writes_the_same_file(tmp_path: Path, monkeypatch: pytest.M
     assert (tmp_path / "a.html").read_bytes() == (tmp_path / "b.html").read_bytes()
 
 
-def test_bad_html_targets_are_refused_before_the_run(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_bad_html_targets_are_refused_before_the_run(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     scenario = str(REPO / "scenarios" / "challenge2.yaml")
     assert main(["run", scenario, "--html", str(tmp_path / "replay.txt")]) == 2
     assert f"{tmp_path / 'replay.txt'}:0:0: error: --html:" in capsys.readouterr().err
@@ -179,18 +187,29 @@ def tiled(run: RecordedRun, times: int, change_every_tick: bool = False) -> tupl
     trace = Trace(capacity=n * times)
     for k in range(times):
         for i in range(n):
-            trace.append(float(source.t[i]) + k * n * dt, float(source.x[i]), float(source.y[i]),
-                         float(source.heading[i]), float(source.cmd_left[i]), float(source.cmd_right[i]),
-                         source.line[i].tolist(), source.ranges[i].tolist(), source.labels[int(source.label[i])])
+            trace.append(
+                float(source.t[i]) + k * n * dt,
+                float(source.x[i]),
+                float(source.y[i]),
+                float(source.heading[i]),
+                float(source.cmd_left[i]),
+                float(source.cmd_right[i]),
+                source.line[i].tolist(),
+                source.ranges[i].tolist(),
+                source.labels[int(source.label[i])],
+            )
     trace.flush()
     recorder = run.recorder
     nodes = len(recorder.nodes)
     if change_every_tick:  # worst case: every tick differs from the one before
         changes = [(tick, bytes([1 + (tick + j) % 3 for j in range(nodes)])) for tick in range(n * times)]
     else:
-        changes = [(tick + k * n, statuses) for k in range(times) for tick, statuses in recorder.changes if tick < n]
-    return dataclasses.replace(run.result, trace=trace), Tiled(recorder.nodes, changes,
-                                                               np.tile(recorder.beliefs(n), (times, 1)))
+        changes = [
+            (tick + k * n, statuses) for k in range(times) for tick, statuses in recorder.changes if tick < n
+        ]
+    return dataclasses.replace(run.result, trace=trace), Tiled(
+        recorder.nodes, changes, np.tile(recorder.beliefs(n), (times, 1))
+    )
 
 
 @pytest.fixture(scope="module")

@@ -27,7 +27,9 @@ def test_the_screenshot_command_writes_the_page_at_the_time_asked(
         assert image.width >= 1200 and image.height >= 900
 
 
-def test_without_chromium_the_browser_tests_skip_locally_and_fail_in_ci(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_without_chromium_the_browser_tests_skip_locally_and_fail_in_ci(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     monkeypatch.setenv("BT_LINEBOT_CHROMIUM", "/nonexistent/chromium")
     monkeypatch.delenv("CI", raising=False)
     with pytest.raises(pytest.skip.Exception, match="apt-get install chromium"):

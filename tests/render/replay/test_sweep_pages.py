@@ -20,8 +20,11 @@ def links(index: Path) -> list[tuple[str, str]]:
 
 
 def replay_data(page: Path) -> dict[str, object]:
-    block = re.search(r'<script id="replay-data" type="application/json">(.*?)</script>',
-                      page.read_text(encoding="utf-8"), re.DOTALL)
+    block = re.search(
+        r'<script id="replay-data" type="application/json">(.*?)</script>',
+        page.read_text(encoding="utf-8"),
+        re.DOTALL,
+    )
     assert block is not None
     return json.loads(block.group(1))
 
@@ -31,8 +34,21 @@ def test_the_index_links_the_replays_of_the_failing_runs(tmp_path: Path) -> None
     failing.write_text(cut_challenge2(3, "cut-3s"))
     out = tmp_path / "html"
     results = tmp_path / "results.jsonl"
-    code = main(["sweep", str(failing), "--seeds", "1-2", "--workers", "1", "--results", str(results),
-                 "--html", str(out), "--quiet"])
+    code = main(
+        [
+            "sweep",
+            str(failing),
+            "--seeds",
+            "1-2",
+            "--workers",
+            "1",
+            "--results",
+            str(results),
+            "--html",
+            str(out),
+            "--quiet",
+        ]
+    )
     assert code == 1
     index = out / "index.html"
     found = links(index)
@@ -63,7 +79,9 @@ def test_html_all_links_passing_runs_too_and_resumed_runs_are_replayed(tmp_path:
     assert replay_data(out / found[0][0])["passed"] is True
 
 
-def test_bad_html_options_are_refused_before_any_run(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_bad_html_options_are_refused_before_any_run(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     scenario = tmp_path / "cut.yaml"
     scenario.write_text(cut_challenge2(1, "cut"))
     results = str(tmp_path / "r.jsonl")

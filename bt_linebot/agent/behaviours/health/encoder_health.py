@@ -27,7 +27,13 @@ class EncoderHealth(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "dead_distance": port(float, 0.02, "Model wheel travel (m) without a count that makes an encoder dead.", low=0.001, high=1.0),
+        "dead_distance": port(
+            float,
+            0.02,
+            "Model wheel travel (m) without a count that makes an encoder dead.",
+            low=0.001,
+            high=1.0,
+        ),
         "min_counts": port(int, 20, "Counts the other encoder must give meanwhile.", low=1, high=10000),
     }
     READS = (keys.OBSERVATION, keys.ROBOT, keys.OUTPUT, keys.HEALTH)

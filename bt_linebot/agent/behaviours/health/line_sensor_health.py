@@ -72,12 +72,32 @@ class LineSensorHealth(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "lit_readings": port(int, 3, "Readings in a row an element must be the odd one lit (stuck at 1).", low=1, high=100),
-        "min_lit_distance": port(float, 0.03, "Travel (m) an element must stay lit before it can be stuck at 1.", low=0.0, high=1.0),
-        "dark_events": port(int, 2, "Times the line must pass an inner element unseen (stuck at 0).", low=1, high=20),
-        "cross_distance": port(float, 0.02, "Travel (m) within which the line passing an element counts.", low=0.0, high=0.2),
-        "outer_dark_distance": port(float, 0.3, "Travel (m) an outer element must be dark before a bar convicts it.", low=0.0, high=5.0),
-        "infer_distance": port(float, 0.03, "Travel (m) after its neighbour that a masked element reads the line.", low=0.0, high=0.2),
+        "lit_readings": port(
+            int, 3, "Readings in a row an element must be the odd one lit (stuck at 1).", low=1, high=100
+        ),
+        "min_lit_distance": port(
+            float, 0.03, "Travel (m) an element must stay lit before it can be stuck at 1.", low=0.0, high=1.0
+        ),
+        "dark_events": port(
+            int, 2, "Times the line must pass an inner element unseen (stuck at 0).", low=1, high=20
+        ),
+        "cross_distance": port(
+            float, 0.02, "Travel (m) within which the line passing an element counts.", low=0.0, high=0.2
+        ),
+        "outer_dark_distance": port(
+            float,
+            0.3,
+            "Travel (m) an outer element must be dark before a bar convicts it.",
+            low=0.0,
+            high=5.0,
+        ),
+        "infer_distance": port(
+            float,
+            0.03,
+            "Travel (m) after its neighbour that a masked element reads the line.",
+            low=0.0,
+            high=0.2,
+        ),
     }
     READS = (keys.OBSERVATION, keys.DISTANCE, keys.HEALTH, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.OBSERVATION,)
@@ -144,7 +164,9 @@ class LineSensorHealth(LinebotBehaviour):
         self._masked[i] = True
         health.believe(f"line_sensor[{i}]", f"line_sensor[{i}] stuck {value}", time)
 
-    def _stuck_lit(self, raw: tuple[bool, ...], d: float, health: HealthBelief, time: float, counts: bool) -> None:
+    def _stuck_lit(
+        self, raw: tuple[bool, ...], d: float, health: HealthBelief, time: float, counts: bool
+    ) -> None:
         lit = _lit(raw, self._masked)
         odd = -1
         # Only a reading with a dark element between lit ones: paint wider than a line (the start
@@ -256,8 +278,10 @@ class LineSensorHealth(LinebotBehaviour):
                 near_side = max(last) <= CENTRE if i == 0 else min(last) >= CENTRE
                 # A drift: the line stepped from the neighbouring pair to the neighbour alone, in
                 # stable readings (each seen twice in a row: one reading may be a flipped bit).
-                drift = self._stable == {inner} and self._stable_before == {inner, CENTRE} and bool(
-                    last & self._stable
+                drift = (
+                    self._stable == {inner}
+                    and self._stable_before == {inner, CENTRE}
+                    and bool(last & self._stable)
                 )
                 sweep = swept and inner in last and moved and near_side and len(before) <= 2
                 # Paint wider than a line (three or more lit) that reached this side and not the far

@@ -40,10 +40,26 @@ class RangerHealth(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "stuck_turn": port(float, 45.0, "Degrees turned with an unchanged reading that make a ranger stuck.", low=1.0, high=360.0),
-        "stuck_travel": port(float, 0.10, "Forward travel (m) with an unchanged front reading that makes it stuck.", low=0.0, high=2.0),
-        "sudden_range": port(int, 15, "Front range (cm) not believed when it appears from nothing.", low=0, high=100),
-        "blind_side": port(int, 25, "Side range (cm) both sides must see for a silent front to be blind.", low=0, high=100),
+        "stuck_turn": port(
+            float,
+            45.0,
+            "Degrees turned with an unchanged reading that make a ranger stuck.",
+            low=1.0,
+            high=360.0,
+        ),
+        "stuck_travel": port(
+            float,
+            0.10,
+            "Forward travel (m) with an unchanged front reading that makes it stuck.",
+            low=0.0,
+            high=2.0,
+        ),
+        "sudden_range": port(
+            int, 15, "Front range (cm) not believed when it appears from nothing.", low=0, high=100
+        ),
+        "blind_side": port(
+            int, 25, "Side range (cm) both sides must see for a silent front to be blind.", low=0, high=100
+        ),
     }
     READS = (keys.OBSERVATION, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.HEALTH, keys.OBSTACLE_ACTIVE)
     WRITES = (keys.OBSERVATION,)
@@ -115,8 +131,10 @@ class RangerHealth(LinebotBehaviour):
         # it (one that read its minimum from the start may itself be stuck).
         # Only for a front believed broken: a healthy front that reads nothing while a side is that
         # near is beside an obstacle already gone round (the end of the manoeuvre), not facing one.
-        touching = self._masked[FRONT] and not self.read(keys.OBSTACLE_ACTIVE) and any(
-            out[k] <= self._min_cm and self._has_changed[k] for k in (0, 2)
+        touching = (
+            self._masked[FRONT]
+            and not self.read(keys.OBSTACLE_ACTIVE)
+            and any(out[k] <= self._min_cm and self._has_changed[k] for k in (0, 2))
         )
         if out[FRONT] >= max_cm and (both or touching):
             out[FRONT] = side

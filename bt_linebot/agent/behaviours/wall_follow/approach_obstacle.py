@@ -36,10 +36,16 @@ class ApproachObstacle(LinebotBehaviour):
     INPUT_PORTS: dict[str, PortInformation] = {
         "close_range": port(int, 11, "Front range (cm) at which the obstacle is close.", low=0, high=500),
         "confirm_time": port(float, 0.03, "Time (s) the obstacle must stay close.", low=0.0, high=10.0),
-        "curvature_window": port(float, 0.12, "Travel (m) before the meeting point over which the line's curvature is measured.",
-                                 low=0.02, high=1.0),
-        "max_curvature": port(float, 8.0, "Largest curvature (1/m) believed: a tighter bend is a wiggle.",
-                              low=0.0, high=100.0),
+        "curvature_window": port(
+            float,
+            0.12,
+            "Travel (m) before the meeting point over which the line's curvature is measured.",
+            low=0.02,
+            high=1.0,
+        ),
+        "max_curvature": port(
+            float, 8.0, "Largest curvature (1/m) believed: a tighter bend is a wiggle.", low=0.0, high=100.0
+        ),
     }
     READS = (keys.RANGES, keys.TIME, keys.POSE, keys.DISTANCE)
     WRITES = (
@@ -70,7 +76,11 @@ class ApproachObstacle(LinebotBehaviour):
         last_distance, last_heading = history[-1]
         travelled = distance - last_distance
         turned = _wrap(heading - last_heading)
-        if travelled < 0.0 or travelled > 5.0 * _SAMPLE_SPACING or abs(turned) > _MAX_STEP_RATE * max(travelled, _SAMPLE_SPACING):
+        if (
+            travelled < 0.0
+            or travelled > 5.0 * _SAMPLE_SPACING
+            or abs(turned) > _MAX_STEP_RATE * max(travelled, _SAMPLE_SPACING)
+        ):
             # Not ticked for a while (another behaviour drove), backing, or turning on the spot.
             history.clear()
             history.append((distance, heading))

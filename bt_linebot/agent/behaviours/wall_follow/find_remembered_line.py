@@ -19,7 +19,9 @@ def _local(point: tuple[float, float], met: tuple[float, float, float]) -> tuple
     return rx * ux + ry * uy, ux * ry - uy * rx
 
 
-def along_and_off(point: tuple[float, float], met: tuple[float, float, float], curvature: float) -> tuple[float, float]:
+def along_and_off(
+    point: tuple[float, float], met: tuple[float, float, float], curvature: float
+) -> tuple[float, float]:
     """Where ``point`` lies relative to the arc that leaves ``met`` along its heading with ``curvature``.
 
     Args:
@@ -108,30 +110,74 @@ class FindRememberedLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "tolerance": port(float, 0.10, "Largest distance (m) from the remembered line's continuation.",
-                          low=0.0, high=1.0),
-        "min_ahead": port(float, 0.25, "Distance (m) along the remembered line past the meeting point before a line counts.",
-                          low=0.0, high=5.0),
+        "tolerance": port(
+            float, 0.10, "Largest distance (m) from the remembered line's continuation.", low=0.0, high=1.0
+        ),
+        "min_ahead": port(
+            float,
+            0.25,
+            "Distance (m) along the remembered line past the meeting point before a line counts.",
+            low=0.0,
+            high=5.0,
+        ),
         "min_corners": port(int, 1, "Corners to turn before a line may be accepted.", low=0, high=8),
-        "confirm_distance": port(float, 0.004, "Travel (m) over which the line must stay seen.",
-                                 low=0.0, high=0.5),
-        "bend": port(float, 0.0, "Largest curvature (1/m) the line may take either way under the "
-                                 "obstacle (0: only the one measured).",
-                     low=0.0, high=20.0),
-        "min_crossing": port(float, -45.0, "Least clockwise angle (degrees) from the heading to the expected line direction.",
-                             low=-180.0, high=180.0),
-        "max_crossing": port(float, 135.0, "Largest clockwise angle (degrees) from the heading to the expected line direction.",
-                             low=-180.0, high=180.0),
-        "bend_max_crossing": port(float, 120.0, "The same, for a line that only the bend either way places where it is.",
-                                  low=-180.0, high=180.0),
-        "gap_margin": port(float, 0.0, "Distance (m) past a straight line's expected position, with no "
-                                       "line seen, that makes it a gap (0: never).",
-                           low=0.0, high=0.5),
-        "gap_curvature": port(float, 1.0, "Largest measured curvature (1/m) of a line that may have a "
-                                          "gap beyond the obstacle.",
-                              low=0.0, high=20.0),
+        "confirm_distance": port(
+            float, 0.004, "Travel (m) over which the line must stay seen.", low=0.0, high=0.5
+        ),
+        "bend": port(
+            float,
+            0.0,
+            "Largest curvature (1/m) the line may take either way under the "
+            "obstacle (0: only the one measured).",
+            low=0.0,
+            high=20.0,
+        ),
+        "min_crossing": port(
+            float,
+            -45.0,
+            "Least clockwise angle (degrees) from the heading to the expected line direction.",
+            low=-180.0,
+            high=180.0,
+        ),
+        "max_crossing": port(
+            float,
+            135.0,
+            "Largest clockwise angle (degrees) from the heading to the expected line direction.",
+            low=-180.0,
+            high=180.0,
+        ),
+        "bend_max_crossing": port(
+            float,
+            120.0,
+            "The same, for a line that only the bend either way places where it is.",
+            low=-180.0,
+            high=180.0,
+        ),
+        "gap_margin": port(
+            float,
+            0.0,
+            "Distance (m) past a straight line's expected position, with no "
+            "line seen, that makes it a gap (0: never).",
+            low=0.0,
+            high=0.5,
+        ),
+        "gap_curvature": port(
+            float,
+            1.0,
+            "Largest measured curvature (1/m) of a line that may have a gap beyond the obstacle.",
+            low=0.0,
+            high=20.0,
+        ),
     }
-    READS = (keys.LINE, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.OBSTACLE_MET, keys.OBSTACLE_CURVATURE, keys.OBSTACLE_CORNERS)
+    READS = (
+        keys.LINE,
+        keys.POSE,
+        keys.DISTANCE,
+        keys.ROBOT,
+        keys.OBSTACLE_MET,
+        keys.OBSTACLE_CURVATURE,
+        keys.OBSTACLE_CORNERS,
+    )
     WRITES = (keys.OBSTACLE_LINE_HEADING, keys.OBSTACLE_GAP)
 
     def configure(self) -> None:
@@ -196,8 +242,16 @@ class FindRememberedLine(LinebotBehaviour):
         # ``bend_max_crossing``: the other line of an obstacle over two parallel lines, met on the
         # obstacle's far side, is some 0.3 m off the tangent (a gentle arc of the fan reaches it) and
         # crossed at 130 degrees, while a curve that begins under an obstacle is crossed at 55-100.
-        steepest = self._crossing[1] if measured_off <= self.p.tolerance else min(self._crossing[1], self._bend_crossing)
-        if along <= self.p.min_ahead or off > self.p.tolerance or not self._crossing[0] <= clockwise <= steepest:
+        steepest = (
+            self._crossing[1]
+            if measured_off <= self.p.tolerance
+            else min(self._crossing[1], self._bend_crossing)
+        )
+        if (
+            along <= self.p.min_ahead
+            or off > self.p.tolerance
+            or not self._crossing[0] <= clockwise <= steepest
+        ):
             self._seen_since = None
             return Status.FAILURE
         distance = self.read(keys.DISTANCE)
@@ -209,7 +263,10 @@ class FindRememberedLine(LinebotBehaviour):
             # one found only thanks to ``bend`` may be a curve that straightened under the obstacle
             # or one that began there, running anywhere between: take it as crossed square on, so
             # the rejoin turns right onto it and finds it with the centre sensor.
-            self.write(keys.OBSTACLE_LINE_HEADING, measured if measured_off <= self.p.tolerance else heading - 0.5 * math.pi)
+            self.write(
+                keys.OBSTACLE_LINE_HEADING,
+                measured if measured_off <= self.p.tolerance else heading - 0.5 * math.pi,
+            )
             self.write(keys.OBSTACLE_GAP, False)
             return Status.SUCCESS
         return Status.FAILURE

@@ -33,11 +33,17 @@ class FollowWall(LinebotBehaviour):
         "kp": port(float, 3.0, "Motor command difference per cm outside the band.", low=0.0, high=100.0),
         "speed": port(float, 40.0, "Forward motor command.", low=-100.0, high=100.0),
         "lost_range": port(int, 40, "Left range (cm) from which the wall counts as ended.", low=0, high=500),
-        "front_min": port(int, 12, "Front range (cm) under which to turn right on the spot.",
-                          low=0, high=500),
+        "front_min": port(
+            int, 12, "Front range (cm) under which to turn right on the spot.", low=0, high=500
+        ),
         "back_off": port(int, 10, "Left range (cm) under which to turn right on the spot.", low=0, high=500),
-        "clear_turn": port(float, 18.0, "Degrees to turn right on the spot after losing a wall nearer than back_off.",
-                           low=0.0, high=180.0),
+        "clear_turn": port(
+            float,
+            18.0,
+            "Degrees to turn right on the spot after losing a wall nearer than back_off.",
+            low=0.0,
+            high=180.0,
+        ),
     }
     READS = (keys.RANGES, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.OBSTACLE_WALL_SEEN)

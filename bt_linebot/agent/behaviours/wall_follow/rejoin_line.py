@@ -43,28 +43,62 @@ class RejoinLine(LinebotBehaviour):
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
-        "forward": port(float, 0.08, "Travel (m) before turning: the sensor bar's distance ahead of the axle.",
-                        low=0.0, high=2.0),
+        "forward": port(
+            float,
+            0.08,
+            "Travel (m) before turning: the sensor bar's distance ahead of the axle.",
+            low=0.0,
+            high=2.0,
+        ),
         "speed": port(float, 40.0, "Motor command, forward and while rotating.", low=0.0, high=100.0),
-        "aligned_turn": port(float, 45.0, "Angle (degrees) to the heading under which a line still "
-                                          "under the bar is left to line following.",
-                             low=0.0, high=89.0),
-        "min_turn": port(float, 20.0, "Degrees to turn before the centre sensor counts (at most half the expected turn).",
-                         low=0.0, high=360.0),
-        "overshoot": port(float, 90.0, "Degrees past the expected turn to go on looking for the line.",
-                          low=0.0, high=360.0),
+        "aligned_turn": port(
+            float,
+            45.0,
+            "Angle (degrees) to the heading under which a line still "
+            "under the bar is left to line following.",
+            low=0.0,
+            high=89.0,
+        ),
+        "min_turn": port(
+            float,
+            20.0,
+            "Degrees to turn before the centre sensor counts (at most half the expected turn).",
+            low=0.0,
+            high=360.0,
+        ),
+        "overshoot": port(
+            float, 90.0, "Degrees past the expected turn to go on looking for the line.", low=0.0, high=360.0
+        ),
         "max_turn": port(float, 200.0, "Degrees to turn at most.", low=0.0, high=720.0),
-        "confirm_turn": port(float, 2.0, "Degrees over which the centre sensor must keep seeing the line.",
-                             low=0.0, high=90.0),
-        "still_seen": port(float, 0.02, "Travel (m) at the end of the forward stretch over which a "
-                                        "line still seen runs along the heading.",
-                           low=0.0, high=0.5),
-        "near_gaps": port(bool, False, "Forget the ground history's readings on success, turn back to the "
-                                       "direction chosen when the search finds nothing, and take a line as "
-                                       "still under the bar only if seen at the very end (gaps near obstacles)."),
+        "confirm_turn": port(
+            float, 2.0, "Degrees over which the centre sensor must keep seeing the line.", low=0.0, high=90.0
+        ),
+        "still_seen": port(
+            float,
+            0.02,
+            "Travel (m) at the end of the forward stretch over which a "
+            "line still seen runs along the heading.",
+            low=0.0,
+            high=0.5,
+        ),
+        "near_gaps": port(
+            bool,
+            False,
+            "Forget the ground history's readings on success, turn back to the "
+            "direction chosen when the search finds nothing, and take a line as "
+            "still under the bar only if seen at the very end (gaps near obstacles).",
+        ),
     }
-    READS = (keys.LINE, keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.OBSTACLE_LINE_HEADING,
-             keys.OBSTACLE_GAP, keys.GROUND_HISTORY)
+    READS = (
+        keys.LINE,
+        keys.DISTANCE,
+        keys.POSE,
+        keys.SPEED,
+        keys.ROBOT,
+        keys.OBSTACLE_LINE_HEADING,
+        keys.OBSTACLE_GAP,
+        keys.GROUND_HISTORY,
+    )
     WRITES = (keys.COMMAND, keys.OBSTACLE_ACTIVE)
 
     def configure(self) -> None:
@@ -126,7 +160,9 @@ class RejoinLine(LinebotBehaviour):
         recent = [d for d in self._recent if d >= distance - self.p.still_seen]
         # Still under the bar at the end (not only in the last ``still_seen``: a gap may have cut
         # off a line met at a slant just before it), less than aligned_turn off the heading.
-        at_the_end = not self.p.near_gaps or (bool(recent) and recent[-1] >= distance - 0.25 * self.p.still_seen)
+        at_the_end = not self.p.near_gaps or (
+            bool(recent) and recent[-1] >= distance - 0.25 * self.p.still_seen
+        )
         if len(recent) >= 3 and at_the_end and abs(shift) <= self._aligned * travel:
             return None
         # A line at a clockwise angle a from the heading moves tan(a) to the right across the bar per

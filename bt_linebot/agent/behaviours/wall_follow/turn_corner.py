@@ -24,8 +24,9 @@ class TurnCorner(LinebotBehaviour):
         "forward": port(float, 0.20, "Travel (m) past a wall's end before turning.", low=0.0, high=2.0),
         "blind_forward": port(float, 0.10, "Travel (m) before turning at a blind corner.", low=0.0, high=2.0),
         "speed": port(float, 40.0, "Motor command, forward and while rotating.", low=0.0, high=100.0),
-        "max_turn": port(float, 90.0, "Degrees to turn left before going forward again.",
-                         low=0.0, high=360.0),
+        "max_turn": port(
+            float, 90.0, "Degrees to turn left before going forward again.", low=0.0, high=360.0
+        ),
     }
     READS = (keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT)
     WRITES = (keys.COMMAND, keys.OBSTACLE_CORNERS, keys.OBSTACLE_WALL_SEEN)
