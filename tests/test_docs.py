@@ -47,7 +47,13 @@ SMALL_SCRIPTS = {
     "benchmarks/unseen.py": ["--tracks", "1", "--seeds", "1"],
 }
 #: Documented commands whose documented outcome is exit status 1 (a failing verdict), with why.
-FAILS = {"bt-linebot run small.yaml": "the shrunk challenge fails the way the original did: that is its point"}
+FAILS = {
+    "bt-linebot run small.yaml": "the shrunk challenge fails the way the original did: that is its point",
+    "bt-linebot sweep scenarios/ --seeds 1-10 --fault 'line_sensor: {index: 4, stuck: 0}'":
+        "a fault matrix measures how runs fail under a fault: the seed tree fails some with a stuck sensor",
+    "bt-linebot sweep scenarios/challenge2.yaml --seeds 1-10 --fault '{from: 20, ranger: {index: 1, stuck: min}}' "
+    "--fault 'wheel: {side: left, slip: 0.05}'": "as above: a stuck ranger and a slipping wheel fail runs",
+}
 
 
 def documented_commands() -> list[tuple[str, str]]:
@@ -86,7 +92,7 @@ def test_the_docs_have_commands() -> None:
     pages = {page for page, _ in documented_commands()}
     assert {"README.md", "visuals.md", "scenarios.md", "sweeps.md", "gym.md", "generate.md"} <= pages
     commands = {command.split(" #")[0] for _, command in documented_commands()}
-    assert set(NOT_RUN) <= commands, f"not documented any more: {set(NOT_RUN) - commands}"
+    assert set(NOT_RUN) | set(FAILS) <= commands, f"not documented any more: {(set(NOT_RUN) | set(FAILS)) - commands}"
 
 
 def readers_files(tmp_path: Path) -> None:
