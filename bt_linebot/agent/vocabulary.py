@@ -24,6 +24,13 @@ from py_trees.common import OneShotPolicy, ParallelPolicy, Status
 
 from bt_linebot.agent.btcpp_nodes import SequenceWithMemory, SimDelay, SimTimeout
 
+# Re-exported: the loader, the export and the models read them from here.
+from bt_linebot.agent.canonical_attributes import attribute_texts as attribute_texts
+from bt_linebot.agent.canonical_attributes import format_value as format_value
+from bt_linebot.agent.unsupported import METADATA as METADATA
+from bt_linebot.agent.unsupported import UNSUPPORTED as UNSUPPORTED
+from bt_linebot.agent.unsupported import UNSUPPORTED_ATTRIBUTES as UNSUPPORTED_ATTRIBUTES
+
 MAX_ATTEMPTS = 1_000_000
 """Upper bound of counts (``num_attempts``, ``num_cycles``): -1 means forever."""
 
@@ -371,65 +378,6 @@ SYNONYMS: dict[str, tuple[str, dict[str, str]]] = {
 ATTRIBUTE_SYNONYMS: dict[str, dict[str, str]] = {"Repeat": {"num_success": "num_cycles"}}
 """Attribute renames within a canonical tag (py_trees' ``Repeat num_success``)."""
 
-METADATA = frozenset({"_description", "_uid", "_fullpath"})
-"""Attributes Groot2 and BT.CPP write on any node, which change nothing in the tree."""
-
-UNSUPPORTED_ATTRIBUTES = frozenset(
-    {
-        "_skipIf",
-        "_successIf",
-        "_failureIf",
-        "_while",
-        "_onSuccess",
-        "_onFailure",
-        "_post",
-        "_onHalted",
-    }
-)
-"""BT.CPP's scripted pre- and post-conditions."""
-
-_SCRIPTS = "this project has no script language (write a behaviour node in Python instead)"
-UNSUPPORTED: dict[str, str] = {
-    **{
-        tag.lower(): f"<{tag}> is a BehaviorTree.CPP script node, which is not supported: {_SCRIPTS}"
-        for tag in ("Script", "ScriptCondition", "Precondition")
-    },
-    **{
-        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: the blackboard here holds the robot's "
-        "state, written only by behaviour nodes"
-        for tag in ("SetBlackboard", "UnsetBlackboard")
-    },
-    **{
-        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: use a Fallback of behaviours that guard "
-        "themselves"
-        for tag in ("Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "IfThenElse", "WhileDoElse")
-    },
-    **{
-        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: every node here is synchronous; use "
-        f"<{tag[5:]}>"
-        for tag in ("AsyncSequence", "AsyncFallback")
-    },
-    **{
-        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: it needs a queue on the blackboard"
-        for tag in ("LoopInt", "LoopDouble", "LoopString", "LoopBool")
-    },
-    **{
-        tag.lower(): f"<{tag}> (BehaviorTree.CPP) is not supported: blackboard entries here are "
-        "written every tick"
-        for tag in ("SkipUnlessUpdated", "WaitValueUpdate", "WasEntryUpdated", "EntryUpdatedAction")
-    },
-    "sleep": "<Sleep> (BehaviorTree.CPP) waits on the wall clock, which is not supported: use "
-    "<Delay delay_msec=...> around <AlwaysSuccess/>, which waits on the sim clock",
-    "parallelall": '<ParallelAll> (BehaviorTree.CPP) is not supported: use <Parallel success_count="-1">',
-    "runonce": '<RunOnce> (BehaviorTree.CPP) is not supported: use <OneShot policy="on_completion">',
-    "eternalguard": "EternalGuard needs a Python callable, which an XML file cannot give",
-    "foreach": "ForEach is not supported in tree files",
-    "statustoblackboard": "StatusToBlackboard is not supported in tree files",
-    "import": "<Import> is not supported: put every <BehaviorTree> in one file",
-    "include": "<Include> is not supported: put every <BehaviorTree> in one file",
-}
-"""Tags (lower case) with a specific explanation of why they cannot be used."""
-
 
 def lookup(tag: str) -> tuple[Kind, dict[str, str]] | None:
     """The kind a tag names (exactly, or as a py_trees synonym) and its attribute renames."""
@@ -444,32 +392,6 @@ def lookup(tag: str) -> tuple[Kind, dict[str, str]] | None:
 def known_tags() -> list[str]:
     """Every control, decorator and built-in leaf tag, synonyms included (for did-you-mean)."""
     return sorted({*KINDS, *SYNONYMS})
-
-
-def attribute_texts(kind: Kind, values: dict[str, Any]) -> tuple[str, dict[str, str]]:
-    """The canonical tag and attribute texts of a node of ``kind`` with converted ``values``."""
-    tag = kind.tag
-    if tag == "Sequence" and values.get("memory") is False:
-        tag = "ReactiveSequence"
-    elif tag == "Fallback" and values.get("memory") is False:
-        tag = "ReactiveFallback"
-    texts: dict[str, str] = {}
-    for name, attr in kind.attrs.items():
-        if name in ("memory", "policy") or name not in values:
-            continue
-        if values[name] == attr.default and name != "success_count":
-            continue
-        texts[name] = format_value(values[name])
-    return tag, texts
-
-
-def format_value(value: Any) -> str:
-    """A value as BT.CPP writes it: ``true``/``false``, numbers as Python writes them, lists with ';'."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (list, tuple)):
-        return ";".join(format_value(v) for v in value)
-    return str(value)
 
 
 def names(items: Sequence[str]) -> str:

@@ -17,14 +17,14 @@ from shapely.geometry import Polygon as ShapelyPolygon
 
 from bt_linebot.errors import Diagnostic, ScenarioError
 from bt_linebot.pose import Pose
-from bt_linebot.robot.config import DEFAULT_ROBOT, NoiseConfig, RobotConfig
+from bt_linebot.robot.config import RobotConfig
 from bt_linebot.scenario import models as m
 from bt_linebot.scenario.centerline import CenterlineIndex, Layout, TooManyChordsError, lay_out
-from bt_linebot.scenario.faults import Fault, compile_faults
 from bt_linebot.scenario.crosses import MAX_SELF_MEETINGS, PathOverlapsItselfError, self_crosses
 from bt_linebot.scenario.hints import radian_lookalikes
 from bt_linebot.scenario.paint import bar, buffer_piece, painted_pieces
 from bt_linebot.scenario.paths import UnusableNameError, resolve_name
+from bt_linebot.scenario.robot_settings import checked_faults, noise_config, robot_config
 from bt_linebot.scenario.world import Challenge, Cross, GoalStep, Obstacle, World
 from bt_linebot.scenario.yamlio import Located, Path_
 
@@ -122,12 +122,12 @@ def compile_world(scenario: m.Scenario, located: Located, dirs: dict[str, Path],
     crosses = sorted(path_crosses + mark_crosses, key=lambda c: c.s[0])
 
     obstacles = _obstacles(index, scenario, length, paint, errors)
-    robot = _robot_config(scenario)
+    robot = robot_config(scenario)
     robot_start = _robot_start(index, scenario, length, robot, obstacles, errors)
     tree = _tree(scenario, located, dirs, errors)
     challenge = _challenge(scenario, errors)
-    noise = _noise(scenario)
-    faults = _faults(scenario, robot, errors)
+    noise = noise_config(scenario)
+    faults = checked_faults(scenario, robot, errors)
     errors.raise_if_any()
 
     geoms = [paint, *(o.polygon for o in obstacles)]
@@ -314,15 +314,6 @@ def _obstacles(
     return out
 
 
-def _robot_config(scenario: m.Scenario) -> RobotConfig:
-    overrides: dict[str, object] = {}
-    for name in RobotConfig.field_names():
-        value = getattr(scenario.robot, name)
-        if value is not None:
-            overrides[name] = tuple(value) if isinstance(value, list) else value
-    return DEFAULT_ROBOT.with_overrides(**overrides)
-
-
 def _robot_start(
     index: CenterlineIndex,
     scenario: m.Scenario,
@@ -405,29 +396,3 @@ def _challenge(scenario: m.Scenario, errors: _Errors) -> Challenge:
         else:
             steps.append(GoalStep(str(step)))
     return Challenge(time_limit=scenario.challenge.time_limit, goal=tuple(steps))
-
-
-def _noise(scenario: m.Scenario) -> NoiseConfig:
-    setting = scenario.noise
-    if setting is None or setting is True:
-        return NoiseConfig()
-    if setting is False:
-        return NoiseConfig.off()
-    return NoiseConfig(**setting.model_dump())
-
-
-def _faults(scenario: m.Scenario, robot: RobotConfig, errors: _Errors) -> tuple[Fault, ...]:
-    """The compiled faults; a ranger stuck at a number of cm must be a reading the ranger can give."""
-    low, high = round(robot.ranger_min * 100), round(robot.ranger_max * 100)
-    for k, item in enumerate(scenario.faults):
-        if (
-            item.ranger is not None
-            and isinstance(item.ranger.stuck, int)
-            and not low <= item.ranger.stuck <= high
-        ):
-            errors.add(
-                ("faults", k, "ranger", "stuck"),
-                f"faults[{k}].ranger.stuck must be a reading the ranger can give, {low}..{high} cm "
-                f"(got {item.ranger.stuck}); say `min` or `max` for its ends",
-            )
-    return compile_faults(scenario.faults)
