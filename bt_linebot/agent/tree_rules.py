@@ -21,6 +21,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from bt_linebot.agent import vocabulary as vocab
+from bt_linebot.agent.control_attributes import control_attribute, parallel_success_count
 from bt_linebot.agent.node_registry import NodeRegistry
 from bt_linebot.agent.port_values import KEY, convert, type_name
 from bt_linebot.agent.tree_spec import MainPort, NodeSpec, Ref, keys_used, subtree_model_ports
@@ -324,47 +325,10 @@ class Rules:
 
     def attribute(self, element: ET.Element, attr: vocab.Attr, written: str, text: str) -> Any:
         """The converted value of a control's or decorator's attribute (None, reported, when it cannot be)."""
-        if attr.data_type is bool:
-            if text.lower() not in ("true", "false"):
-                self.error(element, f'{written}="{text}" must be "true" or "false"')
-                return None
-            return text.lower() == "true"
-        if attr.choices:
-            if text not in attr.choices:
-                what = "a parallel policy" if written == "policy" and element.tag == "Parallel" else "allowed"
-                self.error(
-                    element,
-                    f'{written}="{text}" is not {what}: use one of {", ".join(attr.choices)}'
-                    + did_you_mean(text, attr.choices),
-                )
-                return None
-            return text
-        value, problem = convert(text, attr.data_type)
-        if problem is not None:
-            self.error(element, f'{written}="{text}" of <{element.tag}> {problem}')
-            return None
-        if attr.low is not None and value < attr.low or attr.high is not None and value > attr.high:
-            self.error(
-                element, f'{written}="{text}" of <{element.tag}> must be from {attr.low} to {attr.high}'
-            )
-            return None
-        return value
+        return control_attribute(element, attr, written, text, self.error)
 
     def _parallel(self, element: ET.Element, spec: NodeSpec, children: int) -> None:
-        policy = spec.values.pop("policy", None)
-        if policy is not None:
-            if "success_count" in element.attrib:
-                self.error(element, "give success_count or the py_trees spelling policy, not both")
-            spec.values["success_count"] = 1 if policy == "success_on_one" else -1
-        count = spec.values.get("success_count", -1)
-        if count not in (1, -1, children):
-            self.error(
-                element,
-                f'success_count="{count}" is not supported: py_trees\' parallel succeeds on '
-                "one child (1) or all of them (-1)",
-            )
-        elif count == children and count != 1:
-            spec.values["success_count"] = -1
+        parallel_success_count(element, spec, children, self.error)
 
     def _subtree(
         self, element: ET.Element, scope: dict[str, Ref], stack: tuple[str, ...], depth: int
