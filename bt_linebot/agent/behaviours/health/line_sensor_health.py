@@ -127,6 +127,9 @@ class LineSensorHealth(LinebotBehaviour):
         self._stable_before: frozenset[int] = frozenset()
         self._before: frozenset[int] = frozenset()
         self._before_at = -math.inf
+        # A masked outer element inferred lit: until when (travel), and lit readings in a row since.
+        self._onto_until = [-math.inf] * SENSORS
+        self._onto_seen = [0] * SENSORS
 
     def step(self) -> Status:
         """Update the evidence, then publish the repaired reading."""
@@ -232,6 +235,8 @@ class LineSensorHealth(LinebotBehaviour):
                         self._convict(i, 0, health, time)
                     self._bar_end[i] = True
             self._in_bar[i] = self._bar_other[i] = self._bar_self[i] = False
+        if not lit and following:
+            self._drifted_out_unseen(raw, health, time)
         if lit and lit != self._last:
             self._before, self._before_at = self._last, self._last_at
             self._last_since = d
@@ -242,6 +247,19 @@ class LineSensorHealth(LinebotBehaviour):
             self._run_set = lit
             if self._run == 2 and lit != self._stable:
                 self._stable_before, self._stable = self._stable, lit
+
+    def _drifted_out_unseen(self, raw: tuple[bool, ...], health: HealthBelief, time: float) -> None:
+        # The line drifted out to an outer element's neighbour alone (stable readings) and vanished,
+        # and that outer element has never lit since the run began: a healthy one sees a line
+        # leaving the bar its way (the 4 mm band between them takes a reading at most), so it is
+        # dead. Convicted at once, the drift rule of the repair lights it now, so the robot turns
+        # after the line instead of crossing a curve straight (the challenges place the robot past
+        # the start line: without this, the first curve its way comes before any bar).
+        for i, inner in ((0, 1), (4, 3)):
+            if self._masked[i] or self._ever_changed[i] or raw[i]:
+                continue
+            if self._last == {inner} and self._stable == {inner} and self._stable_before == {inner, CENTRE}:
+                self._convict(i, 0, health, time)
 
     def _repaired(self, raw: tuple[bool, ...], d: float) -> tuple[bool, ...]:
         masked = self._masked
@@ -265,6 +283,14 @@ class LineSensorHealth(LinebotBehaviour):
                 # drifted out to the neighbour alone, or it swept out onto the neighbour within
                 # cross_distance before vanishing (a sharp corner: the bar crossing the new line).
                 last, before = self._last, self._before
+                if self._onto_until[i] >= d:
+                    # Inferring the line on it: nothing seen, or one reading (a flipped bit, most
+                    # likely: the line went out this way), does not end it; two in a row do.
+                    self._onto_seen[i] = self._onto_seen[i] + 1 if lit else 0
+                    if self._onto_seen[i] < 2:
+                        out[i] = True
+                        continue
+                    self._onto_until[i] = -math.inf
                 if not last or lit or not recent:
                     out[i] = bar
                     continue
@@ -273,7 +299,11 @@ class LineSensorHealth(LinebotBehaviour):
                     if i == 0
                     else sum(before) / len(before) < sum(last) / len(last)
                 )
-                swept = self._last_at - self._last_since <= self.p.cross_distance
+                # ... from a reading just before it: a bit flipped in a gap, after nothing, is no sweep.
+                swept = (
+                    self._last_at - self._last_since <= self.p.cross_distance
+                    and self._last_since - self._before_at <= self.p.cross_distance
+                )
                 # ... on this element's side of the bar (a corner the other way lights the middle too).
                 near_side = max(last) <= CENTRE if i == 0 else min(last) >= CENTRE
                 # A drift: the line stepped from the neighbouring pair to the neighbour alone, in
@@ -283,11 +313,17 @@ class LineSensorHealth(LinebotBehaviour):
                     and self._stable_before == {inner, CENTRE}
                     and bool(last & self._stable)
                 )
-                sweep = swept and inner in last and moved and near_side and len(before) <= 2
+                # ... step by step: a line jumping over the middle is two flipped bits, not a sweep.
+                adjacent = bool(before) and (
+                    min(before) <= max(last) + 1 if i == 0 else max(before) >= min(last) - 1
+                )
+                sweep = swept and adjacent and inner in last and moved and near_side and len(before) <= 2
                 # Paint wider than a line (three or more lit) that reached this side and not the far
                 # outer element: a sharp corner turning this way (one the other way lights the far one).
                 far = 4 if i == 0 else 0
                 wide = len(last) >= 3 and inner in last and far not in last and not masked[far]
                 onto = drift or sweep or wide
+                if onto:
+                    self._onto_until[i], self._onto_seen[i] = self._last_at + self.p.infer_distance, 0
             out[i] = bar or onto
         return tuple(out)
