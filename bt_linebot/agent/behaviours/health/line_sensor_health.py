@@ -258,8 +258,20 @@ class LineSensorHealth(LinebotBehaviour):
         for i, inner in ((0, 1), (4, 3)):
             if self._masked[i] or self._ever_changed[i] or raw[i]:
                 continue
-            if self._last == {inner} and self._stable == {inner} and self._stable_before == {inner, CENTRE}:
+            if self._drifted_to(inner):
                 self._convict(i, 0, health, time)
+
+    def _drifted_to(self, inner: int) -> bool:
+        """Whether the line last stepped from ``inner`` and the centre to ``inner`` alone.
+
+        In stable readings (each seen twice in a row), the last reading showing it, or a one-off
+        right after it: a bit that flips as the line leaves the bar is common enough to matter.
+        """
+        if self._stable != {inner} or self._stable_before != {inner, CENTRE}:
+            return False
+        if self._last & self._stable:
+            return True
+        return self._run == 1 and bool(self._before & self._stable) and self._last_since - self._before_at <= self.p.cross_distance
 
     def _repaired(self, raw: tuple[bool, ...], d: float) -> tuple[bool, ...]:
         masked = self._masked
@@ -308,11 +320,7 @@ class LineSensorHealth(LinebotBehaviour):
                 near_side = max(last) <= CENTRE if i == 0 else min(last) >= CENTRE
                 # A drift: the line stepped from the neighbouring pair to the neighbour alone, in
                 # stable readings (each seen twice in a row: one reading may be a flipped bit).
-                drift = (
-                    self._stable == {inner}
-                    and self._stable_before == {inner, CENTRE}
-                    and bool(last & self._stable)
-                )
+                drift = self._drifted_to(inner)
                 # ... step by step: a line jumping over the middle is two flipped bits, not a sweep.
                 adjacent = bool(before) and (
                     min(before) <= max(last) + 1 if i == 0 else max(before) >= min(last) - 1
@@ -321,7 +329,11 @@ class LineSensorHealth(LinebotBehaviour):
                 # Paint wider than a line (three or more lit) that reached this side and not the far
                 # outer element: a sharp corner turning this way (one the other way lights the far one).
                 far = 4 if i == 0 else 0
-                wide = len(last) >= 3 and inner in last and far not in last and not masked[far]
+                # The paint may have shrunk to its last element this side just before it vanished.
+                paint = last
+                if len(last) < 3 and last <= before and self._last_since - self._before_at <= self.p.cross_distance:
+                    paint = before
+                wide = len(paint) >= 3 and inner in last and far not in paint and not masked[far]
                 onto = drift or sweep or wide
                 if onto:
                     self._onto_until[i], self._onto_seen[i] = self._last_at + self.p.infer_distance, 0
