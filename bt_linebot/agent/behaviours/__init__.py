@@ -13,6 +13,7 @@ from bt_linebot.agent.behaviours.gap_crossing import GapCrossing
 from bt_linebot.agent.behaviours.health.encoder_health import EncoderHealth
 from bt_linebot.agent.behaviours.health.line_sensor_health import LineSensorHealth
 from bt_linebot.agent.behaviours.health.ranger_health import RangerHealth
+from bt_linebot.agent.behaviours.health.wheel_slip_health import WheelSlipHealth
 from bt_linebot.agent.behaviours.lap_check import LapCheck
 from bt_linebot.agent.behaviours.obstacle_slow_down import ObstacleSlowDown
 from bt_linebot.agent.behaviours.odometry import UpdateOdometry
@@ -54,6 +55,7 @@ REGISTRY: dict[str, type[LinebotBehaviour]] = {
         EncoderHealth,
         LineSensorHealth,
         RangerHealth,
+        WheelSlipHealth,
         Policy,
     )
 }

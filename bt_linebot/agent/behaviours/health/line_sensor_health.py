@@ -271,7 +271,11 @@ class LineSensorHealth(LinebotBehaviour):
             return False
         if self._last & self._stable:
             return True
-        return self._run == 1 and bool(self._before & self._stable) and self._last_since - self._before_at <= self.p.cross_distance
+        return (
+            self._run == 1
+            and bool(self._before & self._stable)
+            and self._last_since - self._before_at <= self.p.cross_distance
+        )
 
     def _repaired(self, raw: tuple[bool, ...], d: float) -> tuple[bool, ...]:
         masked = self._masked
@@ -331,7 +335,11 @@ class LineSensorHealth(LinebotBehaviour):
                 far = 4 if i == 0 else 0
                 # The paint may have shrunk to its last element this side just before it vanished.
                 paint = last
-                if len(last) < 3 and last <= before and self._last_since - self._before_at <= self.p.cross_distance:
+                if (
+                    len(last) < 3
+                    and last <= before
+                    and self._last_since - self._before_at <= self.p.cross_distance
+                ):
                     paint = before
                 wide = len(paint) >= 3 and inner in last and far not in paint and not masked[far]
                 onto = drift or sweep or wide
