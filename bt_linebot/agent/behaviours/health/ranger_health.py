@@ -57,6 +57,13 @@ class RangerHealth(LinebotBehaviour):
         "sudden_range": port(
             int, 15, "Front range (cm) not believed when it appears from nothing.", low=0, high=100
         ),
+        "side_travel": port(
+            float,
+            0.5,
+            "Line-following travel (m) with a side ranger unchanged at its minimum that makes it stuck.",
+            low=0.0,
+            high=10.0,
+        ),
         "blind_side": port(
             int, 25, "Side range (cm) both sides must see for a silent front to be blind.", low=0, high=100
         ),
@@ -77,6 +84,7 @@ class RangerHealth(LinebotBehaviour):
         """Every ranger healthy, no history."""
         self._value: list[int | None] = [None, None, None]
         self._since_distance = [0.0, 0.0, 0.0]
+        self._since_following = [0.0, 0.0, 0.0]  # travel since unchanged and line following
         self._turned = [0.0, 0.0, 0.0]
         self._masked = [False, False, False]
         self._has_changed = [False, False, False]
@@ -96,17 +104,20 @@ class RangerHealth(LinebotBehaviour):
         turn = 0.0 if self._heading is None else abs(wrap_angle(heading - self._heading))
         self._heading = heading
         max_cm = self._max_cm
+        following = not self.read(keys.OBSTACLE_ACTIVE)
         for k in range(3):
+            if not following:
+                self._since_following[k] = d
             previous = self._value[k]
             if raw[k] != previous:
                 self._has_changed[k] = previous is not None
                 if k == FRONT:
-                    following = not self.read(keys.OBSTACLE_ACTIVE)
                     # Only the first reading: an obstacle met on a curve enters the beam from the side
                     # and may well appear close at once.
                     self._untrusted = following and raw[k] <= self.p.sudden_range and previous is None
                 self._value[k] = raw[k]
                 self._since_distance[k] = d
+                self._since_following[k] = d
                 self._turned[k] = 0.0
                 if self._masked[k]:
                     self._masked[k] = False
@@ -119,7 +130,12 @@ class RangerHealth(LinebotBehaviour):
             # A reading at the minimum saturates (anything nearer reads the same), so turning beside
             # a wall that close does not contradict it: only a reading in range can be stuck by turning.
             turned = self._turned[k] >= self._stuck_turn and raw[k] > self._min_cm
-            if turned or travelled:
+            # ... unless the robot follows the line meanwhile: no obstacle stays at a side's corner
+            # for side_travel of line following (the manoeuvre, where a wall does, is not counted).
+            touching = (
+                k != FRONT and raw[k] <= self._min_cm and d - self._since_following[k] >= self.p.side_travel
+            )
+            if turned or travelled or touching:
                 self._masked[k] = True
                 health.believe(f"ranger[{k}]", f"ranger[{k}] stuck {self._word(raw[k])}", observation.time)
         out = [max_cm if self._masked[k] else raw[k] for k in range(3)]
@@ -131,9 +147,11 @@ class RangerHealth(LinebotBehaviour):
         # it (one that read its minimum from the start may itself be stuck).
         # Only for a front believed broken: a healthy front that reads nothing while a side is that
         # near is beside an obstacle already gone round (the end of the manoeuvre), not facing one.
+        # Or for a front that has never read anything: a healthy one sees an obstacle on the line
+        # before it reaches the body's corner.
         touching = (
-            self._masked[FRONT]
-            and not self.read(keys.OBSTACLE_ACTIVE)
+            (self._masked[FRONT] or not self._has_changed[FRONT])
+            and following
             and any(out[k] <= self._min_cm and self._has_changed[k] for k in (0, 2))
         )
         if out[FRONT] >= max_cm and (both or touching):

@@ -28,7 +28,7 @@ class TurnCorner(LinebotBehaviour):
             float, 90.0, "Degrees to turn left before going forward again.", low=0.0, high=360.0
         ),
     }
-    READS = (keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT)
+    READS = (keys.DISTANCE, keys.POSE, keys.SPEED, keys.ROBOT, keys.HEALTH, keys.OBSTACLE_CORNERS)
     WRITES = (keys.COMMAND, keys.OBSTACLE_CORNERS, keys.OBSTACLE_WALL_SEEN)
 
     def configure(self) -> None:
@@ -49,7 +49,12 @@ class TurnCorner(LinebotBehaviour):
 
     def _start_forward(self, distance: float, blind: bool) -> None:
         self._turning = False
-        self._goal = distance + (self.p.blind_forward if blind else self.p.forward)
+        stretch = self.p.blind_forward if blind else self.p.forward
+        if self.read(keys.HEALTH).broken("ranger[0]"):
+            # No wall can be seen to tell when the obstacle is passed: each stretch one ``forward``
+            # longer than the last, a spiral out round it instead of a square that never passes it.
+            stretch = self.p.forward * (self.read(keys.OBSTACLE_CORNERS) + 1)
+        self._goal = distance + stretch
 
     def step(self) -> Status:
         """Go forward, then turn left."""
