@@ -169,12 +169,72 @@ def test_reset_forgets_the_beliefs_of_the_node(board, make_node):
     assert feed(board, node, "00100") == bits("00100")
 
 
-def test_an_outer_element_dark_for_long_is_left_alone_until_convicted(board, make_node):
+def test_an_outer_element_that_once_saw_the_line_is_left_alone_until_convicted(board, make_node):
     node = make_node("LineSensorHealth", outer_dark_distance="0.3")
-    for reading in ("00100",) * 100 + ("01100", "01100", "01000", "01000"):
+    for reading in ("10000", "11000", "01100") + ("00100",) * 100 + ("01100", "01100", "01000", "01000"):
         feed(board, node, reading)
-    assert beliefs(board) == []  # not convicted: no bar yet
+    assert beliefs(board) == []  # not convicted: no bar yet, and it lit once
     assert feed(board, node, "00000") == bits("00000")  # a healthy robot's reading, untouched
+
+
+def test_an_outer_element_dark_since_the_start_that_misses_the_line_drifting_out_is_dead(board, make_node):
+    node = make_node("LineSensorHealth")
+    for reading in ("00100",) * 100 + ("01100", "01100", "01000", "01000"):
+        assert feed(board, node, reading) == bits(reading)
+    # The line left past the inner left and the outer left, dark since the start, never saw it.
+    assert feed(board, node, "00000") == bits("10000")
+    assert beliefs(board) == ["line_sensor[0] stuck 0"]
+
+
+def test_a_healthy_outer_element_seeing_the_line_drift_out_is_not_convicted(board, make_node):
+    node = make_node("LineSensorHealth")
+    for reading in ("00100",) * 100 + ("01100", "01100", "01000", "01000", "10000", "10000", "00000"):
+        assert feed(board, node, reading) == bits(reading)
+    assert beliefs(board) == []
+
+
+def test_the_drift_out_is_seen_through_a_bit_flipped_as_the_line_leaves(board, make_node):
+    node = make_node("LineSensorHealth")
+    for reading in ("00100",) * 100 + ("01100", "01100", "01000", "01000", "00010"):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("10000")  # the inner right lit once: a flip
+    assert beliefs(board) == ["line_sensor[0] stuck 0"]
+
+
+def test_a_masked_outer_element_keeps_the_line_through_one_flipped_reading(board, make_node):
+    node = make_node("LineSensorHealth")
+    convict_outer_left(board, node)
+    for reading in ("00100", "01100", "01100", "01000", "01000"):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("10000")
+    assert feed(board, node, "00100") == bits("10100")  # one reading: most likely a flipped bit
+    assert feed(board, node, "00000") == bits("10000")  # the line is still out on the left
+    feed(board, node, "01000")
+    assert feed(board, node, "01000") == bits("01000")  # two in a row: the line is back
+
+
+def test_two_bits_flipped_in_a_gap_are_no_sharp_corner(board, make_node):
+    node = make_node("LineSensorHealth")
+    convict_outer_left(board, node)
+    for reading in ("00100",) * 10 + ("00000",) * 30 + ("00010", "01000"):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("00000")  # the line jumped over the middle: noise
+
+
+def test_one_bit_flipped_in_a_gap_is_no_sweep_out(board, make_node):
+    node = make_node("LineSensorHealth")
+    convict_outer_left(board, node)
+    for reading in ("00100",) * 10 + ("00000",) * 30 + ("01000",):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("00000")
+
+
+def test_a_sharp_corner_whose_paint_shrank_to_the_inner_element_is_followed(board, make_node):
+    node = make_node("LineSensorHealth")
+    convict_outer_left(board, node)
+    for reading in ("00100",) * 10 + ("01100", "01110", "01000"):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("10000")  # the paint reached the left, not the right
 
 
 def test_a_masked_outer_element_follows_a_drift_through_one_flipped_reading(board, make_node):

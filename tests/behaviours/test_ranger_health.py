@@ -140,3 +140,46 @@ def test_a_side_stuck_at_its_minimum_is_not_an_obstacle_touching(board, make_nod
     node = make_node("RangerHealth")
     assert feed(board, node, (8, 80, 80)) == (8, 80, 80)
     assert beliefs(board) == []
+
+
+def test_a_side_at_its_minimum_for_half_a_metre_of_line_following_is_stuck(board, make_node):
+    node = make_node("RangerHealth", side_travel="0.5")
+    feed(board, node, (8, 80, 80))
+    for _ in range(49):
+        advance(board, 0.01)
+        assert feed(board, node, (8, 80, 80)) == (8, 80, 80)  # a box beside the line, perhaps
+    assert beliefs(board) == []
+    advance(board, 0.011)
+    assert feed(board, node, (8, 80, 80)) == (80, 80, 80)  # no box is that long: masked
+    assert beliefs(board) == ["ranger[0] stuck min"]
+
+
+def test_a_side_at_its_minimum_along_a_wall_in_the_manoeuvre_is_believed(board, make_node):
+    node = make_node("RangerHealth", side_travel="0.5")
+    board[keys.OBSTACLE_ACTIVE] = True
+    for _ in range(80):
+        advance(board, 0.01)
+        assert feed(board, node, (8, 80, 80)) == (8, 80, 80)
+    board[keys.OBSTACLE_ACTIVE] = False  # the travel going round counts for nothing
+    advance(board, 0.01)
+    assert feed(board, node, (8, 80, 80)) == (8, 80, 80)
+    assert beliefs(board) == []
+
+
+def test_a_front_that_never_read_anything_is_blind_when_a_side_touches(board, make_node):
+    node = make_node("RangerHealth")
+    for _ in range(100):
+        advance(board, 0.01)
+        feed(board, node, (80, 80, 80))
+    # Pushing against a box the front never saw: its corner touches the left ranger's beam.
+    assert feed(board, node, (8, 80, 80)) == (8, 8, 80)
+    assert beliefs(board) == ["ranger[1] stuck max"]
+
+
+def test_a_front_that_saw_the_obstacle_is_not_blind_when_a_side_touches(board, make_node):
+    node = make_node("RangerHealth")
+    for cm in (80, 60, 40, 80, 80):  # it saw a box, then the box went past on a curve
+        advance(board, 0.01)
+        feed(board, node, (80, cm, 80))
+    assert feed(board, node, (8, 80, 80)) == (8, 80, 80)
+    assert beliefs(board) == []

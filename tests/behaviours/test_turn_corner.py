@@ -75,3 +75,17 @@ def test_the_turn_is_measured_from_where_it_began(board, make_node):
     assert tick(node) is Status.RUNNING
     assert board[keys.COMMAND] == (40.0, 40.0)  # a whole turn without a wall: forward again
     assert board[keys.OBSTACLE_CORNERS] == 1
+
+
+def test_with_the_left_ranger_broken_each_stretch_is_longer_than_the_last(board, make_node):
+    node = make_node("TurnCorner", forward="0.20", blind_forward="0.10", max_turn="90")
+    board[keys.HEALTH].believe("ranger[0]", "ranger[0] stuck min", 0.0)
+    board[keys.OBSTACLE_WALL_SEEN] = False
+    board[keys.OBSTACLE_CORNERS] = 1  # one corner already turned: the next stretch is 2 x 0.20
+    tick(node)
+    advance(board, 0.39, v=0.0)
+    tick(node)
+    assert board[keys.COMMAND] == (40.0, 40.0)  # not the blind 0.10, not 0.20: a spiral out
+    advance(board, 0.02, v=0.0)
+    tick(node)
+    assert board[keys.COMMAND] == (-40.0, 40.0)
