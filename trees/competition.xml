@@ -13,7 +13,8 @@
   The port values were tuned with `bt-linebot tune` (docs/sweeps.md says how).
 
   Every control period the parallel ticks "sense and drive" and then "apply motors":
-    sense: sensor health (a broken encoder, line element or ranger noticed and masked), odometry,
+    sense: sensor health (a broken encoder, a slipping wheel, a broken line element or ranger
+           noticed and masked), odometry,
            line bits and ground history, lap check, obstacle slow-down, speed profile;
     drive: a ReactiveFallback tried in priority order, every period.
   The mission is a set of ports of the main tree, declared in the main tree's <SubTree> model in
@@ -149,6 +150,7 @@
       <input_port name="stuck_turn" type="double" default="45.0">Degrees turned with an unchanged reading that make a ranger stuck.</input_port>
       <input_port name="stuck_travel" type="double" default="0.1">Forward travel (m) with an unchanged front reading that makes it stuck.</input_port>
       <input_port name="sudden_range" type="int" default="15">Front range (cm) not believed when it appears from nothing.</input_port>
+      <input_port name="side_travel" type="double" default="0.5">Line-following travel (m) with a side ranger unchanged at its minimum that makes it stuck.</input_port>
       <input_port name="blind_side" type="int" default="25">Side range (cm) both sides must see for a silent front to be blind.</input_port>
     </Action>
     <Action ID="ReadSensors">
@@ -210,6 +212,13 @@
       <input_port name="max_turn" type="double" default="90.0">Degrees to turn left before going forward again.</input_port>
     </Action>
     <Action ID="UpdateOdometry"/>
+    <Action ID="WheelSlipHealth">
+      <input_port name="straight_distance" type="double" default="0.3">Travel (m) with the line under the centre that makes a straight to measure.</input_port>
+      <input_port name="max_turn_rate" type="double" default="30.0">Largest heading slope (degrees per metre) of a stretch taken as a straight.</input_port>
+      <input_port name="trim_distance" type="double" default="0.1">Travel (m) left out at each end of a straight (a curve's approach).</input_port>
+      <input_port name="evidence_distance" type="double" default="1.0">Straight travel (m) measured before a slip is believed.</input_port>
+      <input_port name="min_slip" type="double" default="0.02">Least slip (fraction of the wheel's travel) believed.</input_port>
+    </Action>
   </TreeNodesModel>
 
 </root>

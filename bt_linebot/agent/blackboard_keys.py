@@ -15,7 +15,8 @@ Writers, by key (a key with several writers says so):
   ``ApplyMotors`` writes ``OUTPUT`` which the wrapper returns.
 - ``/mission/*`` — ``LapCheck``, ``TurnAround``, ``StopOnStartLine``.
 - ``/obstacle/*`` — the wall-follow subtree's steps.
-- ``/health/faults`` — the health nodes (``EncoderHealth``, ``LineSensorHealth``, ``RangerHealth``),
+- ``/health/faults`` — the health nodes (``EncoderHealth``, ``WheelSlipHealth``, ``LineSensorHealth``,
+  ``RangerHealth``),
   which also rewrite ``/sensors/observation`` with the broken sensors masked.
 """
 

@@ -1,10 +1,10 @@
 """What the agent believes is broken: one mutable record on the blackboard, kept by the health nodes.
 
-The health nodes (``EncoderHealth``, ``LineSensorHealth``, ``RangerHealth``) each watch their
-sensors and, when a reading contradicts the others or the robot's own motion, say so here (and mask
-the sensor). A belief is named like the referee's faults (``line_sensor[4] stuck 0``,
-``ranger[1] stuck 8``, ``encoder left dead``) so that the report can put the two side by side. A
-sensor that behaves again is believed healthy again.
+The health nodes (``EncoderHealth``, ``WheelSlipHealth``, ``LineSensorHealth``, ``RangerHealth``)
+each watch their sensors and, when a reading contradicts the others or the robot's own motion, say
+so here (and mask the sensor). A belief is named like the referee's faults (``line_sensor[4] stuck
+0``, ``ranger[1] stuck 8``, ``encoder left dead``, ``wheel left slip 0.05``) so that the report can
+put the two side by side. A sensor that behaves again is believed healthy again.
 """
 
 from __future__ import annotations

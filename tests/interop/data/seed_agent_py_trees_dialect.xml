@@ -20,6 +20,7 @@
     <Parallel name="control step" policy="success_on_one">
       <Sequence name="sense and drive" memory="false">
         <EncoderHealth name="encoder health" dead_distance="0.02" min_counts="20"/>
+        <WheelSlipHealth name="wheel slip health" straight_distance="0.30" min_slip="0.02"/>
         <UpdateOdometry name="odometry"/>
         <LineSensorHealth name="line sensor health" lit_readings="3" dark_events="2"/>
         <RangerHealth name="ranger health" stuck_turn="45" stuck_travel="0.10"/>
