@@ -51,6 +51,10 @@ class LineSensorHealth(LinebotBehaviour):
       this outer element stayed dark, as it had for ``outer_dark_distance`` of travel or since the
       run began (a robot placed just before the start line crosses it square, where a healthy
       outer element sees it).
+    * **stuck at 0, outer element dark since the start**: the line drifted out to its neighbour
+      alone (stable readings, a flipped bit as it leaves allowed) and vanished, which a healthy
+      outer element sees; the robot is placed past the start line, so without this rule the
+      first curve its way, before any bar, would be crossed straight.
 
     A masked element reads what the others imply: lit under a bar across it (elements lit on
     both sides; for an outer element, on the reading that ends a full bar passing, so the lap check
@@ -60,10 +64,11 @@ class LineSensorHealth(LinebotBehaviour):
     to the neighbour alone, or sweeping onto it within ``cross_distance`` before it vanished, as
     at a sharp corner, or when the paint last seen was wider than a line, reached this side and not
     the far outer element (a sharp corner turning this way); a line that vanishes where it was,
-    in a gap, is not followed out). Only a convicted element is repaired: a healthy robot's
-    readings pass untouched, so a run without faults is bit for bit the run without this node. (A
-    robot placed past the start line, as in the four challenges, drives up to a lap with a dead
-    outer element unconvicted, and may lose the line at a sharp curve its way.) So line following
+    in a gap, is not followed out; nor is a bit flipped in a gap, or two jumping over the middle: a
+    sweep is readings that follow one another, step by step; once inferred, the line stays on the
+    element through one stray reading). Only a convicted element is repaired: a healthy robot's
+    readings pass untouched, so a run without faults is bit for bit the run without this node. So
+    line following
     runs on four elements with the lost one's position re-weighted in, the ground history records
     the line where it went, and the start line still lights all five for the lap check.
 

@@ -22,6 +22,9 @@ class RangerHealth(LinebotBehaviour):
       saturates, so it proves nothing), or, for the front ranger, while it drove
       ``stuck_travel`` metres forward (it drove toward what it sees: the distance must shrink).
       The ranger then reads the maximum (nothing seen), so obstacle handling runs on the others.
+    * **a side at its minimum for long**: a side ranger unchanged at its minimum for
+      ``side_travel`` of line following (no box stays at the body's corner that long; travel going
+      round an obstacle, beside its wall, does not count).
     * **a close reading that was never approached**: while line following, a front ranger whose
       very first reading is ``sudden_range`` cm or less (no scenario starts the robot against an
       obstacle) is not believed until it changes, so a front ranger stuck at its minimum from the
@@ -31,7 +34,8 @@ class RangerHealth(LinebotBehaviour):
     * **blind front**: the front ranger reading nothing (or masked) while both side rangers see
       something within ``blind_side`` cm (an obstacle square ahead), or — when the front is
       already believed stuck — while line following one side reads its minimum (an obstacle at the
-      body's front corner, touching it), is believed
+      body's front corner, touching it; also when the front has never read anything since the
+      start, as a healthy front sees an obstacle on the line before the body touches it), is believed
       stuck at its maximum; the front reads the nearer side's distance, so the obstacle manoeuvre
       still starts instead of the robot pushing against the obstacle.
 
