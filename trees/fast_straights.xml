@@ -208,6 +208,7 @@
       <input_port name="max_turn_rate" type="double" default="30.0">Largest heading slope (degrees per metre) of a stretch taken as a straight.</input_port>
       <input_port name="trim_distance" type="double" default="0.1">Travel (m) left out at each end of a straight (a curve's approach).</input_port>
       <input_port name="evidence_distance" type="double" default="1.0">Straight travel (m) measured before a slip is believed.</input_port>
+      <input_port name="agreement" type="double" default="4.0">Largest difference (degrees per metre) of a straight's slope from the median that agrees.</input_port>
       <input_port name="min_slip" type="double" default="0.02">Least slip (fraction of the wheel's travel) believed.</input_port>
     </Action>
   </TreeNodesModel>

@@ -93,3 +93,11 @@ def test_reset_forgets_the_slip(board, make_node):
     node.reset_state()
     fresh = Robot(board, node)
     assert fresh.drive(0.1) == (math.floor(fresh.left / PER_COUNT), math.floor(fresh.right / PER_COUNT))
+
+
+def test_straights_that_disagree_are_curves_left_in_not_slip(board, make_node):
+    robot = Robot(board, make_node("WheelSlipHealth", agreement="4", evidence_distance="1.0"))
+    for degrees in (2.0, 10.0, 18.0, 26.0):  # what curves leave in a stretch: it scatters
+        robot.drive(0.7, turn_per_metre=math.radians(degrees))
+        robot.drive(0.05, line="00000")
+    assert beliefs(board) == []  # the median, 10 degrees a metre (slip 0.03), has no straights agreeing

@@ -36,7 +36,8 @@ class WheelSlipHealth(LinebotBehaviour):
     than the band it stays in, so the heading the encoders integrate over that stretch should not
     turn; its slope (least squares of heading against travel, so the wiggle of following does not
     count) is the slip's. Stretches that turn more than ``max_turn_rate`` are gentle curves and
-    are left out. Once ``evidence_distance`` of straights has been measured, a mean slope that
+    are left out. Once straights of ``evidence_distance`` agree (within ``agreement``) with the
+    length-weighted median slope, a slope that
     means a slip of ``min_slip`` or more on one side (slope times wheel base) is believed
     (``wheel left slip 0.05``), and from then on that wheel's counts are scaled by ``1 - slip``, so
     odometry (the lap check, the obstacle manoeuvre) sees the ground's travel. The estimate keeps
@@ -72,6 +73,13 @@ class WheelSlipHealth(LinebotBehaviour):
         "evidence_distance": port(
             float, 1.0, "Straight travel (m) measured before a slip is believed.", low=0.1, high=100.0
         ),
+        "agreement": port(
+            float,
+            4.0,
+            "Largest difference (degrees per metre) of a straight's slope from the median that agrees.",
+            low=0.1,
+            high=90.0,
+        ),
         "min_slip": port(
             float, 0.02, "Least slip (fraction of the wheel's travel) believed.", low=0.001, high=0.5
         ),
@@ -94,6 +102,7 @@ class WheelSlipHealth(LinebotBehaviour):
         self._per_count = robot.metres_per_count
         self._wheel_base = robot.wheel_base
         self._max_rate = math.radians(self.p.max_turn_rate)
+        self._agreement = math.radians(self.p.agreement)
         self.reset_state()
 
     def reset_state(self) -> None:
@@ -166,7 +175,9 @@ class WheelSlipHealth(LinebotBehaviour):
     def _judge(self, time: float) -> None:
         if self._travel < self.p.evidence_distance:
             return
-        # The median (by length) slope: a stretch that took in some of a curve is an outlier.
+        # The median (by length) slope: a stretch that took in some of a curve is an outlier. Only
+        # believed when straights of evidence_distance agree with it: a slip turns every straight
+        # alike, while the curves' leftovers scatter.
         ordered = sorted(self._straights)
         half, run = 0.5 * self._travel, 0.0
         slope = ordered[-1][0]
@@ -175,6 +186,9 @@ class WheelSlipHealth(LinebotBehaviour):
             if run >= half:
                 slope = value
                 break
+        agree = sum(length for value, length in ordered if abs(value - slope) <= self._agreement)
+        if agree < self.p.evidence_distance:
+            return
         # Left wheel slipping: the encoders count more travel on the left than the ground made, so
         # the odometry turns right (a negative slope) on a straight.
         side = 0 if slope < 0 else 1
