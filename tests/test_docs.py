@@ -32,7 +32,7 @@ NOT_RUN: dict[str, str] = {
     "pip install -e '.[test]'": "the environment this suite runs in was made by it",
     "pip install -e '.[gym]'": "the [test] extra includes [gym]: it is installed here",
     "pip install 'bt-linebot[dask]'": "the [test] extra includes [dask]: it is installed here",
-    "python -m pytest": "the suite this test is part of",
+    "python -m pytest -n auto": "the suite this test is part of",
     "dask scheduler": (
         "a server that runs until it is stopped; the documented --dask sweep runs on a LocalCluster"
     ),
@@ -131,40 +131,72 @@ def readers_files(tmp_path: Path) -> None:
         shutil.copy(REPO / "trees" / tree, tmp_path / "students" / tree)
 
 
-def test_every_documented_command_runs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+#: Pages whose commands read only the repository's inputs, never each other's outputs: each command is a
+#: test of its own, so they run side by side (the other pages run as one story, in the page's order).
+ONE_BY_ONE = {"sweeps.md"}
+
+
+def stories() -> list[tuple[str, list[str]]]:
+    """``(name, commands)``: one story per page, in its order, or one per command on :data:`ONE_BY_ONE`
+    pages; the commands in :data:`NOT_RUN` are left out."""
+    pages: dict[str, list[str]] = {}
+    for page, command in documented_commands():
+        if command.split(" #")[0] not in NOT_RUN:
+            pages.setdefault(page, []).append(command)
+    found: list[tuple[str, list[str]]] = []
+    for page, commands in pages.items():
+        if page in ONE_BY_ONE:
+            found += [(f"{page}#{number}", [command]) for number, command in enumerate(commands, 1)]
+        else:
+            found.append((page, commands))
+    return found
+
+
+def test_the_stories_hold_every_command() -> None:
+    told = [command for _, commands in stories() for command in commands]
+    ran = [command for _, command in documented_commands() if command.split(" #")[0] not in NOT_RUN]
+    assert sorted(told) == sorted(ran)
+    assert len(ran) >= 25
+
+
+def run_documented(page: str, command: str) -> None:
+    """Run one documented *command* of *page* as the reader would, on the small budget of :func:`small`."""
+    argv = shell_words(command)
+    shown = " ".join(shlex.quote(word) for word in argv)
+    if argv[0] == "cp":
+        assert Path(argv[1]).is_file(), f"{page}: {command}: {argv[1]} was not written"
+        shutil.copy(argv[1], argv[2])
+        return
+    if argv[:3] == ["nice", "-n", "10"]:
+        argv = argv[3:]
+    expected = 1 if command in FAILS else 0
+    if argv[0] == "bt-linebot":
+        assert main(small(argv)[1:]) == expected, f"{page}: {shown}"
+    else:
+        assert argv[0] in ("python", "python3"), f"{page}: {command}: neither run here nor in NOT_RUN"
+        done = subprocess.run([sys.executable, *small(argv)[1:]], capture_output=True, text=True, timeout=600)
+        assert done.returncode == expected, f"{page}: {shown}\n{done.stderr}"
+
+
+@pytest.mark.parametrize(("story", "commands"), stories(), ids=[name for name, _ in stories()])
+def test_every_documented_command_runs(
+    story: str, commands: list[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     # In a copy of the repository's inputs, so the commands that write docs/img/ write there instead.
     readers_files(tmp_path)
     monkeypatch.chdir(tmp_path)
-    ran = 0
-    for page, command in documented_commands():
-        if command.split(" #")[0] in NOT_RUN:
-            continue
-        argv = shell_words(command)
-        shown = " ".join(shlex.quote(word) for word in argv)
-        ran += 1
-        if argv[0] == "cp":
-            assert Path(argv[1]).is_file(), f"{page}: {command}: {argv[1]} was not written"
-            shutil.copy(argv[1], argv[2])
-            continue
-        if argv[:3] == ["nice", "-n", "10"]:
-            argv = argv[3:]
-        expected = 1 if command in FAILS else 0
-        if argv[0] == "bt-linebot":
-            assert main(small(argv)[1:]) == expected, f"{page}: {shown}"
-        else:
-            assert argv[0] in ("python", "python3"), f"{page}: {command}: neither run here nor in NOT_RUN"
-            done = subprocess.run(
-                [sys.executable, *small(argv)[1:]], capture_output=True, text=True, timeout=600
-            )
-            assert done.returncode == expected, f"{page}: {shown}\n{done.stderr}"
-    assert ran >= 25
-    # The snapshot story of docs/visuals.md is the one the documented run wrote.
-    with (tmp_path / "snaps" / "index.csv").open(encoding="utf-8") as handle:
-        rows = list(csv.DictReader(handle))
-    page = update_visuals.PAGE.read_text(encoding="utf-8")
-    assert update_visuals.rewritten(page, update_visuals.story(rows)) == page, (
-        "docs/visuals.md's snapshot table is out of date: run python docs/update_visuals.py"
-    )
+    page = story.split("#")[0]
+    # A command the page repeats (visuals.md shows one run twice) would write the same files again.
+    for command in dict.fromkeys(command.split(" #")[0] for command in commands):
+        run_documented(page, command)
+    if page == update_visuals.PAGE.name:
+        # The snapshot story of docs/visuals.md is the one the documented run wrote.
+        with (tmp_path / "snaps" / "index.csv").open(encoding="utf-8") as handle:
+            rows = list(csv.DictReader(handle))
+        text = update_visuals.PAGE.read_text(encoding="utf-8")
+        assert update_visuals.rewritten(text, update_visuals.story(rows)) == text, (
+            "docs/visuals.md's snapshot table is out of date: run python docs/update_visuals.py"
+        )
 
 
 #: Python examples made small, as the commands are: (the text in the page, what this test runs instead).

@@ -42,10 +42,12 @@ def test_the_wheel_ships_the_trees_and_the_schema(wheel: Path) -> None:
 
 def test_an_installed_bt_linebot_finds_its_default_tree(wheel: Path, tmp_path: Path) -> None:
     env_dir = tmp_path / "venv"
-    venv.create(env_dir, with_pip=True)
+    # No pip of its own (ensurepip is most of a venv's cost): this environment's pip installs into it.
+    venv.create(env_dir, with_pip=False)
     python = env_dir / "bin" / "python"
     subprocess.run(
-        [str(python), "-m", "pip", "install", "-q", "--no-deps", "--no-index", str(wheel)],
+        [sys.executable, "-m", "pip", "--python", str(python), "install", "-q", "--no-deps", "--no-index"]
+        + [str(wheel)],
         check=True,
         capture_output=True,
         text=True,

@@ -18,9 +18,9 @@ README = (REPO / "README.md").read_text(encoding="utf-8")
 def test_readme_opens_with_the_two_commands() -> None:
     blocks = re.findall(r"```bash\n(.*?)\n```", README, flags=re.S)
     assert blocks[0].endswith("bt-linebot run scenarios/challenge4.yaml")
-    assert blocks[1].endswith("python -m pytest")
+    assert blocks[1].endswith("python -m pytest -n auto")
     ci = (REPO / ".ci" / "run").read_text(encoding="utf-8")
-    assert "pip install -q -e '.[test]'" in ci and "python -m pytest" in ci
+    assert "pip install -q -e '.[test]'" in ci and "python -m pytest -q -n auto" in ci
 
 
 def test_readme_example_challenge_passes_with_the_seed_tree() -> None:
