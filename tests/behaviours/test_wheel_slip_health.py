@@ -56,7 +56,9 @@ def test_a_left_wheel_slipping_five_percent_is_measured_on_the_straights(board, 
     robot = Robot(board, make_node("WheelSlipHealth", evidence_distance="1.0"), slip=0.05)
     robot.drive(0.7)
     robot.drive(0.05, line="00000")  # the straight ends: 0.5 m measured (trimmed), not enough yet
-    assert beliefs(board) == []
+    robot.drive(0.7)
+    robot.drive(0.05, line="00000")
+    assert beliefs(board) == []  # 1 m, but two straights only
     robot.drive(0.7)
     robot.drive(0.05, line="00000")
     assert beliefs(board) == ["wheel left slip 0.05"]
@@ -68,12 +70,15 @@ def test_a_left_wheel_slipping_five_percent_is_measured_on_the_straights(board, 
 
 def test_the_pose_since_the_start_is_corrected_when_the_slip_is_believed(board, make_node):
     robot = Robot(board, make_node("WheelSlipHealth"), slip=0.05)
-    robot.drive(1.4)
-    board[keys.POSE] = (1.3, -0.3, -0.42)  # what odometry made of the 1.4 m: it turned right
+    for _ in range(2):
+        robot.drive(0.6)
+        robot.drive(0.004, line="00000")
+    robot.drive(0.6)
+    board[keys.POSE] = (1.7, -0.3, -0.55)  # what odometry made of the 1.8 m: it turned right
     robot.drive(0.004, line="00000")
     x, y, heading = board[keys.POSE]
     assert heading == pytest.approx(0.0, abs=0.02)  # integrated again on the scaled counts
-    assert x == pytest.approx(1.40, abs=0.02) and y == pytest.approx(0.0, abs=0.02)
+    assert x == pytest.approx(1.81, abs=0.02) and y == pytest.approx(0.0, abs=0.02)
 
 
 def test_curves_are_not_taken_for_slip(board, make_node):
@@ -87,8 +92,9 @@ def test_curves_are_not_taken_for_slip(board, make_node):
 def test_reset_forgets_the_slip(board, make_node):
     node = make_node("WheelSlipHealth")
     robot = Robot(board, node, slip=0.05)
-    robot.drive(1.4)
-    robot.drive(0.05, line="00000")
+    for _ in range(3):
+        robot.drive(0.6)
+        robot.drive(0.05, line="00000")
     assert beliefs(board) == ["wheel left slip 0.05"]
     node.reset_state()
     fresh = Robot(board, node)
@@ -101,3 +107,13 @@ def test_straights_that_disagree_are_curves_left_in_not_slip(board, make_node):
         robot.drive(0.7, turn_per_metre=math.radians(degrees))
         robot.drive(0.05, line="00000")
     assert beliefs(board) == []  # the median, 10 degrees a metre (slip 0.03), has no straights agreeing
+
+
+def test_two_stretches_of_one_gentle_arc_are_not_enough(board, make_node):
+    robot = Robot(board, make_node("WheelSlipHealth", evidence_distance="1.0"))
+    robot.drive(0.7)
+    robot.drive(0.05, line="00000")
+    for _ in range(2):  # 21 degrees a metre, the line under the centre: a weak motor's easy arc
+        robot.drive(1.2, turn_per_metre=math.radians(21.0))
+        robot.drive(0.05, line="00000")
+    assert beliefs(board) == []

@@ -36,8 +36,8 @@ class WheelSlipHealth(LinebotBehaviour):
     than the band it stays in, so the heading the encoders integrate over that stretch should not
     turn; its slope (least squares of heading against travel, so the wiggle of following does not
     count) is the slip's. Stretches that turn more than ``max_turn_rate`` are gentle curves and
-    are left out. Once straights of ``evidence_distance`` agree (within ``agreement``) with the
-    length-weighted median slope, a slope that
+    are left out. Once three straights or more, of ``evidence_distance`` together, agree (within
+    ``agreement``) with the length-weighted median slope, a slope that
     means a slip of ``min_slip`` or more on one side (slope times wheel base) is believed
     (``wheel left slip 0.05``), and from then on that wheel's counts are scaled by ``1 - slip``, so
     odometry (the lap check, the obstacle manoeuvre) sees the ground's travel. The estimate keeps
@@ -186,8 +186,9 @@ class WheelSlipHealth(LinebotBehaviour):
             if run >= half:
                 slope = value
                 break
-        agree = sum(length for value, length in ordered if abs(value - slope) <= self._agreement)
-        if agree < self.p.evidence_distance:
+        agreeing = [length for value, length in ordered if abs(value - slope) <= self._agreement]
+        # ... and at least three of them: two stretches of one long gentle arc agree with each other.
+        if len(agreeing) < 3 or sum(agreeing) < self.p.evidence_distance:
             return
         # Left wheel slipping: the encoders count more travel on the left than the ground made, so
         # the odometry turns right (a negative slope) on a straight.
