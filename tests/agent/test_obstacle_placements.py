@@ -357,13 +357,23 @@ def test_the_fast_tree_goes_round_circles_at_curve_ends_and_obstacles_on_straigh
     assert_gone_round(run(more_text(case), 3, FAST_TREE))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="not solved: met coming off the curve, the small circle stays out of the "
-    "front ranger's single ray until it reads its minimum (8 cm), and the fast tree, not slowed "
-    "down (nothing seen under slow_range), touches it while stopping",
+@pytest.mark.parametrize(
+    "seed",
+    [
+        # Seed 1: the circle touches the left ranger's beam at its minimum while the front has never
+        # read anything, so RangerHealth takes the front for blind and the manoeuvre starts.
+        1,
+        pytest.param(
+            2,
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="not solved: met coming off the curve, the small circle stays out of the "
+                "front ranger's single ray until it reads its minimum (8 cm), and the fast tree, not "
+                "slowed down (nothing seen under slow_range), touches it while stopping",
+            ),
+        ),
+    ],
 )
-@pytest.mark.parametrize("seed", [1, 2])
 def test_the_fast_tree_and_a_small_circle_at_the_end_of_a_tight_clockwise_curve(seed: int) -> None:
     assert_gone_round(
         run(more_text("circle 0.15 at the end of a clockwise curve of radius 0.3"), seed, FAST_TREE)
