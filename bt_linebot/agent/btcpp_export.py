@@ -115,6 +115,13 @@ def models_xml(registry: NodeRegistry, trees: Iterable[TreeFile] = ()) -> str:
     return _text(root)
 
 
+def _classes(tree: TreeFile) -> NodeRegistry:
+    """The node classes the tree was checked against (the palette needs them, not their models)."""
+    if not isinstance(tree.registry, NodeRegistry):
+        raise TypeError("exporting needs the tree read with the node classes (TreeFile.read(path))")
+    return tree.registry
+
+
 def _models(root: ET.Element, registry: NodeRegistry, trees: Iterable[TreeFile]) -> None:
     model_root = ET.SubElement(root, "TreeNodesModel")
     _node_models(model_root, registry)
@@ -175,7 +182,7 @@ def canonical_xml(tree: TreeFile, registry: NodeRegistry | None = None) -> str:
         if element.tag == "BehaviorTree"
     }
     root[:] = sorted(root, key=lambda e: order.get(e.attrib.get("ID", ""), 0))
-    _models(root, registry or tree.registry, [tree])
+    _models(root, registry or _classes(tree), [tree])
     return _text(root)
 
 
@@ -208,5 +215,5 @@ def instance_xml(tree: TreeFile, registry: NodeRegistry | None = None) -> str:
     ]
     for tree_id, path, spec in instances:
         element(spec, ET.SubElement(root, "BehaviorTree", {"ID": tree_id, "_fullpath": path}))
-    _models(root, registry or tree.registry, [tree])
+    _models(root, registry or _classes(tree), [tree])
     return _text(root)

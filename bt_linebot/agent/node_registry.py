@@ -31,14 +31,11 @@ from py_trees.ports import PortInformation
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours import REGISTRY
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, Port, is_numeric
+from bt_linebot.agent.node_packages import ENTRY_POINT_GROUP as ENTRY_POINT_GROUP  # re-exported
+from bt_linebot.agent.port_values import PORT_TYPES as PORT_TYPES  # the types a port may have
 from bt_linebot.errors import Diagnostic, InputError
 from bt_linebot.textio import did_you_mean
 
-ENTRY_POINT_GROUP = "bt_linebot.nodes"
-"""Packages register node modules (or node classes) under this entry-point group."""
-
-PORT_TYPES: tuple[Any, ...] = (float, int, bool, str, list[float], list[int], list[str])
-"""The types a port may have (what an XML attribute can be converted to)."""
 
 RESERVED = frozenset({"name", "ID", "_description", "_uid", "_fullpath", "_autoremap"})
 """Attribute names a port may not take (the tree file uses them)."""

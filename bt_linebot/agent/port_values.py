@@ -1,9 +1,12 @@
 """An attribute's text converted to a port's type, or the words that say why it cannot be.
 
-py_trees' ``convert_str_to_type`` does the conversion (so a value means what it means to py_trees);
-this module adds what a user needs on top: numbers written plainly (Python's ``float()`` also takes
-``" 7"``, ``"1_000"`` and other scripts' digits, which no one means in a tree file), finite numbers
-(``1e400`` reads as inf), and a readable name of each type for the messages.
+The conversion is py_trees' ``convert_str_to_type`` (so a value means what it means to py_trees),
+written out for the port types a node may declare (:data:`PORT_TYPES`) so that checking a tree
+does not import py_trees (``bt-linebot tree`` starts in a fraction of the time; a test holds the
+two equal); any other type goes to py_trees itself. On top, this module adds what a user needs:
+numbers written plainly (Python's ``float()`` also takes ``" 7"``, ``"1_000"`` and other scripts'
+digits, which no one means in a tree file), finite numbers (``1e400`` reads as inf), and a
+readable name of each type for the messages.
 """
 
 from __future__ import annotations
@@ -13,8 +16,6 @@ import re
 import typing
 from typing import Any
 
-from py_trees.ports_utils import convert_str_to_type
-
 _FLOAT_TEXT = re.compile(
     r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|[+-]?(?:nan|inf|infinity)", re.I
 )
@@ -22,6 +23,46 @@ _INT_TEXT = re.compile(r"[+-]?[0-9]+")
 
 KEY = re.compile(r"^\{([^{}]+)\}$")
 """A ``{key}`` reference (the whole attribute)."""
+
+PORT_TYPES: tuple[Any, ...] = (float, int, bool, str, list[float], list[int], list[str])
+"""The types a port may have (what an XML attribute can be converted to)."""
+
+_TRUE, _FALSE = ("true", "1", "yes", "on"), ("false", "0", "no", "off")
+_SPLIT = re.compile(r"[,;]")
+
+
+def _scalar(text: str, data_type: Any) -> Any:
+    """py_trees' conversion of one value to ``float``, ``int``, ``bool`` or ``str`` (ValueError if not)."""
+    if data_type is str:
+        return text
+    if data_type is bool:
+        lowered = text.strip().lower()
+        if lowered in _TRUE:
+            return True
+        if lowered in _FALSE:
+            return False
+        raise ValueError(f"Cannot convert '{text}' to bool")
+    return data_type(text)
+
+
+def convert_str_to_type(text: str, data_type: Any) -> tuple[bool, Any]:
+    """``(converted, value)`` exactly as ``py_trees.ports_utils.convert_str_to_type`` gives it.
+
+    Raises:
+        ValueError: The text is not a value of the type (as py_trees raises it).
+    """
+    if data_type in (float, int, bool, str):
+        return True, _scalar(text, data_type)
+    if data_type in PORT_TYPES:  # a list: items split at ',' or ';', blanks around them dropped
+        (item_type,) = typing.get_args(data_type)
+        parts = [part.strip() for part in _SPLIT.split(text)] if text.strip() else []
+        try:
+            return True, [_scalar(part, item_type) for part in parts]
+        except Exception:  # noqa: BLE001 - py_trees catches everything here and keeps the texts
+            return False, parts
+    from py_trees.ports_utils import convert_str_to_type as py_trees_convert  # any other type
+
+    return typing.cast(tuple[bool, Any], py_trees_convert(text, data_type))
 
 
 def plain_number(text: str, data_type: Any) -> bool:

@@ -14,13 +14,9 @@ from py_trees.behaviour import Behaviour
 from py_trees.ports import CONST_PREFIX, DOT_REPLACEMENT
 from py_trees.ports_utils import NOOP_LOGGER
 
-from bt_linebot.agent.tree_spec import NodeSpec
+from bt_linebot.agent.tree_spec import NodeSpec, joined_name
 from bt_linebot.agent.xml_reader import Document
 from bt_linebot.errors import TreeError
-
-
-def _joined(prefix: str, name: str) -> str:
-    return f"{prefix}.{name}" if prefix else name
 
 
 def build_node(
@@ -39,18 +35,18 @@ def build_node(
         TreeError: A node's constructor raised (located at the node).
     """
     own = spec.name or spec.tag
-    name = _joined(prefix, own)
+    name = joined_name(prefix, own)
     try:
         if spec.tag == "SubTree":
             return build_node(
-                spec.children[0], texts, document, _joined(prefix, spec.name or spec.subtree_id or "")
+                spec.children[0], texts, document, joined_name(prefix, spec.name or spec.subtree_id or "")
             )
-        inner = _joined(prefix, spec.name) if spec.name else prefix
+        inner = joined_name(prefix, spec.name) if spec.name else prefix
         children = [build_node(child, texts, document, inner) for child in spec.children]
         given = texts.get(id(spec), {})
         if spec.kind is not None:
             return spec.kind.make(name, {**spec.values, **given}, children)
-        assert spec.cls is not None
+        assert isinstance(spec.cls, type), "building needs the node classes, not their models"
         node = spec.cls(name=name)
         remaps = {}
         for port, ref in spec.refs.items():

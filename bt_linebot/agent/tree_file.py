@@ -5,23 +5,29 @@ mission inputs (only those the tree's main ports declare), ``tree`` draws it, ``
 btcpp`` exports it, ``run --btlog`` writes its nodes with their ``_uid``. The file is read, parsed
 and checked once (:mod:`~bt_linebot.agent.xml_reader`, :mod:`~bt_linebot.agent.tree_rules`) and
 built from that (:mod:`~bt_linebot.agent.tree_builder`), never parsed again.
+
+Checked against the built-in nodes' models (:func:`~bt_linebot.agent.node_models.builtin_models`)
+rather than their classes, a file gets the same diagnostics without importing py_trees or any node:
+:meth:`TreeFile.check` then says everything :meth:`TreeFile.build` would, and ``bt-linebot tree``
+draws the text form from that (:mod:`bt_linebot.render.outline`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from py_trees.behaviour import Behaviour
-
-from bt_linebot.agent.node_registry import NodeRegistry, builtin_registry
-from bt_linebot.agent.tree_builder import build_node
 from bt_linebot.agent.tree_rules import Rules
 from bt_linebot.agent.tree_spec import MainPort, NodeSpec, Ref
 from bt_linebot.agent.xml_reader import Document, parse, read_tree_file
 from bt_linebot.errors import Diagnostic, TreeError
 from bt_linebot.textio import did_you_mean
+
+if TYPE_CHECKING:
+    from py_trees.behaviour import Behaviour
+
+    from bt_linebot.agent.tree_rules import Nodes
 
 
 class TreeFile:
@@ -30,16 +36,20 @@ class TreeFile:
     Attributes:
         source: The file's name as given.
         document: The parsed XML (elements with positions).
-        registry: The behaviour nodes it was checked against.
+        registry: The behaviour nodes it was checked against (the classes, or their models).
         main_id: The ID of the main tree.
         ports: The main tree's ports (mission inputs) by name, with their defaults.
         root: The main tree's root node, subtrees expanded (each node with its ``_uid``).
     """
 
-    def __init__(self, document: Document, registry: NodeRegistry | None = None) -> None:
+    def __init__(self, document: Document, registry: Nodes | None = None) -> None:
         self.document = document
         self.source = document.source
-        self.registry = registry if registry is not None else builtin_registry()
+        if registry is None:
+            from bt_linebot.agent.node_registry import builtin_registry  # imports every node
+
+            registry = builtin_registry()
+        self.registry: Nodes = registry
         self._rules = Rules(document, self.registry)
         self._rules.check()
         if self._rules.diagnostics:
@@ -54,7 +64,7 @@ class TreeFile:
         _number(self.root)
 
     @classmethod
-    def read(cls, path: str | Path, registry: NodeRegistry | None = None) -> TreeFile:
+    def read(cls, path: str | Path, registry: Nodes | None = None) -> TreeFile:
         """Read and check the tree file ``path``.
 
         Raises:
@@ -64,9 +74,7 @@ class TreeFile:
         return cls(parse(data, source), registry)
 
     @classmethod
-    def from_string(
-        cls, text: str, source: str = "<string>", registry: NodeRegistry | None = None
-    ) -> TreeFile:
+    def from_string(cls, text: str, source: str = "<string>", registry: Nodes | None = None) -> TreeFile:
         """Check tree XML given as text."""
         return cls(parse(text, source), registry)
 
@@ -82,6 +90,21 @@ class TreeFile:
 
         Returns:
             The root behaviour (not yet set up: the agent seeds the blackboard and calls ``setup``).
+
+        Raises:
+            TreeError: An input the tree does not declare, or a value its ports refuse; located.
+        """
+        given = self.check(inputs)
+        from bt_linebot.agent.tree_builder import build_node  # py_trees: only to build
+
+        return build_node(self.root, given, self.document)
+
+    def check(self, inputs: Mapping[str, object] | None = None) -> dict[int, dict[str, Any]]:
+        """Check the values ``inputs`` give the main tree's ports, as :meth:`build` does first.
+
+        Returns:
+            Per node (``id(spec)``), what the inputs give it: port texts of a behaviour, converted
+            attribute values of a control or decorator.
 
         Raises:
             TreeError: An input the tree does not declare, or a value its ports refuse; located.
@@ -130,7 +153,7 @@ class TreeFile:
         del rules.diagnostics[before:]
         if problems:
             raise TreeError(problems)
-        return build_node(self.root, given, self.document)
+        return given
 
     def _input_texts(self, inputs: Mapping[str, object] | None) -> dict[str, str]:
         texts: dict[str, str] = {}

@@ -18,16 +18,24 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from bt_linebot.agent import vocabulary as vocab
 from bt_linebot.agent.control_attributes import control_attribute, parallel_success_count
-from bt_linebot.agent.node_registry import NodeRegistry
 from bt_linebot.agent.port_values import KEY, convert, type_name
 from bt_linebot.agent.tree_spec import MainPort, NodeSpec, Ref, keys_used, subtree_model_ports
 from bt_linebot.agent.xml_reader import MAX_DEPTH, Document
 from bt_linebot.errors import Diagnostic
 from bt_linebot.textio import did_you_mean
+
+if TYPE_CHECKING:
+    from typing import TypeAlias
+
+    from bt_linebot.agent.node_models import NodeModel
+    from bt_linebot.agent.node_registry import NodeRegistry
+
+    # The behaviour nodes a tree may use: the classes, or the built-in nodes' models.
+    Nodes: TypeAlias = NodeRegistry | Mapping[str, NodeModel]
 
 MAX_NODES = 2_000
 """Most nodes a tree may have once subtrees are expanded (each use of a subtree copies it)."""
@@ -38,7 +46,7 @@ ROOT_ATTRIBUTES = ("BTCPP_format", "main_tree_to_execute")
 class Rules:
     """Check a document; :attr:`diagnostics` holds every problem, :attr:`root` the main tree's nodes."""
 
-    def __init__(self, document: Document, registry: NodeRegistry) -> None:
+    def __init__(self, document: Document, registry: Nodes) -> None:
         self.doc = document
         self.registry = registry
         self.diagnostics: list[Diagnostic] = list(document.problems)

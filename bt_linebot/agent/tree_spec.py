@@ -9,11 +9,14 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from bt_linebot.agent import vocabulary as vocab
-from bt_linebot.agent.behaviours.base import LinebotBehaviour
 from bt_linebot.agent.port_values import KEY
+
+if TYPE_CHECKING:
+    from bt_linebot.agent.behaviours.base import LinebotBehaviour
+    from bt_linebot.agent.node_models import NodeModel
 
 
 @dataclass(frozen=True)
@@ -49,7 +52,8 @@ class NodeSpec:
         element: Its XML element (for positions and messages).
         tag: Canonical tag (a behaviour's tag, a control's BT.CPP tag, or ``SubTree``).
         name: The ``name`` attribute (None when absent).
-        cls: The behaviour class of a leaf node.
+        cls: The behaviour class of a leaf node (its model, when the tree was checked against the
+            models: :mod:`bt_linebot.agent.node_models`).
         kind: The control, decorator or built-in leaf.
         refs: Attribute (canonical name) -> value, for ports and kind attributes.
         values: The converted values (defaults included for kinds).
@@ -62,7 +66,7 @@ class NodeSpec:
     element: ET.Element
     tag: str
     name: str | None
-    cls: type[LinebotBehaviour] | None = None
+    cls: type[LinebotBehaviour] | NodeModel | None = None
     kind: vocab.Kind | None = None
     refs: dict[str, Ref] = field(default_factory=dict)
     values: dict[str, Any] = field(default_factory=dict)
@@ -105,3 +109,8 @@ def keys_used(element: ET.Element) -> set[str]:
             if match:
                 used.add(match.group(1))
     return used
+
+
+def joined_name(prefix: str, name: str) -> str:
+    """A node's py_trees name: its named ancestors' names and its own, joined with ``.``."""
+    return f"{prefix}.{name}" if prefix else name

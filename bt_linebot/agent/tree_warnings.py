@@ -16,21 +16,24 @@ wrote it (the exit status is unchanged):
   claim is in :data:`CLAIMS` (from its docstring's "Returns ..."); nodes not listed are assumed to
   fail often enough and shadow nothing. docs/agent.md ("Safe orders") explains the orders.
 
-The checks read the loaded nodes (their types and converted port values); the places come from a
-light pass of expat over the file (the loader does not keep positions in the nodes).
+The checks read the tree's outline (:class:`~bt_linebot.render.outline.OutlineNode`: each node's
+type and converted port values), taken from the built nodes or, without building, from the checked
+file (``bt-linebot tree --format unicode``); the places come from a light pass of expat over the
+file (the loader does not keep positions in the nodes).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 from xml.parsers import expat
 
-import py_trees
-
 from bt_linebot.errors import Diagnostic, warning
-from bt_linebot.render.ports import describe_ports
-from bt_linebot.render.tree import short_name
+from bt_linebot.render.outline import OutlineNode, short_name
+
+if TYPE_CHECKING:
+    import py_trees
 
 #: The situations of one control tick, for the fallback check: the line is seen; it is not, right
 #: after outer detections (a tight curve); it is not, and there were none (a gap).
@@ -93,8 +96,8 @@ def _elements(path: Path) -> list[_Element]:
     return found
 
 
-def _element_of(node: py_trees.behaviour.Behaviour, shown: str, elements: list[_Element]) -> _Element | None:
-    tag = type(node).__name__
+def _element_of(node: OutlineNode, shown: str, elements: list[_Element]) -> _Element | None:
+    tag = node.type_name
     same_tag = [e for e in elements if e.tag == tag]
     named = [e for e in same_tag if e.name and (e.name == shown or shown.endswith("." + e.name))]
     if named:
@@ -102,36 +105,70 @@ def _element_of(node: py_trees.behaviour.Behaviour, shown: str, elements: list[_
     return same_tag[0] if len(same_tag) == 1 else None
 
 
+def outline_of_behaviour(root: py_trees.behaviour.Behaviour) -> OutlineNode:
+    """The outline of a built tree: each node's type, ports (read back from it) and children."""
+    import py_trees
+
+    from bt_linebot.render.ports import describe_ports
+
+    def kind(node: py_trees.behaviour.Behaviour) -> str:  # py_trees' own test, display.py
+        if isinstance(node, py_trees.composites.Parallel):
+            return "parallel"
+        if isinstance(node, py_trees.decorators.Decorator):
+            return "decorator"
+        if isinstance(node, (py_trees.composites.Sequence, py_trees.composites.Selector)):
+            which = "sequence" if isinstance(node, py_trees.composites.Sequence) else "selector"
+            return f"{which}_with_memory" if node.memory else f"{which}_without_memory"
+        return "behaviour"
+
+    def outline(node: py_trees.behaviour.Behaviour, parent_name: str) -> OutlineNode:
+        ports = getattr(node, "INPUT_PORTS", None)
+        out = OutlineNode(
+            node.name,
+            short_name(node.name, parent_name),
+            type(node).__name__,
+            kind(node),
+            describe_ports(node),
+            ports if isinstance(ports, dict) else None,
+            isinstance(node, py_trees.composites.Selector),
+        )
+        out.children = [outline(child, node.name) for child in node.children]
+        return out
+
+    return outline(root, "")
+
+
 def tree_warnings(path: str | Path, root: py_trees.behaviour.Behaviour) -> list[Diagnostic]:
     """Every warning for the tree *root* loaded from *path*, in file order, each place once."""
+    return outline_warnings(path, outline_of_behaviour(root))
+
+
+def outline_warnings(path: str | Path, root: OutlineNode) -> list[Diagnostic]:
+    """Every warning for the tree outlined by *root*, read from *path*, in file order, each place once."""
     source = str(path)
     elements = _elements(Path(path))
-    shown: dict[int, str] = {id(root): root.name}
-    for node in root.iterate():
-        for child in node.children:
-            shown[id(child)] = short_name(child.name, node.name)
     found: dict[tuple[int, int, str], Diagnostic] = {}
 
-    def add(node: py_trees.behaviour.Behaviour, message: str) -> None:
-        element = _element_of(node, shown[id(node)], elements)
+    def add(node: OutlineNode, message: str) -> None:
+        element = _element_of(node, node.short_name, elements)
         line, column = (element.line, element.column) if element is not None else (0, 0)
         found.setdefault((line, column, message), warning(source, line, column, message))
 
     for node in root.iterate():
         for text in _fraction_commands(node):
             add(node, text)
-        if isinstance(node, py_trees.composites.Selector):
-            for child, message in _shadowed(node, shown):
+        if node.fallback:
+            for child, message in _shadowed(node):
                 add(child, message)
     return sorted(found.values(), key=lambda d: (d.line, d.column))
 
 
-def _fraction_commands(node: py_trees.behaviour.Behaviour) -> list[str]:
-    ports = getattr(node, "INPUT_PORTS", None)
+def _fraction_commands(node: OutlineNode) -> list[str]:
+    ports = node.port_infos
     if not isinstance(ports, dict):
         return []
     out: list[str] = []
-    for view in describe_ports(node):
+    for view in node.ports:
         info = ports.get(view.name)
         if view.kind != "value" or info is None or "motor command" not in (info.description or "").lower():
             continue
@@ -148,27 +185,25 @@ def _fraction_commands(node: py_trees.behaviour.Behaviour) -> list[str]:
     return out
 
 
-def _shadowed(
-    fallback: py_trees.composites.Selector, shown: dict[int, str]
-) -> list[tuple[py_trees.behaviour.Behaviour, str]]:
-    out: list[tuple[py_trees.behaviour.Behaviour, str]] = []
+def _shadowed(fallback: OutlineNode) -> list[tuple[OutlineNode, str]]:
+    out: list[tuple[OutlineNode, str]] = []
     covered: set[str] = set()
-    claimed_by: dict[str, py_trees.behaviour.Behaviour] = {}
+    claimed_by: dict[str, OutlineNode] = {}
     for child in fallback.children:
-        claims = CLAIMS.get(type(child).__name__)
+        claims = CLAIMS.get(child.type_name)
         if claims is None:
             continue
         if claims <= covered:
             first = claimed_by[min(claims)]
-            others = sorted({shown[id(claimed_by[c])] for c in claims})
+            others = sorted({claimed_by[c].short_name for c in claims})
             out.append(
                 (
                     child,
                     (
-                        f"`{shown[id(child)]}` ({type(child).__name__}) can never run: in fallback "
-                        f"`{shown[id(fallback)]}`, {_listing(others)} before it already "
+                        f"`{child.short_name}` ({child.type_name}) can never run: in fallback "
+                        f"`{fallback.short_name}`, {_listing(others)} before it already "
                         f"answer{'s' * (len(others) == 1)} every tick it would "
-                        f"({', '.join(sorted(claims))}); move it before `{shown[id(first)]}` (see "
+                        f"({', '.join(sorted(claims))}); move it before `{first.short_name}` (see "
                         "docs/agent.md, Safe orders)"
                     ),
                 )

@@ -13,16 +13,12 @@ so that it gets a located error saying so, never a silent skip.
 
 from __future__ import annotations
 
-import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-import py_trees
-from py_trees.behaviour import Behaviour
-from py_trees.common import OneShotPolicy, ParallelPolicy, Status
-
-from bt_linebot.agent.btcpp_nodes import SequenceWithMemory, SimDelay, SimTimeout
+from bt_linebot.agent import kind_makers as make
+from bt_linebot.agent.kind_makers import Make as Make  # re-exported
 
 # Re-exported: the loader, the export and the models read them from here.
 from bt_linebot.agent.canonical_attributes import attribute_texts as attribute_texts
@@ -61,9 +57,6 @@ class Attr:
     choices: tuple[str, ...] = ()
 
 
-Make = Callable[[str, dict[str, Any], list[Behaviour]], Behaviour]
-
-
 @dataclass(frozen=True)
 class Kind:
     """A control, decorator or built-in leaf.
@@ -92,57 +85,6 @@ def _attrs(*attrs: Attr) -> dict[str, Attr]:
 _MEMORY = Attr("memory", bool, True, 'py_trees spelling: "false" is the reactive form')
 
 
-def _sequence(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
-    return py_trees.composites.Sequence(name=name, memory=bool(v.get("memory", True)), children=children)
-
-
-def _fallback(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
-    return py_trees.composites.Selector(name=name, memory=bool(v.get("memory", True)), children=children)
-
-
-def _parallel(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
-    policy: ParallelPolicy.Base
-    if v["success_count"] == 1:
-        policy = ParallelPolicy.SuccessOnOne()
-    else:  # -1 or every child: the rules allow nothing else
-        policy = ParallelPolicy.SuccessOnAll(synchronise=True)
-    return py_trees.composites.Parallel(name=name, policy=policy, children=children)
-
-
-def _decorator(cls: type[py_trees.decorators.Decorator], **fixed: Any) -> Make:
-    def make(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
-        return cls(name=name, child=children[0], **fixed)
-
-    return make
-
-
-def _retry(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
-    attempts = v["num_attempts"]
-    return py_trees.decorators.Retry(
-        name=name, child=children[0], num_failures=sys.maxsize if attempts < 0 else attempts
-    )
-
-
-def _repeat(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
-    return py_trees.decorators.Repeat(name=name, child=children[0], num_success=v["num_cycles"])
-
-
-def _one_shot(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
-    policy = {
-        "on_completion": OneShotPolicy.ON_COMPLETION,
-        "on_successful_completion": OneShotPolicy.ON_SUCCESSFUL_COMPLETION,
-    }[v["policy"]]
-    return py_trees.decorators.OneShot(name=name, child=children[0], policy=policy)
-
-
-def _condition(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:
-    return py_trees.decorators.Condition(name=name, child=children[0], status=Status[v["status"]])
-
-
-def _leaf(cls: type[Behaviour]) -> Make:
-    return lambda name, v, children: cls(name=name)
-
-
 _COUNT = "Use -1 to repeat forever."
 KINDS: dict[str, Kind] = {
     k.tag: k
@@ -151,35 +93,35 @@ KINDS: dict[str, Kind] = {
             "Sequence",
             "Control",
             _attrs(_MEMORY),
-            _sequence,
+            make.sequence,
             "Tick the children in order; resume at a RUNNING child, start again after a failure.",
         ),
         Kind(
             "ReactiveSequence",
             "Control",
             {},
-            lambda n, v, c: _sequence(n, {"memory": False}, c),
+            lambda n, v, c: make.sequence(n, {"memory": False}, c),
             "Tick the children in order from the first, every tick.",
         ),
         Kind(
             "SequenceWithMemory",
             "Control",
             {},
-            lambda n, v, c: SequenceWithMemory(name=n, children=c),
+            make.btcpp("SequenceWithMemory"),
             "Like Sequence, and a child that failed is ticked again next (not the first).",
         ),
         Kind(
             "Fallback",
             "Control",
             _attrs(_MEMORY),
-            _fallback,
+            make.fallback,
             "Tick the children in order until one does not fail; resume at a RUNNING child.",
         ),
         Kind(
             "ReactiveFallback",
             "Control",
             {},
-            lambda n, v, c: _fallback(n, {"memory": False}, c),
+            lambda n, v, c: make.fallback(n, {"memory": False}, c),
             "Tick the children in priority order from the first, every tick.",
         ),
         Kind(
@@ -210,29 +152,29 @@ KINDS: dict[str, Kind] = {
                     choices=("success_on_one", "success_on_all"),
                 ),
             ),
-            _parallel,
+            make.parallel,
             "Tick every child every tick.",
         ),
-        Kind("Inverter", "Decorator", {}, _decorator(py_trees.decorators.Inverter), "SUCCESS <-> FAILURE."),
+        Kind("Inverter", "Decorator", {}, make.decorator("Inverter"), "SUCCESS <-> FAILURE."),
         Kind(
             "ForceSuccess",
             "Decorator",
             {},
-            _decorator(py_trees.decorators.FailureIsSuccess),
+            make.decorator("FailureIsSuccess"),
             "FAILURE -> SUCCESS.",
         ),
         Kind(
             "ForceFailure",
             "Decorator",
             {},
-            _decorator(py_trees.decorators.SuccessIsFailure),
+            make.decorator("SuccessIsFailure"),
             "SUCCESS -> FAILURE.",
         ),
         Kind(
             "KeepRunningUntilFailure",
             "Decorator",
             {},
-            _decorator(py_trees.decorators.SuccessIsRunning),
+            make.decorator("SuccessIsRunning"),
             "SUCCESS -> RUNNING.",
         ),
         Kind(
@@ -248,7 +190,7 @@ KINDS: dict[str, Kind] = {
                     MAX_ATTEMPTS,
                 ),
             ),
-            _retry,
+            make.retry,
             "Tick a failing child again, up to num_attempts times.",
         ),
         Kind(
@@ -264,7 +206,7 @@ KINDS: dict[str, Kind] = {
                     MAX_ATTEMPTS,
                 ),
             ),
-            _repeat,
+            make.repeat,
             "Tick a successful child again, num_cycles times.",
         ),
         Kind(
@@ -275,7 +217,7 @@ KINDS: dict[str, Kind] = {
                     "msec", int, None, "Halt the child and fail after this long (sim time, ms).", 1, MAX_MSEC
                 ),
             ),
-            lambda n, v, c: SimTimeout(name=n, child=c[0], msec=v["msec"]),
+            make.btcpp("SimTimeout"),
             "Fail when the child runs too long (sim clock).",
         ),
         Kind(
@@ -284,17 +226,17 @@ KINDS: dict[str, Kind] = {
             _attrs(
                 Attr("delay_msec", int, None, "Tick the child after this long (sim time, ms).", 0, MAX_MSEC),
             ),
-            lambda n, v, c: SimDelay(name=n, child=c[0], delay_msec=v["delay_msec"]),
+            make.btcpp("SimDelay"),
             "Wait, then tick the child (sim clock).",
         ),
-        Kind("AlwaysSuccess", "Action", {}, _leaf(py_trees.behaviours.Success), "SUCCESS."),
-        Kind("AlwaysFailure", "Action", {}, _leaf(py_trees.behaviours.Failure), "FAILURE."),
+        Kind("AlwaysSuccess", "Action", {}, make.leaf("Success"), "SUCCESS."),
+        Kind("AlwaysFailure", "Action", {}, make.leaf("Failure"), "FAILURE."),
         # py_trees decorators BehaviorTree.CPP does not have (exported to the palette as ours).
         Kind(
             "PassThrough",
             "Decorator",
             {},
-            _decorator(py_trees.decorators.PassThrough),
+            make.decorator("PassThrough"),
             "The child's status.",
             False,
         ),
@@ -302,7 +244,7 @@ KINDS: dict[str, Kind] = {
             "FailureIsRunning",
             "Decorator",
             {},
-            _decorator(py_trees.decorators.FailureIsRunning),
+            make.decorator("FailureIsRunning"),
             "FAILURE -> RUNNING.",
             False,
         ),
@@ -310,7 +252,7 @@ KINDS: dict[str, Kind] = {
             "RunningIsFailure",
             "Decorator",
             {},
-            _decorator(py_trees.decorators.RunningIsFailure),
+            make.decorator("RunningIsFailure"),
             "RUNNING -> FAILURE.",
             False,
         ),
@@ -318,7 +260,7 @@ KINDS: dict[str, Kind] = {
             "RunningIsSuccess",
             "Decorator",
             {},
-            _decorator(py_trees.decorators.RunningIsSuccess),
+            make.decorator("RunningIsSuccess"),
             "RUNNING -> SUCCESS.",
             False,
         ),
@@ -334,7 +276,7 @@ KINDS: dict[str, Kind] = {
                     choices=("on_completion", "on_successful_completion"),
                 ),
             ),
-            _one_shot,
+            make.one_shot,
             "Tick the child until it completes, then return that status for ever.",
             False,
         ),
@@ -350,7 +292,7 @@ KINDS: dict[str, Kind] = {
                     choices=("SUCCESS", "FAILURE", "RUNNING"),
                 ),
             ),
-            _condition,
+            make.condition,
             "RUNNING until the child returns status, then SUCCESS.",
             False,
         ),
@@ -358,7 +300,7 @@ KINDS: dict[str, Kind] = {
             "Count",
             "Decorator",
             {},
-            _decorator(py_trees.decorators.Count),
+            make.decorator("Count"),
             "The child's status, counted.",
             False,
         ),

@@ -18,6 +18,7 @@ from bt_linebot.errors import InputError
 
 if TYPE_CHECKING:
     from bt_linebot.agent.btlog import BtLog
+    from bt_linebot.agent.node_models import NodeModel
     from bt_linebot.agent.node_registry import NodeRegistry
 
 
@@ -38,6 +39,21 @@ def node_registry(args: argparse.Namespace) -> NodeRegistry:
     from bt_linebot.agent.node_registry import load_registry
 
     return load_registry(getattr(args, "nodes", None) or [])
+
+
+def node_models(args: argparse.Namespace) -> dict[str, NodeModel] | None:
+    """The built-in nodes' models, when they are all the nodes a tree may use; None otherwise.
+
+    None when ``--nodes`` is given or an installed package may register nodes: then only the
+    classes (:func:`node_registry`) know every node.
+    """
+    from bt_linebot.agent.node_packages import may_register_nodes
+
+    if getattr(args, "nodes", None) or may_register_nodes():
+        return None
+    from bt_linebot.agent.node_models import builtin_models
+
+    return builtin_models()
 
 
 def add_btlog_option(parser: Any) -> None:

@@ -6,6 +6,10 @@ Text, DOT and SVG go to stdout unless ``-o`` is given; PNG is binary and needs `
 ``--format``, the format is taken from the ending of ``-o`` (``tree.svg``), else ``unicode``.
 ``btcpp`` (``-o tree.xml``) writes the tree in canonical BehaviorTree.CPP form with its node palette
 embedded, for Groot2.
+
+The text formats do not build the tree when only built-in nodes can appear in it: the file is
+checked against the nodes' models and drawn from its checked form (:mod:`bt_linebot.render.outline`),
+with the same diagnostics, warnings and picture, without importing py_trees.
 """
 
 from __future__ import annotations
@@ -15,7 +19,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from bt_linebot.cli.agent_options import add_nodes_option, node_registry
+from bt_linebot.cli.agent_options import add_nodes_option, node_models, node_registry
 from bt_linebot.errors import InputError
 from bt_linebot.render.formats import FORMATS, check_format
 
@@ -94,23 +98,9 @@ def run(args: argparse.Namespace) -> int:
         plan.input(node_file, "a node file (--nodes)")
     plan.check()
 
-    from bt_linebot.agent.tree_file import TreeFile  # the agent layer; imported when needed
-    from bt_linebot.agent.tree_warnings import tree_warnings
-    from bt_linebot.render.tree import render_tree
-
-    registry = node_registry(args)
-    tree = TreeFile.read(args.tree, registry)
-    warnings = ""
-    if fmt == BTCPP:
-        from bt_linebot.agent.btcpp_export import canonical_xml
-
-        data = canonical_xml(tree).encode("utf-8")
-    else:
-        root = tree.build()
-        # Valid, but probably not meant.
-        warnings = "".join(caution.format() + "\n" for caution in tree_warnings(args.tree, root))
-        sys.stderr.write(warnings)
-        data = render_tree(root, fmt)
+    data = _outlined(args.tree, fmt, node_models(args)) if fmt in ("unicode", "ascii") else None
+    if data is None:
+        data = _drawn(args, fmt)
     if target is None:
         text = data.decode("utf-8")
         sys.stdout.write(text)
@@ -121,3 +111,42 @@ def run(args: argparse.Namespace) -> int:
         write_bytes(target, data)
         print(f"wrote {target}", file=sys.stderr)
     return 0
+
+
+def _outlined(path: str, fmt: str, models: Any) -> bytes | None:
+    """The text picture drawn from the checked file (warnings on stderr); None: build the tree instead."""
+    if models is None:
+        return None
+    from bt_linebot.agent.tree_file import TreeFile
+    from bt_linebot.agent.tree_warnings import outline_warnings
+    from bt_linebot.render.outline import NotOutlined, outline_of_tree, outline_text
+
+    tree = TreeFile.read(path, models)
+    given = tree.check()
+    try:
+        outline = outline_of_tree(tree, given)
+    except NotOutlined:
+        return None
+    _warn(outline_warnings(path, outline))
+    return outline_text(outline, ascii_only=fmt == "ascii").encode("utf-8")
+
+
+def _drawn(args: argparse.Namespace, fmt: str) -> bytes:
+    """The tree built from its classes and drawn (or exported), warnings on stderr."""
+    from bt_linebot.agent.tree_file import TreeFile  # the agent layer; imported when needed
+
+    tree = TreeFile.read(args.tree, node_registry(args))
+    if fmt == BTCPP:
+        from bt_linebot.agent.btcpp_export import canonical_xml
+
+        return canonical_xml(tree).encode("utf-8")
+    from bt_linebot.agent.tree_warnings import tree_warnings
+    from bt_linebot.render.tree import render_tree
+
+    root = tree.build()
+    _warn(tree_warnings(args.tree, root))  # valid, but probably not meant
+    return render_tree(root, fmt)
+
+
+def _warn(cautions: list[Any]) -> None:
+    sys.stderr.write("".join(caution.format() + "\n" for caution in cautions))

@@ -10,10 +10,11 @@ shows exactly what the loaded tree will use (after type conversion), not what th
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import py_trees
-from py_trees.ports import PortsMixin
-from py_trees.ports_utils import sanitize_name_for_blackboard_use
+if TYPE_CHECKING:  # imported when a built node is described (the text outline needs none of it)
+    import py_trees
+    from py_trees.ports import PortsMixin
 
 # Suffix py_trees gives the private key that holds a port's constant value.
 _CONST_SUFFIX = "__const"
@@ -48,7 +49,7 @@ class PortView:
         return f"{self.name} = {self.text}"
 
 
-def _format_value(value: object) -> str:
+def format_value(value: object) -> str:
     """Show floats without noise (``0.11`` not ``0.11000000000000001``) and strings as written."""
     if isinstance(value, float):
         return f"{value:g}"
@@ -62,6 +63,10 @@ def describe_ports(node: py_trees.behaviour.Behaviour) -> list[PortView]:
         node: Any behaviour. Only :class:`py_trees.ports.PortsMixin` nodes whose ports have been set
             up (as the XML parser does) have ports to show.
     """
+    import py_trees
+    from py_trees.ports import PortsMixin
+    from py_trees.ports_utils import sanitize_name_for_blackboard_use
+
     if not isinstance(node, PortsMixin):
         return []
     try:
@@ -80,10 +85,10 @@ def describe_ports(node: py_trees.behaviour.Behaviour) -> list[PortView]:
             continue
         if key.endswith(f"/{sanitize_name_for_blackboard_use(name)}{_CONST_SUFFIX}"):
             value = py_trees.blackboard.Blackboard.storage.get(key)
-            views.append(PortView(name, direction, "value", _format_value(value)))
+            views.append(PortView(name, direction, "value", format_value(value)))
         elif _is_private_key(node, name, key):
             if info.has_default:
-                views.append(PortView(name, direction, "default", _format_value(info.default_value)))
+                views.append(PortView(name, direction, "default", format_value(info.default_value)))
             else:
                 views.append(PortView(name, direction, "unset", ""))
         else:
@@ -95,4 +100,6 @@ def _is_private_key(node: PortsMixin, port: str, key: str) -> bool:
     """Whether *key* is the node-scoped key py_trees synthesises for a port the file did not wire."""
     # The synthesised key is <namespace>/<sanitised node name>_<uuid>/<sanitised port>; the uuid makes
     # it unique to this node, which is what tells it from a key the file named.
+    from py_trees.ports_utils import sanitize_name_for_blackboard_use
+
     return key.endswith(f"_{node.id}/{sanitize_name_for_blackboard_use(port)}")

@@ -32,6 +32,7 @@ from bt_linebot.render.formats import FORMATS as FORMATS
 from bt_linebot.render.formats import GRAPH_FORMATS as GRAPH_FORMATS
 from bt_linebot.render.formats import TEXT_FORMATS as TEXT_FORMATS
 from bt_linebot.render.formats import check_format as check_format
+from bt_linebot.render.outline import short_name as short_name  # re-exported
 from bt_linebot.render.ports import describe_ports
 
 
@@ -85,14 +86,6 @@ def preorder(root: py_trees.behaviour.Behaviour) -> list[NodeInfo]:
 
     walk(root, 0, -1)
     return out
-
-
-def short_name(name: str, parent_name: str) -> str:
-    """Strip the ``parent.`` prefix the XML parser adds; names without it are returned unchanged."""
-    prefix = parent_name + "."
-    if parent_name and name.startswith(prefix) and len(name) > len(prefix):
-        return name[len(prefix) :]
-    return name
 
 
 def ports_text(node: py_trees.behaviour.Behaviour) -> str:

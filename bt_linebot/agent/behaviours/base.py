@@ -30,8 +30,12 @@ import py_trees
 from py_trees.common import Access, Status
 from py_trees.ports import BehaviourWithPorts, PortInformation
 
+from bt_linebot.agent import port_checks
 from bt_linebot.agent.quiet_composites import FRESH_ITERATOR
 
+
+PortCheck = Callable[[dict[str, Any], list[str]], list[str]]
+"""A check between ports: (values, problems found so far) -> more problems."""
 
 __all__ = ["LinebotBehaviour", "Port", "PortInformation", "Status", "clip", "wrap_angle", "port"]
 
@@ -50,16 +54,7 @@ class Port(PortInformation):
 
     def problems(self, name: str, value: Any) -> list[str]:
         """What is wrong with ``value`` for this port (its range), one message each."""
-        items = value if isinstance(value, (list, tuple)) else [value]
-        found: list[str] = []
-        for item in items:
-            if isinstance(item, bool) or not isinstance(item, (int, float)):
-                continue
-            if self.low is not None and item < self.low:
-                found.append(f"port '{name}' must be at least {self.low}, got {item}")
-            if self.high is not None and item > self.high:
-                found.append(f"port '{name}' must be at most {self.high}, got {item}")
-        return found
+        return port_checks.range_problems(name, value, self.low, self.high)
 
 
 def port(
@@ -137,11 +132,16 @@ class LinebotBehaviour(BehaviourWithPorts):
         kwargs.setdefault("register", False)
         super().__init_subclass__(**kwargs)
 
+    PORT_CHECKS: ClassVar[tuple[PortCheck, ...]] = ()
+    """Checks between ports, functions of :mod:`bt_linebot.agent.port_checks` (after the ranges)."""
+
     @classmethod
     def check_ports(cls, values: dict[str, Any]) -> list[str]:
-        """Problems with converted port values (the loader reports them, located): each port's range.
+        """Problems with converted port values (the loader reports them, located).
 
-        Override to add checks between ports (call ``super()``).
+        Each port's range, then each of :attr:`PORT_CHECKS`. Declare checks there rather than
+        overriding this: the built-in nodes' checks must also run from their models
+        (:mod:`bt_linebot.agent.node_models`), without the node's class.
 
         Args:
             values: Port name -> value, for the ports the XML sets.
@@ -153,6 +153,8 @@ class LinebotBehaviour(BehaviourWithPorts):
         for name, info in cls.input_ports().items():
             if name in values and isinstance(info, Port):
                 problems.extend(info.problems(name, values[name]))
+        for check in cls.PORT_CHECKS:
+            problems.extend(check(values, problems))
         return problems
 
     def __init__(self, name: str, **kwargs: Any) -> None:

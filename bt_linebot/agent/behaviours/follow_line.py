@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent import port_checks
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 
 
@@ -33,17 +34,7 @@ class FollowLine(LinebotBehaviour):
     }
     READS = (keys.LINE, keys.SPEED_SCALE)
     WRITES = (keys.COMMAND,)
-
-    @classmethod
-    def check_ports(cls, values: dict[str, object]) -> list[str]:
-        """Also: one weight per sensor."""
-        problems = super().check_ports(values)
-        weights = values.get("weights")
-        if isinstance(weights, list) and len(weights) != 5:
-            problems.append(
-                f"port 'weights' needs 5 values (one per sensor, leftmost first), got {len(weights)}"
-            )
-        return problems
+    PORT_CHECKS = (port_checks.five_weights,)
 
     def configure(self) -> None:
         """Check the weights (one per sensor)."""

@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent import port_checks
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status
 from bt_linebot.agent.learned import ObservationArrays
 
@@ -40,18 +41,7 @@ class Policy(LinebotBehaviour):
     OUTPUT_PORTS: dict[str, PortInformation] = {}
     READS = (keys.OBSERVATION,)
     WRITES = (keys.COMMAND,)
-
-    @classmethod
-    def check_ports(cls, values: dict[str, object]) -> list[str]:
-        """The callable must be importable and callable (found at load time, located)."""
-        problems = super().check_ports(values)
-        spec = values.get("callable")
-        if isinstance(spec, str):
-            try:
-                load_callable(spec)
-            except ValueError as error:
-                problems.append(f"port 'callable': {error}")
-        return problems
+    PORT_CHECKS = (port_checks.importable_callable,)
 
     def configure(self) -> None:
         """Import the callable once."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent import port_checks
 from bt_linebot.agent.behaviours.base import PortInformation, Status, port
 from bt_linebot.agent.behaviours.rotate_in_place import RotateInPlace
 
@@ -29,16 +30,7 @@ class TurnAround(RotateInPlace):
     }
     READS = (keys.LAPS, *RotateInPlace.READS)
     WRITES = (*RotateInPlace.WRITES, keys.TURNED)
-
-    @classmethod
-    def check_ports(cls, values: dict[str, object]) -> list[str]:
-        """Also: the lap counts never decrease."""
-        problems = super().check_ports(values)
-        plan = values.get("laps_before_turn")
-        if isinstance(plan, list) and not problems:
-            if plan != sorted(plan):
-                problems.append(f"port 'laps_before_turn' must list lap counts in order, got {plan}")
-        return problems
+    PORT_CHECKS = (port_checks.laps_in_order,)
 
     def step(self) -> Status:
         """Rotate while a turn is due; count the turn once the rotation is done."""
