@@ -34,8 +34,7 @@ if TYPE_CHECKING:
     from bt_linebot.agent.node_models import NodeModel
     from bt_linebot.agent.node_registry import NodeRegistry
 
-    # The behaviour nodes a tree may use: the classes, or the built-in nodes' models.
-    Nodes: TypeAlias = NodeRegistry | Mapping[str, NodeModel]
+    Nodes: TypeAlias = NodeRegistry | Mapping[str, NodeModel]  # the node classes, or their models
 
 MAX_NODES = 2_000
 """Most nodes a tree may have once subtrees are expanded (each use of a subtree copies it)."""
