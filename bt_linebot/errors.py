@@ -7,12 +7,11 @@ so an :class:`InputError` carries a list of them.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 
-@dataclass(frozen=True)
-class Diagnostic:
+class Diagnostic(NamedTuple):  # not a dataclass: dataclasses costs short commands 10 ms to import
     """One located problem in a user's file.
 
     Args:

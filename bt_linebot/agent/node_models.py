@@ -13,10 +13,9 @@ from __future__ import annotations
 
 import json
 import sys
-from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from bt_linebot.agent import port_checks
 from bt_linebot.agent.port_values import PORT_TYPES
@@ -33,8 +32,7 @@ TYPE_NAMES: dict[Any, str] = {t: t.__name__ if isinstance(t, type) else str(t) f
 TYPES: dict[str, Any] = {name: t for t, name in TYPE_NAMES.items()}
 
 
-@dataclass(frozen=True)
-class PortModel:
+class PortModel(NamedTuple):
     """A port as a node class declares it (the fields of py_trees' ``PortInformation`` and a range).
 
     Attributes:
@@ -59,8 +57,7 @@ class PortModel:
         return port_checks.range_problems(name, value, self.low, self.high)
 
 
-@dataclass(frozen=True)
-class NodeModel:
+class NodeModel(NamedTuple):
     """A behaviour node without its code: what the tree rules and the text drawing read from a class.
 
     Attributes:
@@ -74,12 +71,8 @@ class NodeModel:
     tag: str
     node_type: str
     inputs: dict[str, PortModel]
-    outputs: dict[str, PortModel] = field(default_factory=dict)
+    outputs: dict[str, PortModel]
     checks: tuple[str, ...] = ()
-
-    @property
-    def __name__(self) -> str:  # noqa: PLW3201 - read where a class's name is (the node's type)
-        return self.tag
 
     def input_ports(self) -> dict[str, PortModel]:
         """The input ports, as ``LinebotBehaviour.input_ports()`` gives them."""

@@ -8,8 +8,7 @@ records which, so that :meth:`~bt_linebot.agent.tree_file.TreeFile.build` can gi
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from bt_linebot.agent import vocabulary as vocab
 from bt_linebot.agent.port_values import KEY
@@ -19,8 +18,7 @@ if TYPE_CHECKING:
     from bt_linebot.agent.node_models import NodeModel
 
 
-@dataclass(frozen=True)
-class Ref:
+class Ref(NamedTuple):
     """A value as a node gets it: constant text, or text from a main-tree port (a mission input).
 
     Attributes:
@@ -34,8 +32,7 @@ class Ref:
     input: str | None = None
 
 
-@dataclass
-class MainPort:
+class MainPort(NamedTuple):
     """A port of the main tree: its name, default text and description (from its model)."""
 
     name: str
@@ -44,7 +41,6 @@ class MainPort:
     type_name: str | None = None
 
 
-@dataclass
 class NodeSpec:
     """One node of the expanded tree, checked.
 
@@ -63,17 +59,26 @@ class NodeSpec:
         path: BT.CPP's ``_fullpath`` of a SubTree node (instance names joined with ``/``), idem.
     """
 
-    element: ET.Element
-    tag: str
-    name: str | None
-    cls: type[LinebotBehaviour] | NodeModel | None = None
-    kind: vocab.Kind | None = None
-    refs: dict[str, Ref] = field(default_factory=dict)
-    values: dict[str, Any] = field(default_factory=dict)
-    children: list[NodeSpec] = field(default_factory=list)
-    subtree_id: str | None = None
-    uid: int = 0
-    path: str = ""
+    def __init__(
+        self,
+        element: ET.Element,
+        tag: str,
+        name: str | None,
+        cls: type[LinebotBehaviour] | NodeModel | None = None,
+        kind: vocab.Kind | None = None,
+        subtree_id: str | None = None,
+    ) -> None:
+        self.element = element
+        self.tag = tag
+        self.name = name
+        self.cls = cls
+        self.kind = kind
+        self.refs: dict[str, Ref] = {}
+        self.values: dict[str, Any] = {}
+        self.children: list[NodeSpec] = []
+        self.subtree_id = subtree_id
+        self.uid = 0
+        self.path = ""
 
     def walk(self) -> list[NodeSpec]:
         """This node and all below it, in pre-order (BehaviorTree.CPP's ``_uid`` order)."""

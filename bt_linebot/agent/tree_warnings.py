@@ -24,9 +24,8 @@ file (the loader does not keep positions in the nodes).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 from xml.parsers import expat
 
 from bt_linebot.errors import Diagnostic, warning
@@ -62,8 +61,7 @@ CLAIMS: dict[str, frozenset[str]] = {
 COMMAND_DEFAULT, FRACTION = 10.0, 1.0
 
 
-@dataclass(frozen=True)
-class _Element:
+class _Element(NamedTuple):
     tag: str
     name: str
     attributes: dict[str, str]

@@ -14,8 +14,7 @@ so that it gets a located error saying so, never a silent skip.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from bt_linebot.agent import kind_makers as make
 from bt_linebot.agent.kind_makers import Make as Make  # re-exported
@@ -34,8 +33,7 @@ MAX_MSEC = 3_600_000
 """Upper bound of sim-clock durations in milliseconds (an hour; a run lasts minutes)."""
 
 
-@dataclass(frozen=True)
-class Attr:
+class Attr(NamedTuple):
     """An attribute of a control or decorator (a BT.CPP input port of a built-in node).
 
     Attributes:
@@ -57,8 +55,7 @@ class Attr:
     choices: tuple[str, ...] = ()
 
 
-@dataclass(frozen=True)
-class Kind:
+class Kind(NamedTuple):
     """A control, decorator or built-in leaf.
 
     Attributes:

@@ -14,7 +14,6 @@ from __future__ import annotations
 import codecs
 import re
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
 from pathlib import Path
 from xml.parsers import expat
 
@@ -35,17 +34,24 @@ NO_SUCH_FILE = "no such tree file"
 DECLARED_ENCODING = re.compile(rb"""^<\?xml[^>]*?\sencoding\s*=\s*["']([A-Za-z0-9._-]+)["']""")
 
 
-@dataclass
 class Document:
     """A parsed file with the position of every element."""
 
-    source: str
-    root: ET.Element
-    positions: dict[int, tuple[int, int]]
-    # Problems found while parsing that do not stop it (text between elements), in file order.
-    problems: list[Diagnostic] = field(default_factory=list)
-    # Keep the elements alive so their ids stay unique for the life of the document.
-    elements: list[ET.Element] = field(default_factory=list)
+    def __init__(
+        self,
+        source: str,
+        root: ET.Element,
+        positions: dict[int, tuple[int, int]],
+        problems: list[Diagnostic] | None = None,
+        elements: list[ET.Element] | None = None,
+    ) -> None:
+        self.source = source
+        self.root = root
+        self.positions = positions
+        # Problems found while parsing that do not stop it (text between elements), in file order.
+        self.problems: list[Diagnostic] = problems if problems is not None else []
+        # Keep the elements alive so their ids stay unique for the life of the document.
+        self.elements: list[ET.Element] = elements if elements is not None else []
 
     def where(self, element: ET.Element | None) -> tuple[int, int]:
         """The element's (line, column), (0, 0) when unknown."""

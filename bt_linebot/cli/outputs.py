@@ -35,7 +35,7 @@ from __future__ import annotations
 import os
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from typing import NamedTuple
 from pathlib import Path
 
 from bt_linebot.errors import Diagnostic, InputError
@@ -62,16 +62,14 @@ def _identity(path: Path) -> set[tuple[object, ...]]:
     return keys
 
 
-@dataclass
-class _File:
+class _File(NamedTuple):
     shown: str
     role: str  # an input's description, or an output's option
     keys: set[tuple[object, ...]]
     folder: set[tuple[object, ...]]  # the identity of the directory the file is in
 
 
-@dataclass
-class _Directory:
+class _Directory(NamedTuple):
     option: str
     shown: str
     keys: set[tuple[object, ...]]
@@ -86,13 +84,13 @@ class _Directory:
         return [_identity(Path(self.shown) / name) for name in names if self.owns(name)]
 
 
-@dataclass
 class OutputPlan:
     """The files one command reads and writes; :meth:`check` refuses any output that would clobber."""
 
-    inputs: list[_File] = field(default_factory=list)
-    outputs: list[_File] = field(default_factory=list)
-    directories: list[_Directory] = field(default_factory=list)
+    def __init__(self) -> None:
+        self.inputs: list[_File] = []
+        self.outputs: list[_File] = []
+        self.directories: list[_Directory] = []
 
     @staticmethod
     def _file(path: str | Path, role: str) -> _File:

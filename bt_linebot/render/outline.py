@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from bt_linebot.agent.port_values import convert_str_to_type
@@ -45,7 +44,6 @@ class NotOutlined(Exception):
     """This tree's text picture must come from the built tree (py_trees would draw it differently)."""
 
 
-@dataclass
 class OutlineNode:
     """One node as the pictures and the warnings see it, children in order.
 
@@ -60,14 +58,24 @@ class OutlineNode:
         children: Its children.
     """
 
-    name: str
-    short_name: str
-    type_name: str
-    symbol: str
-    ports: list[PortView] = field(default_factory=list)
-    port_infos: Mapping[str, Any] | None = None
-    fallback: bool = False
-    children: list[OutlineNode] = field(default_factory=list)
+    def __init__(
+        self,
+        name: str,
+        short_name: str,
+        type_name: str,
+        symbol: str,
+        ports: list[PortView],
+        port_infos: Mapping[str, Any] | None,
+        fallback: bool,
+    ) -> None:
+        self.name = name
+        self.short_name = short_name
+        self.type_name = type_name
+        self.symbol = symbol
+        self.ports = ports
+        self.port_infos = port_infos
+        self.fallback = fallback
+        self.children: list[OutlineNode] = []
 
     def iterate(self) -> list[OutlineNode]:
         """Every node below this one and then this one, in py_trees' ``iterate`` order (children first)."""
@@ -156,7 +164,7 @@ def outline_of_tree(tree: TreeFile, given: dict[int, dict[str, Any]]) -> Outline
         out = OutlineNode(
             name,
             short_name(name, parent_name),
-            spec.cls.__name__ if spec.cls is not None else spec.tag,
+            spec.cls.__name__ if isinstance(spec.cls, type) else spec.tag,  # a model's tag is its name
             _symbol(spec),
             _ports(spec, given.get(id(spec), {})) if leaf else [],
             spec.cls.input_ports() if spec.cls is not None else None,

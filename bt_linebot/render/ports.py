@@ -9,8 +9,7 @@ shows exactly what the loaded tree will use (after type conversion), not what th
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 if TYPE_CHECKING:  # imported when a built node is described (the text outline needs none of it)
     import py_trees
@@ -20,8 +19,7 @@ if TYPE_CHECKING:  # imported when a built node is described (the text outline n
 _CONST_SUFFIX = "__const"
 
 
-@dataclass(frozen=True)
-class PortView:
+class PortView(NamedTuple):
     """One port as a picture shows it.
 
     Attributes:

@@ -80,7 +80,7 @@ def test_the_cli_draws_a_tree_without_py_trees_or_the_nodes() -> None:
         "import sys\nfrom bt_linebot.cli import main\n"
         f"status = main(['tree', {str(REPO / 'trees' / 'seed_agent.xml')!r}, '--format', 'unicode'])\n"
         "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('py_trees', 'numpy', 'pydantic', "
-        "'shapely', 'importlib.metadata') or m.startswith('bt_linebot.agent.behaviours'))\n"
+        "'shapely', 'importlib.metadata') or m.startswith(('bt_linebot.agent.behaviours', 'dataclasses')))\n"
         "print(status, heavy, file=sys.stderr)\n"
     )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
