@@ -8,7 +8,6 @@ passes the :class:`~bt_linebot.errors.InputError` subclass its diagnostics are r
 
 from __future__ import annotations
 
-import difflib
 import os
 import stat
 from collections.abc import Iterable
@@ -127,6 +126,8 @@ def closest(word: str, choices: Iterable[str]) -> str | None:
     lowered = {choice.lower(): choice for choice in options}
     if word.lower() in lowered and lowered[word.lower()] != word:
         return lowered[word.lower()]
+    import difflib  # only when a word is not known
+
     found = difflib.get_close_matches(word, options, n=1, cutoff=0.6)
     if not found:
         found = [lowered[c] for c in difflib.get_close_matches(word.lower(), list(lowered), n=1, cutoff=0.6)]

@@ -8,14 +8,12 @@ children) -> the py_trees node. py_trees is imported only when a node is built, 
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from py_trees.behaviour import Behaviour
 
-Make = Callable[[str, dict[str, Any], list["Behaviour"]], "Behaviour"]
-"""Builds the py_trees node from (name, converted attribute values, children)."""
+    from bt_linebot.agent.vocabulary import Make
 
 
 def sequence(name: str, v: dict[str, Any], children: list[Behaviour]) -> Behaviour:

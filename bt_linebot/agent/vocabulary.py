@@ -13,11 +13,9 @@ so that it gets a located error saying so, never a silent skip.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
 
-from bt_linebot.agent import kind_makers as make
-from bt_linebot.agent.kind_makers import Make as Make  # re-exported
 
 # Re-exported: the loader, the export and the models read them from here.
 from bt_linebot.agent.canonical_attributes import attribute_texts as attribute_texts
@@ -75,6 +73,22 @@ class Kind(NamedTuple):
     btcpp: bool = True
 
 
+Make = Callable[[str, dict[str, Any], list[Any]], Any]
+"""Builds the py_trees node from (name, converted attribute values, children): see kind_makers."""
+
+
+def _lazy(maker: str, *args: str) -> Make:
+    """``kind_makers.<maker>`` (or what ``kind_makers.<maker>(*args)`` gives), imported on first build."""
+
+    def make(name: str, values: dict[str, Any], children: list[Any]) -> Any:
+        from bt_linebot.agent import kind_makers
+
+        found = getattr(kind_makers, maker)
+        return (found(*args) if args else found)(name, values, children)
+
+    return make
+
+
 def _attrs(*attrs: Attr) -> dict[str, Attr]:
     return {a.name: a for a in attrs}
 
@@ -90,35 +104,35 @@ KINDS: dict[str, Kind] = {
             "Sequence",
             "Control",
             _attrs(_MEMORY),
-            make.sequence,
+            _lazy("sequence"),
             "Tick the children in order; resume at a RUNNING child, start again after a failure.",
         ),
         Kind(
             "ReactiveSequence",
             "Control",
             {},
-            lambda n, v, c: make.sequence(n, {"memory": False}, c),
+            lambda n, v, c: _lazy("sequence")(n, {"memory": False}, c),
             "Tick the children in order from the first, every tick.",
         ),
         Kind(
             "SequenceWithMemory",
             "Control",
             {},
-            make.btcpp("SequenceWithMemory"),
+            _lazy("btcpp", "SequenceWithMemory"),
             "Like Sequence, and a child that failed is ticked again next (not the first).",
         ),
         Kind(
             "Fallback",
             "Control",
             _attrs(_MEMORY),
-            make.fallback,
+            _lazy("fallback"),
             "Tick the children in order until one does not fail; resume at a RUNNING child.",
         ),
         Kind(
             "ReactiveFallback",
             "Control",
             {},
-            lambda n, v, c: make.fallback(n, {"memory": False}, c),
+            lambda n, v, c: _lazy("fallback")(n, {"memory": False}, c),
             "Tick the children in priority order from the first, every tick.",
         ),
         Kind(
@@ -149,29 +163,29 @@ KINDS: dict[str, Kind] = {
                     choices=("success_on_one", "success_on_all"),
                 ),
             ),
-            make.parallel,
+            _lazy("parallel"),
             "Tick every child every tick.",
         ),
-        Kind("Inverter", "Decorator", {}, make.decorator("Inverter"), "SUCCESS <-> FAILURE."),
+        Kind("Inverter", "Decorator", {}, _lazy("decorator", "Inverter"), "SUCCESS <-> FAILURE."),
         Kind(
             "ForceSuccess",
             "Decorator",
             {},
-            make.decorator("FailureIsSuccess"),
+            _lazy("decorator", "FailureIsSuccess"),
             "FAILURE -> SUCCESS.",
         ),
         Kind(
             "ForceFailure",
             "Decorator",
             {},
-            make.decorator("SuccessIsFailure"),
+            _lazy("decorator", "SuccessIsFailure"),
             "SUCCESS -> FAILURE.",
         ),
         Kind(
             "KeepRunningUntilFailure",
             "Decorator",
             {},
-            make.decorator("SuccessIsRunning"),
+            _lazy("decorator", "SuccessIsRunning"),
             "SUCCESS -> RUNNING.",
         ),
         Kind(
@@ -187,7 +201,7 @@ KINDS: dict[str, Kind] = {
                     MAX_ATTEMPTS,
                 ),
             ),
-            make.retry,
+            _lazy("retry"),
             "Tick a failing child again, up to num_attempts times.",
         ),
         Kind(
@@ -203,7 +217,7 @@ KINDS: dict[str, Kind] = {
                     MAX_ATTEMPTS,
                 ),
             ),
-            make.repeat,
+            _lazy("repeat"),
             "Tick a successful child again, num_cycles times.",
         ),
         Kind(
@@ -214,7 +228,7 @@ KINDS: dict[str, Kind] = {
                     "msec", int, None, "Halt the child and fail after this long (sim time, ms).", 1, MAX_MSEC
                 ),
             ),
-            make.btcpp("SimTimeout"),
+            _lazy("btcpp", "SimTimeout"),
             "Fail when the child runs too long (sim clock).",
         ),
         Kind(
@@ -223,17 +237,17 @@ KINDS: dict[str, Kind] = {
             _attrs(
                 Attr("delay_msec", int, None, "Tick the child after this long (sim time, ms).", 0, MAX_MSEC),
             ),
-            make.btcpp("SimDelay"),
+            _lazy("btcpp", "SimDelay"),
             "Wait, then tick the child (sim clock).",
         ),
-        Kind("AlwaysSuccess", "Action", {}, make.leaf("Success"), "SUCCESS."),
-        Kind("AlwaysFailure", "Action", {}, make.leaf("Failure"), "FAILURE."),
+        Kind("AlwaysSuccess", "Action", {}, _lazy("leaf", "Success"), "SUCCESS."),
+        Kind("AlwaysFailure", "Action", {}, _lazy("leaf", "Failure"), "FAILURE."),
         # py_trees decorators BehaviorTree.CPP does not have (exported to the palette as ours).
         Kind(
             "PassThrough",
             "Decorator",
             {},
-            make.decorator("PassThrough"),
+            _lazy("decorator", "PassThrough"),
             "The child's status.",
             False,
         ),
@@ -241,7 +255,7 @@ KINDS: dict[str, Kind] = {
             "FailureIsRunning",
             "Decorator",
             {},
-            make.decorator("FailureIsRunning"),
+            _lazy("decorator", "FailureIsRunning"),
             "FAILURE -> RUNNING.",
             False,
         ),
@@ -249,7 +263,7 @@ KINDS: dict[str, Kind] = {
             "RunningIsFailure",
             "Decorator",
             {},
-            make.decorator("RunningIsFailure"),
+            _lazy("decorator", "RunningIsFailure"),
             "RUNNING -> FAILURE.",
             False,
         ),
@@ -257,7 +271,7 @@ KINDS: dict[str, Kind] = {
             "RunningIsSuccess",
             "Decorator",
             {},
-            make.decorator("RunningIsSuccess"),
+            _lazy("decorator", "RunningIsSuccess"),
             "RUNNING -> SUCCESS.",
             False,
         ),
@@ -273,7 +287,7 @@ KINDS: dict[str, Kind] = {
                     choices=("on_completion", "on_successful_completion"),
                 ),
             ),
-            make.one_shot,
+            _lazy("one_shot"),
             "Tick the child until it completes, then return that status for ever.",
             False,
         ),
@@ -289,7 +303,7 @@ KINDS: dict[str, Kind] = {
                     choices=("SUCCESS", "FAILURE", "RUNNING"),
                 ),
             ),
-            make.condition,
+            _lazy("condition"),
             "RUNNING until the child returns status, then SUCCESS.",
             False,
         ),
@@ -297,7 +311,7 @@ KINDS: dict[str, Kind] = {
             "Count",
             "Decorator",
             {},
-            make.decorator("Count"),
+            _lazy("decorator", "Count"),
             "The child's status, counted.",
             False,
         ),

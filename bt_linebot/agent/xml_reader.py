@@ -19,7 +19,6 @@ from xml.parsers import expat
 
 from bt_linebot import textio
 from bt_linebot.errors import Diagnostic, TreeError
-from bt_linebot.scenario.hints import scenario_given_as_tree
 
 MAX_DEPTH = 64
 """Deepest nesting of elements in a file, and of nodes in the tree once subtrees are expanded."""
@@ -219,6 +218,8 @@ def parse(text: str | bytes, source: str) -> Document:
     except _Refused as refused:
         raise TreeError.single(source, refused.line, refused.column, refused.message) from None
     except expat.ExpatError as error:
+        from bt_linebot.scenario.hints import scenario_given_as_tree
+
         swapped = scenario_given_as_tree(text)  # a scenario given where a tree belongs
         if swapped is not None:
             raise TreeError.single(source, 1, 1, swapped) from None

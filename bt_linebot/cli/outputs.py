@@ -35,13 +35,25 @@ from __future__ import annotations
 import os
 import re
 from collections.abc import Callable
-from typing import NamedTuple
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from bt_linebot.errors import Diagnostic, InputError
-from bt_linebot.render.output import atomic_output, write_bytes, write_text
+
+if TYPE_CHECKING:
+    from bt_linebot.render.output import atomic_output, write_bytes, write_text
 
 __all__ = ["OutputPlan", "atomic_output", "snapshot_file", "write_bytes", "write_text"]
+
+
+def __getattr__(name: str) -> Any:
+    """The writers of :mod:`bt_linebot.render.output`, re-exported (imported when first asked for)."""
+    if name in ("atomic_output", "write_bytes", "write_text"):
+        from bt_linebot.render import output
+
+        return getattr(output, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 _SNAPSHOT_NAME = re.compile(r"^(?:\d{4,}\.(?:txt|svg|png)|index\.(?:csv|json))$")
 
