@@ -89,14 +89,15 @@ def run(args: argparse.Namespace) -> int:
     fmt = resolve_format(args.format, args.output)
     if target is None and fmt == "png":
         raise InputError.single("--format", 0, 0, "png is a binary format: give -o FILE to write it")
-    from bt_linebot.cli.outputs import OutputPlan
+    if target is not None:  # -o must not write over the tree or a node file
+        from bt_linebot.cli.outputs import OutputPlan
 
-    plan = OutputPlan()
-    plan.output("-o", args.output)
-    plan.input(args.tree, "the behaviour tree")
-    for node_file in getattr(args, "nodes", None) or []:
-        plan.input(node_file, "a node file (--nodes)")
-    plan.check()
+        plan = OutputPlan()
+        plan.output("-o", args.output)
+        plan.input(args.tree, "the behaviour tree")
+        for node_file in getattr(args, "nodes", None) or []:
+            plan.input(node_file, "a node file (--nodes)")
+        plan.check()
 
     data = _outlined(args.tree, fmt, node_models(args)) if fmt in ("unicode", "ascii") else None
     if data is None:
