@@ -174,6 +174,7 @@ class LinebotBehaviour(BehaviourWithPorts):
         # Calls the tick can leave out (py_trees' terminate is a no-op; update only guards step).
         self._terminates = type(self).terminate is not py_trees.behaviour.Behaviour.terminate
         self._plain_update = type(self).update is LinebotBehaviour.update
+        self._initialises = type(self).initialise is not LinebotBehaviour.initialise
         self._plain_stop = type(self).stop is LinebotBehaviour.stop
         self.reset_state()
 
@@ -245,7 +246,7 @@ class LinebotBehaviour(BehaviourWithPorts):
         visits the tree (:mod:`bt_linebot.agent.quiet_composites`).
         """
         was_running = self.status is Status.RUNNING
-        if not was_running:
+        if not was_running and self._initialises:  # LinebotBehaviour.initialise does nothing
             self.initialise()
         # step() straight away once the ports are read, unless a subclass overrides update().
         new_status = self.step() if self._plain_update and self._ports_loaded else self.update()

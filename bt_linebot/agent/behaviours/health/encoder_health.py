@@ -8,6 +8,7 @@ from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 
 SIDES = ("left", "right")
+DEVICES = tuple(f"encoder {side}" for side in SIDES)
 
 
 class EncoderHealth(LinebotBehaviour):
@@ -60,12 +61,14 @@ class EncoderHealth(LinebotBehaviour):
         self._estimate = [0.0, 0.0]  # counts reported while dead (float, rounded down when reported)
         self._offset = [0, 0]  # reported - raw once healthy again
 
-    def _model_travel(self, side: int, command: float, dt: float) -> float:
-        """The nominal wheel's travel over ``dt`` at ``command`` (exact first-order response)."""
+    def _model_travel(self, side: int, command: float, dt: float, decay: float) -> float:
+        """The nominal wheel's travel over ``dt`` at ``command`` (exact first-order response).
+
+        ``decay`` is ``exp(-dt / tau)``, the same for both wheels (computed once a period).
+        """
         target = max(-100.0, min(100.0, command)) * self._speed_per_command
         v = self._model_speed[side]
         if self._tau > 0:
-            decay = math.exp(-dt / self._tau)
             travel = target * dt + (v - target) * self._tau * (1.0 - decay)
             self._model_speed[side] = target + (v - target) * decay
         else:
@@ -88,9 +91,10 @@ class EncoderHealth(LinebotBehaviour):
         health = self.read(keys.HEALTH)
         out = [raw[0], raw[1]]
         deltas = (raw[0] - self._raw[0], raw[1] - self._raw[1])
+        decay = math.exp(-dt / self._tau) if self._tau > 0 else 0.0
         for k in (0, 1):
-            travel = self._model_travel(k, commands[k], dt)
-            device = f"encoder {SIDES[k]}"
+            travel = self._model_travel(k, commands[k], dt, decay)
+            device = DEVICES[k]
             if deltas[k]:
                 if self._dead[k]:
                     self._dead[k] = False

@@ -26,7 +26,18 @@ never lights an outer element together with another.
 """
 
 
+_INNER_SET = frozenset(INNER)
+
+# The lit set of each reading while no element is masked (the usual case), looked up, not built.
+_LIT: dict[tuple[bool, ...], frozenset[int]] = {}
+
+
 def _lit(bits: tuple[bool, ...], masked: list[bool]) -> frozenset[int]:
+    if True not in masked:
+        found = _LIT.get(bits)
+        if found is None:
+            found = _LIT[bits] = frozenset(i for i in range(SENSORS) if bits[i])
+        return found
     return frozenset(i for i in range(SENSORS) if bits[i] and not masked[i])
 
 
@@ -137,15 +148,15 @@ class LineSensorHealth(LinebotBehaviour):
         if self._prev is None:
             self._prev = raw
             self._changed_at = [d] * SENSORS
-        for i in range(SENSORS):
-            if raw[i] != self._prev[i]:
-                self._changed_at[i] = d
-                self._ever_changed[i] = True
-                self._lit_evidence[i] = 0
-                self._dark_evidence[i] = 0
-                if self._masked[i]:
-                    self._masked[i] = False
-                    health.clear(f"line_sensor[{i}]", observation.time)
+        changed = [i for i in range(SENSORS) if raw[i] != self._prev[i]] if raw != self._prev else []
+        for i in changed:
+            self._changed_at[i] = d
+            self._ever_changed[i] = True
+            self._lit_evidence[i] = 0
+            self._dark_evidence[i] = 0
+            if self._masked[i]:
+                self._masked[i] = False
+                health.clear(f"line_sensor[{i}]", observation.time)
         moved = d != self._prev_distance
         self._prev = raw
         self._prev_distance = d
@@ -177,9 +188,13 @@ class LineSensorHealth(LinebotBehaviour):
             ]
             if candidates:
                 odd = min(candidates, key=lambda i: self._changed_at[i])  # lit the longest
-        for i in range(SENSORS):
-            if i != odd:
-                self._lit_evidence[i] = 0
+        evidence = self._lit_evidence
+        if odd < 0:
+            evidence[:] = [0] * SENSORS
+        else:
+            kept = evidence[odd]
+            evidence[:] = [0] * SENSORS
+            evidence[odd] = kept
         if odd >= 0 and counts:  # readings at rest repeat one another: only a moving bar is evidence
             self._lit_evidence[odd] += 1
             if self._lit_evidence[odd] >= self.p.lit_readings:
@@ -190,13 +205,18 @@ class LineSensorHealth(LinebotBehaviour):
     ) -> None:
         masked = self._masked
         lit = _lit(raw, masked)
+        changed_at = self._changed_at
+        fresh = self.p.min_lit_distance
         for i in INNER:
             if raw[i] or masked[i]:
                 self._both_sides[i] = False
                 continue
             # Both neighbours lit at once, freshly (a bar passing; one lit for long may itself be stuck).
-            both_sides = all(
-                j in lit and d - self._changed_at[j] < self.p.min_lit_distance for j in (i - 1, i + 1)
+            both_sides = (
+                (i - 1) in lit
+                and d - changed_at[i - 1] < fresh
+                and (i + 1) in lit
+                and d - changed_at[i + 1] < fresh
             )
             crossed = False
             if lit and self._last and d - self._last_at <= self.p.cross_distance:
@@ -210,7 +230,7 @@ class LineSensorHealth(LinebotBehaviour):
                 if self._dark_evidence[i] >= self.p.dark_events:
                     self._convict(i, 0, health, time)
         self._bar_end = [False] * SENSORS
-        bar = set(INNER) <= lit
+        bar = _INNER_SET <= lit
         for i, other in ((0, 4), (4, 0)):
             if bar:
                 self._in_bar[i] = True
