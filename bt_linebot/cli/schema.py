@@ -12,10 +12,8 @@ prints a file instead of importing pydantic and building every model at each sta
 from __future__ import annotations
 
 import argparse
-from importlib import resources
+from pathlib import Path
 from typing import Any
-
-from bt_linebot.render.output import check_output_file, write_text
 
 SCHEMA_FILE = "scenario.schema.json"
 """The generated schema, in the ``bt_linebot.scenario`` package."""
@@ -23,6 +21,11 @@ SCHEMA_FILE = "scenario.schema.json"
 
 def schema_text() -> str:
     """The JSON Schema as printed: ``json.dumps(models.json_schema(), indent=2)`` and a newline."""
+    path = Path(__file__).resolve().parent.parent / "scenario" / SCHEMA_FILE
+    if path.is_file():  # the package on disk (importlib.resources alone costs a short command 10 ms)
+        return path.read_text(encoding="utf-8")
+    from importlib import resources  # the package in a zip
+
     return resources.files("bt_linebot.scenario").joinpath(SCHEMA_FILE).read_text(encoding="utf-8")
 
 
@@ -45,5 +48,7 @@ def run(args: argparse.Namespace) -> int:
     if args.output is None:
         print(text, end="")
         return 0
+    from bt_linebot.render.output import check_output_file, write_text
+
     write_text(check_output_file(args.output, option="-o"), text)
     return 0
