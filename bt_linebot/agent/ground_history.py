@@ -59,10 +59,12 @@ sensor: a few millimetres of travel in a curve tight enough to lose it. Sensor n
 interruption comes after centimetres of darkness.
 """
 
-LONG_RUN = 3
+LONG_RUN = 4
 """Consecutive readings of an outer sensor that count as a line even with no inner detection near.
 
-Three flips of the same bit in a row happen about once in 10**8 periods at the default noise.
+Three flips of the same bit in a row come once in 10**8 periods at the default noise, but once in
+10**6 at five times it: challenge 4, seed 13 at 5x flips read ``00001`` three times in a row inside
+a track interruption and spun the robot round. Four in a row is once in 10**8 periods at 5x.
 """
 
 
@@ -280,6 +282,27 @@ class GroundHistory:
             if seen < limit:
                 return False
         return True
+
+    def fewest_readings_within(self, distance: float, window: float) -> int:
+        """The fewest readings of the last ``window`` metres travelled in which one sensor saw the line.
+
+        A line crossed lights each sensor for as long as the bar takes to cross its 2 cm (several
+        readings at any speed the robot drives); a flipped bit lights one sensor in one reading.
+        """
+        limit = distance - window
+        counts = [0] * SENSORS
+        index = self._head
+        for _ in range(self.count):
+            if self._distance[index] < limit:
+                break
+            reading = self._bits[index]
+            for sensor in range(SENSORS):
+                if reading[sensor]:
+                    counts[sensor] += 1
+            index -= 1
+            if index < 0:
+                index = self.size - 1
+        return min(counts)
 
     def most_lit_within(self, distance: float, window: float) -> int:
         """The most sensors on the line at once in one reading of the last ``window`` metres travelled.

@@ -143,3 +143,15 @@ def test_a_bit_flipped_twice_before_an_interruption_does_not_fake_a_curve():
         assert state["flipped"] == 2
         assert [c.name for c in result.criteria if not c.passed] == [], tree.name
         assert turnarounds(result) == [], tree.name
+
+
+def test_an_outer_bit_flipped_three_times_in_a_row_inside_an_interruption_does_not_fake_a_curve():
+    # Challenge 4, seed 13, at 5x the default bit-flip rate: just inside the 25 cm interruption the
+    # outer right bit read 1 once, then three periods in a row (00001 x 3, p**3 = 1e-6 a period
+    # there). Three readings counted as a line even with no inner neighbour lit; the recovery spun
+    # the robot right, it found the line behind and drove the track backward.
+    for tree in (REPO / "trees" / "seed_agent.xml", REPO / "trees" / "competition.xml"):
+        result, played = run_with_flips(tree, 0.5, 0.54, ["00001", "-", "-", "00001", "00001", "00001"])
+        assert played == 6
+        assert [c.name for c in result.criteria if not c.passed] == [], tree.name
+        assert turnarounds(result) == [], tree.name

@@ -72,12 +72,16 @@ def test_an_outer_bit_flipped_twice_in_a_gap_is_not_a_curve():
         history.push(b(text), 0.0, 0.0, 0.004 * i)
     assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 0)
     assert history.outer_weights(within=0.2) == (0, 98 + 97)
-    # Three in a row is a line (the gap ended off to the side), inner neighbour or not.
-    history.push(b("00001"), 0.0, 0.0, 0.08)
-    history.push(b("00001"), 0.0, 0.0, 0.084)
-    history.push(b("00001"), 0.0, 0.0, 0.088)
+    # Three in a row is still noise at five times the default flip rate (challenge 4, seed 13).
+    for k in range(3):
+        history.push(b("00001"), 0.0, 0.0, 0.08 + 0.004 * k)
     history.push(b("00000"), 0.0, 0.0, 0.092)
-    assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 99 + 98 + 97)
+    assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 0)
+    # Four in a row is a line (the gap ended off to the side), inner neighbour or not.
+    for k in range(4):
+        history.push(b("00001"), 0.0, 0.0, 0.10 + 0.004 * k)
+    history.push(b("00000"), 0.0, 0.0, 0.116)
+    assert history.outer_weights(within=0.2, ignore_isolated=True) == (0, 99 + 98 + 97 + 96)
 
 
 def test_detections_parted_from_the_line_by_darkness_are_not_a_curve():

@@ -206,7 +206,26 @@ def test_a_sharp_corner_swept_with_flipped_bits_is_not_a_perpendicular_line(boar
     tick(node)
     assert board[keys.LAPS] == 0
     history.push(bits("11110"), x, y, 7.995)  # four at once: the start line, one bit flipped off
-    board[keys.DISTANCE] = 7.995
+    history.push(bits("11111"), x, y, 7.999)
+    board[keys.DISTANCE] = 7.999
+    tick(node)
+    assert board[keys.LAPS] == 1
+
+
+def test_four_sensors_at_a_corner_and_one_flipped_bit_are_not_a_perpendicular_line(board, make_node):
+    """Challenge 3, seed 13 at 5x line flips: 0.4 m before the start line the bar sweeps the last
+    sharp corner, four sensors at once (``11110``), and a flipped bit lights the fifth once: every
+    sensor within the window and four in one reading, but the fifth in one reading only."""
+    node = make_node("LapCheck")
+    history = board[keys.GROUND_HISTORY]
+    x, y = -0.10 - AHEAD - 0.38, 0.0  # within the tolerance that 8 m of travel allows
+    for i, text in enumerate(["00110", "11110", "11100", "11100", "11110", "11110", "00001"]):
+        history.push(bits(text), x, y, 7.96 + 0.004 * i)
+    board[keys.DISTANCE] = 7.96 + 0.004 * 6
+    board[keys.POSE] = (x, y, 0.0)
+    tick(node)
+    assert board[keys.LAPS] == 0
+    node = make_node("LapCheck", min_readings="1")  # the flip counted: a lap 0.4 m early
     tick(node)
     assert board[keys.LAPS] == 1
 

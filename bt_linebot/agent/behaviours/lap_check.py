@@ -15,8 +15,11 @@ class LapCheck(LinebotBehaviour):
     last ``window`` metres travelled (the paper: within the last 30 readings) and at least
     ``min_lit`` of them saw it in one reading: a line square across the bar lights them together,
     while the bar sweeping over a sharp corner lights one or two at a time, and flipped bits can
-    make up the others of "every sensor within the window" but not of one reading. Crosses look the
-    same, so odometry tells them apart: it is the start line when the sensor bar is within
+    make up the others of "every sensor within the window" but not of one reading. Each sensor must
+    also have seen the line in ``min_readings`` readings of the window: a line crossed stays under a
+    sensor for several readings, a flipped bit lights it for one (at 5x flips, a sharp corner swept
+    just before the start line lit four sensors at once and a flip the fifth: a lap 0.4 m early).
+    Crosses look the same, so odometry tells them apart: it is the start line when the sensor bar is within
     ``start_tolerance`` (the paper: 12.5 cm, half the distance to the next possible cross) of where
     the start line is — ``start_line_behind`` metres behind the robot's starting position, since
     the robot is placed just after it — and the robot crosses it within ``heading_tolerance``
@@ -72,6 +75,13 @@ class LapCheck(LinebotBehaviour):
         "min_lit": port(
             int, 4, "Sensors that must see the line in one reading of the window.", low=1, high=5
         ),
+        "min_readings": port(
+            int,
+            2,
+            "Readings of the window in which each sensor must have seen the line.",
+            low=1,
+            high=100,
+        ),
         "after_obstacle": port(
             float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts.", low=0.0, high=5.0
         ),
@@ -107,6 +117,8 @@ class LapCheck(LinebotBehaviour):
             return Status.SUCCESS
         if history.most_lit_within(distance, self.p.window) < self.p.min_lit:
             return Status.SUCCESS  # the sensors saw the line one by one: a corner swept, or noise
+        if history.fewest_readings_within(distance, self.p.window) < self.p.min_readings:
+            return Status.SUCCESS  # one sensor lit once: a flipped bit made up "every sensor"
         x, y, heading = self.read(keys.POSE)
         nominal = 0.0 if self.read(keys.TURNED) % 2 == 0 else math.pi
         if abs(wrap_angle(heading - nominal)) > self._heading_tolerance:
