@@ -135,11 +135,15 @@ def main(argv: list[str] | None = None) -> int:
     prepared = sweep.prepare(specs)
     previous = read(args.results) if args.resume else []
     done = {record_key(r) for r in previous}
-    # The 5x runs first (the goal), then 2x, then the unscaled: a sweep cut short still says most.
+    # The 5x runs first (the goal), then 2x, then the unscaled; seed by seed within a scale, so a
+    # sweep cut short has as many runs in every cell of the table.
     order = {5.0: 0, 2.0: 1}
     tasks = sorted(
         (t for t in prepared.tasks if t.key not in done),
-        key=lambda t: order.get(max((getattr(m, "factor", 1.0) for m in t.spec.modifiers), default=1.0), 2),
+        key=lambda t: (
+            order.get(max((getattr(m, "factor", 1.0) for m in t.spec.modifiers), default=1.0), 2),
+            t.seed,
+        ),
     )
     wanted = {t.key for t in prepared.tasks}
     records = [r for r in previous if record_key(r) in wanted]

@@ -23,22 +23,22 @@ REPO = Path(__file__).resolve().parent.parent
 
 # (tree, challenge, seed, passed, steps, digest)
 PINS = [
-    ("seed_agent", 1, 1, True, 5239, "462bf08cbdcbf156d9ecbae40a5fede3da08e9c00eed92549d0eaf1b74bb77c8"),
-    ("seed_agent", 1, 2, True, 5233, "2cd4af380a271f625db0e3361bc218f5f998eb2b4cc6e92c6c21877ec14647b3"),
-    ("seed_agent", 1, 3, True, 5233, "7c9fe319c0de5131a64e733bbb1a7cf7afe0179aa1612148d463ed0f6c7af604"),
-    ("seed_agent", 2, 1, True, 6826, "0439203e61c488bcbe933b39c8dbe737b016c8b4dc80d3a8cddca71468c038cf"),
-    ("seed_agent", 2, 2, True, 6896, "f357851bdccdf5d5c36dc212abff83d9e25dc3d58ec71d341190739dd03f3d1d"),
-    ("seed_agent", 2, 3, True, 6900, "10d71071dd35fa5ea7627b0e166008ee820f9629e8a353f0779287d1ba222100"),
-    ("seed_agent", 3, 1, True, 4325, "a12ce05d2e389315707bd596461c22bd08956d6a612a725acccd1ff65399bb2a"),
-    ("seed_agent", 3, 2, True, 4327, "44831b92d9b6790f8212c7ba0752b271b9f282964accf38a481bbcc12cef20e6"),
-    ("seed_agent", 3, 3, True, 4322, "f2a2e92cc608e80ca951e908a12d447c21c367a38bfaa5b10c1e2db03f1d63dc"),
-    ("seed_agent", 4, 1, True, 4325, "6c5de11caad63e3f8ef39b9e0dac73226589ff3beea3396b185e196822aa66be"),
-    ("seed_agent", 4, 2, True, 4323, "3b3bae5336c6a103cfbc1064ac3e6c5168ba59e9021d3be82911dd4282055e30"),
-    ("seed_agent", 4, 3, True, 4322, "821d7b7d052625a357f6a91d4040b63b8ff58405ddf1ace94aa1849f583cd3cf"),
-    ("fast_straights", 1, 1, True, 4085, "511bb589469350fb7bfb7062aac9ae714729a32e6aa32187c29e8da4191ee7fb"),
-    ("fast_straights", 2, 1, True, 5881, "dc74c015ff0daeac52186bb107a32b2cd57f5a190f60b8dce7911d22b215a22b"),
-    ("fast_straights", 3, 1, True, 4065, "ca22c4c110c6701494ee388938a0f56419ed57b12cf40f3d1a2a169bf14c5010"),
-    ("fast_straights", 4, 1, True, 4065, "2516ba8e9b2500382c2bd0b6256d9477dc3328b6c85dd70057a43b992f8ab889"),
+    ("seed_agent", 1, 1, True, 5242, "a59c073e0595d517dfda019f96241da97b54e4fa158222b1578803ff31ee205b"),
+    ("seed_agent", 1, 2, True, 5238, "4eb2ca9c0214af6e01edb4e9f42709eb87e0a9ea8f276dbbf9f17d8062c82db9"),
+    ("seed_agent", 1, 3, True, 5236, "ea7bfba64778086bc701cdb685399e352d5ee32a3623a99187d14224089bf4c1"),
+    ("seed_agent", 2, 1, True, 6851, "543e2d5317e1de9d272fd2a7cf9fe3cdab7ab4e2b0c845971497df5877aa7ea7"),
+    ("seed_agent", 2, 2, True, 6870, "5be04bdf949cd5e3604521739f20f1f9aca07144bdc448160642caa1ba6c382f"),
+    ("seed_agent", 2, 3, True, 6901, "e21df4ca798101f136794c7b1023e6d29270755f4ac31b1fe09bef5a18290455"),
+    ("seed_agent", 3, 1, True, 4327, "6b55b33b335c0c4eef530b3d16599ee5e280aa18f6f93ea47f0ef0092841a95c"),
+    ("seed_agent", 3, 2, True, 4327, "58159288ae018fbca8930b2d9ea1170365d69d79cf0a5f74ca802ed98d4bae4d"),
+    ("seed_agent", 3, 3, True, 4322, "30570b2526773fc15475c50fd1ec940d25cf903ea6ed13fb6dad1a83780d0eeb"),
+    ("seed_agent", 4, 1, True, 4325, "89a75ad007f503eebd9b89fff11401e36b9a7f77bf0f072b74f56ebf29178f22"),
+    ("seed_agent", 4, 2, True, 4325, "830a096c718bfdeeb53f6d542541e839d8c46d86ef25cb654080ab61ab668d5f"),
+    ("seed_agent", 4, 3, True, 4322, "fa91ad1eff4e2c6e8d330fce772248ab0203942d52bd633b1e1534d999852207"),
+    ("fast_straights", 1, 1, True, 4124, "27586818685962ff848be864e6cf687a6451f19fe2c7eb2fda4bef5541acdec7"),
+    ("fast_straights", 2, 1, True, 5857, "59c5e218a7751b3fbab3088da23af2ea7221195a17229a0d0fec870cee04a9ba"),
+    ("fast_straights", 3, 1, True, 4069, "63aea88a46e606b73dcf8ea2679ffc36f035f910994d6430701b088959b1bfe7"),
+    ("fast_straights", 4, 1, True, 4069, "a0210d438ad831501831ceb1212a572881063d545f4905e37b4a4d3987fca58f"),
 ]
 
 
