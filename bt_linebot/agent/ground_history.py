@@ -283,11 +283,13 @@ class GroundHistory:
                 return False
         return True
 
-    def fewest_readings_within(self, distance: float, window: float) -> int:
+    def fewest_readings_within(self, distance: float, window: float, skip: tuple[int, ...] = ()) -> int:
         """The fewest readings of the last ``window`` metres travelled in which one sensor saw the line.
 
         A line crossed lights each sensor for as long as the bar takes to cross its 2 cm (several
         readings at any speed the robot drives); a flipped bit lights one sensor in one reading.
+        The sensors in ``skip`` are left out (masked ones: they read what the others imply, a bar's
+        end in one reading); with every sensor skipped the answer is the history's length.
         """
         limit = distance - window
         counts = [0] * SENSORS
@@ -302,7 +304,8 @@ class GroundHistory:
             index -= 1
             if index < 0:
                 index = self.size - 1
-        return min(counts)
+        kept = [n for sensor, n in enumerate(counts) if sensor not in skip]
+        return min(kept) if kept else self.count
 
     def most_lit_within(self, distance: float, window: float) -> int:
         """The most sensors on the line at once in one reading of the last ``window`` metres travelled.

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
+from bt_linebot.agent.ground_history import SENSORS
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
 
 
@@ -18,7 +19,9 @@ class LapCheck(LinebotBehaviour):
     make up the others of "every sensor within the window" but not of one reading. Each sensor must
     also have seen the line in ``min_readings`` readings of the window: a line crossed stays under a
     sensor for several readings, a flipped bit lights it for one (at 5x flips, a sharp corner swept
-    just before the start line lit four sensors at once and a flip the fifth: a lap 0.4 m early).
+    just before the start line lit four sensors at once and a flip the fifth: a lap 0.4 m early);
+    an element believed broken (``/health/faults``) is left out of that count, since the health
+    node lights a masked outer element on a bar's last reading only.
     Crosses look the same, so odometry tells them apart: it is the start line when the sensor bar is within
     ``start_tolerance`` (the paper: 12.5 cm, half the distance to the next possible cross) of where
     the start line is — ``start_line_behind`` metres behind the robot's starting position, since
@@ -86,7 +89,14 @@ class LapCheck(LinebotBehaviour):
             float, 0.15, "Travel (m) after an obstacle manoeuvre before a line counts.", low=0.0, high=5.0
         ),
     }
-    READS = (keys.GROUND_HISTORY, keys.DISTANCE, keys.ROBOT, keys.TURNED, keys.OBSTACLE_ACTIVE)
+    READS = (
+        keys.GROUND_HISTORY,
+        keys.DISTANCE,
+        keys.ROBOT,
+        keys.TURNED,
+        keys.OBSTACLE_ACTIVE,
+        keys.HEALTH,
+    )
     WRITES = (keys.LAPS, keys.LAP_DISTANCE, keys.POSE)
     SERVICE = True
 
@@ -117,7 +127,9 @@ class LapCheck(LinebotBehaviour):
             return Status.SUCCESS
         if history.most_lit_within(distance, self.p.window) < self.p.min_lit:
             return Status.SUCCESS  # the sensors saw the line one by one: a corner swept, or noise
-        if history.fewest_readings_within(distance, self.p.window) < self.p.min_readings:
+        health = self.read(keys.HEALTH)
+        masked = tuple(i for i in range(SENSORS) if health.broken(f"line_sensor[{i}]"))
+        if history.fewest_readings_within(distance, self.p.window, masked) < self.p.min_readings:
             return Status.SUCCESS  # one sensor lit once: a flipped bit made up "every sensor"
         x, y, heading = self.read(keys.POSE)
         nominal = 0.0 if self.read(keys.TURNED) % 2 == 0 else math.pi
