@@ -25,6 +25,11 @@ CENTRE = SENSORS // 2
 """Index of the centre sensor."""
 
 
+def _middle_only(bits: tuple[bool, ...]) -> bool:
+    """Whether the centre sensor sees the line and neither outer one does."""
+    return bits[CENTRE] and not bits[LEFTMOST] and not bits[RIGHTMOST]
+
+
 def _one_run(bits: tuple[bool, ...]) -> bool:
     """Whether the sensors that see the line are side by side (no dark sensor between two lit ones)."""
     lit = [i for i, bit in enumerate(bits) if bit]
@@ -142,7 +147,11 @@ class GroundHistory:
         return self._bits[(self._head - age) % self.size]
 
     def outer_weights(
-        self, within: float | None = None, ignore_isolated: bool = False, ignore_crossings: bool = False
+        self,
+        within: float | None = None,
+        ignore_isolated: bool = False,
+        ignore_crossings: bool = False,
+        since_centre: bool = False,
     ) -> tuple[int, int]:
         """Recency-weighted detections of the outer sensors, as in the paper.
 
@@ -165,6 +174,13 @@ class GroundHistory:
                 of one; each spun the robot round to drive the track backward.
             ignore_crossings: Skip readings where both outer sensors saw the line: a line across the
                 bar (start line, cross) says nothing about which way a curve goes.
+            since_centre: Skip the readings older than the line's last pass under the middle of
+                the bar (two readings in a row with the centre sensor lit and neither outer one:
+                one may be a flipped bit; an outer one lit with the centre is a corner's leg across
+                the bar, which still says where the line went). A line seen leaving on one side and
+                then back under the middle did not leave there: coming out of a gap at 5x wheel
+                slip, the bar swung from ``00001`` over the centre to ``11000`` and the eight older
+                right readings outweighed the four newer left ones.
 
         Returns:
             ``(left, right)`` weights.
@@ -187,6 +203,11 @@ class GroundHistory:
             index -= 1
             if index < 0:
                 index = size - 1
+        if since_centre:
+            for age in range(recent - 1):
+                if _middle_only(entries[age]) and _middle_only(entries[age + 1]):
+                    recent = age + 2
+                    break
         weights = [0, 0]
         for side, outer, inner in ((0, LEFTMOST, LEFTMOST + 1), (1, RIGHTMOST, RIGHTMOST - 1)):
             counted = [

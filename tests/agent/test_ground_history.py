@@ -173,3 +173,29 @@ def test_forgetting_the_readings_keeps_where_each_sensor_last_saw_the_line():
     assert history.last_seen == [0.5, -math.inf, 0.6, -math.inf, 0.5]
     history.push((False, True, False, False, False), 0.3, 0.0, 0.7)
     assert history.count == 1 and history.newest() == (False, True, False, False, False)
+
+
+def test_outer_readings_the_line_came_back_from_under_the_centre_do_not_count():
+    # Challenge 4, seed 3, competition tree at 5x wheel slip, out of the 30 cm interruption: the bar
+    # met the line on its right (00001 x8), swung over it and lost it on the left (11000). The
+    # older right readings outweighed the newer left ones: the recovery spun right, the wrong way.
+    texts = "00010 00000 00001 00001 00001 00001 00000 00001 00001 00001 00001 00001 00001 00001 00001"
+    texts += " 00000 00010 00010 00110 00110 00100 01100 01100 11100 11100 11000 11000 01000 01000 00000"
+    history = GroundHistory(100)
+    for i, text in enumerate(texts.split()):
+        history.push(b(text), 0.0, 0.0, 0.004 * i)
+    left, right = history.outer_weights(within=0.2, ignore_isolated=True, ignore_crossings=True)
+    assert right > 2 * left  # the paper's weights alone: right
+    left, right = history.outer_weights(0.2, ignore_isolated=True, ignore_crossings=True, since_centre=True)
+    assert (left, right) == (97 + 96 + 95 + 94, 0)
+    # A flipped centre bit (one reading) after a line left on the right does not hide it.
+    history = GroundHistory(100)
+    for i, text in enumerate("00100 00100 00110 00011 00001 00001 00100 00000".split()):
+        history.push(b(text), 0.0, 0.0, 0.004 * i)
+    assert history.outer_weights(0.2, True, True, since_centre=True) == (0, 98 + 97 + 96)
+    # A sharp corner's leg across the bar (11110: the centre lit with the outer left) still says
+    # the line went left: only the middle alone (no outer sensor) marks the line's return.
+    history = GroundHistory(100)
+    for i, text in enumerate("00110 00110 11110 11110 11110 01100 00000".split()):
+        history.push(b(text), 0.0, 0.0, 0.004 * i)
+    assert history.outer_weights(0.2, True, True, since_centre=True) == (98 + 97 + 96, 0)

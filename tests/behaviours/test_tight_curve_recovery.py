@@ -112,3 +112,16 @@ def test_min_weight_is_the_least_weight_that_counts(board, make_node):
     node = make_node("TightCurveRecovery", min_weight="295")
     record(board, readings)
     assert tick(node) is Status.FAILURE
+
+
+def test_a_line_that_swung_back_under_the_middle_left_on_its_newest_side(board, make_node):
+    # Challenge 4, seed 3, competition tree at 5x wheel slip: out of a gap the bar met the line on
+    # its right, swung over it and lost it on the left; the older right readings outweighed the left.
+    texts = "00001 00001 00001 00001 00000 00001 00001 00001 00001 00000 00010 00010 00110 00110"
+    texts += " 00100 01100 01100 11100 11100 11000 11000 01000 01000 00000"
+    record(board, ["00100"] * 10 + texts.split(), step=0.004)
+    assert tick(make_node("TightCurveRecovery")) is Status.RUNNING
+    left, right = board[keys.COMMAND]
+    assert left < right  # spins left, toward the line
+    # The paper's weights alone: the older right readings weigh too much for a side to win.
+    assert tick(make_node("TightCurveRecovery", since_centre="false")) is Status.FAILURE

@@ -15,7 +15,9 @@ class TightCurveRecovery(LinebotBehaviour):
     the inner neighbour saw it too, or the outer sensor kept seeing it for several readings; see
     :meth:`~bt_linebot.agent.ground_history.GroundHistory.outer_weights`), so sensor noise does not
     fake a curve before or inside a track interruption. Readings with both outer sensors on the line (a line
-    across the bar: the start line, a cross) are skipped. If the heavier side weighs at least
+    across the bar: the start line, a cross) are skipped, and (``since_centre``) so are the readings
+    older than the line's last pass under the centre sensor: an outer detection the line has since
+    come back from says nothing of where it left. If the heavier side weighs at least
     ``min_weight`` and ``dominance`` times the other, the line left on that side: steer with the
     error of that outer sensor (``-3`` left, ``+3`` right) multiplied by ``gain`` (the paper: 9),
     which saturates the motors
@@ -44,6 +46,11 @@ class TightCurveRecovery(LinebotBehaviour):
         "ignore_isolated": port(
             bool, True, "Ignore outer detections no line leaving the bar explains (noise)."
         ),
+        "since_centre": port(
+            bool,
+            True,
+            "Ignore outer detections older than the line's last pass under the centre sensor.",
+        ),
         "dominance": port(
             float, 2.0, "How many times the other side the heavy side must weigh.", low=1.0, high=100.0
         ),
@@ -66,7 +73,9 @@ class TightCurveRecovery(LinebotBehaviour):
             return Status.FAILURE
         if not self._side:
             history = self.read(keys.GROUND_HISTORY)
-            left, right = history.outer_weights(self.p.recent_distance, self.p.ignore_isolated, True)
+            left, right = history.outer_weights(
+                self.p.recent_distance, self.p.ignore_isolated, True, self.p.since_centre
+            )
             heavy = max(left, right)
             if heavy < self.p.min_weight or heavy < self.p.dominance * min(left, right):
                 return Status.FAILURE  # no curve, or no clear side: hold the heading instead
