@@ -290,8 +290,9 @@ def test_with_near_gaps_an_obstacle_just_before_a_gap_is_gone_round(
     assert_gone_round(run(gap_case(*NEAR_A_GAP[case]), seed, tree))
 
 
-#: Solved by the shipped seed tree too (since the line beyond is confirmed over 10 mm, not 4).
-SOLVED_AFTER_A_GAP = ("circle 0.2 with a gap 0.45 m after it",)
+#: Solved by the shipped seed tree too (since the line beyond is confirmed over 10 mm, not 4; the
+#: box since the noise fixes of issue 11: LapCheck's min_readings, TightCurveRecovery's since_centre).
+SOLVED_AFTER_A_GAP = ("circle 0.2 with a gap 0.45 m after it", "box 0.25 with a gap 0.45 m after it")
 _NOT_SOLVED = pytest.mark.xfail(
     strict=True,
     reason="not solved by the shipped trees: the rejoin's sweep in the "
@@ -357,13 +358,23 @@ def test_the_fast_tree_goes_round_circles_at_curve_ends_and_obstacles_on_straigh
     assert_gone_round(run(more_text(case), 3, FAST_TREE))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="not solved: met coming off the curve, the small circle stays out of the "
-    "front ranger's single ray until it reads its minimum (8 cm), and the fast tree, not slowed "
-    "down (nothing seen under slow_range), touches it while stopping",
+# Seed 1 passes since the noise fixes of issue 11 (LapCheck's min_readings, TightCurveRecovery's
+# since_centre); seed 2 does not.
+@pytest.mark.parametrize(
+    "seed",
+    [
+        1,
+        pytest.param(
+            2,
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="not solved: met coming off the curve, the small circle stays out of the "
+                "front ranger's single ray until it reads its minimum (8 cm), and the fast tree, not "
+                "slowed down (nothing seen under slow_range), touches it while stopping",
+            ),
+        ),
+    ],
 )
-@pytest.mark.parametrize("seed", [1, 2])
 def test_the_fast_tree_and_a_small_circle_at_the_end_of_a_tight_clockwise_curve(seed: int) -> None:
     assert_gone_round(
         run(more_text("circle 0.15 at the end of a clockwise curve of radius 0.3"), seed, FAST_TREE)
