@@ -130,6 +130,7 @@
       <input_port name="drift_per_metre" type="double" default="0.05">Growth (m per m travelled since the last lap) of the distance from the start line's position that counts.</input_port>
       <input_port name="max_tolerance" type="double" default="0.5">Largest distance (m) from the start line's position that counts.</input_port>
       <input_port name="min_lit" type="int" default="4">Sensors that must see the line in one reading of the window.</input_port>
+      <input_port name="min_readings" type="int" default="2">Readings of the window in which each sensor must have seen the line.</input_port>
       <input_port name="after_obstacle" type="double" default="0.15">Travel (m) after an obstacle manoeuvre before a line counts.</input_port>
     </Action>
     <Action ID="LineSensorHealth">
@@ -195,6 +196,7 @@
       <input_port name="min_weight" type="int" default="150">Recency weight one side needs to count as the line's side.</input_port>
       <input_port name="recent_distance" type="double" default="0.2">Only detections within this travel (m) count as recent.</input_port>
       <input_port name="ignore_isolated" type="bool" default="true">Ignore outer detections no line leaving the bar explains (noise).</input_port>
+      <input_port name="since_centre" type="bool" default="true">Ignore outer detections older than the line's last pass under the centre sensor.</input_port>
       <input_port name="dominance" type="double" default="2.0">How many times the other side the heavy side must weigh.</input_port>
     </Action>
     <Action ID="TurnAround">
