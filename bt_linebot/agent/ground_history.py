@@ -25,6 +25,11 @@ CENTRE = SENSORS // 2
 """Index of the centre sensor."""
 
 
+def _middle_only(bits: tuple[bool, ...]) -> bool:
+    """Whether the centre sensor sees the line and neither outer one does."""
+    return bits[CENTRE] and not bits[LEFTMOST] and not bits[RIGHTMOST]
+
+
 def _one_run(bits: tuple[bool, ...]) -> bool:
     """Whether the sensors that see the line are side by side (no dark sensor between two lit ones)."""
     lit = [i for i, bit in enumerate(bits) if bit]
@@ -59,10 +64,12 @@ sensor: a few millimetres of travel in a curve tight enough to lose it. Sensor n
 interruption comes after centimetres of darkness.
 """
 
-LONG_RUN = 3
+LONG_RUN = 4
 """Consecutive readings of an outer sensor that count as a line even with no inner detection near.
 
-Three flips of the same bit in a row happen about once in 10**8 periods at the default noise.
+Three flips of the same bit in a row come once in 10**8 periods at the default noise, but once in
+10**6 at five times it: challenge 4, seed 13 at 5x flips read ``00001`` three times in a row inside
+a track interruption and spun the robot round. Four in a row is once in 10**8 periods at 5x.
 """
 
 
@@ -140,7 +147,11 @@ class GroundHistory:
         return self._bits[(self._head - age) % self.size]
 
     def outer_weights(
-        self, within: float | None = None, ignore_isolated: bool = False, ignore_crossings: bool = False
+        self,
+        within: float | None = None,
+        ignore_isolated: bool = False,
+        ignore_crossings: bool = False,
+        since_centre: bool = False,
     ) -> tuple[int, int]:
         """Recency-weighted detections of the outer sensors, as in the paper.
 
@@ -163,6 +174,13 @@ class GroundHistory:
                 of one; each spun the robot round to drive the track backward.
             ignore_crossings: Skip readings where both outer sensors saw the line: a line across the
                 bar (start line, cross) says nothing about which way a curve goes.
+            since_centre: Skip the readings older than the line's last pass under the middle of
+                the bar (two readings in a row with the centre sensor lit and neither outer one:
+                one may be a flipped bit; an outer one lit with the centre is a corner's leg across
+                the bar, which still says where the line went). A line seen leaving on one side and
+                then back under the middle did not leave there: coming out of a gap at 5x wheel
+                slip, the bar swung from ``00001`` over the centre to ``11000`` and the eight older
+                right readings outweighed the four newer left ones.
 
         Returns:
             ``(left, right)`` weights.
@@ -185,6 +203,11 @@ class GroundHistory:
             index -= 1
             if index < 0:
                 index = size - 1
+        if since_centre:
+            for age in range(recent - 1):
+                if _middle_only(entries[age]) and _middle_only(entries[age + 1]):
+                    recent = age + 2
+                    break
         weights = [0, 0]
         for side, outer, inner in ((0, LEFTMOST, LEFTMOST + 1), (1, RIGHTMOST, RIGHTMOST - 1)):
             counted = [
@@ -280,6 +303,30 @@ class GroundHistory:
             if seen < limit:
                 return False
         return True
+
+    def fewest_readings_within(self, distance: float, window: float, skip: tuple[int, ...] = ()) -> int:
+        """The fewest readings of the last ``window`` metres travelled in which one sensor saw the line.
+
+        A line crossed lights each sensor for as long as the bar takes to cross its 2 cm (several
+        readings at any speed the robot drives); a flipped bit lights one sensor in one reading.
+        The sensors in ``skip`` are left out (masked ones: they read what the others imply, a bar's
+        end in one reading); with every sensor skipped the answer is the history's length.
+        """
+        limit = distance - window
+        counts = [0] * SENSORS
+        index = self._head
+        for _ in range(self.count):
+            if self._distance[index] < limit:
+                break
+            reading = self._bits[index]
+            for sensor in range(SENSORS):
+                if reading[sensor]:
+                    counts[sensor] += 1
+            index -= 1
+            if index < 0:
+                index = self.size - 1
+        kept = [n for sensor, n in enumerate(counts) if sensor not in skip]
+        return min(kept) if kept else self.count
 
     def most_lit_within(self, distance: float, window: float) -> int:
         """The most sensors on the line at once in one reading of the last ``window`` metres travelled.

@@ -290,8 +290,9 @@ def test_with_near_gaps_an_obstacle_just_before_a_gap_is_gone_round(
     assert_gone_round(run(gap_case(*NEAR_A_GAP[case]), seed, tree))
 
 
-#: Solved by the shipped seed tree too (since the line beyond is confirmed over 10 mm, not 4).
-SOLVED_AFTER_A_GAP = ("circle 0.2 with a gap 0.45 m after it",)
+#: Solved by the shipped seed tree too (since the line beyond is confirmed over 10 mm, not 4; the
+#: box since the noise fixes of issue 11: LapCheck's min_readings, TightCurveRecovery's since_centre).
+SOLVED_AFTER_A_GAP = ("circle 0.2 with a gap 0.45 m after it", "box 0.25 with a gap 0.45 m after it")
 _NOT_SOLVED = pytest.mark.xfail(
     strict=True,
     reason="not solved by the shipped trees: the rejoin's sweep in the "
@@ -357,11 +358,12 @@ def test_the_fast_tree_goes_round_circles_at_curve_ends_and_obstacles_on_straigh
     assert_gone_round(run(more_text(case), 3, FAST_TREE))
 
 
+# Seed 1 passes on both branches that met here: since the noise fixes of issue 11 (LapCheck's
+# min_readings, TightCurveRecovery's since_centre), and since RangerHealth takes a front that never
+# read anything for blind when a side touches; seed 2 does not.
 @pytest.mark.parametrize(
     "seed",
     [
-        # Seed 1: the circle touches the left ranger's beam at its minimum while the front has never
-        # read anything, so RangerHealth takes the front for blind and the manoeuvre starts.
         1,
         pytest.param(
             2,
