@@ -58,15 +58,12 @@ SMALL_SCRIPTS = {
     "benchmarks/unseen.py": ["--tracks", "1", "--seeds", "1"],
 }
 #: Documented commands whose documented outcome is exit status 1 (a failing verdict), with why.
-_FAULT_SWEEP = "bt-linebot sweep scenarios/ --seeds 1-10 --fault 'line_sensor: {index: 4, stuck: 0}'"
 _TWO_FAULTS = (
     "bt-linebot sweep scenarios/challenge2.yaml --seeds 1-10 "
     "--fault '{from: 20, ranger: {index: 1, stuck: min}}' --fault 'wheel: {side: left, slip: 0.05}'"
 )
 FAILS = {
     "bt-linebot run small.yaml": "the shrunk challenge fails the way the original did: that is its point",
-    _FAULT_SWEEP: "a fault matrix measures how runs fail under a fault: the seed tree fails some with a "
-    "stuck sensor",
     _TWO_FAULTS: "as above: a stuck ranger and a slipping wheel fail runs",
 }
 
