@@ -64,7 +64,7 @@ _TWO_FAULTS = (
 )
 FAILS = {
     "bt-linebot run small.yaml": "the shrunk challenge fails the way the original did: that is its point",
-    _TWO_FAULTS: "as above: a stuck ranger and a slipping wheel fail runs",
+    _TWO_FAULTS: "a blind front ranger on the obstacle challenge collides (it must not stall): the run fails",
 }
 
 
