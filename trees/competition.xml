@@ -33,7 +33,7 @@
         <ReadSensors name="read sensors" history_size="100"/>
         <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>
-        <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.84091"/>
+        <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.6" side_range="30" hold_distance="0.20"/>
         <SpeedProfile name="speed profile" straight_scale="1.63497" curve_scale="1.37675" sharp_scale="1.2" curvature="7.26966"
                       straight_distance="0.30" settle_distance="0.05" brake_distance="0.213348"/>
         <ReactiveFallback name="drive">
@@ -53,7 +53,7 @@
   <!-- The paper's OBSTACLE state, step by step. A Sequence: once started it is seen through. -->
   <BehaviorTree ID="WallFollow">
     <Sequence name="go round the obstacle">
-      <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12"/>
+      <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12" side_range="12" side_margin="0.03" clearance="10"/>
       <RotateInPlace name="rotate right 90" angle="-90" speed="74.6774"/>
       <ReactiveFallback name="round the obstacle">
         <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"

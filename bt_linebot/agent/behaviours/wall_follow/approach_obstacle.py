@@ -31,6 +31,23 @@ class ApproachObstacle(LinebotBehaviour):
     followed over the last ``curvature_window`` metres (``/obstacle/curvature``), so that the line
     beyond an obstacle on a curve is looked for on that curve, not on the tangent; then succeeds.
     While failing it samples the odometry heading every centimetre of travel for that estimate.
+
+    The front ranger is one ray from the middle of the body: in a curve, a small obstacle on the
+    line ahead stays beside it until the body is about to touch it (a circle of radius 6 cm on an
+    arc of radius 0.3 m, seen at the front ranger's minimum, 2 cm from the body, or never before the
+    body's side meets it), while the side ranger on the inside of the curve reads it at 8-12 cm for
+    a good part of a second before its ray slides off it. So with ``side_range`` set (0: the front
+    ranger alone, as in the paper), a side ranger at or under it counts as close too when the point
+    its ray meets lies in the band the body sweeps (within ``side_margin``) if the robot goes on
+    along the arc it is following (the curvature measured): on a straight, or curving away, that
+    point passes beside the body. The rotation off the line is on the spot, which a round body can
+    always do, and the wall follower finds the obstacle on its left.
+
+    Seen that late, the obstacle may be under the front ranger's minimum reading (8 cm) once the
+    robot has stopped, a centimetre from the body: the wall follower, losing a small circle at once,
+    drove on into it. With ``clearance`` set, a front reading under it after confirmation backs the
+    robot away along its heading (the way it came) until the front reads ``clearance`` or it has
+    backed ``max_back`` metres, then succeeds.
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
@@ -46,8 +63,31 @@ class ApproachObstacle(LinebotBehaviour):
         "max_curvature": port(
             float, 8.0, "Largest curvature (1/m) believed: a tighter bend is a wiggle.", low=0.0, high=100.0
         ),
+        "clearance": port(
+            int,
+            0,
+            "Front range (cm) to back away to, once confirmed, from a nearer obstacle (0: never).",
+            low=0,
+            high=500,
+        ),
+        "max_back": port(float, 0.05, "Travel (m) to back away at most.", low=0.0, high=0.5),
+        "back_speed": port(float, 30.0, "Motor command while backing away.", low=0.0, high=100.0),
+        "side_range": port(
+            int,
+            0,
+            "Side range (cm) at which an obstacle on the inside of a curve is close (0: never).",
+            low=0,
+            high=500,
+        ),
+        "side_margin": port(
+            float,
+            0.02,
+            "Clearance (m) beyond the body's swept band within which a side reading counts.",
+            low=0.0,
+            high=0.5,
+        ),
     }
-    READS = (keys.RANGES, keys.TIME, keys.POSE, keys.DISTANCE)
+    READS = (keys.RANGES, keys.TIME, keys.POSE, keys.DISTANCE, keys.ROBOT)
     WRITES = (
         keys.COMMAND,
         keys.OBSTACLE_MET,
@@ -57,15 +97,24 @@ class ApproachObstacle(LinebotBehaviour):
         keys.OBSTACLE_WALL_SEEN,
     )
 
+    def configure(self) -> None:
+        """The body and the side rangers' mounting."""
+        robot = self.read(keys.ROBOT)
+        self._body_radius = robot.body_radius
+        self._side_angles = (math.radians(robot.ranger_angles[0]), math.radians(robot.ranger_angles[2]))
+
     def reset_state(self) -> None:
         """Nothing close yet, no heading history."""
         self._close_since: float | None = None
         # (distance, unwrapped heading) samples; long enough for the largest window allowed.
         self._history: deque[tuple[float, float]] = deque(maxlen=int(1.0 / _SAMPLE_SPACING) + 2)
+        self.initialise()
 
     def initialise(self) -> None:
         """A new activation confirms afresh (the heading history is kept: it is ticked every period)."""
         self._close_since = None
+        self._backing_from: tuple[float, float, float] | None = None
+        self._met: tuple[tuple[float, float, float], float] = ((0.0, 0.0, 0.0), 0.0)
 
     def _sample(self, distance: float, heading: float) -> None:
         """Add a heading sample once the robot has moved on a centimetre; drop a broken history."""
@@ -105,12 +154,38 @@ class ApproachObstacle(LinebotBehaviour):
         limit = self.p.max_curvature
         return max(-limit, min(limit, (end_heading - start_heading) / span))
 
+    def _is_close(self, ranges: tuple[int, int, int]) -> bool:
+        """Whether the front ranger, or a side ranger on the inside of the curve, reads an obstacle close."""
+        left, front, right = ranges
+        if front <= self.p.close_range:
+            return True
+        side = self.p.side_range
+        if left > side and right > side:
+            return False
+        # Only now (rarely: an obstacle beside the body) is the curvature worth measuring.
+        curvature = self.curvature()
+        return (left <= side and self._swept(left, self._side_angles[0], curvature)) or (
+            right <= side and self._swept(right, self._side_angles[1], curvature)
+        )
+
+    def _swept(self, reading: int, angle: float, curvature: float) -> bool:
+        """Whether the point a side ranger's ray meets lies in the band the body sweeps along the arc."""
+        reach = self._body_radius + 0.01 * reading
+        x, y = reach * math.cos(angle), reach * math.sin(angle)
+        band = self._body_radius + self.p.side_margin
+        if abs(curvature) < 1e-3:
+            return abs(y) < band
+        radius = 1.0 / curvature  # signed: the centre of the arc is at (0, radius)
+        return abs(math.hypot(x, y - radius) - abs(radius)) < band
+
     def step(self) -> Status:
         """Confirm the obstacle or let line following carry on."""
         pose = self.read(keys.POSE)
+        if self._backing_from is not None:
+            return self._back_away(pose)
         if self._close_since is None:
             self._sample(self.read(keys.DISTANCE), pose[2])
-        if self.read(keys.RANGES)[1] > self.p.close_range:
+        if not self._is_close(self.read(keys.RANGES)):
             self._close_since = None
             return Status.FAILURE
         now = self.read(keys.TIME)
@@ -119,8 +194,30 @@ class ApproachObstacle(LinebotBehaviour):
         self.write(keys.COMMAND, (0.0, 0.0))
         if now - self._close_since + 1e-9 < self.p.confirm_time:
             return Status.RUNNING
+        self._met = (pose, self.curvature())
+        if self.read(keys.RANGES)[1] < self.p.clearance:
+            self._backing_from = pose
+            return self._back_away(pose)
+        return self._confirmed()
+
+    def _back_away(self, pose: tuple[float, float, float]) -> Status:
+        """Reverse along the heading until the front ranger reads ``clearance`` (or ``max_back`` is backed)."""
+        start = self._backing_from
+        assert start is not None
+        backed = math.hypot(pose[0] - start[0], pose[1] - start[1])
+        if self.read(keys.RANGES)[1] >= self.p.clearance or backed >= self.p.max_back:
+            self._backing_from = None
+            return self._confirmed()
+        speed = self.p.back_speed
+        self.write(keys.COMMAND, (-speed, -speed))
+        return Status.RUNNING
+
+    def _confirmed(self) -> Status:
+        """Remember where the obstacle was met and hand over to going round it."""
+        pose, curvature = self._met
+        self.write(keys.COMMAND, (0.0, 0.0))
         self.write(keys.OBSTACLE_MET, pose)
-        self.write(keys.OBSTACLE_CURVATURE, self.curvature())
+        self.write(keys.OBSTACLE_CURVATURE, curvature)
         self.write(keys.OBSTACLE_ACTIVE, True)
         self.write(keys.OBSTACLE_CORNERS, 0)
         self.write(keys.OBSTACLE_WALL_SEEN, False)
