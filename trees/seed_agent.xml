@@ -36,7 +36,8 @@
           <SubTree ID="WallFollow" name="wall follow"/>
           <FollowLine name="follow line" kp="19" base_speed="60"/>
           <TightCurveRecovery name="tight-curve recovery" gain="9" kp="19" base_speed="60" min_weight="150"
-                              recent_distance="0.20" ignore_isolated="true" dominance="2"/>
+                              recent_distance="0.20" ignore_isolated="true" dominance="2"
+                              settled_distance="0.08"/>
           <GapCrossing name="gap crossing" base_speed="60" lookback="0.10"/>
         </ReactiveFallback>
       </ReactiveSequence>

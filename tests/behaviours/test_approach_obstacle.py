@@ -163,3 +163,68 @@ def test_confirming_starts_a_manoeuvre_with_no_wall_seen_yet(board, make_node):
     board[keys.OBSTACLE_WALL_SEEN] = True  # left over from the last obstacle
     confirm(board, node)
     assert board[keys.OBSTACLE_WALL_SEEN] is False
+
+
+def test_a_side_ranger_counts_only_on_the_inside_of_a_curve(board, make_node):
+    # A small circle on the line of a right curve: the right ranger reads it at the body's front
+    # corner while the front ray passes beside it. Curving right, the body sweeps over that point.
+    node = make_node("ApproachObstacle", side_range="12")
+    board[keys.POSE] = (0.0, 0.0, 0.0)
+    follow_arc(board, node, -3.0, 0.15)
+    board[keys.RANGES] = (80, 80, 11)
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND] == (0.0, 0.0)
+    # The same reading on the left, the outside of that curve, is beside the path.
+    other = make_node("ApproachObstacle", side_range="12")
+    follow_arc(board, other, -3.0, 0.15)
+    board[keys.RANGES] = (11, 80, 80)
+    assert tick(other) is Status.FAILURE
+
+
+def test_a_side_ranger_on_a_straight_counts_only_at_the_body(board, make_node):
+    node = make_node("ApproachObstacle", side_range="12", side_margin="0.03")
+    board[keys.POSE] = (0.0, 0.0, 0.0)
+    follow_arc(board, node, 0.0, 0.15)
+    board[keys.RANGES] = (11, 80, 80)
+    assert tick(node) is Status.FAILURE
+    board[keys.RANGES] = (8, 80, 80)  # at most 8 cm: the ray meets it 13 cm off the axis
+    assert tick(node) is Status.RUNNING
+
+
+def test_without_side_range_the_side_rangers_do_not_count(board, make_node):
+    node = make_node("ApproachObstacle")
+    board[keys.POSE] = (0.0, 0.0, 0.0)
+    follow_arc(board, node, -3.0, 0.15)
+    board[keys.RANGES] = (80, 80, 8)
+    assert tick(node) is Status.FAILURE
+
+
+def test_an_obstacle_under_clearance_is_backed_away_from_before_going_round(board, make_node):
+    node = make_node("ApproachObstacle", clearance="10", max_back="0.05")
+    board[keys.POSE] = (1.0, 0.0, 0.0)
+    at(board, 1.00, 8)
+    assert tick(node) is Status.RUNNING
+    at(board, 1.03, 8)
+    assert tick(node) is Status.RUNNING  # confirmed, but 8 cm is too near: back away
+    assert board[keys.COMMAND] == (-30.0, -30.0)
+    assert board[keys.OBSTACLE_ACTIVE] is False
+    board[keys.POSE] = (0.98, 0.0, 0.0)
+    at(board, 1.10, 9)
+    assert tick(node) is Status.RUNNING
+    at(board, 1.12, 10)
+    assert tick(node) is Status.SUCCESS
+    assert board[keys.COMMAND] == (0.0, 0.0)
+    assert board[keys.OBSTACLE_MET] == (1.0, 0.0, 0.0)  # where it was met, on the line
+    assert board[keys.OBSTACLE_ACTIVE] is True
+
+
+def test_backing_away_stops_after_max_back(board, make_node):
+    node = make_node("ApproachObstacle", clearance="10", max_back="0.05")
+    board[keys.POSE] = (1.0, 0.0, 0.0)
+    at(board, 1.00, 8)
+    tick(node)
+    at(board, 1.03, 8)
+    assert tick(node) is Status.RUNNING
+    board[keys.POSE] = (0.95, 0.0, 0.0)
+    at(board, 1.30, 8)
+    assert tick(node) is Status.SUCCESS

@@ -112,3 +112,29 @@ def test_min_weight_is_the_least_weight_that_counts(board, make_node):
     node = make_node("TightCurveRecovery", min_weight="295")
     record(board, readings)
     assert tick(node) is Status.FAILURE
+
+
+# A 90-degree corner to the left, then the line followed centred for 0.12 m, then a gap: the
+# corner's outer detections are still recent, but the line ended under the middle of the bar.
+CORNER_THEN_GAP = (
+    ["00100"] * 10 + ["11110", "00000", "10000", "10000", "01000", "01100"] + ["00100"] * 40 + ["00000"]
+)
+
+
+def test_a_corner_driven_on_past_then_a_gap_is_not_a_curve_with_settled_distance(board, make_node):
+    node = make_node("TightCurveRecovery", settled_distance="0.08")
+    record(board, CORNER_THEN_GAP)
+    assert tick(node) is Status.FAILURE  # gap crossing holds the heading instead
+
+
+def test_without_settled_distance_the_paper_spins_toward_the_corner(board, make_node):
+    node = make_node("TightCurveRecovery")
+    record(board, CORNER_THEN_GAP)
+    assert tick(node) is Status.RUNNING
+    assert board[keys.COMMAND][0] < board[keys.COMMAND][1]  # turning left
+
+
+def test_with_settled_distance_a_line_leaving_through_the_outer_sensor_is_still_a_curve(board, make_node):
+    node = make_node("TightCurveRecovery", settled_distance="0.08")
+    record(board, ["00100"] * 60 + ["01100", "11000", "10000", "10000", "00000"])
+    assert tick(node) is Status.RUNNING

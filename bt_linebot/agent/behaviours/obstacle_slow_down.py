@@ -30,7 +30,11 @@ class ObstacleSlowDown(LinebotBehaviour):
         "slow_range": port(int, 40, "Front range (cm) under which to slow down.", low=0, high=500),
         "factor": port(float, 0.5, "Speed multiplier while slowed (the paper: half).", low=0.0, high=2.0),
         "side_range": port(
-            int, 0, "Side range (cm) under which to slow down too (0: the front ranger alone).", low=0, high=500
+            int,
+            0,
+            "Side range (cm) under which to slow down too (0: the front ranger alone).",
+            low=0,
+            high=500,
         ),
         "hold_distance": port(
             float,

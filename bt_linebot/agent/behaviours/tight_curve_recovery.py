@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.ground_history import CENTRE, LEFTMOST, RIGHTMOST
 
 
 class TightCurveRecovery(LinebotBehaviour):
@@ -21,6 +22,14 @@ class TightCurveRecovery(LinebotBehaviour):
     which saturates the motors
     into a spin toward the line. The side is chosen once and held until the line is seen again, so
     the decaying weights cannot hand over to gap crossing mid-turn.
+
+    A line that left the bar in a curve leaves it through that outer sensor. With
+    ``settled_distance`` set (0: never, the paper), outer detections the robot has driven on past
+    — the inner sensors kept seeing the line for that much travel after the heavy side's outer
+    sensor last did — are a curve or a corner already taken, and the line then ended under the
+    middle of the bar: a track interruption. A gap 0.26 m after a 90-degree corner was taken for a
+    tight curve toward the corner's side: the robot spun off the line's direction and gap
+    crossing held the wrong heading across the gap.
 
     Returns FAILURE when the line is seen or neither side is heavy enough (a track interruption),
     RUNNING while turning.
@@ -47,6 +56,14 @@ class TightCurveRecovery(LinebotBehaviour):
         "dominance": port(
             float, 2.0, "How many times the other side the heavy side must weigh.", low=1.0, high=100.0
         ),
+        "settled_distance": port(
+            float,
+            0.0,
+            "Travel (m) the inner sensors saw the line after the heavy side's outer one that makes "
+            "the loss a track interruption (0: never).",
+            low=0.0,
+            high=5.0,
+        ),
     }
     READS = (keys.LINE, keys.GROUND_HISTORY)
     WRITES = (keys.COMMAND,)
@@ -70,7 +87,16 @@ class TightCurveRecovery(LinebotBehaviour):
             heavy = max(left, right)
             if heavy < self.p.min_weight or heavy < self.p.dominance * min(left, right):
                 return Status.FAILURE  # no curve, or no clear side: hold the heading instead
-            self._side = -1 if left > right else 1
+            side = -1 if left > right else 1
+            if self.p.settled_distance > 0.0:
+                seen = history.last_seen
+                outer = seen[LEFTMOST if side < 0 else RIGHTMOST]
+                if (
+                    max(seen[LEFTMOST + 1], seen[CENTRE], seen[RIGHTMOST - 1]) - outer
+                    >= self.p.settled_distance
+                ):
+                    return Status.FAILURE  # driven on past that side's detections: the line ended
+            self._side = side
         error = self._side * self.p.outer_weight * self.p.gain
         turn = self.p.kp * error
         base = self.p.base_speed

@@ -201,7 +201,7 @@ class ApproachObstacle(LinebotBehaviour):
         return self._confirmed()
 
     def _back_away(self, pose: tuple[float, float, float]) -> Status:
-        """Reverse along the heading until the front ranger reads ``clearance`` (or ``max_back`` is backed)."""
+        """Reverse along the heading until the front reads ``clearance`` (or ``max_back`` is backed)."""
         start = self._backing_from
         assert start is not None
         backed = math.hypot(pose[0] - start[0], pose[1] - start[1])
