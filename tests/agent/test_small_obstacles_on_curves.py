@@ -25,7 +25,7 @@ def small_circle(radius: float, where: float, turn: int, curve: float = 0.3) -> 
 CASES = {
     "seed tree, 5 cm circle in the middle of a clockwise curve": (SEED_TREE, 0.05, 0.5, -1, 1),
     "seed tree, 5 cm circle late on a counter-clockwise curve": (SEED_TREE, 0.05, 0.75, 1, 2),
-    "competition tree, 6 cm circle early on a clockwise curve": (COMPETITION_TREE, 0.06, 0.25, -1, 1),
+    "competition tree, 5 cm circle in the middle of a clockwise curve": (COMPETITION_TREE, 0.05, 0.5, -1, 1),
     "competition tree, 6 cm circle in the middle of a counter-clockwise curve": (
         COMPETITION_TREE,
         0.06,
