@@ -290,8 +290,9 @@ def test_with_near_gaps_an_obstacle_just_before_a_gap_is_gone_round(
     assert_gone_round(run(gap_case(*NEAR_A_GAP[case]), seed, tree))
 
 
-#: Solved by the shipped seed tree too (since the line beyond is confirmed over 10 mm, not 4).
-SOLVED_AFTER_A_GAP = ("circle 0.2 with a gap 0.45 m after it",)
+#: Solved by the shipped seed tree too (since the line beyond is confirmed over 10 mm, not 4; the box
+#: since the robot stays slowed after the obstacle and backs away from one under 10 cm).
+SOLVED_AFTER_A_GAP = ("circle 0.2 with a gap 0.45 m after it", "box 0.25 with a gap 0.45 m after it")
 _NOT_SOLVED = pytest.mark.xfail(
     strict=True,
     reason="not solved by the shipped trees: the rejoin's sweep in the "
