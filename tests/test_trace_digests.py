@@ -23,22 +23,22 @@ REPO = Path(__file__).resolve().parent.parent
 
 # (tree, challenge, seed, passed, steps, digest)
 PINS = [
-    ("seed_agent", 1, 1, True, 5239, "462bf08cbdcbf156d9ecbae40a5fede3da08e9c00eed92549d0eaf1b74bb77c8"),
-    ("seed_agent", 1, 2, True, 5233, "2cd4af380a271f625db0e3361bc218f5f998eb2b4cc6e92c6c21877ec14647b3"),
-    ("seed_agent", 1, 3, True, 5233, "7c9fe319c0de5131a64e733bbb1a7cf7afe0179aa1612148d463ed0f6c7af604"),
-    ("seed_agent", 2, 1, True, 6977, "b78f818eeb080abb5ddd57a5b0975aac5744d3aa49379c95003813c62013c75a"),
-    ("seed_agent", 2, 2, True, 6989, "8df70408390365560b71b258f329a328c3ace1a46fc6855bae27d551da8bbd0f"),
-    ("seed_agent", 2, 3, True, 6991, "f29d3a39e9125969fd976d10e3cdc5257e6c3f287e24d029e6be9ae6331af639"),
-    ("seed_agent", 3, 1, True, 4325, "a12ce05d2e389315707bd596461c22bd08956d6a612a725acccd1ff65399bb2a"),
-    ("seed_agent", 3, 2, True, 4326, "97d30c64e6fbc834a03abffaacdd1ddca80b38c68a4879d485c0609adeeb6a60"),
-    ("seed_agent", 3, 3, True, 4322, "f2a2e92cc608e80ca951e908a12d447c21c367a38bfaa5b10c1e2db03f1d63dc"),
-    ("seed_agent", 4, 1, True, 4325, "6c5de11caad63e3f8ef39b9e0dac73226589ff3beea3396b185e196822aa66be"),
-    ("seed_agent", 4, 2, True, 4327, "96ee8f3d27ad9c56857b3d6d28774c9b14820c1161479f94d9e99e592f345c2b"),
-    ("seed_agent", 4, 3, True, 4322, "821d7b7d052625a357f6a91d4040b63b8ff58405ddf1ace94aa1849f583cd3cf"),
-    ("fast_straights", 1, 1, True, 4085, "511bb589469350fb7bfb7062aac9ae714729a32e6aa32187c29e8da4191ee7fb"),
-    ("fast_straights", 2, 1, True, 5881, "dc74c015ff0daeac52186bb107a32b2cd57f5a190f60b8dce7911d22b215a22b"),
-    ("fast_straights", 3, 1, True, 4065, "ca22c4c110c6701494ee388938a0f56419ed57b12cf40f3d1a2a169bf14c5010"),
-    ("fast_straights", 4, 1, True, 4065, "2516ba8e9b2500382c2bd0b6256d9477dc3328b6c85dd70057a43b992f8ab889"),
+    ("seed_agent", 1, 1, True, 5242, "a59c073e0595d517dfda019f96241da97b54e4fa158222b1578803ff31ee205b"),
+    ("seed_agent", 1, 2, True, 5238, "4eb2ca9c0214af6e01edb4e9f42709eb87e0a9ea8f276dbbf9f17d8062c82db9"),
+    ("seed_agent", 1, 3, True, 5236, "ea7bfba64778086bc701cdb685399e352d5ee32a3623a99187d14224089bf4c1"),
+    ("seed_agent", 2, 1, True, 6982, "16af286c37d6d057f545b6bb867cea5dc96a7ecef12d47d58cc0542b37b6e3b4"),
+    ("seed_agent", 2, 2, True, 6961, "e5f0f35215ae430f32f2ace2173e734ca124112e4d6dc89d074839b770871cae"),
+    ("seed_agent", 2, 3, True, 7015, "9c01d0d31bc929b80bec2931f34ea8a5fd342243d1b524c70e7fc6132aa6b948"),
+    ("seed_agent", 3, 1, True, 4327, "6b55b33b335c0c4eef530b3d16599ee5e280aa18f6f93ea47f0ef0092841a95c"),
+    ("seed_agent", 3, 2, True, 4326, "8b5f1021996cd9ef09338f2e411c4704b791023e4163eed8d1cca2a114bd6951"),
+    ("seed_agent", 3, 3, True, 4322, "30570b2526773fc15475c50fd1ec940d25cf903ea6ed13fb6dad1a83780d0eeb"),
+    ("seed_agent", 4, 1, True, 4325, "89a75ad007f503eebd9b89fff11401e36b9a7f77bf0f072b74f56ebf29178f22"),
+    ("seed_agent", 4, 2, True, 4327, "d5475370fd943d87a4b4ab4495527c9dafc321a37b0939a97873e1b51fe50d7f"),
+    ("seed_agent", 4, 3, True, 4322, "fa91ad1eff4e2c6e8d330fce772248ab0203942d52bd633b1e1534d999852207"),
+    ("fast_straights", 1, 1, True, 4087, "5b3976f92a03cebe64a370f7c3becfbeb0fd71fa4c120f7b2637473de11cb36d"),
+    ("fast_straights", 2, 1, True, 5857, "59c5e218a7751b3fbab3088da23af2ea7221195a17229a0d0fec870cee04a9ba"),
+    ("fast_straights", 3, 1, True, 4069, "63aea88a46e606b73dcf8ea2679ffc36f035f910994d6430701b088959b1bfe7"),
+    ("fast_straights", 4, 1, True, 4069, "a0210d438ad831501831ceb1212a572881063d545f4905e37b4a4d3987fca58f"),
 ]
 
 

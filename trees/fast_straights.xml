@@ -82,6 +82,11 @@
       <input_port name="confirm_time" type="double" default="0.03">Time (s) the obstacle must stay close.</input_port>
       <input_port name="curvature_window" type="double" default="0.12">Travel (m) before the meeting point over which the line's curvature is measured.</input_port>
       <input_port name="max_curvature" type="double" default="8.0">Largest curvature (1/m) believed: a tighter bend is a wiggle.</input_port>
+      <input_port name="clearance" type="int" default="0">Front range (cm) to back away to, once confirmed, from a nearer obstacle (0: never).</input_port>
+      <input_port name="max_back" type="double" default="0.05">Travel (m) to back away at most.</input_port>
+      <input_port name="back_speed" type="double" default="30.0">Motor command while backing away.</input_port>
+      <input_port name="side_range" type="int" default="0">Side range (cm) at which an obstacle on the inside of a curve is close (0: never).</input_port>
+      <input_port name="side_margin" type="double" default="0.02">Clearance (m) beyond the body's swept band within which a side reading counts.</input_port>
     </Action>
     <Action ID="EncoderHealth">
       <input_port name="dead_distance" type="double" default="0.02">Model wheel travel (m) without a count that makes an encoder dead.</input_port>
@@ -129,6 +134,7 @@
       <input_port name="drift_per_metre" type="double" default="0.05">Growth (m per m travelled since the last lap) of the distance from the start line's position that counts.</input_port>
       <input_port name="max_tolerance" type="double" default="0.5">Largest distance (m) from the start line's position that counts.</input_port>
       <input_port name="min_lit" type="int" default="4">Sensors that must see the line in one reading of the window.</input_port>
+      <input_port name="min_readings" type="int" default="2">Readings of the window in which each sensor must have seen the line.</input_port>
       <input_port name="after_obstacle" type="double" default="0.15">Travel (m) after an obstacle manoeuvre before a line counts.</input_port>
     </Action>
     <Action ID="LineSensorHealth">
@@ -142,6 +148,8 @@
     <Action ID="ObstacleSlowDown">
       <input_port name="slow_range" type="int" default="40">Front range (cm) under which to slow down.</input_port>
       <input_port name="factor" type="double" default="0.5">Speed multiplier while slowed (the paper: half).</input_port>
+      <input_port name="side_range" type="int" default="0">Side range (cm) under which to slow down too (0: the front ranger alone).</input_port>
+      <input_port name="hold_distance" type="double" default="0.0">Travel (m) after the last reading under a range during which the robot stays slowed.</input_port>
     </Action>
     <Action ID="RangerHealth">
       <input_port name="stuck_turn" type="double" default="45.0">Degrees turned with an unchanged reading that make a ranger stuck.</input_port>
@@ -186,7 +194,9 @@
       <input_port name="min_weight" type="int" default="150">Recency weight one side needs to count as the line's side.</input_port>
       <input_port name="recent_distance" type="double" default="0.2">Only detections within this travel (m) count as recent.</input_port>
       <input_port name="ignore_isolated" type="bool" default="true">Ignore outer detections no line leaving the bar explains (noise).</input_port>
+      <input_port name="since_centre" type="bool" default="true">Ignore outer detections older than the line's last pass under the centre sensor.</input_port>
       <input_port name="dominance" type="double" default="2.0">How many times the other side the heavy side must weigh.</input_port>
+      <input_port name="settled_distance" type="double" default="0.0">Travel (m) the inner sensors saw the line after the heavy side's outer one that makes the loss a track interruption (0: never).</input_port>
     </Action>
     <Action ID="TurnAround">
       <input_port name="laps_before_turn" type="std::vector&lt;int&gt;" default="">Lap counts after which to turn around, in order (empty: never).</input_port>

@@ -8,16 +8,17 @@ records which, so that :meth:`~bt_linebot.agent.tree_file.TreeFile.build` can gi
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from bt_linebot.agent import vocabulary as vocab
-from bt_linebot.agent.behaviours.base import LinebotBehaviour
 from bt_linebot.agent.port_values import KEY
 
+if TYPE_CHECKING:
+    from bt_linebot.agent.behaviours.base import LinebotBehaviour
+    from bt_linebot.agent.node_models import NodeModel
 
-@dataclass(frozen=True)
-class Ref:
+
+class Ref(NamedTuple):
     """A value as a node gets it: constant text, or text from a main-tree port (a mission input).
 
     Attributes:
@@ -31,8 +32,7 @@ class Ref:
     input: str | None = None
 
 
-@dataclass
-class MainPort:
+class MainPort(NamedTuple):
     """A port of the main tree: its name, default text and description (from its model)."""
 
     name: str
@@ -41,7 +41,6 @@ class MainPort:
     type_name: str | None = None
 
 
-@dataclass
 class NodeSpec:
     """One node of the expanded tree, checked.
 
@@ -49,7 +48,8 @@ class NodeSpec:
         element: Its XML element (for positions and messages).
         tag: Canonical tag (a behaviour's tag, a control's BT.CPP tag, or ``SubTree``).
         name: The ``name`` attribute (None when absent).
-        cls: The behaviour class of a leaf node.
+        cls: The behaviour class of a leaf node (its model, when the tree was checked against the
+            models: :mod:`bt_linebot.agent.node_models`).
         kind: The control, decorator or built-in leaf.
         refs: Attribute (canonical name) -> value, for ports and kind attributes.
         values: The converted values (defaults included for kinds).
@@ -59,17 +59,26 @@ class NodeSpec:
         path: BT.CPP's ``_fullpath`` of a SubTree node (instance names joined with ``/``), idem.
     """
 
-    element: ET.Element
-    tag: str
-    name: str | None
-    cls: type[LinebotBehaviour] | None = None
-    kind: vocab.Kind | None = None
-    refs: dict[str, Ref] = field(default_factory=dict)
-    values: dict[str, Any] = field(default_factory=dict)
-    children: list[NodeSpec] = field(default_factory=list)
-    subtree_id: str | None = None
-    uid: int = 0
-    path: str = ""
+    def __init__(
+        self,
+        element: ET.Element,
+        tag: str,
+        name: str | None,
+        cls: type[LinebotBehaviour] | NodeModel | None = None,
+        kind: vocab.Kind | None = None,
+        subtree_id: str | None = None,
+    ) -> None:
+        self.element = element
+        self.tag = tag
+        self.name = name
+        self.cls = cls
+        self.kind = kind
+        self.refs: dict[str, Ref] = {}
+        self.values: dict[str, Any] = {}
+        self.children: list[NodeSpec] = []
+        self.subtree_id = subtree_id
+        self.uid = 0
+        self.path = ""
 
     def walk(self) -> list[NodeSpec]:
         """This node and all below it, in pre-order (BehaviorTree.CPP's ``_uid`` order)."""
@@ -105,3 +114,8 @@ def keys_used(element: ET.Element) -> set[str]:
             if match:
                 used.add(match.group(1))
     return used
+
+
+def joined_name(prefix: str, name: str) -> str:
+    """A node's py_trees name: its named ancestors' names and its own, joined with ``.``."""
+    return f"{prefix}.{name}" if prefix else name

@@ -14,13 +14,11 @@ from __future__ import annotations
 import codecs
 import re
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
 from pathlib import Path
 from xml.parsers import expat
 
 from bt_linebot import textio
 from bt_linebot.errors import Diagnostic, TreeError
-from bt_linebot.scenario.hints import scenario_given_as_tree
 
 MAX_DEPTH = 64
 """Deepest nesting of elements in a file, and of nodes in the tree once subtrees are expanded."""
@@ -35,17 +33,24 @@ NO_SUCH_FILE = "no such tree file"
 DECLARED_ENCODING = re.compile(rb"""^<\?xml[^>]*?\sencoding\s*=\s*["']([A-Za-z0-9._-]+)["']""")
 
 
-@dataclass
 class Document:
     """A parsed file with the position of every element."""
 
-    source: str
-    root: ET.Element
-    positions: dict[int, tuple[int, int]]
-    # Problems found while parsing that do not stop it (text between elements), in file order.
-    problems: list[Diagnostic] = field(default_factory=list)
-    # Keep the elements alive so their ids stay unique for the life of the document.
-    elements: list[ET.Element] = field(default_factory=list)
+    def __init__(
+        self,
+        source: str,
+        root: ET.Element,
+        positions: dict[int, tuple[int, int]],
+        problems: list[Diagnostic] | None = None,
+        elements: list[ET.Element] | None = None,
+    ) -> None:
+        self.source = source
+        self.root = root
+        self.positions = positions
+        # Problems found while parsing that do not stop it (text between elements), in file order.
+        self.problems: list[Diagnostic] = problems if problems is not None else []
+        # Keep the elements alive so their ids stay unique for the life of the document.
+        self.elements: list[ET.Element] = elements if elements is not None else []
 
     def where(self, element: ET.Element | None) -> tuple[int, int]:
         """The element's (line, column), (0, 0) when unknown."""
@@ -213,6 +218,8 @@ def parse(text: str | bytes, source: str) -> Document:
     except _Refused as refused:
         raise TreeError.single(source, refused.line, refused.column, refused.message) from None
     except expat.ExpatError as error:
+        from bt_linebot.scenario.hints import scenario_given_as_tree
+
         swapped = scenario_given_as_tree(text)  # a scenario given where a tree belongs
         if swapped is not None:
             raise TreeError.single(source, 1, 1, swapped) from None

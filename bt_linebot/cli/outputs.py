@@ -35,13 +35,25 @@ from __future__ import annotations
 import os
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from bt_linebot.errors import Diagnostic, InputError
-from bt_linebot.render.output import atomic_output, write_bytes, write_text
+
+if TYPE_CHECKING:
+    from bt_linebot.render.output import atomic_output, write_bytes, write_text
 
 __all__ = ["OutputPlan", "atomic_output", "snapshot_file", "write_bytes", "write_text"]
+
+
+def __getattr__(name: str) -> Any:
+    """The writers of :mod:`bt_linebot.render.output`, re-exported (imported when first asked for)."""
+    if name in ("atomic_output", "write_bytes", "write_text"):
+        from bt_linebot.render import output
+
+        return getattr(output, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 _SNAPSHOT_NAME = re.compile(r"^(?:\d{4,}\.(?:txt|svg|png)|index\.(?:csv|json))$")
 
@@ -62,16 +74,14 @@ def _identity(path: Path) -> set[tuple[object, ...]]:
     return keys
 
 
-@dataclass
-class _File:
+class _File(NamedTuple):
     shown: str
     role: str  # an input's description, or an output's option
     keys: set[tuple[object, ...]]
     folder: set[tuple[object, ...]]  # the identity of the directory the file is in
 
 
-@dataclass
-class _Directory:
+class _Directory(NamedTuple):
     option: str
     shown: str
     keys: set[tuple[object, ...]]
@@ -86,13 +96,13 @@ class _Directory:
         return [_identity(Path(self.shown) / name) for name in names if self.owns(name)]
 
 
-@dataclass
 class OutputPlan:
     """The files one command reads and writes; :meth:`check` refuses any output that would clobber."""
 
-    inputs: list[_File] = field(default_factory=list)
-    outputs: list[_File] = field(default_factory=list)
-    directories: list[_Directory] = field(default_factory=list)
+    def __init__(self) -> None:
+        self.inputs: list[_File] = []
+        self.outputs: list[_File] = []
+        self.directories: list[_Directory] = []
 
     @staticmethod
     def _file(path: str | Path, role: str) -> _File:

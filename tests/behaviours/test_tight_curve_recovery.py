@@ -122,19 +122,32 @@ CORNER_THEN_GAP = (
 
 
 def test_a_corner_driven_on_past_then_a_gap_is_not_a_curve_with_settled_distance(board, make_node):
-    node = make_node("TightCurveRecovery", settled_distance="0.08")
+    node = make_node("TightCurveRecovery", settled_distance="0.08", since_centre="false")
     record(board, CORNER_THEN_GAP)
     assert tick(node) is Status.FAILURE  # gap crossing holds the heading instead
 
 
 def test_without_settled_distance_the_paper_spins_toward_the_corner(board, make_node):
-    node = make_node("TightCurveRecovery")
+    node = make_node("TightCurveRecovery", since_centre="false")
     record(board, CORNER_THEN_GAP)
     assert tick(node) is Status.RUNNING
     assert board[keys.COMMAND][0] < board[keys.COMMAND][1]  # turning left
 
 
 def test_with_settled_distance_a_line_leaving_through_the_outer_sensor_is_still_a_curve(board, make_node):
-    node = make_node("TightCurveRecovery", settled_distance="0.08")
+    node = make_node("TightCurveRecovery", settled_distance="0.08", since_centre="false")
     record(board, ["00100"] * 60 + ["01100", "11000", "10000", "10000", "00000"])
     assert tick(node) is Status.RUNNING
+
+
+def test_a_line_that_swung_back_under_the_middle_left_on_its_newest_side(board, make_node):
+    # Challenge 4, seed 3, competition tree at 5x wheel slip: out of a gap the bar met the line on
+    # its right, swung over it and lost it on the left; the older right readings outweighed the left.
+    texts = "00001 00001 00001 00001 00000 00001 00001 00001 00001 00000 00010 00010 00110 00110"
+    texts += " 00100 01100 01100 11100 11100 11000 11000 01000 01000 00000"
+    record(board, ["00100"] * 10 + texts.split(), step=0.004)
+    assert tick(make_node("TightCurveRecovery")) is Status.RUNNING
+    left, right = board[keys.COMMAND]
+    assert left < right  # spins left, toward the line
+    # The paper's weights alone: the older right readings weigh too much for a side to win.
+    assert tick(make_node("TightCurveRecovery", since_centre="false")) is Status.FAILURE
