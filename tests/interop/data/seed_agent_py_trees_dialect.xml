@@ -26,14 +26,14 @@
         <ReadSensors name="read sensors" history_size="100"/>
         <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>
-        <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.5"/>
+        <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.5" side_range="30" hold_distance="0.20"/>
         <Fallback name="drive" memory="false">
           <StopOnStartLine name="stop on the start line" laps_total="{laps_total}" stop_offset="0.08"/>
           <TurnAround name="turn around" laps_before_turn="{laps_before_turn}" angle="180" speed="60"/>
           <SubTree ID="WallFollow" name="wall follow"/>
           <FollowLine name="follow line" kp="19" base_speed="60"/>
           <TightCurveRecovery name="tight-curve recovery" gain="9" kp="19" base_speed="60" min_weight="150"
-                              recent_distance="0.20" ignore_isolated="true" dominance="2"/>
+                              recent_distance="0.20" ignore_isolated="true" dominance="2" settled_distance="0.08"/>
           <GapCrossing name="gap crossing" base_speed="60" lookback="0.10"/>
         </Fallback>
       </Sequence>
@@ -44,7 +44,7 @@
   <!-- The paper's OBSTACLE state, step by step. memory="true": once started it is seen through. -->
   <BehaviorTree ID="WallFollow">
     <Sequence name="go round the obstacle" memory="true">
-      <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12"/>
+      <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12" side_range="10" side_margin="0.03" clearance="10"/>
       <RotateInPlace name="rotate right 90" angle="-90" speed="50"/>
       <Fallback name="round the obstacle" memory="false">
         <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
