@@ -35,7 +35,7 @@
         <ReadSensors name="read sensors" history_size="100"/>
         <LapCheck name="lap check" window="0.05" start_tolerance="0.125" start_line_behind="{start_line_behind}"
                   min_lap_distance="1.0"/>
-        <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.84091"/>
+        <ObstacleSlowDown name="obstacle slow-down" slow_range="40" factor="0.6" side_range="30" hold_distance="0.20"/>
         <SpeedProfile name="speed profile" straight_scale="1.63497" curve_scale="1.37675" sharp_scale="1.2" curvature="7.26966"
                       straight_distance="0.30" settle_distance="0.05" brake_distance="0.213348"/>
         <ReactiveFallback name="drive">
@@ -44,7 +44,8 @@
           <SubTree ID="WallFollow" name="wall follow"/>
           <FollowLine name="follow line" kp="19" base_speed="60"/>
           <TightCurveRecovery name="tight-curve recovery" gain="9" kp="19" base_speed="60" min_weight="150"
-                              recent_distance="0.20" ignore_isolated="true" dominance="2"/>
+                              recent_distance="0.20" ignore_isolated="true" dominance="2"
+                              settled_distance="0.08"/>
           <GapCrossing name="gap crossing" base_speed="60" lookback="0.10"/>
         </ReactiveFallback>
       </ReactiveSequence>
@@ -55,7 +56,7 @@
   <!-- The paper's OBSTACLE state, step by step. A Sequence: once started it is seen through. -->
   <BehaviorTree ID="WallFollow">
     <Sequence name="go round the obstacle">
-      <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12"/>
+      <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12" side_range="10" side_margin="0.03" clearance="10"/>
       <RotateInPlace name="rotate right 90" angle="-90" speed="74.6774"/>
       <ReactiveFallback name="round the obstacle">
         <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"
@@ -85,6 +86,11 @@
       <input_port name="confirm_time" type="double" default="0.03">Time (s) the obstacle must stay close.</input_port>
       <input_port name="curvature_window" type="double" default="0.12">Travel (m) before the meeting point over which the line's curvature is measured.</input_port>
       <input_port name="max_curvature" type="double" default="8.0">Largest curvature (1/m) believed: a tighter bend is a wiggle.</input_port>
+      <input_port name="clearance" type="int" default="0">Front range (cm) to back away to, once confirmed, from a nearer obstacle (0: never).</input_port>
+      <input_port name="max_back" type="double" default="0.05">Travel (m) to back away at most.</input_port>
+      <input_port name="back_speed" type="double" default="30.0">Motor command while backing away.</input_port>
+      <input_port name="side_range" type="int" default="0">Side range (cm) at which an obstacle on the inside of a curve is close (0: never).</input_port>
+      <input_port name="side_margin" type="double" default="0.02">Clearance (m) beyond the body's swept band within which a side reading counts.</input_port>
     </Action>
     <Action ID="EncoderHealth">
       <input_port name="dead_distance" type="double" default="0.02">Model wheel travel (m) without a count that makes an encoder dead.</input_port>
@@ -146,6 +152,8 @@
     <Action ID="ObstacleSlowDown">
       <input_port name="slow_range" type="int" default="40">Front range (cm) under which to slow down.</input_port>
       <input_port name="factor" type="double" default="0.5">Speed multiplier while slowed (the paper: half).</input_port>
+      <input_port name="side_range" type="int" default="0">Side range (cm) under which to slow down too (0: the front ranger alone).</input_port>
+      <input_port name="hold_distance" type="double" default="0.0">Travel (m) after the last reading under a range during which the robot stays slowed.</input_port>
     </Action>
     <Action ID="RangerHealth">
       <input_port name="stuck_turn" type="double" default="45.0">Degrees turned with an unchanged reading that make a ranger stuck.</input_port>
@@ -201,6 +209,7 @@
       <input_port name="ignore_isolated" type="bool" default="true">Ignore outer detections no line leaving the bar explains (noise).</input_port>
       <input_port name="since_centre" type="bool" default="true">Ignore outer detections older than the line's last pass under the centre sensor.</input_port>
       <input_port name="dominance" type="double" default="2.0">How many times the other side the heavy side must weigh.</input_port>
+      <input_port name="settled_distance" type="double" default="0.0">Travel (m) the inner sensors saw the line after the heavy side's outer one that makes the loss a track interruption (0: never).</input_port>
     </Action>
     <Action ID="TurnAround">
       <input_port name="laps_before_turn" type="std::vector&lt;int&gt;" default="">Lap counts after which to turn around, in order (empty: never).</input_port>

@@ -84,6 +84,11 @@
       <input_port name="confirm_time" type="double" default="0.03">Time (s) the obstacle must stay close.</input_port>
       <input_port name="curvature_window" type="double" default="0.12">Travel (m) before the meeting point over which the line's curvature is measured.</input_port>
       <input_port name="max_curvature" type="double" default="8.0">Largest curvature (1/m) believed: a tighter bend is a wiggle.</input_port>
+      <input_port name="clearance" type="int" default="0">Front range (cm) to back away to, once confirmed, from a nearer obstacle (0: never).</input_port>
+      <input_port name="max_back" type="double" default="0.05">Travel (m) to back away at most.</input_port>
+      <input_port name="back_speed" type="double" default="30.0">Motor command while backing away.</input_port>
+      <input_port name="side_range" type="int" default="0">Side range (cm) at which an obstacle on the inside of a curve is close (0: never).</input_port>
+      <input_port name="side_margin" type="double" default="0.02">Clearance (m) beyond the body's swept band within which a side reading counts.</input_port>
     </Action>
     <Action ID="EncoderHealth">
       <input_port name="dead_distance" type="double" default="0.02">Model wheel travel (m) without a count that makes an encoder dead.</input_port>
@@ -145,6 +150,8 @@
     <Action ID="ObstacleSlowDown">
       <input_port name="slow_range" type="int" default="40">Front range (cm) under which to slow down.</input_port>
       <input_port name="factor" type="double" default="0.5">Speed multiplier while slowed (the paper: half).</input_port>
+      <input_port name="side_range" type="int" default="0">Side range (cm) under which to slow down too (0: the front ranger alone).</input_port>
+      <input_port name="hold_distance" type="double" default="0.0">Travel (m) after the last reading under a range during which the robot stays slowed.</input_port>
     </Action>
     <Action ID="RangerHealth">
       <input_port name="stuck_turn" type="double" default="45.0">Degrees turned with an unchanged reading that make a ranger stuck.</input_port>
@@ -192,6 +199,7 @@
       <input_port name="ignore_isolated" type="bool" default="true">Ignore outer detections no line leaving the bar explains (noise).</input_port>
       <input_port name="since_centre" type="bool" default="true">Ignore outer detections older than the line's last pass under the centre sensor.</input_port>
       <input_port name="dominance" type="double" default="2.0">How many times the other side the heavy side must weigh.</input_port>
+      <input_port name="settled_distance" type="double" default="0.0">Travel (m) the inner sensors saw the line after the heavy side's outer one that makes the loss a track interruption (0: never).</input_port>
     </Action>
     <Action ID="TurnAround">
       <input_port name="laps_before_turn" type="std::vector&lt;int&gt;" default="">Lap counts after which to turn around, in order (empty: never).</input_port>
