@@ -38,9 +38,9 @@ def _cause(path: Path, seed: int) -> tuple[str | None, float, object]:
     return cause_of(result), world.length, world
 
 
-def test_the_s_bend_case_fails_reversed() -> None:
+def test_the_s_bend_case_fails_by_a_collision() -> None:
     cause, _, _ = _cause(S_BEND, 1)
-    assert cause == "direction"
+    assert cause == "collisions"
 
 
 def test_shrinking_the_s_bend_case_keeps_the_failure(
@@ -53,7 +53,8 @@ def test_shrinking_the_s_bend_case_keeps_the_failure(
     assert text.startswith("# Shrunk by `bt-linebot shrink")
     assert "Removed:" in text and "obstacle 2" in text and "time limit 200 ->" in text
     original, small = load_world(S_BEND), load_world(out)
-    assert small.length < original.length / 2
+    # The track itself is not cut: since the side-ranger approach (s4-robust) the S-bend box fails by a
+    # collision on the arc it sits on, and every shorter path loses that arc.
     assert len(small.obstacles) < len(original.obstacles)
     assert small.challenge.time_limit < original.challenge.time_limit
     assert len(small.challenge.goal) < len(original.challenge.goal)
@@ -61,7 +62,7 @@ def test_shrinking_the_s_bend_case_keeps_the_failure(
     # The box the failure is about is still there, and the file runs on its own with its own seed.
     assert len(small.obstacles) == 1
     cause, _, _ = _cause(out, small.seed)
-    assert cause == "direction"
+    assert cause == "collisions"
     assert main(["check", str(out)]) == 0
 
 
