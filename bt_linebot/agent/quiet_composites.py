@@ -23,6 +23,9 @@ import py_trees
 from py_trees.common import ParallelPolicy, Status
 
 RUNNING, SUCCESS, FAILURE, INVALID = Status.RUNNING, Status.SUCCESS, Status.FAILURE, Status.INVALID
+"""The statuses as plain globals, for the hot loop: ``Status.RUNNING`` goes through the enum
+metaclass's ``__getattr__`` hook on every access (Python 3.11), some ten times the cost of a global.
+The behaviours import them from :mod:`bt_linebot.agent.behaviours.base`."""
 
 Tick = Callable[[], Status]
 """A node's direct tick: tick it once (all of it) and return its new status."""

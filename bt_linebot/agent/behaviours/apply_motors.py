@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, clip, port
+from bt_linebot.agent.behaviours.base import RUNNING, clip, LinebotBehaviour, port, PortInformation, Status
 
 
 class ApplyMotors(LinebotBehaviour):
@@ -28,4 +28,4 @@ class ApplyMotors(LinebotBehaviour):
         left, right = self.read(keys.COMMAND)
         limit = self.p.max_command
         self.write(keys.OUTPUT, (clip(left, -limit, limit), clip(right, -limit, limit)))
-        return Status.RUNNING
+        return RUNNING

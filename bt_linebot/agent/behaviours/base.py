@@ -31,13 +31,25 @@ from py_trees.common import Access, Status
 from py_trees.ports import BehaviourWithPorts, PortInformation
 
 from bt_linebot.agent import port_checks
-from bt_linebot.agent.quiet_composites import FRESH_ITERATOR
+from bt_linebot.agent.quiet_composites import FAILURE, FRESH_ITERATOR, INVALID, RUNNING, SUCCESS
 
 
 PortCheck = Callable[[dict[str, Any], list[str]], list[str]]
 """A check between ports: (values, problems found so far) -> more problems."""
 
-__all__ = ["LinebotBehaviour", "Port", "PortInformation", "Status", "clip", "wrap_angle", "port"]
+__all__ = [
+    "FAILURE",
+    "INVALID",
+    "RUNNING",
+    "SUCCESS",
+    "LinebotBehaviour",
+    "Port",
+    "PortInformation",
+    "Status",
+    "clip",
+    "wrap_angle",
+    "port",
+]
 
 
 @dataclass(frozen=True)
@@ -245,14 +257,14 @@ class LinebotBehaviour(BehaviourWithPorts):
         third of the agent's time. The agent's quiet composites call this directly when nothing
         visits the tree (:mod:`bt_linebot.agent.quiet_composites`).
         """
-        was_running = self.status is Status.RUNNING
+        was_running = self.status is RUNNING
         if not was_running and self._initialises:  # LinebotBehaviour.initialise does nothing
             self.initialise()
         # step() straight away once the ports are read, unless a subclass overrides update().
         new_status = self.step() if self._plain_update and self._ports_loaded else self.update()
         if new_status.__class__ is not Status:
-            new_status = Status.INVALID
-        if new_status is not Status.RUNNING:
+            new_status = INVALID
+        if new_status is not RUNNING:
             if self._plain_stop:  # LinebotBehaviour.stop, written out (a call per finished tick saved)
                 if self._terminates:
                     self.terminate(new_status)
@@ -332,10 +344,10 @@ class LabelBoard:
     def note(self, node: LinebotBehaviour, status: Status) -> None:
         """*node*'s status is now *status*."""
         bit = node.label_bit
-        if status is Status.RUNNING:
+        if status is RUNNING:
             self._running |= bit
             self._succeeded &= ~bit
-        elif status is Status.SUCCESS:
+        elif status is SUCCESS:
             self._succeeded |= bit
             self._running &= ~bit
         else:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent import port_checks
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import FAILURE, RUNNING, LinebotBehaviour, port, PortInformation, Status
 
 
 class FollowLine(LinebotBehaviour):
@@ -52,10 +52,10 @@ class FollowLine(LinebotBehaviour):
                 total += weight
                 seen += 1
         if not seen:
-            return Status.FAILURE
+            return FAILURE
         error = total / seen
         scale = self.read(keys.SPEED_SCALE)
         base = self.p.base_speed
         turn = self.p.kp * error
         self.write(keys.COMMAND, (scale * (base + turn), scale * (base - turn)))
-        return Status.RUNNING
+        return RUNNING

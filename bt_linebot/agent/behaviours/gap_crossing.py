@@ -5,7 +5,15 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
+from bt_linebot.agent.behaviours.base import (
+    FAILURE,
+    RUNNING,
+    LinebotBehaviour,
+    port,
+    PortInformation,
+    Status,
+    wrap_angle,
+)
 
 
 class GapCrossing(LinebotBehaviour):
@@ -55,7 +63,7 @@ class GapCrossing(LinebotBehaviour):
     def step(self) -> Status:
         """Hold the remembered heading, or fail when the line is back."""
         if True in self.read(keys.LINE):
-            return Status.FAILURE
+            return FAILURE
         x, y, heading = self.read(keys.POSE)
         if self._target is None:
             self._target = self._line_direction(x, y, heading)
@@ -64,4 +72,4 @@ class GapCrossing(LinebotBehaviour):
         base = self.p.base_speed * self.read(keys.SPEED_SCALE)
         # error > 0: the target is counter-clockwise, so the right wheel speeds up.
         self.write(keys.COMMAND, (base - turn, base + turn))
-        return Status.RUNNING
+        return RUNNING

@@ -6,7 +6,14 @@ import math
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.ground_history import SENSORS
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
+from bt_linebot.agent.behaviours.base import (
+    SUCCESS,
+    LinebotBehaviour,
+    port,
+    PortInformation,
+    Status,
+    wrap_angle,
+)
 
 
 class LapCheck(LinebotBehaviour):
@@ -117,30 +124,30 @@ class LapCheck(LinebotBehaviour):
         distance = self.read(keys.DISTANCE)
         if self.read(keys.OBSTACLE_ACTIVE):
             self._blocked_until = distance + self.p.after_obstacle
-            return Status.SUCCESS
+            return SUCCESS
         if distance < self._blocked_until:
-            return Status.SUCCESS
+            return SUCCESS
         if distance - self.read(keys.LAP_DISTANCE) < self.p.min_lap_distance:
-            return Status.SUCCESS
+            return SUCCESS
         history = self.read(keys.GROUND_HISTORY)
         if not history.all_seen_within(distance, self.p.window):
-            return Status.SUCCESS
+            return SUCCESS
         if history.most_lit_within(distance, self.p.window) < self.p.min_lit:
-            return Status.SUCCESS  # the sensors saw the line one by one: a corner swept, or noise
+            return SUCCESS  # the sensors saw the line one by one: a corner swept, or noise
         health = self.read(keys.HEALTH)
         masked = tuple(i for i in range(SENSORS) if health.broken(f"line_sensor[{i}]"))
         if history.fewest_readings_within(distance, self.p.window, masked) < self.p.min_readings:
-            return Status.SUCCESS  # one sensor lit once: a flipped bit made up "every sensor"
+            return SUCCESS  # one sensor lit once: a flipped bit made up "every sensor"
         x, y, heading = self.read(keys.POSE)
         nominal = 0.0 if self.read(keys.TURNED) % 2 == 0 else math.pi
         if abs(wrap_angle(heading - nominal)) > self._heading_tolerance:
-            return Status.SUCCESS  # a line crossed another way than the start line is
+            return SUCCESS  # a line crossed another way than the start line is
         bar_x = x + self._ahead * math.cos(heading)
         bar_y = y + self._ahead * math.sin(heading)
         since_anchor = distance - self.read(keys.LAP_DISTANCE)
         tolerance = min(self.p.start_tolerance + self.p.drift_per_metre * since_anchor, self._max_tolerance)
         if math.hypot(bar_x - self._start[0], bar_y - self._start[1]) > tolerance:
-            return Status.SUCCESS  # a cross somewhere else on the track
+            return SUCCESS  # a cross somewhere else on the track
         self.write(keys.LAPS, self.read(keys.LAPS) + 1)
         self.write(keys.LAP_DISTANCE, distance)
         # Re-anchor: the sensor bar is on the start line now.
@@ -155,4 +162,4 @@ class LapCheck(LinebotBehaviour):
         )
         history.reanchor((x, y, heading), new)
         self.write(keys.POSE, new)
-        return Status.SUCCESS
+        return SUCCESS

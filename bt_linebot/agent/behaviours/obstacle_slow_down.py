@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, port, PortInformation, Status
 
 
 class ObstacleSlowDown(LinebotBehaviour):
@@ -62,4 +62,4 @@ class ObstacleSlowDown(LinebotBehaviour):
             self._seen_at = distance
         slowed = seen or distance - self._seen_at < self.p.hold_distance
         self.write(keys.SPEED_SCALE, self.p.factor if slowed else 1.0)
-        return Status.SUCCESS
+        return SUCCESS

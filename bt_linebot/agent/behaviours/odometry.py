@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status
+from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, PortInformation, Status
 
 
 class UpdateOdometry(LinebotBehaviour):
@@ -43,7 +43,7 @@ class UpdateOdometry(LinebotBehaviour):
         now = observation.time
         if last is None:
             self._last_time = now
-            return Status.SUCCESS
+            return SUCCESS
         dl = (left - last[0]) * self._per_count
         dr = (right - last[1]) * self._per_count
         ds = 0.5 * (dl + dr)
@@ -62,4 +62,4 @@ class UpdateOdometry(LinebotBehaviour):
         self._last_time = now
         if dt > 0:
             self.write(keys.SPEED, (ds / dt, dtheta / dt))
-        return Status.SUCCESS
+        return SUCCESS

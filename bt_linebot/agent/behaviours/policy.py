@@ -12,7 +12,7 @@ from typing import Any
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent import port_checks
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status
+from bt_linebot.agent.behaviours.base import FAILURE, RUNNING, LinebotBehaviour, PortInformation, Status
 from bt_linebot.agent.learned import ObservationArrays
 
 PolicyFunction = Callable[[dict[str, Any]], Any]
@@ -58,7 +58,7 @@ class Policy(LinebotBehaviour):
             self._arrays = ObservationArrays(observation)
         answer = self._policy(self._arrays(observation))
         if answer is None:
-            return Status.FAILURE
+            return FAILURE
         try:
             left, right = (float(v) for v in answer)
         except (TypeError, ValueError):
@@ -68,7 +68,7 @@ class Policy(LinebotBehaviour):
         if not (math.isfinite(left) and math.isfinite(right)):
             raise ValueError(f"{self.name}: {self.p.callable} returned non-finite commands ({left}, {right})")
         self.write(keys.COMMAND, (left, right))
-        return Status.RUNNING
+        return RUNNING
 
 
 _loaded: dict[str, PolicyFunction] = {}

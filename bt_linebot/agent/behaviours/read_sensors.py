@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, port, PortInformation, Status
 from bt_linebot.agent.ground_history import GroundHistory
 
 
@@ -45,4 +45,4 @@ class ReadSensors(LinebotBehaviour):
         self.write(keys.RANGES, observation.ranges)
         x, y, _ = self.read(keys.POSE)
         self._history.push(line, x, y, self.read(keys.DISTANCE))
-        return Status.SUCCESS
+        return SUCCESS

@@ -6,7 +6,7 @@ import math
 from typing import ClassVar
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import RUNNING, SUCCESS, LinebotBehaviour, port, PortInformation, Status
 from bt_linebot.agent.behaviours.rotation import RotationTracker
 
 
@@ -53,7 +53,7 @@ class RotateInPlace(LinebotBehaviour):
             self._rotation.update(heading)
         if self._rotation.reached(self._target, self.read(keys.SPEED)[1], self._tau):
             self.write(keys.COMMAND, (0.0, 0.0))
-            return Status.SUCCESS
+            return SUCCESS
         speed = self.p.speed if self._target >= 0 else -self.p.speed
         self.write(keys.COMMAND, (-speed, speed))
-        return Status.RUNNING
+        return RUNNING

@@ -6,7 +6,14 @@ import math
 from collections import deque
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
+from bt_linebot.agent.behaviours.base import (
+    SUCCESS,
+    LinebotBehaviour,
+    port,
+    PortInformation,
+    Status,
+    wrap_angle,
+)
 
 CELL = 0.05
 """Side (m) of the curve map's cells: about the sensor bar's width, finer than odometry's drift in a lap."""
@@ -170,7 +177,7 @@ class SpeedProfile(LinebotBehaviour):
             self._left_bar = distance
         factor = self._factor(x, y, heading, distance, turning or leaving)
         self.write(keys.SPEED_SCALE, self.read(keys.SPEED_SCALE) * factor)
-        return Status.SUCCESS
+        return SUCCESS
 
     def _factor(self, x: float, y: float, heading: float, distance: float, curving: bool) -> float:
         """The speed multiplier for this period (see the class)."""

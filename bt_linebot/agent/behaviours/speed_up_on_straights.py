@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, port, PortInformation, Status
 
 
 class SpeedUpOnStraights(LinebotBehaviour):
@@ -31,4 +31,4 @@ class SpeedUpOnStraights(LinebotBehaviour):
         quiet = self.read(keys.DISTANCE) - max(seen[0], seen[4])
         factor = self.p.straight_scale if quiet >= self.p.straight_distance else self.p.curve_scale
         self.write(keys.SPEED_SCALE, self.read(keys.SPEED_SCALE) * factor)
-        return Status.SUCCESS
+        return SUCCESS

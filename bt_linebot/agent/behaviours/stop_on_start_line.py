@@ -3,7 +3,15 @@
 from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import (
+    FAILURE,
+    RUNNING,
+    SUCCESS,
+    LinebotBehaviour,
+    port,
+    PortInformation,
+    Status,
+)
 
 
 class StopOnStartLine(LinebotBehaviour):
@@ -43,7 +51,7 @@ class StopOnStartLine(LinebotBehaviour):
         """Drive on to the line, then stop."""
         total = self.p.laps_total
         if total < 0 or self.read(keys.LAPS) < total:
-            return Status.FAILURE
+            return FAILURE
         v = self.read(keys.SPEED)[0]
         if not self._braking:
             travelled = self.read(keys.DISTANCE) - self.read(keys.LAP_DISTANCE)
@@ -52,10 +60,10 @@ class StopOnStartLine(LinebotBehaviour):
                 left, right = self.read(keys.COMMAND)
                 mean = max(0.5 * (left + right), self.p.min_command)
                 self.write(keys.COMMAND, (mean, mean))
-                return Status.RUNNING
+                return RUNNING
             self._braking = True
         self.write(keys.COMMAND, (0.0, 0.0))
         if abs(v) < self.p.rest_speed:
             self.write(keys.DONE, True)
-            return Status.SUCCESS
-        return Status.RUNNING
+            return SUCCESS
+        return RUNNING

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import FAILURE, RUNNING, LinebotBehaviour, port, PortInformation, Status
 from bt_linebot.agent.ground_history import CENTRE, LEFTMOST, RIGHTMOST
 
 
@@ -87,7 +87,7 @@ class TightCurveRecovery(LinebotBehaviour):
         """Turn toward the side the line was last seen on, or fail."""
         if True in self.read(keys.LINE):
             self._side = 0
-            return Status.FAILURE
+            return FAILURE
         if not self._side:
             history = self.read(keys.GROUND_HISTORY)
             left, right = history.outer_weights(
@@ -95,7 +95,7 @@ class TightCurveRecovery(LinebotBehaviour):
             )
             heavy = max(left, right)
             if heavy < self.p.min_weight or heavy < self.p.dominance * min(left, right):
-                return Status.FAILURE  # no curve, or no clear side: hold the heading instead
+                return FAILURE  # no curve, or no clear side: hold the heading instead
             side = -1 if left > right else 1
             if self.p.settled_distance > 0.0:
                 seen = history.last_seen
@@ -104,10 +104,10 @@ class TightCurveRecovery(LinebotBehaviour):
                     max(seen[LEFTMOST + 1], seen[CENTRE], seen[RIGHTMOST - 1]) - outer
                     >= self.p.settled_distance
                 ):
-                    return Status.FAILURE  # driven on past that side's detections: the line ended
+                    return FAILURE  # driven on past that side's detections: the line ended
             self._side = side
         error = self._side * self.p.outer_weight * self.p.gain
         turn = self.p.kp * error
         base = self.p.base_speed
         self.write(keys.COMMAND, (base + turn, base - turn))
-        return Status.RUNNING
+        return RUNNING

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent import port_checks
-from bt_linebot.agent.behaviours.base import PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import FAILURE, SUCCESS, port, PortInformation, Status
 from bt_linebot.agent.behaviours.rotate_in_place import RotateInPlace
 
 
@@ -37,8 +37,8 @@ class TurnAround(RotateInPlace):
         turned = self.read(keys.TURNED)
         plan = self.p.laps_before_turn
         if turned >= len(plan) or self.read(keys.LAPS) < plan[turned]:
-            return Status.FAILURE
+            return FAILURE
         status = super().step()
-        if status is Status.SUCCESS:
+        if status is SUCCESS:
             self.write(keys.TURNED, turned + 1)
         return status

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, port, PortInformation, Status
 
 SIDES = ("left", "right")
 DEVICES = tuple(f"encoder {side}" for side in SIDES)
@@ -84,7 +84,7 @@ class EncoderHealth(LinebotBehaviour):
         if self._last_time is None:
             self._last_time = now
             self._raw = [raw[0], raw[1]]
-            return Status.SUCCESS
+            return SUCCESS
         dt = now - self._last_time
         self._last_time = now
         commands = self.read(keys.OUTPUT)
@@ -120,7 +120,7 @@ class EncoderHealth(LinebotBehaviour):
         self._raw = [raw[0], raw[1]]
         if out[0] != raw[0] or out[1] != raw[1]:
             self.write(keys.OBSERVATION, observation._replace(encoders=(out[0], out[1])))
-        return Status.SUCCESS
+        return SUCCESS
 
     def _still_travel_signed(self, side: int) -> float:
         """The travel (counts) since the count stopped, signed by the wheel's current direction."""

@@ -6,7 +6,7 @@ import math
 from typing import TYPE_CHECKING
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, port, PortInformation, Status
 
 if TYPE_CHECKING:
     from bt_linebot.agent.health_belief import HealthBelief
@@ -177,7 +177,7 @@ class LineSensorHealth(LinebotBehaviour):
         line = self._repaired(raw, d)
         if line != raw:
             self.write(keys.OBSERVATION, observation._replace(line=line))
-        return Status.SUCCESS
+        return SUCCESS
 
     def _convict(self, i: int, value: int, health: HealthBelief, time: float) -> None:
         self._masked[i] = True

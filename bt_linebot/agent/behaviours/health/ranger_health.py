@@ -5,7 +5,14 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
+from bt_linebot.agent.behaviours.base import (
+    SUCCESS,
+    LinebotBehaviour,
+    port,
+    PortInformation,
+    Status,
+    wrap_angle,
+)
 
 FRONT = 1
 NAMES = ("left", "front", "right")
@@ -166,4 +173,4 @@ class RangerHealth(LinebotBehaviour):
         ranges = (out[0], out[1], out[2])
         if ranges != raw:
             self.write(keys.OBSERVATION, observation._replace(ranges=ranges))
-        return Status.SUCCESS
+        return SUCCESS

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, port, PortInformation, Status
 
 SIDES = ("left", "right")
 
@@ -136,7 +136,7 @@ class WheelSlipHealth(LinebotBehaviour):
         if self._raw is None:
             self._raw = (raw[0], raw[1])
             self._out = [float(raw[0]), float(raw[1])]
-            return Status.SUCCESS
+            return SUCCESS
         dl = (raw[0] - self._raw[0]) * self._per_count
         dr = (raw[1] - self._raw[1]) * self._per_count
         self._raw = (raw[0], raw[1])
@@ -153,7 +153,7 @@ class WheelSlipHealth(LinebotBehaviour):
         if self._slip[0] or self._slip[1]:
             encoders = (math.floor(self._out[0] + 1e-9), math.floor(self._out[1] + 1e-9))
             self.write(keys.OBSERVATION, observation._replace(encoders=encoders))
-        return Status.SUCCESS
+        return SUCCESS
 
     def _add_reading(self) -> None:
         self._readings.append((self._distance, self._heading))

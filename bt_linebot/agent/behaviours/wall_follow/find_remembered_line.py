@@ -5,7 +5,15 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
+from bt_linebot.agent.behaviours.base import (
+    FAILURE,
+    SUCCESS,
+    LinebotBehaviour,
+    port,
+    PortInformation,
+    Status,
+    wrap_angle,
+)
 
 _STRAIGHT = 1e-3
 """Curvature (1/m) under which the remembered line is taken as straight (radius over 1 km)."""
@@ -229,11 +237,11 @@ class FindRememberedLine(LinebotBehaviour):
             self._last_left = None
             self.write(keys.OBSTACLE_LINE_HEADING, self.read(keys.OBSTACLE_MET)[2])
             self.write(keys.OBSTACLE_GAP, True)
-            return Status.SUCCESS
+            return SUCCESS
         if self.read(keys.OBSTACLE_CORNERS) < self.p.min_corners or not lit:
             # Kept across ticks (not in initialise: a failing condition is re-initialised every tick).
             self._seen_since = None
-            return Status.FAILURE
+            return FAILURE
         met, curvature = self.read(keys.OBSTACLE_MET), self.read(keys.OBSTACLE_CURVATURE)
         along, off, direction = match_line(bar, met, curvature, self.p.bend)
         _, measured_off, measured = match_line(bar, met, curvature)
@@ -253,7 +261,7 @@ class FindRememberedLine(LinebotBehaviour):
             or not self._crossing[0] <= clockwise <= steepest
         ):
             self._seen_since = None
-            return Status.FAILURE
+            return FAILURE
         distance = self.read(keys.DISTANCE)
         if self._seen_since is None:
             self._seen_since = distance
@@ -268,5 +276,5 @@ class FindRememberedLine(LinebotBehaviour):
                 measured if measured_off <= self.p.tolerance else heading - 0.5 * math.pi,
             )
             self.write(keys.OBSTACLE_GAP, False)
-            return Status.SUCCESS
-        return Status.FAILURE
+            return SUCCESS
+        return FAILURE

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import FAILURE, RUNNING, LinebotBehaviour, port, PortInformation, Status
 from bt_linebot.agent.behaviours.rotation import RotationTracker
 
 
@@ -75,14 +75,14 @@ class FollowWall(LinebotBehaviour):
         speed = self.p.speed
         if left >= self.p.lost_range:
             if not self._too_close:
-                return Status.FAILURE
+                return FAILURE
             return self._clear(speed)
         self._too_close = left < self.p.back_off
         self._clearing.reset()
         self.write(keys.OBSTACLE_WALL_SEEN, True)
         if front < self.p.front_min or self._too_close:
             self.write(keys.COMMAND, (speed, -speed))
-            return Status.RUNNING
+            return RUNNING
         if left > self.p.max_distance:
             error = left - self.p.max_distance
         elif left < self.p.min_distance:
@@ -91,7 +91,7 @@ class FollowWall(LinebotBehaviour):
             error = 0
         turn = self.p.kp * error
         self.write(keys.COMMAND, (speed - turn, speed + turn))
-        return Status.RUNNING
+        return RUNNING
 
     def _clear(self, speed: float) -> Status:
         """A too-near wall was lost: turn right on the spot until its corner is beside the robot."""
@@ -103,6 +103,6 @@ class FollowWall(LinebotBehaviour):
         if self._clearing.reached(self._clear_turn, self.read(keys.SPEED)[1], self._tau):
             self._too_close = False
             self._clearing.reset()
-            return Status.FAILURE
+            return FAILURE
         self.write(keys.COMMAND, (speed, -speed))
-        return Status.RUNNING
+        return RUNNING

@@ -5,7 +5,15 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port, wrap_angle
+from bt_linebot.agent.behaviours.base import (
+    RUNNING,
+    SUCCESS,
+    LinebotBehaviour,
+    port,
+    PortInformation,
+    Status,
+    wrap_angle,
+)
 from bt_linebot.agent.behaviours.rotation import RotationTracker
 
 
@@ -182,7 +190,7 @@ class RejoinLine(LinebotBehaviour):
         self.write(keys.OBSTACLE_ACTIVE, False)
         if self.p.near_gaps:
             self.read(keys.GROUND_HISTORY).forget_readings()
-        return Status.SUCCESS
+        return SUCCESS
 
     def step(self) -> Status:
         """Forward watching the line, then turn onto it."""
@@ -195,7 +203,7 @@ class RejoinLine(LinebotBehaviour):
             v = self.read(keys.SPEED)[0]
             if distance + max(v, 0.0) * self._tau < self._goal:
                 self.write(keys.COMMAND, (speed, speed))
-                return Status.RUNNING
+                return RUNNING
             turn = self.crossing_turn(distance)
             if turn is None:
                 return self._done()
@@ -230,6 +238,6 @@ class RejoinLine(LinebotBehaviour):
             if turned <= self._back_to:
                 return self._done()
             self.write(keys.COMMAND, (self._sign * speed, -self._sign * speed))
-            return Status.RUNNING
+            return RUNNING
         self.write(keys.COMMAND, (-self._sign * speed, self._sign * speed))
-        return Status.RUNNING
+        return RUNNING

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.base import RUNNING, LinebotBehaviour, port, PortInformation, Status
 from bt_linebot.agent.behaviours.rotation import RotationTracker
 
 
@@ -66,7 +66,7 @@ class TurnCorner(LinebotBehaviour):
             v = self.read(keys.SPEED)[0]
             if distance + max(v, 0.0) * self._tau < self._goal:
                 self.write(keys.COMMAND, (speed, speed))
-                return Status.RUNNING
+                return RUNNING
             self._turning = True
             self._rotation.start(self.read(keys.POSE)[2])
             self.write(keys.OBSTACLE_CORNERS, self.read(keys.OBSTACLE_CORNERS) + 1)
@@ -77,6 +77,6 @@ class TurnCorner(LinebotBehaviour):
             # A whole turn and still no wall: the corner was blind, go on a little and turn again.
             self._start_forward(distance, blind=True)
             self.write(keys.COMMAND, (speed, speed))
-            return Status.RUNNING
+            return RUNNING
         self.write(keys.COMMAND, (-speed, speed))
-        return Status.RUNNING
+        return RUNNING
