@@ -94,12 +94,11 @@ class EncoderHealth(LinebotBehaviour):
         decay = math.exp(-dt / self._tau) if self._tau > 0 else 0.0
         for k in (0, 1):
             travel = self._model_travel(k, commands[k], dt, decay)
-            device = DEVICES[k]
             if deltas[k]:
                 if self._dead[k]:
                     self._dead[k] = False
                     self._offset[k] = int(self._estimate[k]) - self._raw[k]
-                    health.clear(device, now)
+                    health.clear(DEVICES[k], now)
                 self._still_travel[k] = 0.0
                 self._other_counts[k] = 0
             else:
@@ -113,7 +112,7 @@ class EncoderHealth(LinebotBehaviour):
                     self._dead[k] = True
                     # Count the travel since the count stopped, then go on from the model.
                     self._estimate[k] = raw[k] + self._offset[k] + self._still_travel_signed(k)
-                    health.believe(device, f"{device} dead", now)
+                    health.believe(DEVICES[k], f"{DEVICES[k]} dead", now)
                 elif self._dead[k]:
                     self._estimate[k] += travel / self._per_count
             out[k] = math.floor(self._estimate[k]) if self._dead[k] else raw[k] + self._offset[k]

@@ -6,39 +6,14 @@ import math
 from typing import TYPE_CHECKING
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, port, PortInformation, Status
+from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.health.line_readings import CENTRE, INNER, ONE_LINE, SENSORS
+from bt_linebot.agent.behaviours.health.line_readings import INNER_SET as _INNER_SET
+from bt_linebot.agent.behaviours.health.line_readings import lit_set as _lit
 
 if TYPE_CHECKING:
     from bt_linebot.agent.health_belief import HealthBelief
-
-SENSORS = 5
-CENTRE = 2
-INNER = (1, 2, 3)
-
-ONE_LINE: frozenset[frozenset[int]] = frozenset(
-    frozenset(s) for s in ((), (0,), (1,), (2,), (3,), (4,), (1, 2), (2, 3))
-)
-"""The lit sets one 2 cm line can make under the bar: one element, or two inner neighbours.
-
-Inner neighbours are 12 mm apart, so a 2 cm line lights both when it lies between them; an outer
-element is 24 mm from its neighbour, with a 4 mm band between where neither sees a line, so one line
-never lights an outer element together with another.
-"""
-
-
-_INNER_SET = frozenset(INNER)
-
-# The lit set of each reading while no element is masked (the usual case), looked up, not built.
-_LIT: dict[tuple[bool, ...], frozenset[int]] = {}
-
-
-def _lit(bits: tuple[bool, ...], masked: list[bool]) -> frozenset[int]:
-    if True not in masked:
-        found = _LIT.get(bits)
-        if found is None:
-            found = _LIT[bits] = frozenset(i for i in range(SENSORS) if bits[i])
-        return found
-    return frozenset(i for i in range(SENSORS) if bits[i] and not masked[i])
+    from bt_linebot.sim.observation import Observation
 
 
 class LineSensorHealth(LinebotBehaviour):
@@ -152,6 +127,11 @@ class LineSensorHealth(LinebotBehaviour):
         observation = self.read(keys.OBSERVATION)
         raw = observation.line
         d = self.read(keys.DISTANCE)
+        if raw == self._prev and True not in self._masked and self.fast_path:
+            lit = _lit(raw, self._masked)
+            if lit in ONE_LINE:
+                self._steady(raw, lit, d, observation.time)
+                return self._publish(observation, raw, d)
         health = self.read(keys.HEALTH)
         if self._prev is None:
             self._prev = raw
@@ -174,10 +154,34 @@ class LineSensorHealth(LinebotBehaviour):
         following = not self.read(keys.OBSTACLE_ACTIVE)
         self._stuck_lit(raw, d, health, observation.time, moved and following)
         self._stuck_dark(raw, d, health, observation.time, following)
+        return self._publish(observation, raw, d)
+
+    def _publish(self, observation: Observation, raw: tuple[bool, ...], d: float) -> Status:
         line = self._repaired(raw, d)
         if line != raw:
             self.write(keys.OBSERVATION, observation._replace(line=line))
         return SUCCESS
+
+    fast_path = True
+    """Take :meth:`_steady` when it applies (the tests compare it with the full rules, tick by tick)."""
+
+    def _steady(self, raw: tuple[bool, ...], lit: frozenset[int], d: float, time: float) -> None:
+        """The full rules' tick on last tick's reading, one line's, nothing masked (nine ticks in ten).
+
+        One line's reading has no odd element lit, no inner element with both neighbours lit, no
+        bar; the same as last tick's, it crossed no element. Only the bookkeeping moves: where the
+        reading was last seen, how long it has been stable, and a lost line may convict.
+        """
+        self._prev_distance = d
+        if True in self._bar_end:
+            self._bar_end = [False] * SENSORS
+        if lit:
+            self._last_at = d
+            self._run += 1
+            if self._run == 2 and lit != self._stable:
+                self._stable_before, self._stable = self._stable, lit
+        elif not self.read(keys.OBSTACLE_ACTIVE):
+            self._drifted_out_unseen(raw, self.read(keys.HEALTH), time)
 
     def _convict(self, i: int, value: int, health: HealthBelief, time: float) -> None:
         self._masked[i] = True
@@ -215,6 +219,11 @@ class LineSensorHealth(LinebotBehaviour):
         lit = _lit(raw, masked)
         changed_at = self._changed_at
         fresh = self.p.min_lit_distance
+        last = self._last
+        # The line seen just before, somewhere else: the ends of both readings (once, not per element).
+        near = bool(lit) and bool(last) and d - self._last_at <= self.p.cross_distance
+        if near:
+            lit_low, lit_high, last_low, last_high = min(lit), max(lit), min(last), max(last)
         for i in INNER:
             if raw[i] or masked[i]:
                 self._both_sides[i] = False
@@ -227,9 +236,9 @@ class LineSensorHealth(LinebotBehaviour):
                 and d - changed_at[i + 1] < fresh
             )
             crossed = False
-            if lit and self._last and d - self._last_at <= self.p.cross_distance:
-                left_then_right = max(self._last) == i - 1 and min(lit) == i + 1
-                right_then_left = min(self._last) == i + 1 and max(lit) == i - 1
+            if near:
+                left_then_right = last_high == i - 1 and lit_low == i + 1
+                right_then_left = last_low == i + 1 and lit_high == i - 1
                 crossed = left_then_right or right_then_left
             arrived = both_sides and not self._both_sides[i]  # one event per bar passing
             self._both_sides[i] = both_sides
@@ -237,7 +246,8 @@ class LineSensorHealth(LinebotBehaviour):
                 self._dark_evidence[i] += 1
                 if self._dark_evidence[i] >= self.p.dark_events:
                     self._convict(i, 0, health, time)
-        self._bar_end = [False] * SENSORS
+        if True in self._bar_end:
+            self._bar_end = [False] * SENSORS
         bar = _INNER_SET <= lit
         for i, other in ((0, 4), (4, 0)):
             if bar:

@@ -89,6 +89,9 @@ class RangerHealth(LinebotBehaviour):
         self._min_cm = round(robot.ranger_min * 100)
         self._max_cm = round(robot.ranger_max * 100)
         self._stuck_turn = math.radians(self.p.stuck_turn)
+        # Nothing in sight on any ranger: the usual reading, which no rule acts on (see _steady).
+        quiet = self._max_cm > self.p.blind_side and self._max_cm > self._min_cm
+        self._nothing_seen = (self._max_cm,) * 3 if quiet else None
         self.reset_state()
 
     def reset_state(self) -> None:
@@ -102,6 +105,20 @@ class RangerHealth(LinebotBehaviour):
         self._untrusted = False
         self._heading: float | None = None
 
+    fast_path = True
+    """Take :meth:`_steady` when it applies (the tests compare it with the full rules, tick by tick)."""
+
+    def _steady(self, heading: float, d: float) -> None:
+        """The full rules' tick on last tick's readings, all at the maximum, nothing masked.
+
+        A reading at the maximum is never stuck, a silent front is blind only with a side that sees
+        something, and nothing is changed to publish: only the heading and the travel move.
+        """
+        self._heading = heading
+        if self.read(keys.OBSTACLE_ACTIVE):
+            since = self._since_following
+            since[0] = since[1] = since[2] = d
+
     def _word(self, cm: int) -> str:
         return "min" if cm == self._min_cm else ("max" if cm == self._max_cm else str(cm))
 
@@ -111,9 +128,15 @@ class RangerHealth(LinebotBehaviour):
         raw = observation.ranges
         d = self.read(keys.DISTANCE)
         heading = self.read(keys.POSE)[2]
+        if raw == self._nothing_seen and self.fast_path and True not in self._masked:
+            value = self._value
+            if value[0] == raw[0] and value[1] == raw[1] and value[2] == raw[2]:
+                self._steady(heading, d)
+                return SUCCESS
         health = self.read(keys.HEALTH)
-        turn = 0.0 if self._heading is None else abs(wrap_angle(heading - self._heading))
+        last_heading = self._heading
         self._heading = heading
+        turn = -1.0  # measured when a reading that can be stuck by turning needs it (rarely)
         max_cm = self._max_cm
         following = not self.read(keys.OBSTACLE_ACTIVE)
         for k in range(3):
@@ -134,9 +157,11 @@ class RangerHealth(LinebotBehaviour):
                     self._masked[k] = False
                     health.clear(f"ranger[{k}]", observation.time)
                 continue
-            self._turned[k] += turn
             if self._masked[k] or raw[k] >= max_cm:
-                continue
+                continue  # (its turn is not needed: it restarts from 0 when the reading changes)
+            if turn < 0.0:
+                turn = 0.0 if last_heading is None else abs(wrap_angle(heading - last_heading))
+            self._turned[k] += turn
             travelled = k == FRONT and d - self._since_distance[k] >= self.p.stuck_travel
             # A reading at the minimum saturates (anything nearer reads the same), so turning beside
             # a wall that close does not contradict it: only a reading in range can be stuck by turning.
@@ -149,7 +174,12 @@ class RangerHealth(LinebotBehaviour):
             if turned or travelled or touching:
                 self._masked[k] = True
                 health.believe(f"ranger[{k}]", f"ranger[{k}] stuck {self._word(raw[k])}", observation.time)
-        out = [max_cm if self._masked[k] else raw[k] for k in range(3)]
+        masked = self._masked
+        out = [
+            max_cm if masked[0] else raw[0],
+            max_cm if masked[1] else raw[1],
+            max_cm if masked[2] else raw[2],
+        ]
         if self._untrusted and not self._masked[FRONT]:
             out[FRONT] = max_cm
         side = min(out[0], out[2])
@@ -163,7 +193,10 @@ class RangerHealth(LinebotBehaviour):
         touching = (
             (self._masked[FRONT] or not self._has_changed[FRONT])
             and following
-            and any(out[k] <= self._min_cm and self._has_changed[k] for k in (0, 2))
+            and (
+                (out[0] <= self._min_cm and self._has_changed[0])
+                or (out[2] <= self._min_cm and self._has_changed[2])
+            )
         )
         if out[FRONT] >= max_cm and (both or touching):
             out[FRONT] = side

@@ -148,8 +148,9 @@ class WheelSlipHealth(LinebotBehaviour):
         else:
             self._end_stretch(observation.time)
         self._path.append((dl, dr))
-        for k, d in ((0, dl), (1, dr)):
-            self._out[k] += d / self._per_count * (1.0 - self._slip[k])
+        out, slip, per_count = self._out, self._slip, self._per_count
+        out[0] += dl / per_count * (1.0 - slip[0])
+        out[1] += dr / per_count * (1.0 - slip[1])
         if self._slip[0] or self._slip[1]:
             encoders = (math.floor(self._out[0] + 1e-9), math.floor(self._out[1] + 1e-9))
             self.write(keys.OBSERVATION, observation._replace(encoders=encoders))
