@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, PortInformation, Status, port
@@ -13,7 +13,6 @@ from bt_linebot.agent.behaviours.health.line_readings import lit_set as _lit
 
 if TYPE_CHECKING:
     from bt_linebot.agent.health_belief import HealthBelief
-    from bt_linebot.sim.observation import Observation
 
 
 class LineSensorHealth(LinebotBehaviour):
@@ -156,7 +155,8 @@ class LineSensorHealth(LinebotBehaviour):
         self._stuck_dark(raw, d, health, observation.time, following)
         return self._publish(observation, raw, d)
 
-    def _publish(self, observation: Observation, raw: tuple[bool, ...], d: float) -> Status:
+    def _publish(self, observation: Any, raw: tuple[bool, ...], d: float) -> Status:
+        """Write the repaired reading back into the observation (only when it differs)."""
         line = self._repaired(raw, d)
         if line != raw:
             self.write(keys.OBSERVATION, observation._replace(line=line))
