@@ -3,17 +3,10 @@
 from __future__ import annotations
 
 import math
-from collections import deque
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import (
-    SUCCESS,
-    LinebotBehaviour,
-    port,
-    PortInformation,
-    Status,
-    wrap_angle,
-)
+from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.heading_history import HeadingHistory
 
 CELL = 0.05
 """Side (m) of the curve map's cells: about the sensor bar's width, finer than odometry's drift in a lap."""
@@ -119,26 +112,21 @@ class SpeedProfile(LinebotBehaviour):
         """Cell -> sharpest curvature (1/m) remembered there."""
         self.visited: set[tuple[int, int]] = set()
         """Cells the axle has driven through."""
-        self._turns: deque[tuple[float, float]] = deque()
-        self._turn_sum = 0.0
-        self._last: tuple[float, float, int] | None = None
+        self._headings = HeadingHistory()
+        self._laps = 0
         self._cell: tuple[int, int] | None = None
         self._left_bar = -math.inf
 
     def _curvature_now(self, distance: float, heading: float, laps: int) -> float:
         """Heading change over the last ``window`` metres of travel, per metre (0 until measured)."""
-        last = self._last
-        self._last = (distance, heading, laps)
-        if last is None or last[2] != laps:
-            return 0.0  # the lap check just re-anchored the heading: no turn to measure
-        turns = self._turns
-        turn = wrap_angle(heading - last[1])
-        turns.append((distance, turn))
-        self._turn_sum += turn
-        horizon = distance - self.p.window
-        while turns and turns[0][0] < horizon:
-            self._turn_sum -= turns.popleft()[1]
-        return abs(self._turn_sum) / self.p.window
+        headings = self._headings
+        if not headings or laps != self._laps:
+            self._laps = laps
+            headings.rebase(distance, heading)  # the lap check re-anchored the heading: no turn
+            return 0.0
+        headings.add(distance, heading)
+        headings.trim(self.p.window)
+        return abs(headings.turn()[0]) / self.p.window
 
     def step(self) -> Status:
         """Learn this place, look ahead, and scale the speed for this period."""
@@ -164,8 +152,7 @@ class SpeedProfile(LinebotBehaviour):
         )
         if not recording:
             # The detour's and the turn-around's turns are not the line's: keep them out of the window.
-            self._turns.clear()
-            self._turn_sum = 0.0
+            self._headings.restart()
         elif turning:
             sharpness = max(kappa, self.p.curvature)
             curves = self.curves

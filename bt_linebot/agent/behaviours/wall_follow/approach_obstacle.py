@@ -3,21 +3,16 @@
 from __future__ import annotations
 
 import math
-from collections import deque
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.heading_history import HeadingHistory
 
 _SAMPLE_SPACING = 0.01
 """Travel (m) between two samples of the heading history: fine enough for a 10 cm window."""
 _MAX_STEP_RATE = 15.0
 """Heading change per metre (rad/m) between two samples beyond which the robot was not following a
 line (a rotation on the spot, a turn-around): the history before it says nothing of the line."""
-
-
-def _wrap(angle: float) -> float:
-    """The angle in [-pi, pi)."""
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
 class ApproachObstacle(LinebotBehaviour):
@@ -107,7 +102,7 @@ class ApproachObstacle(LinebotBehaviour):
         """Nothing close yet, no heading history."""
         self._close_since: float | None = None
         # (distance, unwrapped heading) samples; long enough for the largest window allowed.
-        self._history: deque[tuple[float, float]] = deque(maxlen=int(1.0 / _SAMPLE_SPACING) + 2)
+        self._history = HeadingHistory(maxlen=int(1.0 / _SAMPLE_SPACING) + 2)
         self.initialise()
 
     def initialise(self) -> None:
@@ -119,12 +114,11 @@ class ApproachObstacle(LinebotBehaviour):
     def _sample(self, distance: float, heading: float) -> None:
         """Add a heading sample once the robot has moved on a centimetre; drop a broken history."""
         history = self._history
-        if not history:
-            history.append((distance, heading))
+        if history.last is None:
+            history.add(distance, heading)
             return
-        last_distance, last_heading = history[-1]
-        travelled = distance - last_distance
-        turned = _wrap(heading - last_heading)
+        travelled = distance - history.last[0]
+        turned = history.turn_to(heading)
         if (
             travelled < 0.0
             or travelled > 5.0 * _SAMPLE_SPACING
@@ -132,27 +126,18 @@ class ApproachObstacle(LinebotBehaviour):
         ):
             # Not ticked for a while (another behaviour drove), backing, or turning on the spot.
             history.clear()
-            history.append((distance, heading))
+            history.add(distance, heading)
             return
         if travelled >= _SAMPLE_SPACING:
-            history.append((distance, last_heading + turned))
+            history.add(distance, heading)
 
     def curvature(self) -> float:
         """The curvature (1/m) of the path over the last ``curvature_window`` metres; 0 if too short."""
-        history = self._history
-        if len(history) < 2:
-            return 0.0
-        end_distance, end_heading = history[-1]
-        start_distance, start_heading = history[-1]
-        for sample in reversed(history):
-            start_distance, start_heading = sample
-            if end_distance - start_distance >= self.p.curvature_window:
-                break
-        span = end_distance - start_distance
+        turned, span = self._history.turn_over(self.p.curvature_window)
         if span < 0.5 * self.p.curvature_window:
             return 0.0
         limit = self.p.max_curvature
-        return max(-limit, min(limit, (end_heading - start_heading) / span))
+        return max(-limit, min(limit, turned / span))
 
     def _is_close(self, ranges: tuple[int, int, int]) -> bool:
         """Whether the front ranger, or a side ranger on the inside of the curve, reads an obstacle close."""
