@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 from bt_linebot.agent import vocabulary as vocab
 from bt_linebot.agent.control_attributes import control_attribute, parallel_success_count
+from bt_linebot.agent.node_names import naming_problems
 from bt_linebot.agent.port_values import KEY, convert, type_name
 from bt_linebot.agent.tree_spec import MainPort, NodeSpec, Ref, keys_used, subtree_model_ports
 from bt_linebot.agent.xml_reader import MAX_DEPTH, Document
@@ -201,11 +202,8 @@ class Rules:
         return spec
 
     def _check_common(self, element: ET.Element) -> None:
-        name = element.attrib.get("name")
-        if name is not None and not name.strip():
-            self.error(element, f'name="{name}" is empty' + (" (only blanks)" if name else ""))
-        elif name is not None and "." in name:
-            self.error(element, f"name=\"{name}\" contains '.', which py_trees uses to join parent names")
+        for problem in naming_problems(element.attrib):
+            self.error(element, problem)
         for attribute in element.attrib:
             if attribute in vocab.UNSUPPORTED_ATTRIBUTES:
                 self.error(

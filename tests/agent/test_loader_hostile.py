@@ -219,6 +219,19 @@ def test_a_blank_name_is_quoted_as_written() -> None:
     assert diagnostics(tree('<FollowLine name=""/>')) == ['t.xml:3:1: error: name="" is empty']
 
 
+def test_a_name_with_a_line_break_or_a_control_character_is_refused_and_shown_escaped() -> None:
+    assert diagnostics(tree('<FollowLine name="left\u2028right"/>')) == [
+        't.xml:3:1: error: name="left\\u2028right" contains U+2028 (line separator): '
+        "a name is drawn on one line (the tree, the logs, the diagnostics)"
+    ]
+    assert diagnostics(tree('<FollowLine name="a&#13;b"/>')) == [
+        't.xml:3:1: error: name="a\\u000db" contains U+000D (a control character): '
+        "a name is drawn on one line (the tree, the logs, the diagnostics)"
+    ]
+    root = load_tree_from_string(tree('<FollowLine name="caf\u00e9 \u2192 ok"/>'), source="t.xml")
+    assert root.name == "caf\u00e9 \u2192 ok"  # any printable character is fine
+
+
 # ------------------------------------------------------------------------------------ stray text
 @pytest.mark.parametrize(
     ("body", "where", "inside"),

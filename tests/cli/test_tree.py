@@ -96,6 +96,59 @@ def test_bad_tree_file_is_located(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert f"{bad}:3:" in err
 
 
+LINE_BREAKING = [
+    ("a\u2028b", "U+2028 (line separator)"),
+    ("a\u2029b", "U+2029 (paragraph separator)"),
+    ("a\x85b", "U+0085 (a control character)"),
+    ("a&#10;b", "U+000A (a control character)"),
+    ("a&#9;b", "U+0009 (a control character)"),
+    ("a\x9b31mb", "U+009B (a control character)"),
+]
+
+
+@pytest.mark.parametrize("fmt", ["unicode", "ascii", "dot"])  # the light path (text) and the built tree
+@pytest.mark.parametrize(("name", "what"), LINE_BREAKING)
+def test_a_name_that_breaks_the_line_is_located(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], fmt: str, name: str, what: str
+) -> None:
+    bad = tmp_path / "bad.xml"
+    bad.write_text(
+        '<root BTCPP_format="4" main_tree_to_execute="M">\n'
+        f'  <BehaviorTree ID="M">\n    <FollowLine name="{name}"/>\n  </BehaviorTree>\n</root>\n',
+        encoding="utf-8",
+    )
+    assert main(["tree", str(bad), "--format", fmt]) == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert (
+        err.startswith(f"{bad}:3:5: error: name=") and f"contains {what}: a name is drawn on one line" in err
+    )
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+
+
+def test_a_subtree_id_that_breaks_the_line_is_located_for_run_check_and_tree(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    bad = tmp_path / "bad.xml"
+    bad.write_text(
+        '<root BTCPP_format="4" main_tree_to_execute="M">\n'
+        '  <BehaviorTree ID="M">\n    <SubTree ID="W\u2028x"/>\n  </BehaviorTree>\n'
+        '  <BehaviorTree ID="W\u2028x">\n    <FollowLine name="f"/>\n  </BehaviorTree>\n</root>\n',
+        encoding="utf-8",
+    )
+    expected = f'{bad}:3:5: error: ID="W\\u2028x" contains U+2028 (line separator): '
+    challenge = str(REPO / "scenarios" / "challenge1.yaml")
+    for argv in (
+        ["tree", str(bad)],
+        ["tree", str(bad), "--format", "svg"],
+        ["check", challenge, "--tree", str(bad)],
+        ["run", challenge, "--tree", str(bad)],
+    ):
+        assert main(argv) == 2, argv
+        err = capsys.readouterr().err
+        assert err.startswith(expected) and "Traceback" not in err, argv
+
+
 def test_missing_tree_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["tree", str(tmp_path / "nope.xml")]) == 2
     assert "nope.xml" in capsys.readouterr().err
