@@ -37,10 +37,13 @@ def test_the_wheel_ships_the_trees_and_the_schema(wheel: Path) -> None:
     for name in shipped:
         assert f"bt_linebot/trees/{name}" in names
     assert "bt_linebot/scenario/scenario.schema.json" in names
+    assert "bt_linebot/agent/node_models.json" in names  # the light path of `bt-linebot tree`
     assert not any(name.startswith("trees/") for name in names)  # inside the package, not beside it
 
 
-def test_an_installed_bt_linebot_finds_its_default_tree(wheel: Path, tmp_path: Path) -> None:
+def test_an_installed_bt_linebot_finds_its_default_tree(
+    wheel: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     env_dir = tmp_path / "venv"
     # No pip of its own (ensurepip is most of a venv's cost): this environment's pip installs into it.
     venv.create(env_dir, with_pip=False)
@@ -77,3 +80,21 @@ def test_an_installed_bt_linebot_finds_its_default_tree(wheel: Path, tmp_path: P
     assert Path(where).is_relative_to(env_dir), where
     assert (Path(where).parent / "competition.xml").is_file()  # the other trees beside the default one
     assert json.loads(result.stdout)["passed"] is True
+    # `bt-linebot tree` draws the installed tree from the shipped node models, without py_trees.
+    code = (
+        "import sys\nfrom bt_linebot.cli import main\n"
+        f"status = main(['tree', {where!r}, '--format', 'unicode'])\n"
+        "print(status, 'py_trees' in sys.modules, file=sys.stderr)\n"
+    )
+    drawn = subprocess.run(
+        [str(python), "-c", code],
+        cwd=elsewhere,
+        env={**os.environ, "PYTHONPATH": deps},
+        capture_output=True,
+        text=True,
+    )
+    assert drawn.stderr.splitlines()[-1:] == ["0 False"], drawn.stderr
+    from bt_linebot.cli import main
+
+    assert main(["tree", str(REPO / "trees" / "seed_agent.xml"), "--format", "unicode"]) == 0
+    assert drawn.stdout == capsys.readouterr().out
