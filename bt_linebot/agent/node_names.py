@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import unicodedata
-
 _BREAKING = frozenset(("Cc", "Zl", "Zp"))
 """Unicode categories of the characters that break a line or control a terminal: control characters
 (tab, newline, C1 controls such as NEL), the line and paragraph separators."""
@@ -11,6 +9,8 @@ _BREAKING = frozenset(("Cc", "Zl", "Zp"))
 
 def shown(name: str) -> str:
     """``name`` with each line-breaking or control character written as ``\\uXXXX``, for one line."""
+    import unicodedata
+
     return "".join(f"\\u{ord(c):04x}" if unicodedata.category(c) in _BREAKING else c for c in name)
 
 
@@ -26,6 +26,10 @@ def naming_problems(attributes: dict[str, str]) -> list[str]:
 
 def _breaking(text: str) -> str | None:
     """The first line-breaking or control character of ``text``, described (None: there is none)."""
+    if text.isprintable():  # the usual name: no need for the Unicode database (start-up)
+        return None
+    import unicodedata
+
     for c in text:
         if unicodedata.category(c) in _BREAKING:
             return f"U+{ord(c):04X} ({unicodedata.name(c, 'a control character').lower()})"
