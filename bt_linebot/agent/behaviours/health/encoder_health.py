@@ -88,10 +88,23 @@ class EncoderHealth(LinebotBehaviour):
         dt = now - self._last_time
         self._last_time = now
         commands = self.read(keys.OUTPUT)
-        health = self.read(keys.HEALTH)
-        out = [raw[0], raw[1]]
         deltas = (raw[0] - self._raw[0], raw[1] - self._raw[1])
         decay = math.exp(-dt / self._tau) if self._tau > 0 else 0.0
+        if deltas[0] and deltas[1] and not (self._dead[0] or self._dead[1]):
+            # Both count (the usual period): only the model wheels move; the counts pass as they are.
+            self._model_travel(0, commands[0], dt, decay)
+            self._model_travel(1, commands[1], dt, decay)
+            self._still_travel[0] = self._still_travel[1] = 0.0
+            self._other_counts[0] = self._other_counts[1] = 0
+            self._raw = [raw[0], raw[1]]
+            offset = self._offset
+            if offset[0] or offset[1]:
+                self.write(
+                    keys.OBSERVATION, observation._replace(encoders=(raw[0] + offset[0], raw[1] + offset[1]))
+                )
+            return SUCCESS
+        health = self.read(keys.HEALTH)
+        out = [raw[0], raw[1]]
         for k in (0, 1):
             travel = self._model_travel(k, commands[k], dt, decay)
             if deltas[k]:
