@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 from py_trees.common import Status
 
@@ -58,3 +60,29 @@ def test_an_encoder_that_counts_again_is_healthy_and_goes_on_without_a_jump(boar
     after = feed(board, node, 1.0, (15, 1500))
     assert board[keys.HEALTH].labels() == []
     assert after[0] == pytest.approx(left + 15, abs=20)
+
+
+def test_a_dead_right_encoder_counts_its_own_wheel_s_model_travel(board, make_node):
+    # Left at command 80 counting, right at 40 dead: the right count is the right model wheel's travel
+    # (first order from rest: target * (t - tau * (1 - exp(-t / tau))), the model's exact response).
+    node = make_node("EncoderHealth", dead_distance="0.02", min_counts="20")
+    robot = DEFAULT_ROBOT
+    for k in range(101):
+        left, right = feed(board, node, 0.01 * k, (20 * k, 0), commands=(80.0, 40.0))
+        assert left == 20 * k  # the healthy one passes untouched
+    assert board[keys.HEALTH].labels() == ["encoder right dead"]
+    t, tau, target = 1.0, robot.motor_time_constant, 0.4 * robot.speed_at_100
+    assert right == pytest.approx(target * (t - tau * (1 - math.exp(-t / tau))) / PER_COUNT, abs=2)
+
+
+def test_after_a_recovery_the_counts_go_on_from_the_estimate_every_period(board, make_node):
+    node = make_node("EncoderHealth")
+    drive(board, node, 100, left_dead=True)
+    back = feed(board, node, 1.0, (15, 1500))  # counting again, from where it stopped
+    assert board[keys.HEALTH].history[-1] == (1.0, "encoder left", "")  # healthy again, then
+    for k in range(1, 20):  # both count: the left one's counts continue from the estimate
+        assert feed(board, node, 1.0 + 0.01 * k, (15 + 15 * k, 1500 + 15 * k)) == (
+            back[0] + 15 * k,
+            1500 + 15 * k,
+        )
+    assert back[0] > 1000  # the estimate, not the raw count (15)
