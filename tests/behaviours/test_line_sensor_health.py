@@ -70,6 +70,37 @@ def test_an_inner_element_stuck_at_0_is_crossed_unseen(board, make_node):
     assert feed(board, node, "00000") == bits("00100")
 
 
+def convict_centre_dark(board, node) -> None:
+    for reading in ("01000", "00000", "00010", "00000", "01000"):
+        feed(board, node, reading)
+    assert beliefs(board) == ["line_sensor[2] stuck 0"]
+
+
+def test_a_masked_centre_does_not_take_a_line_that_went_out_past_its_neighbour(board, make_node):
+    # Challenge 3, centre stuck at 0, at the right angle: the corner's paint lit the inner and
+    # outer right, then nothing. Inferred under the centre, the line had "passed the centre" since
+    # the outer right saw it, so tight-curve recovery (since_centre) forgot the corner: the robot
+    # crossed it straight and left the track.
+    node = make_node("LineSensorHealth")
+    convict_centre_dark(board, node)
+    for reading in ("00010",) * 3 + ("00011",) * 4:
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("00000")
+
+
+def test_a_masked_centre_does_not_take_the_line_from_one_flipped_bit(board, make_node):
+    # Challenge 4, centre stuck at 0, just after the left loop's corner: one flipped inner-right
+    # bit, inferred as the line under the centre for 3 cm, hid the corner from tight-curve recovery.
+    node = make_node("LineSensorHealth")
+    convict_centre_dark(board, node)
+    for reading in ("11000", "11000", "00000", "00010"):
+        feed(board, node, reading)
+    assert feed(board, node, "00000") == bits("00000")
+    feed(board, node, "00010")
+    feed(board, node, "00010")  # seen twice: the line, and it went on onto the centre
+    assert feed(board, node, "00000") == bits("00100")
+
+
 def test_an_outer_element_stuck_at_0_is_convicted_by_a_bar_and_lit_for_the_lap(board, make_node):
     node = make_node("LineSensorHealth", outer_dark_distance="0.3")
     for _ in range(100):
@@ -130,9 +161,36 @@ def test_a_masked_outer_element_sees_the_line_leaving_outward(board, make_node):
 def test_a_masked_outer_element_sees_a_sharp_corner_sweep_out(board, make_node):
     node = make_node("LineSensorHealth")
     convict_outer_left(board, node)
-    for reading in ("00100",) * 10 + ("01100",):
+    for reading in ("00100",) * 10 + ("01100",) * 5:  # the corner's paint, a line's width
         feed(board, node, reading)
     assert feed(board, node, "00000") == bits("10000")
+
+
+def convict_outer_right_lit(board, node) -> None:
+    for reading in ("00001",) * 10 + ("00101",) * 5:  # lit from the start, the line came later
+        feed(board, node, reading)
+    assert beliefs(board) == ["line_sensor[4] stuck 1"]
+
+
+def test_one_reading_on_the_neighbour_before_a_gap_is_no_sweep_out(board, make_node):
+    # Challenge 4, seed 4, outer right stuck at 1: the line under the centre stepped onto its right
+    # neighbour for one reading where the gap begins; taken as a sweep, the robot turned right
+    # into the gap, met the line again across and followed it back.
+    node = make_node("LineSensorHealth")
+    convict_outer_right_lit(board, node)
+    for reading in ("00101",) * 10 + ("00111",):
+        feed(board, node, reading)
+    assert feed(board, node, "00001") == bits("00000")
+
+
+def test_a_corner_whose_paint_lasts_a_little_over_cross_distance_is_swept_onto(board, make_node):
+    # Challenge 4, seed 1, outer right stuck at 1: the line had drifted right just before the right
+    # angle, so the pair lit for 2.2 cm (7 readings); read as a gap, the robot left the track.
+    node = make_node("LineSensorHealth")
+    convict_outer_right_lit(board, node)
+    for reading in ("00101",) * 10 + ("00111",) * 7:
+        feed(board, node, reading)
+    assert feed(board, node, "00001") == bits("00001")
 
 
 def test_a_masked_outer_element_does_not_follow_a_corner_the_other_way(board, make_node):

@@ -71,10 +71,13 @@ class LineSensorHealth(LinebotBehaviour):
     both sides; for an outer element, on the reading that ends a full bar passing, so the lap check
     sees all five within its window), and lit while no other sees the line
     within ``infer_distance`` of travel after its neighbour last did (the line passed from the
-    neighbour onto it; for an outer element, only when the line was moving outward: drifting out
-    to the neighbour alone, or sweeping onto it within ``cross_distance`` before it vanished, as
-    at a sharp corner, or when the paint last seen was wider than a line, reached this side and not
-    the far outer element (a sharp corner turning this way); a line that vanishes where it was,
+    neighbour onto it; for an inner element, only after a reading of its neighbours alone, seen
+    twice in a row: paint reaching farther went out that way, and one reading may be a flipped
+    bit; for an outer element, only when the line was moving outward: drifting out
+    to the neighbour alone, or sweeping onto it (seen there twice or more, for ``sweep_distance``
+    at most) within ``cross_distance`` before it vanished, as at a sharp corner, or when the paint
+    last seen was wider than a line, reached this side and not the far outer element (a sharp
+    corner turning this way); a line that vanishes where it was,
     in a gap, is not followed out; nor is a bit flipped in a gap, or two jumping over the middle: a
     sweep is readings that follow one another, step by step; once inferred, the line stays on the
     element through one stray reading). Only a convicted element is repaired: a healthy robot's
@@ -99,6 +102,13 @@ class LineSensorHealth(LinebotBehaviour):
         ),
         "cross_distance": port(
             float, 0.02, "Travel (m) within which the line passing an element counts.", low=0.0, high=0.2
+        ),
+        "sweep_distance": port(
+            float,
+            0.03,
+            "Travel (m) the line may stay on an outer element's neighbour and still sweep onto it.",
+            low=0.0,
+            high=0.2,
         ),
         "outer_dark_distance": port(
             float,
@@ -143,6 +153,7 @@ class LineSensorHealth(LinebotBehaviour):
         self._stable_before: frozenset[int] = frozenset()
         self._before: frozenset[int] = frozenset()
         self._before_at = -math.inf
+        self._before_since = -math.inf
         # A masked outer element inferred lit: until when (travel), and lit readings in a row since.
         self._onto_until = [-math.inf] * SENSORS
         self._onto_seen = [0] * SENSORS
@@ -263,7 +274,7 @@ class LineSensorHealth(LinebotBehaviour):
         if not lit and following:
             self._drifted_out_unseen(raw, health, time)
         if lit and lit != self._last:
-            self._before, self._before_at = self._last, self._last_at
+            self._before, self._before_at, self._before_since = self._last, self._last_at, self._last_since
             self._last_since = d
         if lit:
             self._last, self._last_at = lit, d
@@ -316,7 +327,16 @@ class LineSensorHealth(LinebotBehaviour):
                 continue
             if i in INNER:
                 bar = any(j < i for j in lit) and any(j > i for j in lit)
-                onto = not lit and recent and ((i - 1) in self._last or (i + 1) in self._last)
+                # Only from its neighbours alone (paint reaching past one, ``00011`` for the centre,
+                # went out that way), seen twice (once is likely a flipped bit): a line inferred
+                # here would hide where the line left the bar from tight-curve recovery.
+                onto = (
+                    not lit
+                    and recent
+                    and self._run >= 2
+                    and bool(self._last)
+                    and self._last <= {i - 1, i + 1}
+                )
             else:
                 inner = 1 if i == 0 else 3
                 bar = self._bar_end[i]  # the full bar's last reading: it went over this element too
@@ -340,9 +360,14 @@ class LineSensorHealth(LinebotBehaviour):
                     if i == 0
                     else sum(before) / len(before) < sum(last) / len(last)
                 )
-                # ... from a reading just before it: a bit flipped in a gap, after nothing, is no sweep.
+                # ... from a reading just before it: a bit flipped in a gap, after nothing, is no sweep;
+                # seen for sweep_distance at most, and twice at least unless the reading before was
+                # a brief step too (a corner's paint lights the pair for a line's width; one reading
+                # after the line stood still is the line's end in a gap, cut at a slant).
+                steady = self._run >= 2 or self._before_at - self._before_since <= self.p.cross_distance
                 swept = (
-                    self._last_at - self._last_since <= self.p.cross_distance
+                    steady
+                    and self._last_at - self._last_since <= self.p.sweep_distance
                     and self._last_since - self._before_at <= self.p.cross_distance
                 )
                 # ... on this element's side of the bar (a corner the other way lights the middle too).
