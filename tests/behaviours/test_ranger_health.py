@@ -102,6 +102,7 @@ def test_a_close_front_reading_during_the_obstacle_manoeuvre_is_believed(board, 
 
 def test_a_silent_front_between_two_close_sides_is_blind(board, make_node):
     node = make_node("RangerHealth", blind_side="25")
+    feed(board, node, (80, 80, 80))
     assert feed(board, node, (12, 80, 14)) == (12, 12, 14)  # the nearer side stands in for it
     assert beliefs(board) == ["ranger[1] stuck max"]
     advance(board, 0.01)
@@ -138,12 +139,29 @@ def test_a_side_touching_during_the_obstacle_manoeuvre_is_not_a_blind_front(boar
 
 def test_a_side_stuck_at_its_minimum_is_not_an_obstacle_touching(board, make_node):
     node = make_node("RangerHealth")
-    assert feed(board, node, (8, 80, 80)) == (8, 80, 80)
+    # Not believed (see below), so not an obstacle at the body's corner: the front is not blind.
+    assert feed(board, node, (8, 80, 80)) == (80, 80, 80)
     assert beliefs(board) == []
+
+
+def test_a_side_at_its_minimum_from_the_first_reading_is_not_believed(board, make_node):
+    # Challenge 1, left ranger stuck at its minimum: a side at the body's corner counts as close
+    # (ApproachObstacle's side_range), so the robot went round an obstacle that was not there at
+    # the start, spun beside the "wall" and never followed the line the side_travel rule needs.
+    node = make_node("RangerHealth", side_travel="0.5")
+    for _ in range(50):
+        assert feed(board, node, (8, 80, 80)) == (80, 80, 80)
+        advance(board, 0.01)
+    assert beliefs(board) == []
+    advance(board, 0.011)
+    assert feed(board, node, (8, 80, 80)) == (80, 80, 80)
+    assert beliefs(board) == ["ranger[0] stuck min"]
+    assert feed(board, node, (30, 80, 80)) == (30, 80, 80)  # it changed: believed again
 
 
 def test_a_side_at_its_minimum_for_half_a_metre_of_line_following_is_stuck(board, make_node):
     node = make_node("RangerHealth", side_travel="0.5")
+    feed(board, node, (80, 60, 80))  # the front has seen something: it is not blind
     feed(board, node, (8, 80, 80))
     for _ in range(49):
         advance(board, 0.01)

@@ -25,12 +25,13 @@ class RangerHealth(LinebotBehaviour):
     * **a side at its minimum for long**: a side ranger unchanged at its minimum for
       ``side_travel`` of line following (no box stays at the body's corner that long; travel going
       round an obstacle, beside its wall, does not count).
-    * **a close reading that was never approached**: while line following, a front ranger whose
-      very first reading is ``sudden_range`` cm or less (no scenario starts the robot against an
-      obstacle) is not believed until it changes, so a front ranger stuck at its minimum from the
-      start does not send the robot round an obstacle that is not there; driving ``stuck_travel``
-      forward with it unchanged then convicts it. (A jump to a close reading later is believed: an
-      obstacle met on a curve enters the beam from the side.)
+    * **a close reading that was never approached**: while line following, a ranger whose very
+      first reading is ``sudden_range`` cm or less (no scenario starts the robot against an
+      obstacle) is not believed until it changes, so a ranger stuck at its minimum from the start
+      does not send the robot round an obstacle that is not there (a side at its body's corner
+      counts as close, too); driving ``stuck_travel`` forward with the front unchanged, or
+      ``side_travel`` with a side unchanged at its minimum, then convicts it. (A jump to a close
+      reading later is believed: an obstacle met on a curve enters the beam from the side.)
     * **blind front**: the front ranger reading nothing (or masked) while both side rangers see
       something within ``blind_side`` cm (an obstacle square ahead), or — when the front is
       already believed stuck — while line following one side reads its minimum (an obstacle at the
@@ -59,7 +60,7 @@ class RangerHealth(LinebotBehaviour):
             high=2.0,
         ),
         "sudden_range": port(
-            int, 15, "Front range (cm) not believed when it appears from nothing.", low=0, high=100
+            int, 15, "Range (cm) not believed when a ranger reads it first (from nothing).", low=0, high=100
         ),
         "side_travel": port(
             float,
@@ -92,7 +93,7 @@ class RangerHealth(LinebotBehaviour):
         self._turned = [0.0, 0.0, 0.0]
         self._masked = [False, False, False]
         self._has_changed = [False, False, False]
-        self._untrusted = False
+        self._untrusted = [False, False, False]
         self._heading: float | None = None
 
     def _word(self, cm: int) -> str:
@@ -115,10 +116,9 @@ class RangerHealth(LinebotBehaviour):
             previous = self._value[k]
             if raw[k] != previous:
                 self._has_changed[k] = previous is not None
-                if k == FRONT:
-                    # Only the first reading: an obstacle met on a curve enters the beam from the side
-                    # and may well appear close at once.
-                    self._untrusted = following and raw[k] <= self.p.sudden_range and previous is None
+                # Only the first reading: an obstacle met on a curve enters the beam from the side
+                # and may well appear close at once.
+                self._untrusted[k] = following and raw[k] <= self.p.sudden_range and previous is None
                 self._value[k] = raw[k]
                 self._since_distance[k] = d
                 self._since_following[k] = d
@@ -142,9 +142,7 @@ class RangerHealth(LinebotBehaviour):
             if turned or travelled or touching:
                 self._masked[k] = True
                 health.believe(f"ranger[{k}]", f"ranger[{k}] stuck {self._word(raw[k])}", observation.time)
-        out = [max_cm if self._masked[k] else raw[k] for k in range(3)]
-        if self._untrusted and not self._masked[FRONT]:
-            out[FRONT] = max_cm
+        out = [max_cm if self._masked[k] or self._untrusted[k] else raw[k] for k in range(3)]
         side = min(out[0], out[2])
         both = out[0] <= self.p.blind_side and out[2] <= self.p.blind_side
         # A side ranger come down to its minimum is an obstacle at the body's front corner, touching
