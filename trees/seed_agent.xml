@@ -140,6 +140,7 @@
       <input_port name="min_lit_distance" type="double" default="0.03">Travel (m) an element must stay lit before it can be stuck at 1.</input_port>
       <input_port name="dark_events" type="int" default="2">Times the line must pass an inner element unseen (stuck at 0).</input_port>
       <input_port name="cross_distance" type="double" default="0.02">Travel (m) within which the line passing an element counts.</input_port>
+      <input_port name="sweep_distance" type="double" default="0.03">Travel (m) the line may stay on an outer element's neighbour and still sweep onto it.</input_port>
       <input_port name="outer_dark_distance" type="double" default="0.3">Travel (m) an outer element must be dark before a bar convicts it.</input_port>
       <input_port name="infer_distance" type="double" default="0.03">Travel (m) after its neighbour that a masked element reads the line.</input_port>
     </Action>
@@ -152,7 +153,7 @@
     <Action ID="RangerHealth">
       <input_port name="stuck_turn" type="double" default="45.0">Degrees turned with an unchanged reading that make a ranger stuck.</input_port>
       <input_port name="stuck_travel" type="double" default="0.1">Forward travel (m) with an unchanged front reading that makes it stuck.</input_port>
-      <input_port name="sudden_range" type="int" default="15">Front range (cm) not believed when it appears from nothing.</input_port>
+      <input_port name="sudden_range" type="int" default="15">Range (cm) not believed when a ranger reads it first (from nothing).</input_port>
       <input_port name="side_travel" type="double" default="0.5">Line-following travel (m) with a side ranger unchanged at its minimum that makes it stuck.</input_port>
       <input_port name="blind_side" type="int" default="25">Side range (cm) both sides must see for a silent front to be blind.</input_port>
     </Action>
