@@ -71,9 +71,9 @@ class LineSensorHealth(LinebotBehaviour):
     both sides; for an outer element, on the reading that ends a full bar passing, so the lap check
     sees all five within its window), and lit while no other sees the line
     within ``infer_distance`` of travel after its neighbour last did (the line passed from the
-    neighbour onto it; for an inner element, only after a reading of its neighbours alone, seen
-    twice in a row: paint reaching farther went out that way, and one reading may be a flipped
-    bit; for an outer element, only when the line was moving outward: drifting out
+    neighbour onto it; for the centre, only after a reading of its neighbours alone, seen twice
+    in a row: paint reaching farther went out that way, and one reading may be a flipped bit; for
+    an outer element, only when the line was moving outward: drifting out
     to the neighbour alone, or sweeping onto it (seen there twice or more, for ``sweep_distance``
     at most) within ``cross_distance`` before it vanished, as at a sharp corner, or when the paint
     last seen was wider than a line, reached this side and not the far outer element (a sharp
@@ -327,16 +327,15 @@ class LineSensorHealth(LinebotBehaviour):
                 continue
             if i in INNER:
                 bar = any(j < i for j in lit) and any(j > i for j in lit)
-                # Only from its neighbours alone (paint reaching past one, ``00011`` for the centre,
+                # The centre only from its neighbours alone (paint reaching past one, ``00011``,
                 # went out that way), seen twice (once is likely a flipped bit): a line inferred
-                # here would hide where the line left the bar from tight-curve recovery.
-                onto = (
-                    not lit
-                    and recent
-                    and self._run >= 2
-                    and bool(self._last)
-                    and self._last <= {i - 1, i + 1}
-                )
+                # under the centre would hide where it left the bar from tight-curve recovery's
+                # since_centre. (The same rule for the inner left and right lost more runs on
+                # challenge 4 than it saved: they steer, and since_centre does not read them.)
+                neighbour = (i - 1) in self._last or (i + 1) in self._last
+                if i == CENTRE:
+                    neighbour = self._run >= 2 and bool(self._last) and self._last <= {i - 1, i + 1}
+                onto = not lit and recent and neighbour
             else:
                 inner = 1 if i == 0 else 3
                 bar = self._bar_end[i]  # the full bar's last reading: it went over this element too
