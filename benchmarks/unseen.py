@@ -1,7 +1,7 @@
 """Trees on unseen tracks: 200 generated challenges (fixed seed) x every tree in trees/ x 2 seeds.
 
     nice -n 10 python benchmarks/unseen.py [--tracks 200] [--track-seed 2026] [--seeds 1,2] [--workers 2]
-                                           [--tree FILE]...
+                                           [--tree FILE]... [--records FILE.jsonl [--resume]]
 
 Prints the pass rate of each tree overall and on the tracks with each feature (tight curve, 90-degree
 turn, gap, obstacle, obstacle near a curve, crossing, turn-around), and the median lap time over the
@@ -9,6 +9,8 @@ ideal lap (track length at 0.633 m/s), over all tracks and over those without an
 `--tree FILE` (repeatable) measures only those trees. Runs go through the sweep engine
 (bt_linebot.sweep, local worker processes) when it is installed, else through a multiprocessing
 pool of the same size.
+`--records` writes one JSON line per run as it ends; with `--resume` the runs already in that file
+are not run again (the file is appended to), so an interrupted measurement goes on where it stopped.
 Pass rates are deterministic; wall times measured on a shared machine are not.
 """
 
@@ -68,12 +70,25 @@ def _run_one(job: tuple[str, str, str, int]) -> dict[str, Any]:
     }
 
 
+def _key(name: str, tree: str, seed: int) -> tuple[str, str, int]:
+    return (name, Path(tree).name, int(seed))
+
+
 def _through_sweep(
-    files: list[Path], trees: list[Path], seeds: list[int], workers: int, deadline: float | None, emit: Any
+    files: list[Path],
+    trees: list[Path],
+    seeds: list[int],
+    workers: int,
+    deadline: float | None,
+    emit: Any,
+    done: set[tuple[str, str, int]],
 ) -> list[dict[str, Any]]:
     from bt_linebot import sweep
 
     specs = sweep.build_matrix([str(f) for f in files], [str(t) for t in trees], seeds)
+    specs = [s for s in specs if _key(Path(s.scenario).stem, str(s.tree), int(s.seed or 0)) not in done]
+    if not specs:
+        return []
     out = []
     with sweep.LocalBackend(workers=workers) as backend:
         for r in sweep.run_specs(specs, backend):
@@ -124,7 +139,19 @@ def main() -> int:
         metavar="FILE.jsonl",
         help="also write one JSON line per run (track, features, tree, seed, passed, cause)",
     )
+    parser.add_argument(
+        "--resume",
+        action="store_true",
+        help="skip the runs already in --records (and append the others to it)",
+    )
     args = parser.parse_args()
+    if args.resume and args.records is None:
+        parser.error("--resume needs --records FILE.jsonl")
+    previous: list[dict[str, Any]] = []
+    if args.resume and args.records.exists():
+        lines = args.records.read_text(encoding="utf-8").splitlines()
+        previous = [json.loads(line) for line in lines if line.strip()]
+    finished = {_key(r["name"], r["tree"], r["seed"]) for r in previous}
     from bt_linebot.generate import generate_track, parse_features
 
     seeds = [int(s) for s in args.seeds.split(",")]
@@ -140,7 +167,8 @@ def main() -> int:
             files.append(path)
         generated = time.perf_counter() - started
         all_features = {t.name: t.features for t in tracks}
-        sink = args.records.open("w", encoding="utf-8") if args.records is not None else None
+        mode = "a" if args.resume else "w"
+        sink = args.records.open(mode, encoding="utf-8") if args.records is not None else None
 
         def emit(r: dict[str, Any]) -> None:
             # Written as each run ends, so that an interrupted measurement still leaves its records.
@@ -159,10 +187,16 @@ def main() -> int:
             import bt_linebot.sweep  # noqa: F401
 
             engine = "sweep engine (LocalBackend)"
-            records = _through_sweep(files, trees, seeds, args.workers, deadline, emit)
+            records = _through_sweep(files, trees, seeds, args.workers, deadline, emit, finished)
         except ImportError:
             engine = "multiprocessing pool"
-            jobs = [(str(f), str(t), f.stem, s) for f in files for t in trees for s in seeds]
+            jobs = [
+                (str(f), str(t), f.stem, s)
+                for f in files
+                for t in trees
+                for s in seeds
+                if _key(f.stem, str(t), s) not in finished
+            ]
             records = []
             with get_context("spawn").Pool(args.workers) as pool:
                 for record in pool.imap(_run_one, jobs):
@@ -173,6 +207,8 @@ def main() -> int:
                 pool.terminate()
     # With a budget, report only the tracks whose runs all finished.
     per_track = len(trees) * len(seeds)
+    wanted = {_key(f.stem, str(t), s) for f in files for t in trees for s in seeds}
+    records = [r for r in previous if _key(r["name"], r["tree"], r["seed"]) in wanted] + records
     runs: dict[str, list[dict[str, Any]]] = defaultdict(list)
     for record in records:
         runs[record["name"]].append(record)
