@@ -7,6 +7,7 @@ from collections import deque
 
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
+from bt_linebot.agent.behaviours.wall_follow.ranger_memory import RangerMemory
 
 _SAMPLE_SPACING = 0.01
 """Travel (m) between two samples of the heading history: fine enough for a 10 cm window."""
@@ -48,6 +49,14 @@ class ApproachObstacle(LinebotBehaviour):
     drove on into it. With ``clearance`` set, a front reading under it after confirmation backs the
     robot away along its heading (the way it came) until the front reads ``clearance`` or it has
     backed ``max_back`` metres, then succeeds.
+
+    A ray may also slide off a small circle before it is close: on an S-bend the front ranger
+    reads one at 15 cm while the robot swings away from it, and turning back the body drives into
+    it; on a tight curve the inside ranger reads one at 11-13 cm, then the ray passes it. With
+    ``memory_range`` set (0: never), the points the rays met at ranges in (``memory_close``,
+    ``memory_range``] are kept in the odometry frame for ``memory_travel`` metres, and one that
+    has come within ``memory_close`` of the body's edge, lying ahead in the band the body sweeps
+    along the arc it follows (within ``side_margin``), counts as close as well.
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
@@ -86,6 +95,23 @@ class ApproachObstacle(LinebotBehaviour):
             low=0.0,
             high=0.5,
         ),
+        "memory_range": port(
+            int,
+            0,
+            "Range (cm) under which the points the rangers' rays meet are remembered (0: never).",
+            low=0,
+            high=500,
+        ),
+        "memory_close": port(
+            int,
+            8,
+            "Distance (cm) from the body's edge at which a remembered point in the swept band is close.",
+            low=0,
+            high=500,
+        ),
+        "memory_travel": port(
+            float, 0.4, "Travel (m) after which a remembered point is forgotten.", low=0.0, high=2.0
+        ),
     }
     READS = (keys.RANGES, keys.TIME, keys.POSE, keys.DISTANCE, keys.ROBOT)
     WRITES = (
@@ -102,6 +128,17 @@ class ApproachObstacle(LinebotBehaviour):
         robot = self.read(keys.ROBOT)
         self._body_radius = robot.body_radius
         self._side_angles = (math.radians(robot.ranger_angles[0]), math.radians(robot.ranger_angles[2]))
+        self._memory = (
+            RangerMemory(
+                robot.body_radius,
+                tuple(math.radians(a) for a in robot.ranger_angles),
+                near=self.p.memory_close,
+                far=self.p.memory_range,
+                travel=self.p.memory_travel,
+            )
+            if self.p.memory_range > 0
+            else None
+        )
 
     def reset_state(self) -> None:
         """Nothing close yet, no heading history."""
@@ -168,6 +205,14 @@ class ApproachObstacle(LinebotBehaviour):
             right <= side and self._swept(right, self._side_angles[1], curvature)
         )
 
+    def _remembered_close(self, pose: tuple[float, float, float]) -> bool:
+        """Whether a point a ray met a moment ago is now within ``memory_close`` of the body, ahead."""
+        if not self._memory:  # None, or nothing remembered (nearly always: no obstacle near)
+            return False
+        band = self._body_radius + self.p.side_margin
+        nearest = self._memory.nearest_swept(pose, self.curvature(), band)
+        return nearest is not None and nearest <= 0.01 * self.p.memory_close
+
     def _swept(self, reading: int, angle: float, curvature: float) -> bool:
         """Whether the point a side ranger's ray meets lies in the band the body sweeps along the arc."""
         reach = self._body_radius + 0.01 * reading
@@ -183,9 +228,13 @@ class ApproachObstacle(LinebotBehaviour):
         pose = self.read(keys.POSE)
         if self._backing_from is not None:
             return self._back_away(pose)
+        ranges = self.read(keys.RANGES)
         if self._close_since is None:
-            self._sample(self.read(keys.DISTANCE), pose[2])
-        if not self._is_close(self.read(keys.RANGES)):
+            distance = self.read(keys.DISTANCE)
+            self._sample(distance, pose[2])
+            if self._memory is not None:
+                self._memory.add(pose, distance, ranges)
+        if not (self._is_close(ranges) or self._remembered_close(pose)):
             self._close_since = None
             return Status.FAILURE
         now = self.read(keys.TIME)
@@ -223,4 +272,6 @@ class ApproachObstacle(LinebotBehaviour):
         self.write(keys.OBSTACLE_WALL_SEEN, False)
         # Going round the obstacle breaks the history; the next approach measures afresh.
         self._history.clear()
+        if self._memory is not None:
+            self._memory.clear()
         return Status.SUCCESS
