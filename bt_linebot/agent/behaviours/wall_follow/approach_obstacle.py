@@ -56,7 +56,7 @@ class ApproachObstacle(LinebotBehaviour):
     ``memory_range`` set (0: never), the points the rays met at ranges in (``memory_close``,
     ``memory_range``] are kept in the odometry frame for ``memory_travel`` metres, and one that
     has come within ``memory_close`` of the body's edge, lying ahead in the band the body sweeps
-    along the arc it follows (within ``side_margin``), counts as close as well.
+    along the arc it follows, counts as close as well.
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {
@@ -209,8 +209,9 @@ class ApproachObstacle(LinebotBehaviour):
         """Whether a point a ray met a moment ago is now within ``memory_close`` of the body, ahead."""
         if not self._memory:  # None, or nothing remembered (nearly always: no obstacle near)
             return False
-        band = self._body_radius + self.p.side_margin
-        nearest = self._memory.nearest_swept(pose, self.curvature(), band)
+        # No margin: a point the rays met a moment ago is not seen now, and one the body would only
+        # pass close to is better passed than gone round from so near.
+        nearest = self._memory.nearest_swept(pose, self.curvature(), self._body_radius)
         return nearest is not None and nearest <= 0.01 * self.p.memory_close
 
     def _swept(self, reading: int, angle: float, curvature: float) -> bool:
