@@ -11,7 +11,7 @@ import math
 
 import pytest
 
-from agent.test_obstacle_placements import SEED_TREE, STRAIGHT, assert_gone_round, oval, run
+from agent.test_obstacle_placements import SEED_TREE, STRAIGHT, assert_gone_round, failures, oval, run
 
 COMPETITION_TREE = SEED_TREE.parent / "competition.xml"
 
@@ -40,3 +40,50 @@ CASES = {
 def test_a_small_circle_on_a_curve_is_gone_round_without_touching_it(case: str) -> None:
     tree, radius, where, turn, seed = CASES[case]
     assert_gone_round(run(small_circle(radius, where, turn), seed, tree))
+
+
+# The rays slide off a small circle before it is close, and the body then meets it with every
+# ranger reading nothing: at the end of a clockwise curve of radius 0.25 m the inside ranger reads
+# it at 11-13 cm (never under side_range) for a few centimetres; just past a tight S-bend the front
+# ranger reads it at 14-20 cm while the robot swings away from it on the first arc. ApproachObstacle
+# remembers the points the rays met (memory_range) and stops when one comes within memory_close of
+# the body in the band it sweeps. Both collided before (generated tracks 4 and 3 of seed 2026).
+S_BEND_TRACK = """
+version: 1
+name: circle past a tight S-bend
+track:
+  path:
+    - straight: 0.6038
+    - turn: -90
+    - straight: 0.3937
+    - arc: {radius: 0.2161, angle: 35.4956}
+    - arc: {radius: 0.2161, angle: -35.4956}
+    - straight: 0.6598
+    - turn: -90
+    - straight: 1.0119
+    - arc: {radius: 0.3232, angle: -90}
+    - straight: 0.9812
+    - turn: -90
+    - straight: 0.651
+  start_line: {length: 0.30}
+obstacles:
+  - circle: {at: 1.3767, offset: 0, radius: 0.056}
+robot:
+  start: {at: 0.1}
+challenge:
+  time_limit: 30
+  goal: [{laps: 1}]
+"""
+
+
+@pytest.mark.parametrize("seed", [2, 3])
+def test_a_circle_the_inside_ranger_slid_off_at_the_end_of_a_tight_curve(seed: int) -> None:
+    text = small_circle(0.064, 0.96, -1, curve=0.25)
+    assert_gone_round(run(text, seed, COMPETITION_TREE))
+
+
+def test_a_circle_the_front_ranger_slid_off_on_a_tight_s_bend() -> None:
+    result = run(S_BEND_TRACK, 2, COMPETITION_TREE)
+    assert failures(result) == []
+    assert result.metrics["collisions"] == 0
+    assert result.metrics["turnarounds"] == 0

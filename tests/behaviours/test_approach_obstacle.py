@@ -228,3 +228,48 @@ def test_backing_away_stops_after_max_back(board, make_node):
     board[keys.POSE] = (0.95, 0.0, 0.0)
     at(board, 1.30, 8)
     assert tick(node) is Status.SUCCESS
+
+
+def drive_on_after_a_glimpse(board, node, metres: float = 0.16, step: float = 0.005) -> float | None:
+    """Right curve; the right ranger reads 12 cm once, then nothing: the travel at which ``node`` stops."""
+    board[keys.POSE] = (0.0, 0.0, 0.0)
+    follow_arc(board, node, -4.0, 0.15)
+    board[keys.RANGES] = (80, 80, 12)  # a point 6.8 cm off the arc: the body would sweep over it
+    assert tick(node) is Status.FAILURE  # 12 cm is over side_range, and the point is not near yet
+    x, y, heading = board[keys.POSE]
+    board[keys.RANGES] = (80, 80, 80)  # the ray slid off it
+    for i in range(1, round(metres / step) + 1):
+        x += step * math.cos(heading)
+        y += step * math.sin(heading)
+        heading -= 4.0 * step
+        board[keys.POSE] = (x, y, heading)
+        board[keys.DISTANCE] = board[keys.DISTANCE] + step
+        if tick(node) is Status.RUNNING:
+            assert board[keys.COMMAND] == (0.0, 0.0)
+            return i * step
+    return None
+
+
+def test_a_point_a_ray_slid_off_is_remembered_and_stopped_short_of(board, make_node):
+    node = make_node("ApproachObstacle", side_range="10", memory_range="30", memory_close="5")
+    travelled = drive_on_after_a_glimpse(board, node)
+    # The body would meet the point 17 cm on; it stops 5 cm from it, 10 cm on, not at once.
+    assert travelled is not None and 0.08 <= travelled <= 0.12
+    at(board, 0.05, 80)  # confirm_time after it stopped (the arc was driven at time 0)
+    assert tick(node) is Status.SUCCESS  # confirmed on the memory: the rangers still read nothing
+    assert board[keys.OBSTACLE_ACTIVE] is True
+
+
+def test_without_memory_range_a_point_no_ray_meets_is_driven_into(board, make_node):
+    node = make_node("ApproachObstacle", side_range="10")
+    assert drive_on_after_a_glimpse(board, node) is None
+
+
+def test_a_remembered_point_beside_the_path_does_not_stop_the_robot(board, make_node):
+    # The same glimpse on the left, the outside of the curve: the body passes it by.
+    node = make_node("ApproachObstacle", side_range="10", memory_range="30", memory_close="5")
+    board[keys.POSE] = (0.0, 0.0, 0.0)
+    follow_arc(board, node, -4.0, 0.15)
+    board[keys.RANGES] = (12, 80, 80)
+    assert tick(node) is Status.FAILURE
+    follow_arc(board, node, -4.0, 0.16)
