@@ -92,6 +92,9 @@
       <input_port name="back_speed" type="double" default="30.0">Motor command while backing away.</input_port>
       <input_port name="side_range" type="int" default="0">Side range (cm) at which an obstacle on the inside of a curve is close (0: never).</input_port>
       <input_port name="side_margin" type="double" default="0.02">Clearance (m) beyond the body's swept band within which a side reading counts.</input_port>
+      <input_port name="memory_range" type="int" default="0">Range (cm) under which the points the rangers' rays meet are remembered (0: never).</input_port>
+      <input_port name="memory_close" type="int" default="5">Distance (cm) from the body's edge at which a remembered point in the swept band is close.</input_port>
+      <input_port name="memory_travel" type="double" default="0.4">Travel (m) after which a remembered point is forgotten.</input_port>
     </Action>
     <Action ID="EncoderHealth">
       <input_port name="dead_distance" type="double" default="0.02">Model wheel travel (m) without a count that makes an encoder dead.</input_port>

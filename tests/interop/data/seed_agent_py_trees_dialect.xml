@@ -45,7 +45,7 @@
   <!-- The paper's OBSTACLE state, step by step. memory="true": once started it is seen through. -->
   <BehaviorTree ID="WallFollow">
     <Sequence name="go round the obstacle" memory="true">
-      <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12" side_range="10" side_margin="0.03" clearance="10"/>
+      <ApproachObstacle name="approach" close_range="11" confirm_time="0.03" curvature_window="0.12" side_range="10" side_margin="0.03" clearance="10" memory_range="30" memory_close="5"/>
       <RotateInPlace name="rotate right 90" angle="-90" speed="50"/>
       <Fallback name="round the obstacle" memory="false">
         <FindRememberedLine name="choose the right line" tolerance="0.08" min_ahead="0.25" min_corners="1" bend="5.0"

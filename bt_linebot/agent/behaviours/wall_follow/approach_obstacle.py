@@ -104,7 +104,7 @@ class ApproachObstacle(LinebotBehaviour):
         ),
         "memory_close": port(
             int,
-            8,
+            5,
             "Distance (cm) from the body's edge at which a remembered point in the swept band is close.",
             low=0,
             high=500,
