@@ -362,3 +362,16 @@ def test_the_sweep_onto_the_line_is_forgotten_by_the_ground_history(board, make_
     assert history.count == 0
     assert history.outer_weights(0.2) == (0, 0)
     assert history.last_seen[0] == pytest.approx(0.029)  # the straight detector's memory is kept
+
+
+def test_a_line_under_the_bar_that_the_found_line_says_runs_backward_is_turned_onto(board, make_node):
+    # Met at a slant where a curve begins beyond the obstacle: the line stays under the bar, moving
+    # left across it, while the line found runs 122 degrees right of the heading (generated track 70
+    # of seed 2026, the competition tree): line following would have taken it back to the obstacle.
+    node = make_node("RejoinLine", overshoot="0")
+    board[keys.OBSTACLE_ACTIVE] = True
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-122)
+    drive_over(board, node, lambda d: "00010" if d < 0.04 else "00100", 0.09)
+    assert node.status is Status.RUNNING  # not handed to line following
+    assert board[keys.OBSTACLE_ACTIVE] is True
+    assert 125.0 <= turn_until_given_up(board, node, -1.0) <= 145.0  # right, the rest of a half turn
