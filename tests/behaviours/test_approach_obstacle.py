@@ -7,7 +7,7 @@ import math
 import pytest
 from py_trees.common import Status
 
-from behaviours.helpers import tick
+from behaviours.helpers import bits, tick
 from bt_linebot.agent import blackboard_keys as keys
 
 
@@ -230,8 +230,11 @@ def test_backing_away_stops_after_max_back(board, make_node):
     assert tick(node) is Status.SUCCESS
 
 
-def drive_on_after_a_glimpse(board, node, metres: float = 0.16, step: float = 0.005) -> float | None:
+def drive_on_after_a_glimpse(
+    board, node, metres: float = 0.16, step: float = 0.005, line: str = "00100"
+) -> float | None:
     """Right curve; the right ranger reads 12 cm once, then nothing: the travel at which ``node`` stops."""
+    board[keys.LINE] = bits(line)
     board[keys.POSE] = (0.0, 0.0, 0.0)
     follow_arc(board, node, -4.0, 0.15)
     board[keys.RANGES] = (80, 80, 12)  # a point 6.8 cm off the arc: the body would sweep over it
@@ -263,6 +266,13 @@ def test_a_point_a_ray_slid_off_is_remembered_and_stopped_short_of(board, make_n
 def test_without_memory_range_a_point_no_ray_meets_is_driven_into(board, make_node):
     node = make_node("ApproachObstacle", side_range="10")
     assert drive_on_after_a_glimpse(board, node) is None
+
+
+def test_with_the_line_lost_a_remembered_point_does_not_count(board, make_node):
+    # Crossing a gap or turning to find the line, the arc measured is not where the body goes, and
+    # an obstacle met there is met where the line beyond cannot be found from (generated track 13).
+    node = make_node("ApproachObstacle", side_range="10", memory_range="30", memory_close="5")
+    assert drive_on_after_a_glimpse(board, node, line="00000") is None
 
 
 def test_a_remembered_point_beside_the_path_does_not_stop_the_robot(board, make_node):

@@ -113,7 +113,7 @@ class ApproachObstacle(LinebotBehaviour):
             float, 0.4, "Travel (m) after which a remembered point is forgotten.", low=0.0, high=2.0
         ),
     }
-    READS = (keys.RANGES, keys.TIME, keys.POSE, keys.DISTANCE, keys.ROBOT)
+    READS = (keys.RANGES, keys.TIME, keys.POSE, keys.DISTANCE, keys.ROBOT, keys.LINE)
     WRITES = (
         keys.COMMAND,
         keys.OBSTACLE_MET,
@@ -208,6 +208,10 @@ class ApproachObstacle(LinebotBehaviour):
     def _remembered_close(self, pose: tuple[float, float, float]) -> bool:
         """Whether a point a ray met a moment ago is now within ``memory_close`` of the body, ahead."""
         if not self._memory:  # None, or nothing remembered (nearly always: no obstacle near)
+            return False
+        if True not in self.read(keys.LINE):
+            # The line lost (a gap crossed, a recovery turn): the arc measured is not where the body
+            # goes, and a stop here is met where the line beyond cannot be found from.
             return False
         # No margin: a point the rays met a moment ago is not seen now, and one the body would only
         # pass close to is better passed than gone round from so near.
