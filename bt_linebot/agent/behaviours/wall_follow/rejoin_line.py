@@ -9,6 +9,12 @@ from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, 
 from bt_linebot.agent.behaviours.rotation import RotationTracker
 
 
+_BACKWARD = math.radians(100.0)
+"""Angle off the heading beyond which the line found runs backward. Over a right angle, since a line
+only the bend places is written as crossed square on (90 degrees off the heading it was found at),
+and a few degrees of turning since then do not say which way along it the line runs."""
+
+
 class RejoinLine(LinebotBehaviour):
     """The paper's finishing zone.
 
@@ -18,9 +24,9 @@ class RejoinLine(LinebotBehaviour):
     where the bar found the line and turning on the spot sweeps the bar back onto it) and watches
     the line cross the bar. A line still under the bar at the end, moving across it no faster than
     one at ``aligned_turn`` degrees would, runs along the heading (met at a shallow angle, as beyond an
-    obstacle on a curve): line following takes over — unless the line found runs more than a right
-    angle off the heading (``/obstacle/line_heading``): then it runs backward under the bar, the way
-    the robot came round, and the robot turns onto it as onto a steep one. Otherwise the
+    obstacle on a curve): line following takes over — unless the line found runs well over a right
+    angle (100 degrees) off the heading (``/obstacle/line_heading``): then it runs backward under
+    the bar, the way the robot came round, and the robot turns onto it as onto a steep one. Otherwise the
     travel over which the line moved across the bar gives its axis (a line square across passes
     under every sensor at once; one at a slant moves across the bar as the robot advances), and the
     line found (``/obstacle/line_heading``, written by "choose the right line") says which way
@@ -165,14 +171,14 @@ class RejoinLine(LinebotBehaviour):
         at_the_end = not self.p.near_gaps or (
             bool(recent) and recent[-1] >= distance - 0.25 * self.p.still_seen
         )
-        # And only a line found running forward of the heading: one expected more than a right angle
+        # And only a line found running forward of the heading: one expected well over a right angle
         # off it, under the bar at a slant, runs back the way the robot came round the obstacle
         # (where a curve begins beyond it), and line following would take it backward.
         if (
             len(recent) >= 3
             and at_the_end
             and abs(shift) <= self._aligned * travel
-            and abs(expected) <= 0.5 * math.pi
+            and abs(expected) <= _BACKWARD
         ):
             return None
         # A line at a clockwise angle a from the heading moves tan(a) to the right across the bar per
