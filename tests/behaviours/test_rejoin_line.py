@@ -375,3 +375,14 @@ def test_a_line_under_the_bar_that_the_found_line_says_runs_backward_is_turned_o
     assert node.status is Status.RUNNING  # not handed to line following
     assert board[keys.OBSTACLE_ACTIVE] is True
     assert 125.0 <= turn_until_given_up(board, node, -1.0) <= 145.0  # right, the rest of a half turn
+
+
+def test_a_line_under_the_bar_found_square_on_is_still_left_to_line_following(board, make_node):
+    # A line only the fan of bends placed is written square on (90 degrees off the heading it was
+    # found at); a few degrees of turning since do not say it runs backward (generated track 118).
+    node = make_node("RejoinLine", overshoot="0")
+    board[keys.OBSTACLE_ACTIVE] = True
+    board[keys.OBSTACLE_LINE_HEADING] = math.radians(-92)
+    drive_over(board, node, lambda d: "00010" if d < 0.04 else "00100", 0.09)
+    assert node.status is Status.SUCCESS
+    assert board[keys.OBSTACLE_ACTIVE] is False
