@@ -121,6 +121,7 @@ def readers_files(tmp_path: Path) -> None:
     (tmp_path / "docs" / "img").mkdir(parents=True)
     (tmp_path / "tests" / "shrink").mkdir(parents=True)
     shutil.copy(REPO / "tests" / "shrink" / "s_bend_box.yaml", tmp_path / "tests" / "shrink")
+    shutil.copy(REPO / "tests" / "shrink" / "seed_agent_without_memory.xml", tmp_path / "tests" / "shrink")
     (tmp_path / "hidden-tracks").mkdir()
     write_one_lap_oval(tmp_path / "hidden-tracks")
     (tmp_path / "students").mkdir()

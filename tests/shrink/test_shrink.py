@@ -16,6 +16,9 @@ from bt_linebot.shrink.window import cut
 
 HERE = Path(__file__).resolve().parent
 S_BEND = HERE / "s_bend_box.yaml"
+#: The seed tree without ApproachObstacle's ranger memory (issue 11, session 5), which goes round the
+#: S-bend box without touching it: the case still to shrink is the one that tree fails.
+TREE = HERE / "seed_agent_without_memory.xml"
 
 # One lap of a small stadium: the seed tree passes it.
 PASSING = """version: 1
@@ -34,7 +37,7 @@ challenge:
 
 def _cause(path: Path, seed: int) -> tuple[str | None, float, object]:
     world = load_world(path)
-    result = run_episode(world, make_agent(world, resolve_tree(None, world)), seed)
+    result = run_episode(world, make_agent(world, resolve_tree(str(TREE), world)), seed)
     return cause_of(result), world.length, world
 
 
@@ -48,7 +51,7 @@ def test_shrinking_the_s_bend_case_keeps_the_failure(
 ) -> None:
     """Candidates run on two sweep workers (the default); the result fails the same way on its own."""
     out = tmp_path / "small.yaml"
-    assert main(["shrink", str(S_BEND), "--seed", "1", "-o", str(out)]) == 0
+    assert main(["shrink", str(S_BEND), "--seed", "1", "--tree", str(TREE), "-o", str(out)]) == 0
     text = out.read_text()
     assert text.startswith("# Shrunk by `bt-linebot shrink")
     assert "Removed:" in text and "obstacle 2" in text and "time limit 200 ->" in text
