@@ -5,7 +5,14 @@ from __future__ import annotations
 import math
 
 from bt_linebot.agent import blackboard_keys as keys
-from bt_linebot.agent.behaviours.base import SUCCESS, LinebotBehaviour, port, PortInformation, Status
+from bt_linebot.agent.behaviours.base import (
+    SUCCESS,
+    LinebotBehaviour,
+    port,
+    PortInformation,
+    Status,
+    wrap_angle,
+)
 
 SIDES = ("left", "right")
 
@@ -230,7 +237,7 @@ class WheelSlipHealth(LinebotBehaviour):
             x += ds * math.cos(mid)
             y += ds * math.sin(mid)
             heading += dtheta
-        heading = math.atan2(math.sin(heading), math.cos(heading))
+        heading = wrap_angle(heading)
         old = self.read(keys.POSE)
         self.read(keys.GROUND_HISTORY).reanchor(old, (x, y, heading))
         self.write(keys.POSE, (x, y, heading))
