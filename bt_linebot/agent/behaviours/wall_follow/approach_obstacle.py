@@ -7,7 +7,7 @@ import math
 from bt_linebot.agent import blackboard_keys as keys
 from bt_linebot.agent.behaviours.base import LinebotBehaviour, PortInformation, Status, port
 from bt_linebot.agent.behaviours.heading_history import HeadingHistory
-from bt_linebot.agent.behaviours.wall_follow.ranger_memory import RangerMemory
+from bt_linebot.agent.behaviours.wall_follow.ranger_memory import RangerMemory, off_arc
 
 _SAMPLE_SPACING = 0.01
 """Travel (m) between two samples of the heading history: fine enough for a 10 cm window."""
@@ -207,11 +207,7 @@ class ApproachObstacle(LinebotBehaviour):
         """Whether the point a side ranger's ray meets lies in the band the body sweeps along the arc."""
         reach = self._body_radius + 0.01 * reading
         x, y = reach * math.cos(angle), reach * math.sin(angle)
-        band = self._body_radius + self.p.side_margin
-        if abs(curvature) < 1e-3:
-            return abs(y) < band
-        radius = 1.0 / curvature  # signed: the centre of the arc is at (0, radius)
-        return abs(math.hypot(x, y - radius) - abs(radius)) < band
+        return off_arc(x, y, curvature) < self._body_radius + self.p.side_margin
 
     def step(self) -> Status:
         """Confirm the obstacle or let line following carry on."""

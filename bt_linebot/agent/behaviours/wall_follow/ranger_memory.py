@@ -18,6 +18,18 @@ _KEPT = 64
 """Points kept at most (a few decimetres of travel beside an obstacle)."""
 
 
+def off_arc(ahead: float, left: float, curvature: float) -> float:
+    """How far (m) the point ``(ahead, left)`` of the axle lies from the arc the body follows.
+
+    The arc leaves the axle along the heading with ``curvature`` (1/m, positive turning left); a
+    nearly straight one is the heading's line.
+    """
+    if abs(curvature) < 1e-3:
+        return abs(left)
+    radius = 1.0 / curvature  # signed: the arc's centre is at (0, radius)
+    return abs(math.hypot(ahead, left - radius) - abs(radius))
+
+
 class RangerMemory:
     """Points met by the rangers' rays at a range in ``(near, far]`` cm, for ``travel`` metres.
 
@@ -82,12 +94,7 @@ class RangerMemory:
             ahead, left = rx * cos_h + ry * sin_h, ry * cos_h - rx * sin_h
             if ahead <= 0.0:
                 continue
-            if abs(curvature) < 1e-3:
-                off = abs(left)
-            else:
-                radius = 1.0 / curvature  # signed: the arc's centre is at (0, radius)
-                off = abs(math.hypot(ahead, left - radius) - abs(radius))
-            if off >= band:
+            if off_arc(ahead, left, curvature) >= band:
                 continue
             gap = math.hypot(ahead, left) - self._body
             if nearest is None or gap < nearest:
